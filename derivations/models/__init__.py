@@ -1,0 +1,1 @@
+"""Models shared by the papers: rotations and rigid motion, the camera."""

@@ -1,0 +1,118 @@
+"""Audit a published polynomial against one derived by elimination.
+
+Coefficient by coefficient, then up to a common factor; the derived polynomial is
+factored, each factor is tested at the model's true root (the physical one vanishes
+there), and the simplest equivalent form is stated.
+"""
+from __future__ import annotations
+
+import mpmath
+import sympy as sp
+
+from . import compare
+from .claim import Claim, PolynomialTarget, Target
+from .numeric import NotReal, close, evaluate
+from .result import Result
+from .statement import Statement
+from .verdict import _base, fmt, find_repairs, latex_parser_status, published_statement
+
+
+def _is_zero(e: sp.Expr) -> bool:
+    return sp.expand(e) == 0
+
+
+def factor_report(target: PolynomialTarget) -> tuple[list[str], sp.Expr | None]:
+    """One line per irreducible factor of the derived polynomial; and the physical factor."""
+    _, factors = sp.factor_list(target.poly, target.var)
+    points = target.scene.points(compare.POINTS, compare.DPS, "factors")
+    lines, physical = [], None
+    for f, mult in factors:
+        if not f.has(target.var):
+            continue
+        with mpmath.workdps(compare.DPS):
+            vanishes = all(close(evaluate(f, p), 0, compare.DIGITS) for p in points)
+        tex = f"${sp.latex(f)}$" + (f" (multiplicity {mult})" if mult > 1 else "")
+        if vanishes:
+            physical = f
+            lines.append(f"{tex}: vanishes at the true {target.var} at every sampled scene — carries the physical solution")
+            continue
+        reason = target.spurious.get(str(f))
+        if reason is None and sp.degree(f, target.var) == 2:
+            a, b, c = sp.Poly(f, target.var).all_coeffs()
+            disc = sp.factor(b ** 2 - 4 * a * c)
+            reason = f"discriminant ${sp.latex(disc)}$" + (" < 0: no real roots" if disc.is_negative else "")
+        lines.append(f"{tex}: carries no physical solution ({reason or 'does not vanish at the true root'})")
+    return lines, physical
+
+
+def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None = None) -> Result:
+    x = target.var
+    ns = target.namespace
+    statement = published_statement(claim, ns, formula)
+    (lhs, rhs), = statement.expanded()
+    P = sp.Poly(sp.expand(lhs - rhs), x)
+    D = sp.Poly(sp.expand(target.poly), x)
+    eq_target = Target(derived=sp.Eq(x, x), scene=target.scene)  # namespace/scene holder for the parser check
+    parser = latex_parser_status(claim, ns, statement, eq_target) if formula is None else "not applicable (user formula)"
+    factor_lines, physical = factor_report(target)
+    derived_tex = sp.latex(sp.factor(target.poly, x)) + " = 0"
+    notes = [f"Factors of the derived polynomial: " + "; ".join(factor_lines)] if factor_lines else []
+    if physical is not None and sp.degree(physical, x) == 1:
+        root = sp.solve(physical, x)[0]
+        notes.append(f"Simplest equivalent form: ${sp.latex(physical)} = 0$, i.e. ${sp.latex(x)} = {sp.latex(sp.factor(root))}$.")
+    elif physical is not None:
+        notes.append(f"Simplest equivalent form: ${sp.latex(physical)} = 0$.")
+    if target.note:
+        notes.append(target.note)
+    common = dict(points=compare.POINTS, digits=compare.DIGITS, latex_parser=parser)
+    pub_tex = statement.latex()
+    deg_p, deg_d = P.degree(), D.degree()
+    if deg_p != deg_d:
+        r = _base(claim, "discrepancy", pub_tex, derived_tex,
+                  f"The published polynomial has degree {deg_p}; the derived one has degree {deg_d}.", **common)
+        r.notes += notes
+        return r
+    pc, dc = P.all_coeffs(), D.all_coeffs()
+    lam = sp.cancel(pc[0] / dc[0]) if dc[0] != 0 else None
+    if all(_is_zero(a - b) for a, b in zip(pc, dc)):
+        r = _base(claim, "confirmed", pub_tex, derived_tex,
+                  f"Every coefficient equals the derived one (polynomial arithmetic); degree {deg_p}.",
+                  proof="coefficient-wise expansion of published − derived is 0", **common)
+        r.notes += notes
+        return r
+    if lam is not None and not lam.has(x) and all(_is_zero(sp.cancel(a - lam * b)) for a, b in zip(pc, dc)):
+        r = _base(claim, "confirmed_up_to", pub_tex, derived_tex,
+                  f"The coefficients equal the derived ones times ${sp.latex(lam)}$.",
+                  up_to=f"scale (common factor {sp.sstr(lam)})", proof="coefficient-wise, published − λ·derived is 0", **common)
+        r.notes += notes
+        return r
+    # coefficient-by-coefficient discrepancies, each with its own counterexample and repairs
+    if lam is None or lam.has(x):
+        lam = sp.Integer(1)
+    points = target.scene.points(compare.POINTS, compare.DPS, claim.id)
+    repairs, cex, bad = [], None, []
+    for k, (a, b) in enumerate(zip(pc, dc)):
+        power = deg_p - k
+        ref = sp.expand(lam * b)
+        if _is_zero(a - ref):
+            continue
+        label = f"coefficient of ${sp.latex(x ** power)}$"
+        bad.append(label)
+        sub = Target(derived=ref, scene=target.scene)
+        st = Statement(sp.Eq(a, 0, evaluate=False))
+        if cex is None:
+            with mpmath.workdps(compare.DPS):
+                p = points[0]
+                try:
+                    cex = {"point": {s.name: fmt(p[s], 20) for s in target.scene.params},
+                           "coefficient": label, "model": fmt(evaluate(ref, p)), "published": fmt(evaluate(a, p))}
+                except (NotReal, ZeroDivisionError):
+                    cex = None
+        edits, _ = find_repairs(st, sub, points)
+        repairs += [f"{label}: {e.description}" for e in edits]
+        notes.append(f"{label}: published ${sp.latex(a)}$, derived ${sp.latex(sp.factor(ref))}$.")
+    summary = "Disagrees with the derived polynomial in the " + ", ".join(bad) + "."
+    summary += f" {len(repairs)} single edit(s) repair it." if repairs else " No single edit repairs it."
+    r = _base(claim, "discrepancy", pub_tex, derived_tex, summary, repairs=repairs, counterexample=cex, **common)
+    r.notes += notes
+    return r

@@ -1,0 +1,40 @@
+"""The outcome of auditing one claim, as written to the report."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+VERDICTS = ("confirmed", "confirmed_numerically", "confirmed_up_to", "discrepancy", "unverifiable")
+
+
+@dataclass
+class Result:
+    """One claim's verdict with the evidence that earned it.
+
+    ``verdict`` is one of :data:`VERDICTS`: ``confirmed`` (symbolic proof and agreement at
+    every random admissible point), ``confirmed_numerically`` (agreement at every point, no
+    symbolic proof found), ``confirmed_up_to`` (``up_to`` says which sign, scale or
+    convention), ``discrepancy`` (``counterexample`` holds both values), ``unverifiable``.
+    """
+
+    id: str
+    source: str
+    equation: str
+    section: str
+    verdict: str
+    published: str
+    printed: str
+    derived: str
+    summary: str
+    repairs: list[str] = field(default_factory=list)
+    counterexample: dict | None = None
+    up_to: str | None = None
+    proof: str = ""
+    points: int = 0
+    digits: int = 0
+    hypotheses: list[str] = field(default_factory=list)
+    transcription: str = ""
+    latex_parser: str = ""
+    notes: list[str] = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        return asdict(self)

@@ -1,0 +1,77 @@
+"""Random admissible points of a first-principles model (Fungrim-style hypotheses).
+
+A scene draws exact rational parameters (so symbolic substitution is exact), and maps
+them through the forward model to a value for every symbol a claim may use.
+"""
+from __future__ import annotations
+
+import hashlib
+import random
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Callable, Mapping
+
+import mpmath
+import sympy as sp
+
+from .numeric import evaluate
+
+
+def rational(rng: random.Random, lo: float = -1.0, hi: float = 1.0, den: int = 997) -> sp.Rational:
+    """A random exact rational in [lo, hi] with denominator ``den``."""
+    return sp.Rational(rng.randint(int(lo * den), int(hi * den)), den)
+
+
+def seed_of(text: str) -> int:
+    """A stable integer seed from a string (Python's hash() is salted per process)."""
+    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
+
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """Admissible points of a model.
+
+    ``values`` gives every claim symbol as an expression of ``params`` (the forward
+    model); ``draw(rng)`` returns one admissible parameter point as exact rationals
+    (redrawing internally until the stated ``hypotheses`` hold).  Angles enter as
+    ``2*atan(t)`` of a rational ``t``, so symbolic substitution stays rational.
+    """
+
+    name: str
+    params: tuple[sp.Symbol, ...]
+    values: Mapping[sp.Symbol, sp.Expr]
+    draw: Callable[[random.Random], Mapping[sp.Symbol, sp.Rational]]
+    hypotheses: tuple[str, ...] = ()
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def symbols(self) -> tuple[sp.Symbol, ...]:
+        return tuple(self.values)
+
+    def exact_points(self, n: int, seed: str) -> list[dict[sp.Symbol, sp.Rational]]:
+        key = ("exact", n, seed)
+        if key not in self._cache:
+            rng = random.Random(seed_of(f"{self.name}/{seed}"))
+            self._cache[key] = [dict(self.draw(rng)) for _ in range(n)]
+        return self._cache[key]
+
+    def points(self, n: int, dps: int, seed: str) -> list[dict[sp.Symbol, mpmath.mpf]]:
+        """``n`` admissible points at ``dps`` digits: parameter and claim-symbol values."""
+        key = ("mp", n, dps, seed)
+        if key not in self._cache:
+            out = []
+            with mpmath.workdps(dps):
+                for exact in self.exact_points(n, seed):
+                    pt = {p: mpmath.mpf(int(v.p)) / int(v.q) for p, v in exact.items()}
+                    for s, e in self.values.items():
+                        pt[s] = evaluate(e, pt) if s not in pt else pt[s]
+                    out.append(pt)
+            self._cache[key] = out
+        return self._cache[key]
+
+    def substitute(self, expr: sp.Expr) -> sp.Expr:
+        """``expr`` with every claim symbol replaced by its model expression in ``params``."""
+        out = expr.xreplace({s: v for s, v in self.values.items() if s not in self.params})
+        if out.has(sp.sin, sp.cos, sp.tan):
+            out = sp.expand_trig(out)  # sin(2*atan(t)) -> 2*t/(1 + t**2)
+        return out
