@@ -1,0 +1,26 @@
+"""Shared fixtures: every built-in claim audited once per test session."""
+from __future__ import annotations
+
+import pytest
+
+from eqaudit.registry import builtin_claims
+from eqaudit.verdict import judge
+
+
+@pytest.fixture(scope="session")
+def claims():
+    return {c.id: c for c in builtin_claims()}
+
+
+@pytest.fixture(scope="session")
+def results(claims):
+    """Claim id -> :class:`eqaudit.result.Result`, computed lazily and once."""
+    cache = {}
+
+    class _Lazy(dict):
+        def __missing__(self, key):
+            cache[key] = judge(claims[key])
+            self[key] = cache[key]
+            return cache[key]
+
+    return _Lazy()
