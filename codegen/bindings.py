@@ -1,0 +1,143 @@
+"""Python access to the generated solvers: the C library through ctypes, and the NumPy module.
+
+:func:`library` compiles ``generated/eqaudit_solvers.c`` with gcc into ``generated/build/``
+on first use (the file name carries a hash of the sources, so a stale library is never
+loaded) and returns a :class:`Library` whose attributes call each solver with prebuilt
+argtypes: ``lib.lzk_angle(x)`` takes x of shape (n_in,) (one call) or (n, n_in) (the batch
+entry point) and returns ``(out, status)`` like the NumPy solvers.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import importlib.util
+import os
+import subprocess
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from .generate import GENERATED, LIB
+from .solvers import SOLVERS
+
+CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror")
+
+
+class BuildError(RuntimeError):
+    """gcc failed on the generated sources (its output is the message)."""
+
+
+def build(src: Path = GENERATED, out: Path | None = None, cc: str = "gcc") -> Path:
+    """The shared library for the sources in ``src``, compiled if not built yet."""
+    out = out or src / "build"
+    c, h = src / f"{LIB}.c", src / f"{LIB}.h"
+    digest = hashlib.sha256(c.read_bytes() + h.read_bytes() + " ".join(CFLAGS).encode()).hexdigest()[:12]
+    lib = out / f"lib{LIB}-{digest}.so"
+    if lib.exists():
+        return lib
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / f".{lib.name}.{os.getpid()}"
+    proc = subprocess.run([cc, *CFLAGS, "-fPIC", "-shared", "-o", str(tmp), str(c), "-lm"],
+                          capture_output=True, text=True)
+    if proc.returncode:
+        raise BuildError(proc.stderr)
+    os.replace(tmp, lib)
+    return lib
+
+
+_P = ctypes.c_void_p
+
+
+class _Entry:
+    """One solver: a single call for x of shape (n_in,), the batch entry point for (n, n_in)."""
+
+    def __init__(self, dll, s):
+        self.name, self.n_args = s.name, len(s.args)
+        self._single = getattr(dll, f"eq_{s.name}")
+        self._single.argtypes = [ctypes.c_int] * self.n_args + [_P, _P]
+        self._single.restype = ctypes.c_int
+        self._batch = getattr(dll, f"eq_{s.name}_batch")
+        self._batch.argtypes = [ctypes.c_size_t] + [ctypes.c_int] * self.n_args + [_P, _P, _P]
+        self._batch.restype = None
+        self._n_in = eval(f"lambda {', '.join(s.arg_names)}: ({s.n_in}, {s.n_out})")  # spec sizes
+
+    def __call__(self, x, *args):
+        if len(args) != self.n_args:
+            raise TypeError(f"{self.name} takes {self.n_args} size argument(s), got {len(args)}")
+        n_in, n_out = self._n_in(*args)
+        x = np.ascontiguousarray(x, dtype=np.float64)
+        if x.shape[-1:] != (n_in,) or x.ndim > 2:
+            raise ValueError(f"{self.name}: expected shape ({n_in},) or (n, {n_in}), got {x.shape}")
+        if x.ndim == 1:
+            out = np.empty(n_out)
+            rc = self._single(*args, x.ctypes.data, out.ctypes.data)
+            if rc < 0:
+                out[:] = np.nan
+            return out, rc
+        n = x.shape[0]
+        out = np.empty((n, n_out))
+        status = np.empty(n, dtype=np.intc)
+        self._batch(n, *args, x.ctypes.data, out.ctypes.data, status.ctypes.data)
+        out[status < 0] = np.nan
+        return out, status
+
+
+class Library:
+    """The loaded C library; one attribute per solver, plus the kernels as ctypes functions."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.dll = ctypes.CDLL(str(path))
+        for s in SOLVERS:
+            setattr(self, s.name, _Entry(self.dll, s))
+        for name, args in {"eq_svd3": [_P] * 4, "eq_sym_eig": [ctypes.c_int] + [_P] * 3,
+                           "eq_solve": [ctypes.c_int] + [_P] * 3,
+                           "eq_real_roots": [ctypes.c_int, _P, _P]}.items():
+            fn = getattr(self.dll, name)
+            fn.argtypes, fn.restype = args, ctypes.c_int
+            setattr(self, name, fn)
+
+    def svd3(self, A):
+        """(U, s, V, rc) from eq_svd3 for one row-major 3x3 A."""
+        A = np.ascontiguousarray(A, dtype=np.float64)
+        U, s, V = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
+        rc = self.eq_svd3(A.ctypes.data, U.ctypes.data, s.ctypes.data, V.ctypes.data)
+        return U, s, V, rc
+
+    def real_roots(self, coef):
+        """(ascending distinct real roots, rc) from eq_real_roots; coef[i] multiplies x^i."""
+        c = np.ascontiguousarray(coef, dtype=np.float64)
+        r = np.empty(max(len(c) - 1, 1))
+        rc = self.eq_real_roots(len(c) - 1, c.ctypes.data, r.ctypes.data)
+        return r[:max(rc, 0)], rc
+
+    def solve(self, A, b):
+        A = np.ascontiguousarray(A, dtype=np.float64)
+        b = np.ascontiguousarray(b, dtype=np.float64)
+        x = np.empty(len(b))
+        rc = self.eq_solve(len(b), A.ctypes.data, b.ctypes.data, x.ctypes.data)
+        return x, rc
+
+    def sym_eig(self, S):
+        S = np.ascontiguousarray(S, dtype=np.float64)
+        n = S.shape[0]
+        w, V = np.empty(n), np.empty((n, n))
+        rc = self.eq_sym_eig(n, S.ctypes.data, w.ctypes.data, V.ctypes.data)
+        return w, V, rc
+
+
+@lru_cache(maxsize=None)
+def library(src: Path = GENERATED) -> Library:
+    """The C library built from ``src`` (default: the committed ``generated/``)."""
+    return Library(build(src))
+
+
+@lru_cache(maxsize=None)
+def numpy_solvers(src: Path = GENERATED):
+    """The generated NumPy module ``eqaudit_solvers.py`` from ``src``."""
+    path = src / f"{LIB}.py"
+    spec = importlib.util.spec_from_file_location(f"eqaudit_generated_{abs(hash(str(path)))}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod

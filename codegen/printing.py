@@ -1,0 +1,92 @@
+"""SymPy expressions -> C99 and NumPy statements, with common subexpressions shared.
+
+A :class:`Step` is one named group of assignments taken from one derivation function;
+a solver's generated body is a sequence of steps, later steps using earlier names.
+Printing is deterministic: canonical CSE order, fixed temporary names, no stamps.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.codegen.rewriting import create_expand_pow_optimization
+from sympy.printing.c import C99CodePrinter
+from sympy.printing.numpy import NumPyPrinter
+
+_expand_pow = create_expand_pow_optimization(4)
+
+
+@dataclass(frozen=True)
+class Step:
+    """Assignments ``names[i] = exprs[i]`` from the derivation function ``source``.
+
+    The expressions are in code symbols (plain identifiers, see :func:`code_symbols`).
+    """
+
+    source: str
+    names: tuple[str, ...]
+    exprs: tuple[sp.Expr, ...]
+
+
+def code_symbols(mapping: dict[sp.Symbol, str]) -> dict[sp.Symbol, sp.Symbol]:
+    """Derivation symbol -> real symbol named by a C/Python identifier."""
+    return {s: sp.Symbol(name, real=True) for s, name in mapping.items()}
+
+
+def step(source: str, names, exprs, rename: dict[sp.Symbol, str]) -> Step:
+    """A step with the derivation's symbols renamed to identifiers; fails on a stray symbol."""
+    subs = code_symbols(rename)
+    known = set(subs.values())
+    out = []
+    for name, e in zip(names, exprs, strict=True):
+        e = sp.sympify(e).xreplace(subs)
+        stray = {s for s in e.free_symbols if s not in known}
+        if stray:
+            raise ValueError(f"{source}: {name} uses symbols with no code name: {sorted(map(str, stray))}")
+        out.append(e)
+    return Step(source, tuple(names), tuple(out))
+
+
+def magnitude(expr: sp.Expr) -> sp.Expr:
+    """Sum of the absolute values of the terms of the expanded polynomial ``expr``.
+
+    ``|expr| <= rtol * magnitude(expr)`` says that ``expr`` vanishes to working precision
+    (the cancellation it suffers is measured against its own terms).
+    """
+    return sp.Add(*[sp.Abs(t) for t in sp.Add.make_args(sp.expand(expr))])
+
+
+class _C(C99CodePrinter):
+    def _print_Abs(self, expr):
+        return f"fabs({self._print(expr.args[0])})"
+
+
+class _Py(NumPyPrinter):
+    def __init__(self):
+        super().__init__({"fully_qualified_modules": True, "allow_unknown_functions": False})
+
+
+def _cse(st: Step, tag: str):
+    temps = sp.numbered_symbols(f"{tag}_", real=True)
+    return sp.cse(list(st.exprs), symbols=temps, order="canonical")
+
+
+def c_lines(st: Step, tag: str, declare: bool = True) -> list[str]:
+    """C99 statements: ``const double`` temporaries, then the named results."""
+    p = _C()
+    repl, red = _cse(st, tag)
+    lines = [f"/* {st.source} */"]
+    lines += [f"const double {s} = {p.doprint(_expand_pow(e))};" for s, e in repl]
+    kw = "const double " if declare else ""
+    lines += [f"{kw}{n} = {p.doprint(_expand_pow(e))};" for n, e in zip(st.names, red)]
+    return lines
+
+
+def numpy_lines(st: Step, tag: str) -> list[str]:
+    """NumPy statements (element-wise over any batch shape)."""
+    p = _Py()
+    repl, red = _cse(st, tag)
+    lines = [f"# {st.source}"]
+    lines += [f"{s} = {p.doprint(e)}" for s, e in repl]
+    lines += [f"{n} = {p.doprint(e)}" for n, e in zip(st.names, red)]
+    return lines

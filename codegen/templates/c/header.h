@@ -1,0 +1,36 @@
+/* Error codes: a solver returns the number of solutions (>= 0) or one of these. */
+#define EQ_ERR_NONFINITE   (-1) /* an input is NaN or infinite */
+#define EQ_ERR_DEGENERATE  (-2) /* the configuration is degenerate: the formula divides by ~0 */
+#define EQ_ERR_NO_SOLUTION (-3) /* solutions exist algebraically, none is physically valid */
+#define EQ_ERR_ARGUMENT    (-4) /* a count or size argument is out of range */
+
+/* Tolerances (relative; EQ_EPS is the double-precision unit roundoff times 2). */
+#define EQ_EPS 2.220446049250313e-16
+#define EQ_DEGENERATE_RTOL 1e-12    /* |denominator| <= this * (sum of |its terms|): degenerate */
+#define EQ_PIVOT_RTOL 1e-13         /* pivot <= this * max |entry|: singular system */
+#define EQ_STURM_RTOL 1e-13         /* Sturm remainder <= this * |dividend|: exact divisor */
+#define EQ_JACOBI_MAX_SWEEPS 40
+#define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
+#define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
+#define EQ_ROOT_STACK 256
+
+/* 1 if all n values are finite, else 0. */
+int eq_finite(const double *x, size_t n);
+
+/* One-sided (Hestenes) Jacobi SVD of the row-major 3x3 A: A = U diag(sv) V^T with
+ * sv[0] >= sv[1] >= sv[2] >= 0, U and V orthogonal (row-major; det may be -1).
+ * Returns 0, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE for A = 0. */
+int eq_svd3(const double A[9], double U[9], double sv[3], double V[9]);
+
+/* Cyclic Jacobi eigen-decomposition of the symmetric row-major n x n S (n <= EQ_MAX_N):
+ * eigenvalues w ascending, eigenvectors the columns of V.  Returns 0 or an error code. */
+int eq_sym_eig(int n, const double *S, double *w, double *V);
+
+/* Solve A x = b (row-major n x n, n <= EQ_MAX_N) by Gaussian elimination with partial
+ * pivoting.  Returns 0, EQ_ERR_DEGENERATE (pivot <= EQ_PIVOT_RTOL * max |A|) or an error. */
+int eq_solve(int n, const double *A, const double *b, double *x);
+
+/* The distinct real roots, ascending, of sum_{i<=degree} coef[i] x^i (degree <= EQ_MAX_DEGREE):
+ * Sturm sequence isolation, bisection, Newton polishing inside the bracket.  Returns their
+ * number (roots[] must hold degree values), EQ_ERR_DEGENERATE for the zero polynomial. */
+int eq_real_roots(int degree, const double *coef, double *roots);
