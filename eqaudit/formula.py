@@ -149,6 +149,10 @@ def parse(text: str, namespace: Namespace) -> list[sp.Eq]:
         else:
             lhs, rhs = _parse_one(chunk, table, off, text, new_names), sp.Integer(0)
         if isinstance(lhs, sp.MatrixBase) or isinstance(rhs, sp.MatrixBase):
+            shape = (lhs if isinstance(lhs, sp.MatrixBase) else rhs).shape
+            lhs, rhs = (m if isinstance(m, sp.MatrixBase) else m * sp.ones(*shape) for m in (lhs, rhs))
+            if lhs.shape != rhs.shape:
+                raise FormulaError(f"the two sides have shapes {lhs.shape} and {rhs.shape}", text, off)
             out.append(sp.Eq(sp.ImmutableMatrix(lhs), sp.ImmutableMatrix(rhs), evaluate=False))
         else:
             out.append(sp.Eq(lhs, rhs, evaluate=False))

@@ -17,14 +17,10 @@ from .statement import Statement
 from .verdict import _base, fmt, find_repairs, latex_parser_status, published_statement
 
 
-def _is_zero(e: sp.Expr) -> bool:
-    return sp.expand(e) == 0
-
-
 def factor_report(target: PolynomialTarget) -> tuple[list[str], sp.Expr | None]:
     """One line per irreducible factor of the derived polynomial; and the physical factor."""
     _, factors = sp.factor_list(target.poly, target.var)
-    points = target.scene.points(compare.POINTS, compare.DPS, "factors")
+    points = target.scene.points(compare.POINTS, compare.DPS)
     lines, physical = [], None
     for f, mult in factors:
         if not f.has(target.var):
@@ -74,13 +70,13 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
         return r
     pc, dc = P.all_coeffs(), D.all_coeffs()
     lam = sp.cancel(pc[0] / dc[0]) if dc[0] != 0 else None
-    if all(_is_zero(a - b) for a, b in zip(pc, dc)):
+    if all(compare.is_zero(a - b) for a, b in zip(pc, dc)):
         r = _base(claim, "confirmed", pub_tex, derived_tex,
                   f"Every coefficient equals the derived one (polynomial arithmetic); degree {deg_p}.",
                   proof="coefficient-wise expansion of published − derived is 0", **common)
         r.notes += notes
         return r
-    if lam is not None and not lam.has(x) and all(_is_zero(sp.cancel(a - lam * b)) for a, b in zip(pc, dc)):
+    if lam is not None and not lam.has(x) and all(compare.is_zero(sp.cancel(a - lam * b)) for a, b in zip(pc, dc)):
         r = _base(claim, "confirmed_up_to", pub_tex, derived_tex,
                   f"The coefficients equal the derived ones times ${sp.latex(lam)}$.",
                   up_to=f"scale (common factor {sp.sstr(lam)})", proof="coefficient-wise, published − λ·derived is 0", **common)
@@ -89,12 +85,12 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
     # coefficient-by-coefficient discrepancies, each with its own counterexample and repairs
     if lam is None or lam.has(x):
         lam = sp.Integer(1)
-    points = target.scene.points(compare.POINTS, compare.DPS, claim.id)
+    points = target.scene.points(compare.POINTS, compare.DPS)
     repairs, cex, bad = [], None, []
     for k, (a, b) in enumerate(zip(pc, dc)):
         power = deg_p - k
         ref = sp.expand(lam * b)
-        if _is_zero(a - ref):
+        if compare.is_zero(a - ref):
             continue
         label = f"coefficient of ${sp.latex(x ** power)}$"
         bad.append(label)

@@ -48,26 +48,26 @@ class Scene:
     def symbols(self) -> tuple[sp.Symbol, ...]:
         return tuple(self.values)
 
-    def exact_points(self, n: int, seed: str) -> list[dict[sp.Symbol, sp.Rational]]:
-        key = ("exact", n, seed)
-        if key not in self._cache:
-            rng = random.Random(seed_of(f"{self.name}/{seed}"))
-            self._cache[key] = [dict(self.draw(rng)) for _ in range(n)]
-        return self._cache[key]
+    def exact_points(self, n: int, seed: str = "audit") -> list[dict[sp.Symbol, sp.Rational]]:
+        """The first ``n`` parameter points of the stream named ``seed`` (drawn once, reused)."""
+        stream = self._cache.setdefault(("exact", seed), [random.Random(seed_of(f"{self.name}/{seed}")), []])
+        rng, pts = stream
+        while len(pts) < n:
+            pts.append(dict(self.draw(rng)))
+        return pts[:n]
 
-    def points(self, n: int, dps: int, seed: str) -> list[dict[sp.Symbol, mpmath.mpf]]:
+    def points(self, n: int, dps: int, seed: str = "audit") -> list[dict[sp.Symbol, mpmath.mpf]]:
         """``n`` admissible points at ``dps`` digits: parameter and claim-symbol values."""
-        key = ("mp", n, dps, seed)
-        if key not in self._cache:
-            out = []
+        done = self._cache.setdefault(("mp", dps, seed), [])
+        if len(done) < n:
             with mpmath.workdps(dps):
-                for exact in self.exact_points(n, seed):
+                for exact in self.exact_points(n, seed)[len(done):]:
                     pt = {p: mpmath.mpf(int(v.p)) / int(v.q) for p, v in exact.items()}
                     for s, e in self.values.items():
-                        pt[s] = evaluate(e, pt) if s not in pt else pt[s]
-                    out.append(pt)
-            self._cache[key] = out
-        return self._cache[key]
+                        if s not in pt:
+                            pt[s] = evaluate(e, pt)
+                    done.append(pt)
+        return done[:n]
 
     def substitute(self, expr: sp.Expr) -> sp.Expr:
         """``expr`` with every claim symbol replaced by its model expression in ``params``."""

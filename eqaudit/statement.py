@@ -56,11 +56,16 @@ class Statement:
             subs[d.lhs] = d.rhs.xreplace(subs)
         return [(l.xreplace(subs), r.xreplace(subs)) for l, r in self.pairs()]
 
-    def values(self, point: dict) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
-        """(left, right) values at ``point`` after evaluating the definitions in order."""
+    def with_definitions(self, point: dict) -> dict:
+        """``point`` extended by the values of the definitions, evaluated in order."""
         pt = dict(point)
         for d in self.ordered_definitions():
             pt[d.lhs] = evaluate(d.rhs, pt)
+        return pt
+
+    def values(self, point: dict) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
+        """(left, right) values at ``point``."""
+        pt = self.with_definitions(point)
         return [(evaluate(l, pt), evaluate(r, pt)) for l, r in self.pairs()]
 
     def replace(self, index: int, eq: sp.Eq) -> "Statement":

@@ -43,7 +43,7 @@ def latex_parser_status(claim: Claim, namespace, statement: Statement, target: T
     if unknown:
         names = ", ".join(sorted(s.name for s in unknown))
         return f"parses, but yields names outside the model ({names}); the hand transcription is used"
-    pts = target.scene.points(3, 30, claim.id)
+    pts = target.scene.points(3, 30)
     try:
         a = [statement.values(p) for p in pts]
         b = [parsed.values(p) for p in pts]
@@ -88,7 +88,7 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
         return judge_polynomial(claim, target, formula)
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
-    points = target.scene.points(compare.POINTS, compare.DPS, claim.id)
+    points = target.scene.points(compare.POINTS, compare.DPS)
     derived_tex = _derived_latex(target)
     parser = latex_parser_status(claim, ns, statement, target) if formula is None else "not applicable (user formula)"
     with mpmath.workdps(compare.DPS):
