@@ -60,14 +60,30 @@ class Scene:
         """``n`` admissible points at ``dps`` digits: parameter and claim-symbol values."""
         done = self._cache.setdefault(("mp", dps, seed), [])
         if len(done) < n:
+            steps, reduced = self._program()
             with mpmath.workdps(dps):
                 for exact in self.exact_points(n, seed)[len(done):]:
                     pt = {p: mpmath.mpf(int(v.p)) / int(v.q) for p, v in exact.items()}
-                    for s, e in self.values.items():
-                        if s not in pt:
-                            pt[s] = evaluate(e, pt)
+                    tmp = dict(pt)
+                    for s, e in steps:
+                        tmp[s] = evaluate(e, tmp)
+                    for s, e in reduced:
+                        pt[s] = evaluate(e, tmp)
                     done.append(pt)
         return done[:n]
+
+    def _program(self):
+        """The values with common subexpressions shared (``sympy.cse``), built once per scene.
+
+        Scenes built from products of rotations repeat large subexpressions; evaluating
+        each shared piece once per point keeps the numeric check cheap.
+        """
+        if "program" not in self._cache:
+            keys = [s for s in self.values if s not in self.params]
+            steps, reduced = sp.cse([self.values[s] for s in keys], symbols=sp.numbered_symbols("_cse"),
+                                    optimizations=None)
+            self._cache["program"] = (steps, list(zip(keys, reduced)))
+        return self._cache["program"]
 
     def substitute(self, expr: sp.Expr) -> sp.Expr:
         """``expr`` with every claim symbol replaced by its model expression in ``params``."""
