@@ -1,4 +1,4 @@
 """The solvers, in generation order: one module per solver, each exposing ``SOLVER``."""
-from . import lzk_angle
+from . import lzk_angle, lzk_depth
 
-SOLVERS = [lzk_angle.SOLVER]
+SOLVERS = [lzk_depth.SOLVER, lzk_angle.SOLVER]

@@ -1,0 +1,167 @@
+"""Verification of the generated solvers against ground truth from the forward models.
+
+Each solver has a case generator: random admissible scenes of its derivation module are
+drawn and mapped through the forward model at 50 digits (mpmath), never through the
+solver's formulas; the solver inputs are those values rounded to float64.  The error of
+an instance is the smallest error over the solutions returned (relative to max(1, |truth|)).
+
+``python -m eqaudit.codegen.verify [-n 10000]`` prints, per solver, in C and NumPy:
+error median / 99th percentile / max, and how often solutions were returned, were valid
+and included the truth (error below ``FOUND``).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+import time
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Callable
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+DPS = 50
+FOUND = 1e-8  # an instance "includes the truth" when some solution is this close
+
+
+@dataclass(frozen=True)
+class Cases:
+    """Solver inputs (n, n_in), the truth (n, n_out) and the solver's extra size arguments."""
+
+    inputs: np.ndarray
+    truth: np.ndarray
+    args: tuple = ()
+    per_solution: int = 0  # > 0: out holds several solutions of this length each
+
+
+def _mp_array(rows) -> np.ndarray:
+    return np.array([[float(v) for v in row] for row in rows], dtype=np.float64)
+
+
+@lru_cache(maxsize=None)
+def _mp(args: tuple, exprs: tuple) -> Callable:
+    return sp.lambdify(args, list(exprs), modules="mpmath")
+
+
+# --------------------------------------------------------------------------- turntable
+def lzk_angle_cases(n: int, seed: str = "verify") -> Cases:
+    """Section 3: the scene of :mod:`eqaudit.derivations.lzk.section3` (rays, camera, θ)."""
+    from eqaudit.derivations.lzk import section3 as d
+    syms = (d.a1, d.a2, d.a3, d.b1, d.b2, d.b3, d.c1, d.c2, d.c3)
+    pts = d.SCENE.points(n, DPS, seed)
+    return Cases(_mp_array([[p[s] for s in syms] for p in pts]), _mp_array([[p[d.theta]] for p in pts]))
+
+
+def _camera_draw(rng: random.Random, f) -> dict:
+    """Tsai's intrinsics; the distortion is scaled to the image size f (so it stays invertible)."""
+    from eqaudit.derivations.lzk import sensor as s
+    u, f = rng.uniform, float(f)
+    return {s.sx: u(0.9, 1.1), s.dxp: u(5e-4, 2e-3), s.dy: u(5e-4, 2e-3), s.cx: u(200, 400),
+            s.cy: u(150, 300), s.k1: u(-0.2, 0.2) / f**2, s.k2: u(-0.05, 0.05) / f**4}
+
+
+def _pixel_of(xu, yu, cam) -> tuple:
+    """Forward model at 50 digits: undistorted -> distorted (inverting camera.undistort) -> pixel."""
+    from eqaudit.derivations.lzk import sensor as s
+    from eqaudit.derivations.models import camera
+    xv, yv = sp.symbols("xv yv", real=True)
+    und = _mp((xv, yv, s.k1, s.k2), tuple(camera.undistort(xv, yv, s.k1, s.k2)))
+    pix = _mp((xv, yv, s.sx, s.dxp, s.dy, s.cx, s.cy), tuple(camera.pixel(xv, yv, s.sx, s.dxp, s.dy, s.cx, s.cy)))
+    k1, k2 = mpmath.mpf(cam[s.k1]), mpmath.mpf(cam[s.k2])
+    # the distorted point is on the same radial line: (xv, yv) = m (xu, yu), m from the radial equation
+    r2 = xu * xu + yu * yu
+
+    def radial(m):
+        u = und(m * xu, m * yu, k1, k2)
+        return (u[0] * xu + u[1] * yu) / r2 - 1
+
+    m = mpmath.findroot(radial, mpmath.mpf(1), solver="newton")
+    return tuple(pix(m * xu, m * yu, *(mpmath.mpf(cam[k]) for k in (s.sx, s.dxp, s.dy, s.cx, s.cy))))
+
+
+def lzk_depth_cases(n: int, seed: str = "verify") -> Cases:
+    """Section 2: the scene of :mod:`eqaudit.derivations.lzk.section2` plus a random Tsai camera."""
+    from eqaudit.derivations.lzk import section2 as d
+    from eqaudit.derivations.lzk import sensor as s
+    rng = random.Random(f"lzk_depth/{seed}")
+    rows, truth = [], []
+    with mpmath.workdps(DPS):
+        for p in d.SCENE.points(n, DPS, seed):
+            cam = _camera_draw(rng, p[d.f])
+            px1 = _pixel_of(p[d.xu1], p[d.yu1], cam)
+            px2 = _pixel_of(p[d.xu2], p[d.yu2], cam)
+            rows.append([*px1, *px2, *(cam[k] for k in (s.sx, s.dxp, s.dy, s.cx, s.cy, s.k1, s.k2)), p[d.f],
+                         *(p[ri] for ri in d.r), p[d.Tx], p[d.Ty], p[d.Tz], p[d.Xc], p[d.Zc]])
+            truth.append([p[d.Zk], p[d.Zkp], p[d.Xw], p[d.Yw], p[d.Zw], p[d.Xwp], p[d.Ywp], p[d.Zwp], p[d.theta]])
+    return Cases(_mp_array(rows), _mp_array(truth))
+
+
+CASES: dict[str, Callable[[int, str], Cases]] = {
+    "lzk_depth": lzk_depth_cases,
+    "lzk_angle": lzk_angle_cases,
+}
+
+
+# --------------------------------------------------------------------------- errors
+def errors(cases: Cases, out: np.ndarray, status: np.ndarray) -> np.ndarray:
+    """Per instance: the smallest relative error over the returned solutions (inf if none)."""
+    t = cases.truth
+    if cases.per_solution:
+        k = cases.per_solution
+        sols = out.reshape(len(out), -1, k)
+        err = np.max(np.abs(sols - t[:, None, :]) / np.maximum(1.0, np.abs(t[:, None, :])), axis=-1)
+        nsol = np.clip(status, 0, sols.shape[1])
+        err = np.where(np.arange(sols.shape[1])[None, :] < nsol[:, None], err, np.inf)
+        err = np.min(err, axis=1)
+    else:
+        err = np.max(np.abs(out - t) / np.maximum(1.0, np.abs(t)), axis=-1)
+        err = np.where(status > 0, err, np.inf)
+    return np.where(np.isnan(err), np.inf, err)
+
+
+def summary(err: np.ndarray, status: np.ndarray) -> dict:
+    returned = status > 0
+    fin = err[np.isfinite(err)]
+    q = (lambda p: float(np.quantile(fin, p))) if len(fin) else (lambda p: float("nan"))
+    return {"n": int(len(err)), "returned": float(returned.mean()), "found": float((err < FOUND).mean()),
+            "median": q(0.5), "p99": q(0.99), "max": float(fin.max()) if len(fin) else float("nan")}
+
+
+def run(name: str, n: int, seed: str = "verify") -> dict:
+    """Error summary of solver ``name`` over ``n`` instances, C (batch) and NumPy."""
+    from .bindings import library, numpy_solvers
+    cases = CASES[name](n, seed)
+    c_out, c_st = getattr(library(), name)(cases.inputs, *cases.args)
+    np_out, np_st = getattr(numpy_solvers(), name)(cases.inputs, *cases.args)
+    return {"C": summary(errors(cases, c_out, c_st), c_st),
+            "NumPy": summary(errors(cases, np_out, np_st), np_st)}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("-n", type=int, default=10000)
+    ap.add_argument("--only", action="append")
+    ap.add_argument("--json", help="write the numbers to this file")
+    args = ap.parse_args(argv)
+    res = {}
+    for name in CASES:
+        if args.only and name not in args.only:
+            continue
+        t = time.perf_counter()
+        res[name] = run(name, args.n)
+        for lang, s in res[name].items():
+            print(f"{name:<22} {lang:<6} n={s['n']} returned={s['returned']:.4f} found={s['found']:.4f} "
+                  f"median={s['median']:.2e} p99={s['p99']:.2e} max={s['max']:.2e}  ({time.perf_counter() - t:.0f} s)")
+        sys.stdout.flush()
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(res, fh, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
