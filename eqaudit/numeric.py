@@ -37,6 +37,8 @@ def evaluate(expr: sp.Basic, point: dict) -> mpmath.mpf:
         return mpmath.mpf(int(expr.p)) / int(expr.q)
     if expr.is_Float:
         return mpmath.mpf(expr)
+    if expr is sp.zoo or expr is sp.nan:  # e.g. a repair candidate that divides by an exact zero
+        raise ZeroDivisionError("division by zero")
     if expr is sp.pi:
         return +mpmath.pi
     if expr is sp.E:
