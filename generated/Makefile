@@ -1,7 +1,7 @@
 # Makefile for the generated solvers (written by `eqaudit codegen`; do not edit).
 CC ?= gcc
 CFLAGS ?= -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror
-BUILD ?= build
+BUILD ?= ./build
 
 all: $(BUILD)/libeqaudit_solvers.so $(BUILD)/example
 
@@ -14,7 +14,7 @@ $(BUILD)/example: example.c eqaudit_solvers.c eqaudit_solvers.h
 	$(CC) $(CFLAGS) -o $@ example.c eqaudit_solvers.c -lm
 
 run: $(BUILD)/example
-	./$(BUILD)/example
+	$(BUILD)/example
 
 clean:
 	rm -rf $(BUILD)

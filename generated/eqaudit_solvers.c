@@ -62,7 +62,7 @@ int eq_svd3(const double A[9], double U[9], double sv[3], double V[9])
                     beta += B[3 * r + q] * B[3 * r + q];
                     gamma += B[3 * r + p] * B[3 * r + q];
                 }
-                if (fabs(gamma) <= EQ_EPS * sqrt(alpha * beta))
+                if (fabs(gamma) <= EQ_EPS * sqrt(alpha) * sqrt(beta))
                     continue;
                 rotated = 1;
                 eq_jacobi_rotation(alpha, beta, gamma, &c, &s);
@@ -128,7 +128,7 @@ int eq_sym_eig(int n, const double *S, double *w, double *V)
         for (p = 0; p < n - 1; ++p) {
             for (q = p + 1; q < n; ++q) {
                 double apq = a[n * p + q], c, s;
-                if (fabs(apq) <= EQ_EPS * sqrt(fabs(a[n * p + p] * a[n * q + q])) || apq == 0.0)
+                if (fabs(apq) <= EQ_EPS * sqrt(fabs(a[n * p + p])) * sqrt(fabs(a[n * q + q])) || apq == 0.0)
                     continue;
                 rotated = 1;
                 eq_jacobi_rotation(a[n * p + p], a[n * q + q], apq, &c, &s);

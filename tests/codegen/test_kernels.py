@@ -1,0 +1,131 @@
+"""The hand-written C kernels (SVD, eigen, solve, real roots) against mpmath at 50 digits."""
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+
+ERR_NONFINITE, ERR_DEGENERATE = -1, -2
+rng = np.random.default_rng(5)
+
+
+def _mp(a):
+    return mpmath.matrix(a.tolist())
+
+
+def _svd_cases():
+    for _ in range(300):
+        yield rng.normal(size=(3, 3))
+    for gap in (1e-3, 1e-6, 1e-9, 1e-12, 0.0):  # singular values merging
+        Q1, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        Q2, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        yield Q1 @ np.diag([2.0, 1.0 + gap, 1.0]) @ Q2.T
+        yield Q1 @ np.diag([1.0 + gap, 1.0, 0.3]) @ Q2.T
+    yield np.outer([1.0, 2.0, 3.0], [0.5, -1.0, 2.0])       # rank 1
+    yield np.array([[1.0, 2, 3], [4, 5, 6], [7, 8, 9]])      # rank 2
+    yield 1e-150 * rng.normal(size=(3, 3))
+    yield 1e150 * rng.normal(size=(3, 3))
+
+
+@pytest.mark.parametrize("A", list(_svd_cases()))
+def test_svd3_against_mpmath(lib, A):
+    U, s, V, rc = lib.svd3(A)
+    assert rc == 0
+    with mpmath.workdps(50):
+        ref = [float(x) for x in mpmath.svd_r(_mp(A), compute_uv=False)]
+    scale = ref[0]
+    assert np.all(np.abs(s - ref) <= 1e-14 * scale)
+    assert np.all(np.diff(s) <= 0)
+    assert np.abs(U @ np.diag(s) @ V.T - A).max() <= 1e-14 * scale
+    assert np.abs(U.T @ U - np.eye(3)).max() <= 1e-14 and np.abs(V.T @ V - np.eye(3)).max() <= 1e-14
+
+
+def test_svd3_error_codes(lib):
+    assert lib.svd3(np.zeros((3, 3)))[3] == ERR_DEGENERATE
+    A = np.eye(3)
+    A[1, 2] = np.nan
+    assert lib.svd3(A)[3] == ERR_NONFINITE
+
+
+def test_sym_eig_against_mpmath(lib):
+    for n in (2, 3, 8, 9):
+        for _ in range(20):
+            B = rng.normal(size=(n, n))
+            S = B @ B.T
+            w, V, rc = lib.sym_eig(S)
+            assert rc == 0
+            with mpmath.workdps(50):
+                ref = sorted(float(x) for x in mpmath.eigsy(_mp(S), eigvals_only=True))
+            assert np.abs(w - ref).max() <= 1e-13 * max(abs(r) for r in ref)
+            assert np.abs(S @ V - V * w).max() <= 1e-13 * np.abs(w).max()
+
+
+def test_solve_against_mpmath(lib):
+    for n in (1, 3, 8, 9):
+        for _ in range(30):
+            A, b = rng.normal(size=(n, n)), rng.normal(size=n)
+            x, rc = lib.solve(A, b)
+            assert rc == 0
+            with mpmath.workdps(50):
+                ref = np.array([float(v) for v in mpmath.lu_solve(_mp(A), mpmath.matrix(b.tolist()))])
+            cond = np.linalg.cond(A)
+            assert np.abs(x - ref).max() <= 1e-15 * cond * max(1.0, np.abs(ref).max())
+
+
+def test_solve_error_codes(lib):
+    A = np.ones((3, 3))
+    assert lib.solve(A, np.ones(3))[1] == ERR_DEGENERATE
+    assert lib.solve(np.eye(3), np.array([1.0, np.inf, 0.0]))[1] == ERR_NONFINITE
+    assert lib.solve(np.eye(10), np.ones(10))[1] == -4
+
+
+def _real_roots_mp(coef):
+    """The real roots of the float64 polynomial itself, at 50 digits."""
+    with mpmath.workdps(50):
+        r = mpmath.polyroots([mpmath.mpf(c) for c in coef[::-1]], maxsteps=400, extraprec=400)
+        return sorted(float(z.real) for z in r if abs(mpmath.im(z)) < mpmath.mpf(10) ** -25)
+
+
+def _poly(roots, pairs=()):
+    c = np.poly1d(roots, r=True)
+    for re, im in pairs:
+        c = c * np.poly1d([1.0, -2 * re, re * re + im * im])
+    return c.coeffs[::-1].astype(float)
+
+
+def test_real_roots_against_mpmath(lib):
+    for trial in range(300):
+        k = rng.integers(0, 7)
+        pairs = [(rng.normal(), rng.uniform(0.2, 2)) for _ in range((6 - k) // 2)]
+        roots = np.sort(rng.uniform(-5, 5, size=k))
+        coef = _poly(roots, pairs) * rng.uniform(0.1, 10)
+        got, rc = lib.real_roots(coef)
+        ref = _real_roots_mp(coef)
+        assert rc == len(ref), (coef, got, ref)
+        assert np.all(np.abs(got - ref) <= 16 * np.finfo(float).eps * _root_condition(coef, np.array(ref)))
+
+
+def _root_condition(coef, x):
+    """Absolute condition number of the simple roots x: sum |c_i x^i| / |p'(x)|."""
+    powers = x[:, None] ** np.arange(len(coef))
+    dp = (powers[:, :-1] * (np.arange(1, len(coef)) * coef[1:])).sum(axis=1)
+    return (np.abs(coef) * np.abs(powers)).sum(axis=1) / np.abs(dp)
+
+
+def test_real_roots_double_root_and_degree_drop(lib):
+    got, rc = lib.real_roots(_poly([1.0, 1.0, -2.0, 3.0]))   # (x-1)^2 (x+2) (x-3): distinct roots
+    assert rc == 3 and np.allclose(got, [-2.0, 1.0, 3.0], atol=1e-7)
+    got, rc = lib.real_roots(np.array([-2.0, 1.0, 0.0, 0.0]))  # leading zeros: x - 2
+    assert rc == 1 and got[0] == 2.0
+    assert lib.real_roots(np.array([1.0, 0.0, 1.0]))[1] == 0    # x^2 + 1
+    assert lib.real_roots(np.zeros(4))[1] == ERR_DEGENERATE
+    assert lib.real_roots(np.array([1.0, np.nan, 1.0]))[1] == ERR_NONFINITE
+
+
+def test_numpy_real_roots_matches(npm):
+    coefs = np.array([_poly(np.sort(rng.uniform(-3, 3, size=2)), [(0.3, 1.0), (-1, 0.5)]) for _ in range(200)])
+    x, cnt = npm.real_roots(coefs)
+    for c, xi, ni in zip(coefs, x, cnt):
+        ref = _real_roots_mp(c)
+        assert ni == len(ref)
+        assert np.all(np.abs(xi[:ni] - ref) <= 16 * np.finfo(float).eps * _root_condition(c, np.array(ref)))
