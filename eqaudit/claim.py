@@ -54,7 +54,9 @@ class PolynomialTarget:
 
     The published statement is ``expr = 0`` with ``expr`` polynomial in ``var``; the
     scene's value of ``var`` is the physical root.  ``spurious`` explains factors that
-    carry no physical solution (keyed by ``str`` of the factor, optional).
+    carry no physical solution (keyed by ``str`` of the factor, optional);
+    ``definitions`` are the paper's abbreviations (as for :class:`Target`), expanded in the
+    published coefficients before they are compared.
     """
 
     poly: sp.Expr
@@ -62,6 +64,7 @@ class PolynomialTarget:
     scene: Scene
     spurious: Mapping[str, str] = field(default_factory=dict)
     note: str = ""
+    definitions: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
 
     @property
     def namespace(self) -> Namespace:

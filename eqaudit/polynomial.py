@@ -46,7 +46,7 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
     (lhs, rhs), = statement.expanded()
-    P = sp.Poly(sp.expand(lhs - rhs), x)
+    P = sp.Poly(sp.expand((lhs - rhs).xreplace(dict(target.definitions))), x)
     D = sp.Poly(sp.expand(target.poly), x)
     eq_target = Target(derived=sp.Eq(x, x), scene=target.scene)  # namespace/scene holder for the parser check
     parser = latex_parser_status(claim, ns, statement, eq_target) if formula is None else "not applicable (user formula)"

@@ -131,8 +131,10 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
 def find_repairs(statement: Statement, target: Target, points: list[dict]):
     pool = sorted(statement.main.free_symbols | set().union(*(d.free_symbols for d in statement.definitions)),
                   key=lambda s: s.name)
-    pool_all = sorted(set(pool) | {s for s in target.namespace.symbols
-                                   if repair.family(s) in {repair.family(p) for p in pool}}, key=lambda s: s.name)
+    derived = target.derived if isinstance(target.derived, list) else [target.derived]
+    used = set().union(*(d.free_symbols for d in derived)) & set(target.namespace.symbols)  # e.g. a factor the parser cancelled
+    pool_all = sorted(set(pool) | used | {s for s in target.namespace.symbols
+                                          if repair.family(s) in {repair.family(p) for p in pool}}, key=lambda s: s.name)
     screen = points[:3]
 
     def agrees(st: Statement, n: int) -> bool:
@@ -150,7 +152,7 @@ def find_repairs(statement: Statement, target: Target, points: list[dict]):
 def _judge_property(claim: Claim, target: PropertyTarget) -> Result:
     if target.missing or target.check is None:
         how = f" Check a transcription with: eqaudit check {target.check_target} '<formula>'." if target.check_target else ""
-        return _base(claim, "unverifiable", claim.latex, "", f"Depends on text not in the seeds: {target.missing}.{how}",
+        return _base(claim, "unverifiable", claim.latex, target.note, f"Depends on text not in the seeds: {target.missing}.{how}",
                      latex_parser="not applicable")
     ev = target.check()
     if not ev.holds:

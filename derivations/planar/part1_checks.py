@@ -1,0 +1,92 @@
+"""Part I, Section III statements that are not single equations: the first-order form (12),
+the undeterminable scale (13), and the combinations (16) left by eliminating φ.
+"""
+from __future__ import annotations
+
+import random
+
+import mpmath
+import sympy as sp
+
+from eqaudit import Evidence
+from eqaudit.scene import rational, seed_of
+from . import part1 as p
+from .model import F, pa, pb, pc
+
+ANGLES_DEG = (1, 5, 10, 20, 45)
+
+
+def _example_geometry() -> dict:
+    """Solution 1's translation, plane and focal length (Part I example), with the axis (2, 3, 6)/7."""
+    c = sp.sqrt(2) / 20
+    return {p.dx: sp.Rational(9, 10), p.dy: sp.Rational(9, 10), p.dz: 1, pa: sp.Rational(1, 20), pb: sp.Rational(1, 20),
+            pc: c, F: 1, p.nvec[0]: sp.Rational(2, 7), p.nvec[1]: sp.Rational(3, 7), p.nvec[2]: sp.Rational(6, 7)}
+
+
+def first_order_errors(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
+    """(θ in degrees, max_i |a_i(exact rotation) − a_i(12)|) on the example's geometry with a generic axis."""
+    geo = _example_geometry()
+    on_axis = {f: p.theta * n for f, n in zip(p.phi, p.nvec)}
+    exact = [e.xreplace(geo) for e in p.pure_parameters_exact()]
+    small = [e.xreplace(on_axis).xreplace(geo) for e in p.pure_parameters_rigid()]
+    out = []
+    for deg in angles_deg:
+        t = sp.pi * deg / 180
+        err = max(abs(sp.N((e - s).subs(p.theta, t), 20)) for e, s in zip(exact, small))
+        out.append((deg, float(err)))
+    return out
+
+
+def first_order_check() -> Evidence:
+    """(12) agrees with the exact rotation's pure parameters to first order in θ, not beyond."""
+    on_axis = {f: p.theta * n for f, n in zip(p.phi, p.nvec)}
+    diffs = [e - s.xreplace(on_axis) for e, s in zip(p.pure_parameters_exact(), p.pure_parameters_rigid())]
+    zero0 = all(sp.cancel(d.subs(p.theta, 0)) == 0 for d in diffs)
+    zero1 = all(sp.cancel(sp.diff(d, p.theta).subs(p.theta, 0)) == 0 for d in diffs)
+    second = [sp.factor(sp.cancel(sp.diff(d, p.theta, 2).subs(p.theta, 0) / 2)) for d in diffs]
+    table = ", ".join(f"θ = {deg}°: {err:.2e}" for deg, err in first_order_errors())
+    holds = zero0 and zero1 and any(s != 0 for s in second)
+    return Evidence(holds=holds, proved=holds,
+                    derived=r"a_i^{\mathrm{exact}}(\theta) - a_i^{(12)}(\theta n) = O(\theta^2)",
+                    details=("(12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the first "
+                             "derivative (symbolic); the θ² term is non-zero (e.g. in a1 it is "
+                             f"${sp.latex(second[0])}$). Largest error over a1..a8 on the example's geometry with axis "
+                             f"(2, 3, 6)/7: {table} — it grows as θ².") if holds else
+                    "(12) does not agree with the exact rotation to first order in θ.")
+
+
+def scale_check() -> Evidence:
+    """Δz drops out of (12) once (13) is substituted, and the 8 equations in 8 unknowns are independent."""
+    s = p.dz
+    scaled = {pa: p.app / s, pb: p.bpp / s, pc: p.cbar / s, p.dx: p.dxpp * s, p.dy: p.dypp * s}
+    free = all(not sp.cancel(e.xreplace(scaled)).has(s) for e in p.pure_parameters_rigid())
+    unknowns = (*p.phi, p.dxpp, p.dypp, p.app, p.bpp, p.cbar)
+    J = sp.Matrix(p.pure_parameters_scaled()).jacobian(sp.Matrix(unknowns))
+    rng = random.Random(seed_of("th1.eq13"))
+    point = {u: rational(rng, -0.5, 0.5) for u in unknowns}
+    point[F] = rational(rng, 0.5, 2)
+    det = sp.cancel(J.xreplace(point).det())
+    holds = free and det != 0
+    return Evidence(holds=holds, proved=holds, derived=r"a_i = a_i(\varphi, \Delta x'', \Delta y'', a'', b'', \bar{c})",
+                    details=(f"With (13) substituted every a_i of (12) is free of Δz (rational-function arithmetic), "
+                             f"so Δz is an undeterminable scale; the 8×8 Jacobian of (a1..a8) with respect to the "
+                             f"8 unknowns has the exact value {det} at a rational point, so it is not identically "
+                             f"zero: the 8 equations are independent and the solutions are generically isolated "
+                             f"(not necessarily unique; see th1.sec3.two_real_roots).") if holds else
+                    f"Δz free: {free}; Jacobian determinant at a rational point: {det}.")
+
+
+def h_check() -> Evidence:
+    """The φ-free eliminants of (12) involve the pure parameters only through h2, h3, h6, a10, a50."""
+    el = p.elimination()
+    names = ("phi3", "phi2", "phi1", "cbar_x", "cbar_y", "eliminant")
+    try:
+        rewritten = {n: p.to_h(el[n]) for n in names}
+    except AssertionError as exc:
+        return Evidence(False, False, "", f"A φ-free eliminant is not a function of (16)'s combinations: {exc}")
+    forms = "; ".join(f"{n}: ${sp.latex(sp.factor(rewritten[n]))} = 0$" for n in ("phi3", "phi2", "phi1"))
+    return Evidence(holds=True, proved=True, derived=forms,
+                    details="Eliminating φ3 (a2, a4 equations), φ2 (a3, a7), φ1 (a6, a8) by resultants leaves "
+                            "equations in which a2, a4 occur only as a2 + a4, a3, a7 only as a3/F + a7F and a6, a8 "
+                            "only as a6/F + a8F; with a1 = a10 + 1, a5 = a50 + 1 all further eliminants (through the "
+                            f"sextic) are polynomials in h2, h3, h6, a10, a50 (a4, a7, a8 drop out exactly). {forms}.")
