@@ -100,7 +100,29 @@ def lzk_depth_cases(n: int, seed: str = "verify") -> Cases:
     return Cases(_mp_array(rows), _mp_array(truth))
 
 
+# --------------------------------------------------------------------------- planar
+def _motion_truth(p, d) -> list:
+    """(R, t, n, case) in the solver's convention |n| = 1, t = Δ |(a, b, c)| from the model values."""
+    nv = [p[d.pa], p[d.pb], p[d.pc]]
+    norm = mpmath.sqrt(sum(v * v for v in nv))
+    return ([p[r] for r in d.Rs] + [p[x] * norm for x in (d.dx, d.dy, d.dz)] + [v / norm for v in nv])
+
+
+def planar_motion_cases(n: int, seed: str = "verify", npts: int = 1) -> Cases:
+    """Part II: the motion scene of :mod:`eqaudit.derivations.planar.part2` (rotation, plane,
+    translation and one image point in front of the camera at t1 and t2); A from the model."""
+    from eqaudit.derivations.planar import part2 as d
+    from eqaudit.derivations.planar.model import X, Y
+    rows, truth = [], []
+    for p in d.MOTION.points(n, DPS, seed):
+        A = [p[a] for a in d.a_] + [1]
+        rows.append(A + [mpmath.mpf("1e-9")] + ([p[X], p[Y]] if npts else []))
+        truth.append(_motion_truth(p, d) + [2])
+    return Cases(_mp_array(rows), _mp_array(truth), (npts,), per_solution=16)
+
+
 CASES: dict[str, Callable[[int, str], Cases]] = {
+    "planar_motion": planar_motion_cases,
     "lzk_depth": lzk_depth_cases,
     "lzk_angle": lzk_angle_cases,
 }

@@ -1,0 +1,99 @@
+/* Normalise solution o (|n| = 1, sign convention of the header) and test it against the
+ * points; returns 1 if it is kept. */
+static int eq_planar_keep(int npts, const double *pts, double *o)
+{
+    double nn = sqrt(o[12] * o[12] + o[13] * o[13] + o[14] * o[14]), sgn = 1.0;
+    int i, j;
+    if (nn == 0.0) /* Theorem III: t = 0, the plane is undetermined */
+        return 1;
+    if (npts == 0) {
+        sgn = o[14] >= 0.0 ? 1.0 : -1.0;
+    } else {
+        for (i = 0; i < npts; ++i) {
+            const double v = o[12] * pts[2 * i] + o[13] * pts[2 * i + 1] + o[14];
+            if (i == 0)
+                sgn = v >= 0.0 ? 1.0 : -1.0;
+            if (!(sgn * v > 0.0))
+                return 0;
+        }
+    }
+    for (j = 0; j < 3; ++j) {
+        o[9 + j] *= sgn * nn;
+        o[12 + j] *= sgn / nn;
+    }
+    for (i = 0; i < npts; ++i) { /* depth at t2 has the sign of (H m)_3, H = R + t n^T, m = (X, Y, 1) */
+        const double X = pts[2 * i], Y = pts[2 * i + 1];
+        const double nm = o[12] * X + o[13] * Y + o[14];
+        if (!(o[6] * X + o[7] * Y + o[8] + o[11] * nm > 0.0))
+            return 0;
+    }
+    return 1;
+}
+
+int eq_planar_motion(int npts, const double *in, double *out)
+{
+    double Um[9], lam[3], Vm[9], sol[32];
+    const double *pts = in + 10;
+    const double tol = in[9];
+    int rc, nsol, i, kept = 0;
+    if (npts < 0)
+        return EQ_ERR_ARGUMENT;
+    if (!eq_finite(in, 10 + 2 * (size_t)npts))
+        return EQ_ERR_NONFINITE;
+    if (!(tol >= 0.0))
+        return EQ_ERR_ARGUMENT;
+    rc = eq_svd3(in, Um, lam, Vm);
+    if (rc)
+        return rc;
+    {
+        const double U11 = Um[0], U12 = Um[1], U13 = Um[2], U21 = Um[3], U22 = Um[4], U23 = Um[5];
+        const double U31 = Um[6], U32 = Um[7], U33 = Um[8];
+        const double V11 = Vm[0], V12 = Vm[1], V13 = Vm[2], V21 = Vm[3], V22 = Vm[4], V23 = Vm[5];
+        const double V31 = Vm[6], V32 = Vm[7], V33 = Vm[8];
+        const double l1 = lam[0], l2 = lam[1], l3 = lam[2];
+        const int equal12 = l1 - l2 <= tol * l1, equal23 = l2 - l3 <= tol * l1;
+        /*@sign@*/
+        if (equal12 && equal23) {
+            if (s < 0.0)
+                return EQ_ERR_DEGENERATE;
+            {
+                /*@theorem3@*/
+                const double r[9] = {a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33};
+                memcpy(sol, r, sizeof r);
+                for (i = 9; i < 15; ++i)
+                    sol[i] = 0.0;
+                sol[15] = 3.0;
+                nsol = 1;
+            }
+        } else if (equal12 || equal23) {
+            if (equal12) {
+                /*@theorem1@*/
+                const double r[15] = {a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                                      a_t1, a_t2, a_t3, a_n1, a_n2, a_n3};
+                memcpy(sol, r, sizeof r);
+            } else {
+                /*@theorem1_mirror@*/
+                const double r[15] = {a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                                      a_t1, a_t2, a_t3, a_n1, a_n2, a_n3};
+                memcpy(sol, r, sizeof r);
+            }
+            sol[15] = 1.0;
+            nsol = 1;
+        } else {
+            /*@theorem2@*/
+            const double r[32] = {a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                                  a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0,
+                                  b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
+                                  b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0};
+            memcpy(sol, r, sizeof r);
+            nsol = 2;
+        }
+    }
+    for (i = 0; i < nsol; ++i) {
+        if (eq_planar_keep(npts, pts, sol + 16 * i) && eq_finite(sol + 16 * i, 16)) {
+            memcpy(out + 16 * kept, sol + 16 * i, 16 * sizeof(double));
+            ++kept;
+        }
+    }
+    return kept ? kept : EQ_ERR_NO_SOLUTION;
+}

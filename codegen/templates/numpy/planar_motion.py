@@ -1,0 +1,79 @@
+def _stack(*cols):
+    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1)
+
+
+def _planar_keep(sol, pts):
+    """Vectorised eq_planar_keep: normalise (|n| = 1, sign) and test the points; sol is (N, 16)."""
+    n = sol[:, 12:15]
+    nn = numpy.linalg.norm(n, axis=-1)
+    undetermined = nn == 0.0
+    if pts.shape[1] == 0:
+        sgn = numpy.where(n[:, 2] >= 0.0, 1.0, -1.0)
+        keep = numpy.ones(len(sol), dtype=bool)
+    else:
+        m = numpy.concatenate([pts, numpy.ones(pts.shape[:-1] + (1,))], axis=-1)   # (N, npts, 3)
+        v = numpy.einsum("nk,npk->np", n, m)
+        sgn = numpy.where(v[:, 0] >= 0.0, 1.0, -1.0)
+        keep = (sgn[:, None] * v > 0.0).all(axis=1)
+    f = numpy.where(undetermined, 1.0, sgn * nn)
+    sol = sol.copy()
+    sol[:, 9:12] *= f[:, None]
+    sol[:, 12:15] /= f[:, None]
+    if pts.shape[1]:
+        m = numpy.concatenate([pts, numpy.ones(pts.shape[:-1] + (1,))], axis=-1)
+        nm = numpy.einsum("nk,npk->np", sol[:, 12:15], m)
+        z2 = numpy.einsum("nk,npk->np", sol[:, 6:9], m) + sol[:, 11, None] * nm
+        keep &= (z2 > 0.0).all(axis=1)
+    keep = numpy.where(undetermined, True, keep) & numpy.isfinite(sol).all(axis=1)
+    return sol, keep
+
+
+def planar_motion(inp, npts=0):
+    """Motion and plane from the pure parameters (Part II, Theorems I-III); see eq_planar_motion."""
+    if not isinstance(npts, (int, numpy.integer)) or npts < 0:
+        raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
+    x, finite = _inputs(inp, 10 + 2 * npts)
+    shape = x.shape[:-1]
+    x = x.reshape(-1, x.shape[-1])
+    finite = finite.reshape(-1)
+    tol = x[:, 9]
+    A = numpy.where(finite[:, None], x[:, :9], 1.0).reshape(-1, 3, 3)
+    pts = x[:, 10:].reshape(len(x), npts, 2)
+    with numpy.errstate(all="ignore"):
+        U, lam, V = svd3(A)
+        U11, U12, U13, U21, U22, U23, U31, U32, U33 = U.reshape(-1, 9).T
+        V11, V12, V13, V21, V22, V23, V31, V32, V33 = V.reshape(-1, 9).T
+        l1, l2, l3 = lam.T
+        equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
+        #@sign@
+        #@theorem3@
+        sol3 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1)
+        #@theorem1@
+        sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                      a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+        #@theorem1_mirror@
+        sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+        #@theorem2@
+        sol2a = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1)
+        sol2b = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
+                       b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
+        case3, case1 = equal12 & equal23, equal12 ^ equal23
+        first = numpy.where(case3[:, None], sol3, numpy.where(
+            case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), sol2a))
+        second = numpy.where((case3 | case1)[:, None], numpy.nan, sol2b)
+        first, keep1 = _planar_keep(first, pts)
+        second, keep2 = _planar_keep(second, pts)
+    keep2 &= ~(case3 | case1)
+    swap = ~keep1 & keep2
+    out = numpy.concatenate([numpy.where(swap[:, None], second, first), second], axis=-1)
+    count = keep1.astype(int) + keep2
+    status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
+    status = numpy.where(case3 & (s < 0.0), ERR_DEGENERATE, status)
+    status = numpy.where(l1 > 0.0, status, ERR_DEGENERATE)
+    status = numpy.where(tol >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where(finite, status, ERR_NONFINITE)
+    out[:, 16:][~(keep1 & keep2)] = numpy.nan
+    out[:, :16][status < 1] = numpy.nan
+    return out.reshape(shape + (32,)), status.reshape(shape)
