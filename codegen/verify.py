@@ -108,21 +108,32 @@ def _motion_truth(p, d) -> list:
     return ([p[r] for r in d.Rs] + [p[x] * norm for x in (d.dx, d.dy, d.dz)] + [v / norm for v in nv])
 
 
-def planar_motion_cases(n: int, seed: str = "verify", npts: int = 1) -> Cases:
-    """Part II: the motion scene of :mod:`eqaudit.derivations.planar.part2` (rotation, plane,
-    translation and one image point in front of the camera at t1 and t2); A from the model."""
+def planar_motion_cases(n: int, seed: str = "verify", case: str = "II") -> Cases:
+    """Part II: motions with the singular-value multiplicity of Theorem ``case`` and one image
+    point in front of the camera at t1 and t2 (passed to the solver, npts = 1); A from the model.
+
+    "II" is the general motion scene of :mod:`~eqaudit.derivations.planar.part2`; "I" and "III"
+    are drawn through their SVD frames (:mod:`~eqaudit.derivations.planar.part2_frames`).  For
+    Theorem III the truth is R with t = 0 and n = 0 (undetermined), and only det A > 0 (s = +1).
+    """
     from eqaudit.derivations.planar import part2 as d
+    from eqaudit.derivations.planar import part2_frames
     from eqaudit.derivations.planar.model import X, Y
+    scene = d.MOTION if case == "II" else part2_frames.scene(case)
     rows, truth = [], []
-    for p in d.MOTION.points(n, DPS, seed):
-        A = [p[a] for a in d.a_] + [1]
-        rows.append(A + [mpmath.mpf("1e-9")] + ([p[X], p[Y]] if npts else []))
-        truth.append(_motion_truth(p, d) + [2])
-    return Cases(_mp_array(rows), _mp_array(truth), (npts,), per_solution=16)
+    for p in scene.points(n, DPS, seed):
+        if case == "III" and p[d.s] < 0:
+            continue
+        rows.append([p[a] for a in d.a_] + [1, mpmath.mpf("1e-9"), p[X], p[Y]])
+        t = _motion_truth(p, d) if case != "III" else [p[r] for r in d.Rs] + [0] * 6
+        truth.append(t + [{"I": 1, "II": 2, "III": 3}[case]])
+    return Cases(_mp_array(rows), _mp_array(truth), (1,), per_solution=16)
 
 
 CASES: dict[str, Callable[[int, str], Cases]] = {
     "planar_motion": planar_motion_cases,
+    "planar_motion (Theorem I)": lambda n, seed="verify": planar_motion_cases(n, seed, "I"),
+    "planar_motion (Theorem III)": lambda n, seed="verify": planar_motion_cases(n, seed, "III"),
     "lzk_depth": lzk_depth_cases,
     "lzk_angle": lzk_angle_cases,
 }
@@ -157,8 +168,9 @@ def run(name: str, n: int, seed: str = "verify") -> dict:
     """Error summary of solver ``name`` over ``n`` instances, C (batch) and NumPy."""
     from .bindings import library, numpy_solvers
     cases = CASES[name](n, seed)
-    c_out, c_st = getattr(library(), name)(cases.inputs, *cases.args)
-    np_out, np_st = getattr(numpy_solvers(), name)(cases.inputs, *cases.args)
+    solver = name.split()[0]
+    c_out, c_st = getattr(library(), solver)(cases.inputs, *cases.args)
+    np_out, np_st = getattr(numpy_solvers(), solver)(cases.inputs, *cases.args)
     return {"C": summary(errors(cases, c_out, c_st), c_st),
             "NumPy": summary(errors(cases, np_out, np_st), np_st)}
 

@@ -59,6 +59,9 @@ out = up to 2 solutions of 16 values: {R (3x3 row-major), t (3), n (3), case}, w
       The sign of (t, n) is fixed by n_3 > 0 when npts = 0 (the plane crosses the optical
       axis in front of the camera); when npts > 0 by the points lying in front of the
       camera at t1, and a solution is kept only if every point is in front at t1 and t2.
+      The pure parameters fix A only up to sign (k may be negative): with npts > 0 the
+      sign is chosen so that the first point has positive depth at t2, (k A m)_3 > 0;
+      with npts = 0, k > 0 is assumed.
 Multiplicities: lambda_i = lambda_j when (lambda_i - lambda_j) <= tol * lambda_1
 (tol = 1e-9 is a good default; Theorem II's formulas lose about eps / gap digits).
 Theorem III (all equal, det A > 0) gives R = U V^T, t = 0 and n = 0 (undetermined).

@@ -32,7 +32,7 @@ static int eq_planar_keep(int npts, const double *pts, double *o)
 
 int eq_planar_motion(int npts, const double *in, double *out)
 {
-    double Um[9], lam[3], Vm[9], sol[32];
+    double Ak[9], Um[9], lam[3], Vm[9], sol[32], sgnA = 1.0;
     const double *pts = in + 10;
     const double tol = in[9];
     int rc, nsol, i, kept = 0;
@@ -42,7 +42,11 @@ int eq_planar_motion(int npts, const double *in, double *out)
         return EQ_ERR_NONFINITE;
     if (!(tol >= 0.0))
         return EQ_ERR_ARGUMENT;
-    rc = eq_svd3(in, Um, lam, Vm);
+    if (npts > 0 && in[6] * pts[0] + in[7] * pts[1] + in[8] < 0.0)
+        sgnA = -1.0; /* the pure parameters fix A up to sign: choose k A with (k A m)_3 > 0 (depth at t2) */
+    for (i = 0; i < 9; ++i)
+        Ak[i] = sgnA * in[i];
+    rc = eq_svd3(Ak, Um, lam, Vm);
     if (rc)
         return rc;
     {

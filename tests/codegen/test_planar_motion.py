@@ -1,0 +1,79 @@
+"""Solver 5 (Part II, Theorems I-III) against 50-digit forward-model motions, and its error codes."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from eqaudit.codegen.verify import errors, planar_motion_cases
+
+ERR_NONFINITE, ERR_DEGENERATE, ERR_NO_SOLUTION, ERR_ARGUMENT = -1, -2, -3, -4
+
+
+@pytest.fixture(scope="module", params=["I", "II", "III"])
+def cases(request):
+    return request.param, planar_motion_cases(400 if request.param == "II" else 150, "tests", request.param)
+
+
+def test_truth_found_with_the_theorem_that_applies(solve, cases):
+    case, c = cases
+    out, st = solve("planar_motion", c.inputs, *c.args)
+    err = errors(c, out, st)
+    assert np.all((st >= 1) & (st <= 2)) if case == "II" else np.all(st == 1)
+    assert err.max() < 1e-12, err.max()
+    assert np.all(out[:, 15] == {"I": 1, "II": 2, "III": 3}[case])
+
+
+def test_rotations_are_proper_and_k_A_decomposes(solve, cases):
+    case, c = cases
+    out, st = solve("planar_motion", c.inputs, *c.args)
+    for row, a, n in zip(out, c.inputs, st):
+        A = a[:9].reshape(3, 3)
+        for sol in row.reshape(2, 16)[:n]:
+            R, t, nv = sol[:9].reshape(3, 3), sol[9:12], sol[12:15]
+            assert abs(np.linalg.det(R) - 1) < 1e-12 and np.abs(R.T @ R - np.eye(3)).max() < 1e-12
+            H = R + np.outer(t, nv)
+            k = np.linalg.svd(A, compute_uv=False)[1]      # k = ±1 / λ2 (Part II): H = ±A / λ2
+            assert min(np.abs(H - A / k).max(), np.abs(H + A / k).max()) < 1e-11 * np.abs(A).max() / k
+
+
+def test_without_points_both_theorem_II_solutions_with_n3_positive(solve):
+    c = planar_motion_cases(200, "tests")
+    out, st = solve("planar_motion", c.inputs[:, :10], 0)
+    assert np.all(st == 2)
+    sols = out.reshape(-1, 2, 16)
+    assert np.all(sols[:, :, 14] > 0) and np.allclose(np.linalg.norm(sols[:, :, 12:15], axis=-1), 1)
+
+
+def test_cheirality_filter_agrees_with_the_model(solve):
+    """With four far points, a solution is kept iff every point is in front at t1 and t2."""
+    c = planar_motion_cases(200, "tests")
+    far = np.array([50.0, 0, -50, 0, 0, 50, 0, -50])
+    x = np.hstack([c.inputs[:, :10], np.tile(far, (len(c.inputs), 1))])
+    out, st = solve("planar_motion", x, 4)
+    ref, _ = solve("planar_motion", c.inputs[:, :10], 0)
+    m = np.c_[far.reshape(4, 2), np.ones(4)]
+    for o, s, r in zip(out, st, ref):
+        expect = []
+        for sol in r.reshape(2, 16):
+            R, t, n = sol[:9].reshape(3, 3), sol[9:12], sol[12:15]
+            for sign in (1, -1):
+                v = m @ (sign * n)
+                if np.all(v > 0) and np.all((m @ R.T)[:, 2] + sign * t[2] * v > 0):
+                    expect.append(sign * n)
+        assert s == (len(expect) if expect else ERR_NO_SOLUTION)
+        for k, n in enumerate(expect):
+            assert np.allclose(o[16 * k + 12:16 * k + 15], n)
+
+
+def test_error_codes(solve, lib):
+    A = np.eye(3).ravel()
+    rows = np.array([np.r_[np.zeros(9), 1e-9],                       # A = 0
+                     np.r_[np.diag([1.0, 1, -1]).ravel(), 1e-9],      # equal singular values, det A < 0
+                     np.r_[A, -1.0],                                  # tol < 0
+                     np.r_[A[:8], np.nan, 1e-9]])
+    out, st = solve("planar_motion", rows, 0)
+    assert list(st) == [ERR_DEGENERATE, ERR_DEGENERATE, ERR_ARGUMENT, ERR_NONFINITE]
+    assert np.isnan(out).all()
+    o, rc = solve("planar_motion", np.r_[A, 1e-9], 0)
+    assert rc == 1 and np.allclose(o[:9], A) and o[15] == 3
+    assert lib.planar_motion.__call__ and lib.dll.eq_planar_motion(-1, o.ctypes.data, o.ctypes.data) == ERR_ARGUMENT
