@@ -4,7 +4,9 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from eqaudit.derivations.planar import part1 as p
+import numpy as np
+
+from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_roots as rt
 
 VERDICTS = {
     "th1.eq9": "confirmed",
@@ -47,6 +49,10 @@ VERDICTS = {
     "th1.eq18.b.2": "discrepancy",
     "th1.eq18.c.1": "discrepancy",
     "th1.eq18.c.2": "discrepancy",
+    "th1.sec3.two_real_roots": "confirmed_numerically",
+    "th1.example.pure_parameters": "discrepancy",
+    "th1.example.solution1": "discrepancy",
+    "th1.example.solution2": "discrepancy",
 }
 
 
@@ -95,3 +101,36 @@ def test_eq18_printed_forms_fail_without_single_edit_repair(results):
     for k in ("dx", "dy", "a.1", "a.2", "b.1", "b.2", "c.1", "c.2"):
         r = results[f"th1.eq18.{k}"]
         assert r.counterexample is not None and not r.repairs
+
+
+def test_root_distribution_always_two_real_roots_true_and_swapped_among_them():
+    s = rt.root_statistics()
+    assert s.real_roots == {2: s.instances} and s.instances >= 1000
+    assert s.true_found == s.instances and s.swap_found == s.instances
+    assert set(s.valid_solutions) <= {1, 2} and sum(s.valid_solutions.values()) == s.instances
+    assert s.valid_solutions.get(2, 0) > 0 and s.valid_solutions.get(1, 0) > 0
+    assert rt.swap_identity()
+
+
+def test_example_forward_pure_parameters_swap_a2_a4_and_a4_misrounded():
+    fwd = ex.forward_pure_parameters(-1)          # the sign convention of (17)
+    assert round(fwd[1], 3) == 0.058 and round(fwd[3], 3) == 0.026 != ex.PRINTED_A[3]
+    eq4 = ex.forward_pure_parameters(+1)          # the sign of (4): a2 and a4 exchange
+    assert round(eq4[1], 3) == 0.026 and round(eq4[3], 3) == 0.058
+
+
+def test_example_both_ways():
+    r = ex.reproduce()
+    assert np.allclose(sorted(r["forward_roots"]), [np.sqrt(0.5), 0.9], atol=1e-8)
+    assert np.allclose(r["printed_roots"], [0.7583, 0.8412], atol=1e-4)
+    assert r["from_forward"][1].mismatches == []
+    bad2 = {m.split(":")[0] for m in r["from_forward"][2].mismatches}
+    assert bad2 == {"θ", "n3 = cos"}
+    theta2 = dict((n, v) for n, _, v, _, _ in r["from_forward"][2].rows)["θ"]
+    assert abs(theta2 - 1.4905) < 1e-3
+
+
+def test_rounding_cloud_spreads_far_beyond_the_printed_precision():
+    cloud = ex.rounding_cloud()
+    assert not np.isnan(cloud).any()
+    assert np.ptp(cloud[:, 1]) > 0.1 and np.ptp(cloud[:, 0]) > 0.1

@@ -1,0 +1,41 @@
+"""Part I, Section III: the root count of (14) and the numerical example after (17).
+
+Derivations: :mod:`eqaudit.derivations.planar.part1_roots` (root statistics, the swap
+symmetry) and :mod:`eqaudit.derivations.planar.part1_example` (both reproductions).
+"""
+from __future__ import annotations
+
+from eqaudit import Claim, PropertyTarget
+from eqaudit.derivations.planar import part1_example as ex, part1_roots as rt
+
+SOURCE = "001_0e42c9827a20e409.txt (Part I)"
+SECTION = "III. Motion of planar patches"
+
+
+def _claim(key, label, latex, check, **kw):
+    return Claim(id=f"th1.{key}", source=SOURCE, label=label, section=SECTION, latex=latex, formula=None,
+                 target=lambda: PropertyTarget(check=check), try_latex_parser=False, **kw)
+
+
+CLAIMS = [
+    _claim("sec3.two_real_roots", "after (17)",
+           "For all the numerical examples we have tried, only two real roots are found for Eq. (14).",
+           rt.two_real_roots_check,
+           hypotheses=("first-order rigid model (12); random admissible motions and planes",)),
+    _claim("example.pure_parameters", "example, a_i",
+           r"a_1 = .976 \; a_2 = .058 \; a_3 = .059 \; a_4 = .027 \; a_5 = .976 \; a_6 = .059 \; a_7 = .047 \; a_8 = .047",
+           ex.pure_parameters_check,
+           notes="Checked against Solution 1 pushed forward through (12); F = 1 is inferred (not printed)."),
+    _claim("example.solution1", "example, Solution 1",
+           r"\Delta x = .9 \; \Delta y = .9 \; \Delta z = 1 \; \theta = 1^{\circ} \; n_{1} = \cos 90^{\circ} \; "
+           r"n_{2} = \cos 90^{\circ} \; n_{3} = \cos 0^{\circ} \; a/A = \cos 60^{\circ} \; b/A = \cos 60^{\circ} \; "
+           r"c/A = \cos 45^{\circ} \; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/10",
+           ex.solution1_check),
+    _claim("example.solution2", "example, Solution 2",
+           r"\Delta x = .707 \; \Delta y = .707 \; \Delta z = 1 \; \theta = 1.59^{\circ} \; n_{1} = \cos 58.4^{\circ} \; "
+           r"n_{2} = \cos 121.6^{\circ} \; n_{3} = \cos 47 \; a/A = \cos 56.2^{\circ} \; b/A = \cos 56.2^{\circ} \; "
+           r"c/A = \cos 51.8^{\circ} \; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/8.74",
+           ex.solution2_check,
+           transcription="The seed prints n_3 = cos 47 without a degree sign; read as 47° (a lost decimal, e.g. "
+                         "47.9°, would change the n3 finding)."),
+]

@@ -1,0 +1,174 @@
+"""How many real roots the sextic (14) has, and which solutions they give (Part I, Section III).
+
+Numerically: the derived sextic of :func:`part1.sextic` is solved for random admissible
+instances of the first-order rigid model; each real root is back-substituted with
+:func:`part1.back_substitution_chain` and tested for physical validity.
+
+Structurally: the system (12) is ``k A = I + R + t nᵀ`` with ``A`` the matrix of pure
+parameters, ``k = 1 + c̄``, ``R`` skew, ``t = (Δx'', Δy'', 1)``, ``n = (a'', b'', c̄)``.
+Swapping ``t`` and ``n`` (and adding ``n × t`` to φ) leaves ``t nᵀ − skew`` and therefore
+every pure parameter unchanged (:func:`swap_identity`): the second real root is always
+``Δx'' = a''/c̄`` of the first solution.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import sympy as sp
+
+from eqaudit import Evidence
+from . import part1 as p
+from .model import F, pa, pb, pc
+
+WINDOW = 0.5       # image window |X|, |Y| <= WINDOW * F in which the patch is seen
+MAX_ROTATION = 0.5  # |φ| (rad) up to which a first-order rotation is taken as a small motion
+UNKNOWNS = (p.cbar, p.dypp, p.app, p.bpp, p.phi[2], p.phi[1], p.phi[0])
+
+
+@lru_cache(maxsize=None)
+def _coefficients():
+    _, d = p.sextic()
+    return sp.lambdify((*p.A, F), d[::-1], "numpy")
+
+
+@lru_cache(maxsize=None)
+def _chain():
+    chain = p.back_substitution_chain()
+    return [(u, sp.lambdify((p.dxpp, *UNKNOWNS[:i], *p.A, F), chain[u], "numpy")) for i, u in enumerate(UNKNOWNS)]
+
+
+@lru_cache(maxsize=None)
+def _forward():
+    return sp.lambdify((*p.phi, p.dx, p.dy, p.dz, pa, pb, pc, F), p.pure_parameters_rigid(), "numpy")
+
+
+def pure_parameters(motion: dict) -> np.ndarray:
+    """a1..a8 of (12) (first-order rigid model) for a motion dict with keys phi, delta, plane, F."""
+    return np.array(_forward()(*motion["phi"], *motion["delta"], *motion["plane"], motion["F"]), dtype=float)
+
+
+def sextic_roots(a, focal) -> np.ndarray:
+    """All six complex roots of the derived sextic (14) at pure parameters ``a`` and focal length ``focal``."""
+    return np.roots(np.array(_coefficients()(*a, focal), dtype=float))
+
+
+def real_roots(roots: np.ndarray, tol: float = 1e-7) -> list[float]:
+    return sorted(float(r.real) for r in roots if abs(r.imag) <= tol * max(1.0, abs(r)))
+
+
+def back_substitute(x: float, a, focal) -> dict:
+    """The solution (Δx'', Δy'', a'', b'', c̄, φ) of (12) that the root Δx'' = x gives (chain of (17))."""
+    vals = []
+    for _, f in _chain():
+        vals.append(float(f(x, *vals, *a, focal)))
+    sol = dict(zip(UNKNOWNS, vals))
+    return {"dx": x, "dy": sol[p.dypp], "cbar": sol[p.cbar], "a": sol[p.app], "b": sol[p.bpp],
+            "phi": np.array([sol[p.phi[0]], sol[p.phi[1]], sol[p.phi[2]]])}
+
+
+def is_valid(sol: dict, focal: float) -> bool:
+    """Physically valid: finite; the patch stays in front (1 + c̄ > 0); the plane does not cross the
+    line of sight inside the image window (so z > 0 there for one sign of the scale Δz); small rotation."""
+    vals = [sol["dx"], sol["dy"], sol["cbar"], sol["a"], sol["b"], *sol["phi"]]
+    if not all(np.isfinite(vals)) or max(abs(v) for v in vals) > 1e6:
+        return False
+    visible = abs(sol["cbar"]) * focal > WINDOW * focal * (abs(sol["a"]) + abs(sol["b"]))
+    return 1 + sol["cbar"] > 0 and visible and np.linalg.norm(sol["phi"]) <= MAX_ROTATION
+
+
+def draw_motion(rng: np.random.Generator) -> dict:
+    """A random admissible first-order rigid motion: |φ_i| <= 0.2, the patch visible and in front at t1, t2."""
+    while True:
+        m = {"phi": rng.uniform(-0.2, 0.2, 3), "delta": np.array([*rng.uniform(-1, 1, 2),
+                                                                  rng.uniform(0.2, 1) * rng.choice((-1, 1))]),
+             "plane": np.array([*rng.uniform(-0.5, 0.5, 2), rng.uniform(0.4, 1.5)]), "F": rng.uniform(0.5, 2)}
+        a, b, c = m["plane"]
+        if 1 + c * m["delta"][2] > 0.2 and c > WINDOW * (abs(a) + abs(b)):
+            return m
+
+
+@dataclass(frozen=True)
+class RootStatistics:
+    instances: int
+    real_roots: dict[int, int]        # number of real roots -> number of instances
+    valid_solutions: dict[int, int]   # number of physically valid solutions -> instances
+    true_found: int                   # instances where a real root reproduces the true motion
+    swap_found: int                   # instances whose other real root is the swapped solution a''/c̄
+    first_exception: dict | None      # an instance with a number of real roots other than two
+
+
+@lru_cache(maxsize=None)
+def root_statistics(n: int = 2000, seed: int = 14) -> RootStatistics:
+    """Distribution of real roots / valid solutions over ``n`` random admissible instances."""
+    rng = np.random.default_rng(seed)
+    real, valid, true_found, swap_found, exception = {}, {}, 0, 0, None
+    for _ in range(n):
+        m = draw_motion(rng)
+        a = pure_parameters(m)
+        roots = real_roots(sextic_roots(a, m["F"]))
+        real[len(roots)] = real.get(len(roots), 0) + 1
+        sols = [back_substitute(x, a, m["F"]) for x in roots]
+        nv = int(sum(is_valid(s, m["F"]) for s in sols))
+        valid[nv] = valid.get(nv, 0) + 1
+        d, pl = m["delta"], m["plane"]
+        x_true, x_swap = d[0] / d[2], pl[0] / pl[2]
+        true_found += int(any(abs(x - x_true) < 1e-6 * max(1, abs(x_true)) for x in roots))
+        swap_found += int(any(abs(x - x_swap) < 1e-6 * max(1, abs(x_swap)) for x in roots))
+        if len(roots) != 2 and exception is None:
+            exception = {"motion": {k: np.round(v, 6).tolist() for k, v in m.items()}, "real_roots": roots}
+    return RootStatistics(n, dict(sorted(real.items())), dict(sorted(valid.items())), true_found, swap_found, exception)
+
+
+def swap_identity() -> bool:
+    """Symbolic check that the swapped solution gives the same pure parameters (12).
+
+    (Δx'', Δy'', a'', b'', c̄, φ) -> (a''/c̄, b''/c̄, c̄Δx'', c̄Δy'', c̄, φ + n × t),
+    t = (Δx'', Δy'', 1), n = (a'', b'', c̄).
+    """
+    t = sp.Matrix([p.dxpp, p.dypp, 1])
+    nn = sp.Matrix([p.app, p.bpp, p.cbar])
+    phi2 = sp.Matrix(p.phi) + nn.cross(t)
+    swap = {p.dxpp: p.app / p.cbar, p.dypp: p.bpp / p.cbar, p.app: p.cbar * p.dxpp, p.bpp: p.cbar * p.dypp,
+            **{f: v for f, v in zip(p.phi, phi2)}}
+    return all(sp.cancel(e.xreplace(swap) - e) == 0 for e in p.pure_parameters_scaled())
+
+
+STRUCTURE = ("Why: (12) says k A = I + R + t nᵀ (A the matrix of pure parameters, k = 1 + c̄, R skew), so "
+             "k A_sym − I = sym(t nᵀ) must have rank 2 with one positive and one negative eigenvalue; that fixes "
+             "k = 1/μ for the middle eigenvalue μ of A_sym, and sym(t nᵀ) = S then has exactly the two "
+             "factorisations (t, n) and (n, t) up to scale.")
+
+
+def _distribution() -> str:
+    s = root_statistics()
+    return (f"{s.instances} random admissible instances (|φ_i| <= 0.2, Δ in [-1, 1]² × ±[0.2, 1], patch visible in "
+            f"|X|, |Y| <= {WINDOW} F): number of real roots {s.real_roots}; physically valid solutions "
+            f"(1 + c̄ > 0, plane visible in the window, |φ| <= {MAX_ROTATION}) {s.valid_solutions}; the true motion "
+            f"is a real root in {s.true_found}/{s.instances}; the other real root is the swapped solution "
+            f"Δx'' = a''/c̄ in {s.swap_found}/{s.instances}")
+
+
+def two_real_roots_check() -> Evidence:
+    """'For all the numerical examples we have tried, only two real roots are found for Eq. (14).'"""
+    s = root_statistics()
+    swap = swap_identity()
+    holds = s.real_roots == {2: s.instances} and swap
+    return Evidence(holds=holds, proved=False, derived=f"real roots per instance: {s.real_roots}",
+                    details=(f"{_distribution()}. The swap (Δx'', Δy'', a'', b'', c̄, φ) -> (a''/c̄, b''/c̄, c̄Δx'', "
+                             f"c̄Δy'', c̄, φ + n × t) leaves every pure parameter of (12) unchanged "
+                             f"(symbolic: {swap}). {STRUCTURE}"),
+                    counterexample=s.first_exception)
+
+
+def at_most_two_check() -> Evidence:
+    """'Aside from a scaling factor ... the number of real solutions never exceeds two' (abstract, Section V 2))."""
+    s = root_statistics()
+    most = max(s.real_roots)
+    return Evidence(holds=most <= 2, proved=False, derived=f"at most {most} real solutions per instance",
+                    details=(f"Each real root of the sextic gives one real solution of (12) (the back-substitution "
+                             f"(17) is rational in Δx''), so real solutions = real roots. {_distribution()}. "
+                             f"{STRUCTURE} The statement holds for the first-order model (12); the numbers are "
+                             f"measured, the structural argument is not machine-checked."),
+                    counterexample=s.first_exception)
