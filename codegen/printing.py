@@ -36,7 +36,7 @@ def code_symbols(mapping: dict[sp.Symbol, str]) -> dict[sp.Symbol, sp.Symbol]:
 def step(source: str, names, exprs, rename: dict[sp.Symbol, str]) -> Step:
     """A step with the derivation's symbols renamed to identifiers; fails on a stray symbol."""
     subs = code_symbols(rename)
-    known = set(subs.values())
+    known = set(subs.values()) | {RTOL}
     out = []
     for name, e in zip(names, exprs, strict=True):
         e = sp.sympify(e).xreplace(subs)
@@ -90,3 +90,19 @@ def numpy_lines(st: Step, tag: str) -> list[str]:
     lines += [f"{s} = {p.doprint(e)}" for s, e in repl]
     lines += [f"{n} = {p.doprint(e)}" for n, e in zip(st.names, red)]
     return lines
+
+
+RTOL = sp.Symbol("EQ_DEGENERATE_RTOL", positive=True)
+"""The degeneracy tolerance, printed by name (defined in the C header and the NumPy module)."""
+
+
+def nonzero_denominators(exprs) -> sp.Boolean:
+    """True where every denominator of ``exprs`` is non-zero to working precision:
+    ``|den| > EQ_DEGENERATE_RTOL * magnitude(den)`` for each distinct non-constant denominator."""
+    dens = []
+    for e in exprs:
+        for den in sp.Mul.make_args(sp.denom(sp.together(e))):
+            base = den.base if den.is_Pow else den
+            if not base.is_number and base not in dens:
+                dens.append(base)
+    return sp.And(*[sp.Abs(d) > RTOL * magnitude(d) for d in sorted(dens, key=sp.default_sort_key)])

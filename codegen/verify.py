@@ -38,6 +38,22 @@ class Cases:
     per_solution: int = 0  # > 0: out holds several solutions of this length each
 
 
+def scene_values(scene, n: int, seed: str, syms) -> list[dict]:
+    """``n`` admissible points of ``scene`` at 50 digits, only the symbols ``syms`` evaluated.
+
+    Same draws as :meth:`eqaudit.Scene.points` (exact rationals from the scene's ``draw``),
+    pushed through the scene's forward-model expressions with mpmath.
+    """
+    syms = tuple(syms)
+    f = _mp(tuple(scene.params), tuple(scene.values[s] for s in syms))
+    out = []
+    with mpmath.workdps(DPS):
+        for exact in scene.exact_points(n, seed):
+            args = [mpmath.mpf(int(exact[q].p)) / int(exact[q].q) for q in scene.params]
+            out.append({**dict(zip(scene.params, args)), **dict(zip(syms, f(*args)))})
+    return out
+
+
 def _mp_array(rows) -> np.ndarray:
     return np.array([[float(v) for v in row] for row in rows], dtype=np.float64)
 
@@ -130,7 +146,31 @@ def planar_motion_cases(n: int, seed: str = "verify", case: str = "II") -> Cases
     return Cases(_mp_array(rows), _mp_array(truth), (1,), per_solution=16)
 
 
+def _part1_cases(scene, n, seed, unknowns, extra=()) -> Cases:
+    from eqaudit.derivations.planar import part1 as d
+    pts = scene_values(scene, n, seed, (*d.A, d.F, *unknowns))
+    rows = [[p[a] for a in d.A] + [p[d.F], *extra] for p in pts]
+    return Cases(_mp_array(rows), _mp_array([[p[u] for u in unknowns] for p in pts]))
+
+
+def planar_small_motion_cases(n: int, seed: str = "verify") -> Cases:
+    """Part I: the rigid first-order scene of :mod:`~eqaudit.derivations.planar.part1_scenes`."""
+    from eqaudit.derivations.planar import part1 as d
+    from eqaudit.derivations.planar import part1_scenes
+    c = _part1_cases(part1_scenes.rigid(), n, seed, (d.dxpp, d.dypp, d.app, d.bpp, d.cbar, *d.phi), (1e-8,))
+    return Cases(c.inputs, c.truth, per_solution=8)
+
+
+def planar_translation_cases(n: int, seed: str = "verify") -> Cases:
+    """Part I: the pure-translation scene of :mod:`~eqaudit.derivations.planar.part1_scenes`."""
+    from eqaudit.derivations.planar import part1 as d
+    from eqaudit.derivations.planar import part1_scenes
+    return _part1_cases(part1_scenes.translation(), n, seed, (d.dxpp, d.dypp, d.app, d.bpp, d.cbar))
+
+
 CASES: dict[str, Callable[[int, str], Cases]] = {
+    "planar_small_motion": planar_small_motion_cases,
+    "planar_translation": planar_translation_cases,
     "planar_motion": planar_motion_cases,
     "planar_motion (Theorem I)": lambda n, seed="verify": planar_motion_cases(n, seed, "I"),
     "planar_motion (Theorem III)": lambda n, seed="verify": planar_motion_cases(n, seed, "III"),

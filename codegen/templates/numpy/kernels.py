@@ -11,7 +11,7 @@ ERR_DEGENERATE = -2
 ERR_NO_SOLUTION = -3
 ERR_ARGUMENT = -4
 EPS = 2.220446049250313e-16
-DEGENERATE_RTOL = 1e-12
+DEGENERATE_RTOL = EQ_DEGENERATE_RTOL = 1e-12
 PIVOT_RTOL = 1e-13
 
 
@@ -30,6 +30,11 @@ def _finish(out, status):
     """NaN in every output row whose status is not a solution count."""
     out[status < 0] = numpy.nan
     return out, status
+
+
+def _stack(*cols):
+    """Columns (arrays or scalars, broadcast together) -> an array with a last axis of outputs."""
+    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1).astype(numpy.float64)
 
 
 def svd3(A):

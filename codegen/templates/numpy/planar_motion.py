@@ -1,7 +1,3 @@
-def _stack(*cols):
-    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1)
-
-
 def _planar_keep(sol, pts):
     """Vectorised eq_planar_keep: normalise (|n| = 1, sign) and test the points; sol is (N, 16)."""
     n = sol[:, 12:15]
