@@ -42,6 +42,7 @@ class Target:
     prove_on_model: bool = True
     note: str = ""
     extra_symbols: tuple[sp.Symbol, ...] = ()
+    no_repair: str = ""  # when set: why a single-edit repair search is pointless here (it is skipped)
 
     @property
     def namespace(self) -> Namespace:

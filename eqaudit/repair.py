@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Callable, Iterator
 
 import mpmath
@@ -55,6 +56,7 @@ def _replace(expr: sp.Basic, path: Path, new: sp.Basic) -> sp.Basic:
     return expr.func(*args)
 
 
+@lru_cache(maxsize=4096)
 def _tex(e: sp.Basic) -> str:
     return f"${sp.latex(e)}$"
 
@@ -97,7 +99,7 @@ def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol]) 
 
 def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
     """Every single edit of every equation of ``statement`` (duplicates removed)."""
-    seen = {sp.srepr(statement.main)}
+    seen = {tuple(statement.equations())}  # structural equality of SymPy trees (hashable), cheaper than srepr
     for k, eq in enumerate(statement.equations()):
         sides = [("rhs", eq.rhs)] + ([] if (eq.lhs.is_Symbol and k > 0) else [("lhs", eq.lhs)])
         for side, expr in sides:
@@ -112,7 +114,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
                         continue
                     neq = sp.Eq(edited, eq.rhs, evaluate=False) if side == "lhs" else sp.Eq(eq.lhs, edited, evaluate=False)
                     st = statement.replace(k, neq)
-                    key = sp.srepr(st.equations())
+                    key = tuple(st.equations())
                     if key in seen:
                         continue
                     seen.add(key)

@@ -120,10 +120,13 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
                          f"Agrees with the derivation under the convention: {conv.name}.",
                          up_to=f"convention: {conv.name}", proof=proof, **common)
     cex = _counterexample(target, comp, points)
-    edits, tried = find_repairs(statement, target, points)
-    repairs = [e.description for e in edits]
-    fix = f" Single-edit repair: {repairs[0]}." if len(repairs) == 1 else (
-        f" {len(repairs)} single edits repair it." if repairs else f" None of {tried} single edits repairs it.")
+    if target.no_repair:
+        repairs, fix = [], f" Repair search not run: {target.no_repair}."
+    else:
+        edits, tried = find_repairs(statement, target, points)
+        repairs = [e.description for e in edits]
+        fix = f" Single-edit repair: {repairs[0]}." if len(repairs) == 1 else (
+            f" {len(repairs)} single edits repair it." if repairs else f" None of {tried} single edits repairs it.")
     return _base(claim, "discrepancy", pub_tex, derived_tex,
                  "Disagrees with the derivation." + fix, repairs=repairs, counterexample=cex, **common)
 

@@ -6,7 +6,8 @@ import sympy as sp
 
 import numpy as np
 
-from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_roots as rt
+from eqaudit.claims.th1.section4 import printed_24
+from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_lie as lie, part1_roots as rt
 
 VERDICTS = {
     "th1.eq9": "confirmed",
@@ -53,6 +54,16 @@ VERDICTS = {
     "th1.example.pure_parameters": "discrepancy",
     "th1.example.solution1": "discrepancy",
     "th1.example.solution2": "discrepancy",
+    "th1.sec4.identity": "confirmed",
+    "th1.eq20": "confirmed",
+    "th1.eq21": "confirmed",
+    "th1.eq22": "confirmed",
+    "th1.eq24": "discrepancy",
+    "th1.eq24.order": "discrepancy",
+    "th1.eq25": "confirmed",
+    "th1.sec5.result1": "confirmed",
+    "th1.sec5.result2": "confirmed_numerically",
+    "th1.sec5.result3": "confirmed",
 }
 
 
@@ -134,3 +145,20 @@ def test_rounding_cloud_spreads_far_beyond_the_printed_precision():
     cloud = ex.rounding_cloud()
     assert not np.isnan(cloud).any()
     assert np.ptp(cloud[:, 1]) > 0.1 and np.ptp(cloud[:, 0]) > 0.1
+
+
+def test_structure_constants_are_those_of_the_projective_algebra():
+    sc = lie.structure_constants()
+    assert sc[(1, 2)] == {2: -1} and sc[(3, 7)] == {1: -2, 5: -1} and sc[(6, 8)] == {1: -1, 5: -2}
+    assert sum(1 for v in sc.values() if not v) == 11 and lie.independence_rank() == 8
+
+
+def test_24_needs_flipped_lambda7_lambda8_and_another_order():
+    signs, orders = lie.order_search(printed_24())
+    assert signs == (1, 1, 1, 1, 1, 1, -1, -1)
+    assert len(orders) == 12 and (8, 7, 5, 4, 2, 1, 3, 6) in orders
+    assert lie.ORDER_22 not in orders and lie.ORDER_22[::-1] not in orders
+
+
+def test_flows_solve_their_ode():
+    assert lie.flow_ode_holds()
