@@ -47,6 +47,15 @@ def build(src: Path = GENERATED, out: Path | None = None, cc: str = "gcc") -> Pa
 
 
 _P = ctypes.c_void_p
+_CHAR = ctypes.c_char
+
+
+def _addr(a: np.ndarray) -> int:
+    """The data address of a C-contiguous array (the fast path avoids ``a.ctypes``, ~1 us)."""
+    try:
+        return ctypes.addressof(_CHAR.from_buffer(a))
+    except (TypeError, ValueError):  # read-only or empty buffers
+        return a.ctypes.data
 
 
 class _Entry:
@@ -66,19 +75,20 @@ class _Entry:
         if len(args) != self.n_args:
             raise TypeError(f"{self.name} takes {self.n_args} size argument(s), got {len(args)}")
         n_in, n_out = self._n_in(*args)
-        x = np.ascontiguousarray(x, dtype=np.float64)
+        if type(x) is not np.ndarray or x.dtype != np.float64 or not x.flags.c_contiguous:
+            x = np.ascontiguousarray(x, dtype=np.float64)
         if x.shape[-1:] != (n_in,) or x.ndim > 2:
             raise ValueError(f"{self.name}: expected shape ({n_in},) or (n, {n_in}), got {x.shape}")
         if x.ndim == 1:
             out = np.empty(n_out)
-            rc = self._single(*args, x.ctypes.data, out.ctypes.data)
+            rc = self._single(*args, _addr(x), _addr(out))
             if rc < 0:
                 out[:] = np.nan
             return out, rc
         n = x.shape[0]
         out = np.empty((n, n_out))
         status = np.empty(n, dtype=np.intc)
-        self._batch(n, *args, x.ctypes.data, out.ctypes.data, status.ctypes.data)
+        self._batch(n, *args, _addr(x), _addr(out), _addr(status))
         out[status < 0] = np.nan
         return out, status
 
