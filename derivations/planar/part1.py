@@ -111,8 +111,9 @@ def to_h(expr: sp.Expr) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def eliminant_factors() -> tuple[tuple[sp.Expr, int], ...]:
-    """Irreducible factors (with multiplicity) of the eliminant in Δx'' that involve Δx''."""
-    _, fl = sp.factor_list(elimination()["eliminant"], dxpp)
+    """Irreducible factors (with multiplicity) of the eliminant in Δx'' that involve Δx'', in h2, h3, h6, a10, a50
+    (the eliminant is rewritten by :func:`to_h` first, which is exact and makes the factorisation cheap)."""
+    _, fl = sp.factor_list(to_h(elimination()["eliminant"]), dxpp)
     return tuple((f, m) for f, m in fl if f.has(dxpp))
 
 
@@ -123,7 +124,7 @@ def sextic_h() -> tuple[sp.Symbol, tuple[sp.Expr, ...]]:
     facs = eliminant_factors()
     if len(facs) != 1:
         raise AssertionError(f"expected one irreducible factor in Δx'', got {len(facs)}")
-    poly = sp.Poly(to_h(facs[0][0]), dxpp)
+    poly = sp.Poly(facs[0][0], dxpp)
     _, prim = poly.primitive()
     content = sp.gcd_list(prim.all_coeffs())
     coeffs = [sp.expand(sp.cancel(c / content)) for c in reversed(prim.all_coeffs())]
@@ -195,22 +196,16 @@ def pure_translation() -> dict[sp.Symbol, sp.Expr]:
     as rational functions of a1..a8 and F.
 
     With φ = 0 the eight equations (12) (unknowns of (13), k = 1 + c̄) are overdetermined.
-    For Δx'', Δy'' and k a lex Groebner basis with the other unknowns first, intersected
-    with Q[unknown, a1..a8, F], gives the relations linear in that unknown; the one of
-    fewest operations is taken.  a'' and b'' then follow from the a7 and a8 equations.
+    Resultants of the pairs that share one unknown remove it: b'' from the a2, a8
+    equations gives Δx''; a'' from the a4, a7 equations gives Δy''; a'' from the a1, a7
+    equations gives k; then a'' and b'' follow from the a7 and a8 equations.
     """
     k = sp.Symbol("k")
     zero = {phi[0]: 0, phi[1]: 0, phi[2]: 0}
-    eqs = [sp.expand(sp.numer(sp.together(ai - v.xreplace(zero).xreplace({cbar: k - 1}))))
-           for ai, v in zip(A, pure_parameters_scaled())]
-    unknowns = (dxpp, dypp, app, bpp, k)
-    out = {}
-    for u in (dxpp, dypp, k):
-        others = [w for w in unknowns if w != u]
-        G = sp.groebner(eqs, *others, u, *A, F, order="lex")
-        linear = [g for g in G.exprs if not g.has(*others) and sp.degree(g, u) == 1]
-        out[u] = min((_solve_linear(g, u) for g in linear), key=sp.count_ops)
-    out[app] = sp.factor(_solve_linear(eqs[6], app).xreplace({k: out[k]}))
-    out[bpp] = sp.factor(_solve_linear(eqs[7], bpp).xreplace({k: out[k]}))
-    out[cbar] = sp.factor(out.pop(k) - 1)
-    return out
+    e = [sp.expand(sp.numer(sp.together(ai - v.xreplace(zero).xreplace({cbar: k - 1}))))
+         for ai, v in zip(A, pure_parameters_scaled())]
+    x = _solve_linear(sp.factor(sp.resultant(e[1], e[7], bpp)) / k, dxpp)
+    y = _solve_linear(sp.factor(sp.resultant(e[3], e[6], app)) / k, dypp)
+    kv = sp.factor(_solve_linear(sp.resultant(e[0], e[6], app), k).xreplace({dxpp: x}))
+    return {dxpp: x, dypp: y, app: sp.factor(_solve_linear(e[6], app).xreplace({k: kv})),
+            bpp: sp.factor(_solve_linear(e[7], bpp).xreplace({k: kv})), cbar: sp.factor(kv - 1)}

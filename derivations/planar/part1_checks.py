@@ -27,14 +27,10 @@ def first_order_errors(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
     """(θ in degrees, max_i |a_i(exact rotation) − a_i(12)|) on the example's geometry with a generic axis."""
     geo = _example_geometry()
     on_axis = {f: p.theta * n for f, n in zip(p.phi, p.nvec)}
-    exact = [e.xreplace(geo) for e in p.pure_parameters_exact()]
-    small = [e.xreplace(on_axis).xreplace(geo) for e in p.pure_parameters_rigid()]
-    out = []
-    for deg in angles_deg:
-        t = sp.pi * deg / 180
-        err = max(abs(sp.N((e - s).subs(p.theta, t), 20)) for e, s in zip(exact, small))
-        out.append((deg, float(err)))
-    return out
+    diff = [(e - s.xreplace(on_axis)).xreplace(geo) for e, s in zip(p.pure_parameters_exact(), p.pure_parameters_rigid())]
+    f = sp.lambdify(p.theta, diff, "mpmath")
+    with mpmath.workdps(30):
+        return [(deg, float(max(abs(v) for v in f(mpmath.radians(deg))))) for deg in angles_deg]
 
 
 def first_order_check() -> Evidence:
@@ -43,14 +39,14 @@ def first_order_check() -> Evidence:
     diffs = [e - s.xreplace(on_axis) for e, s in zip(p.pure_parameters_exact(), p.pure_parameters_rigid())]
     zero0 = all(sp.cancel(d.subs(p.theta, 0)) == 0 for d in diffs)
     zero1 = all(sp.cancel(sp.diff(d, p.theta).subs(p.theta, 0)) == 0 for d in diffs)
-    second = [sp.factor(sp.cancel(sp.diff(d, p.theta, 2).subs(p.theta, 0) / 2)) for d in diffs]
+    second = sp.factor(sp.cancel(sp.diff(diffs[0], p.theta, 2).subs(p.theta, 0) / 2))  # the θ² term of a1
     table = ", ".join(f"θ = {deg}°: {err:.2e}" for deg, err in first_order_errors())
-    holds = zero0 and zero1 and any(s != 0 for s in second)
+    holds = zero0 and zero1 and second != 0
     return Evidence(holds=holds, proved=holds,
                     derived=r"a_i^{\mathrm{exact}}(\theta) - a_i^{(12)}(\theta n) = O(\theta^2)",
                     details=("(12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the first "
                              "derivative (symbolic); the θ² term is non-zero (e.g. in a1 it is "
-                             f"${sp.latex(second[0])}$). Largest error over a1..a8 on the example's geometry with axis "
+                             f"${sp.latex(second)}$). Largest error over a1..a8 on the example's geometry with axis "
                              f"(2, 3, 6)/7: {table} — it grows as θ².") if holds else
                     "(12) does not agree with the exact rotation to first order in θ.")
 
