@@ -168,6 +168,60 @@ def planar_translation_cases(n: int, seed: str = "verify") -> Cases:
     return _part1_cases(part1_scenes.translation(), n, seed, (d.dxpp, d.dypp, d.app, d.bpp, d.cbar))
 
 
+@lru_cache(maxsize=None)
+def _motion_model():
+    """A (Part II (7)) as an mpmath function of a quaternion, t and n, from part2.A_matrix."""
+    from eqaudit.derivations.models.rigid import quaternion_rotation
+    from eqaudit.derivations.planar import part2 as d
+    q, t, n = sp.symbols("q0:4", real=True), sp.symbols("t0:3", real=True), sp.symbols("n0:3", real=True)
+    A = d.A_matrix(quaternion_rotation(*q), sp.Matrix(t), sp.Matrix(n))
+    return _mp((*q, *t, *n), tuple(A)), _mp(tuple(q), tuple(quaternion_rotation(*q)))
+
+
+def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) -> list[dict]:
+    """Accuracy of planar_motion as |t|/d -> 0 (all singular values merge toward 1).
+
+    For each scale ε: n random rotations (R_33 > 0.3, so k > 0), unit normals with n_3 > 0.5 and translations
+    t = ε u (|u| = 1), the plane at distance 1 (so |t|/d = ε); A from the model at 50 digits;
+    the truth has t n^T = ε u n^T.  Reports, in C and NumPy, the median / max error of R and
+    of t n^T (the product is what A determines when the normal is undetermined) and the
+    distribution of solution counts.
+    """
+    from .bindings import library, numpy_solvers
+    A_of, R_of = _motion_model()
+    rng = random.Random(seed)
+    out = []
+    for eps in scales:
+        rows, Rs, TN = [], [], []
+        with mpmath.workdps(DPS):
+            while len(rows) < n:
+                q = [mpmath.mpf(rng.uniform(-1, 1)) for _ in range(4)]
+                if R_of(*q)[8] < 0.3:   # k = H_33 > 0: the optical-axis point stays in front
+                    continue
+                nv = [mpmath.mpf(rng.uniform(-0.5, 0.5)), mpmath.mpf(rng.uniform(-0.5, 0.5)), mpmath.mpf(1)]
+                u = [mpmath.mpf(rng.gauss(0, 1)) for _ in range(3)]
+                nn, un = mpmath.sqrt(sum(v * v for v in nv)), mpmath.sqrt(sum(v * v for v in u))
+                nv, tv = [v / nn for v in nv], [mpmath.mpf(eps) * v / un for v in u]
+                rows.append([float(v) for v in A_of(*q, *tv, *nv)] + [tol])
+                Rs.append([float(v) for v in R_of(*q)])
+                TN.append([float(a * b) for a in tv for b in nv])
+        x, Rs, TN = np.array(rows), np.array(Rs), np.array(TN)
+        res = {"eps": eps}
+        for lang, mod in (("C", library()), ("NumPy", numpy_solvers())):
+            o, st = mod.planar_motion(x, 0)
+            sols = o.reshape(n, 2, 16)
+            eR = np.abs(sols[:, :, :9] - Rs[:, None, :]).max(axis=-1)
+            tn = np.einsum("nsi,nsj->nsij", sols[:, :, 9:12], sols[:, :, 12:15]).reshape(n, 2, 9)
+            eT = np.abs(tn - TN[:, None, :]).max(axis=-1) / eps
+            best = np.nanargmin(np.where(np.isnan(eR), np.inf, eR), axis=1)
+            eR, eT = eR[np.arange(n), best], eT[np.arange(n), best]
+            res[lang] = {"R_median": float(np.median(eR)), "R_max": float(np.max(eR)),
+                         "tn_rel_median": float(np.median(eT)), "tn_rel_max": float(np.max(eT)),
+                         "counts": {int(k): int(v) for k, v in zip(*np.unique(st, return_counts=True))}}
+        out.append(res)
+    return out
+
+
 CASES: dict[str, Callable[[int, str], Cases]] = {
     "planar_small_motion": planar_small_motion_cases,
     "planar_translation": planar_translation_cases,
