@@ -965,8 +965,8 @@ void eq_planar_small_motion_batch(size_t n, const double *in, double *out, int *
 
 int eq_planar_translation(const double *in, double *out)
 {
+    const double a1 = in[0];
     const double a2 = in[1];
-    const double a3 = in[2];
     const double a4 = in[3];
     const double a7 = in[6];
     const double a8 = in[7];
@@ -977,17 +977,18 @@ int eq_planar_translation(const double *in, double *out)
         /* eqaudit.derivations.planar.part1.pure_translation */
         const double translation0_0 = fabs(a7);
         const double translation0_1 = fabs(a8);
-        const double translation0_2 = a3*a8;
-        const double translation0_3 = a2 - translation0_2;
-        const double translation0_4 = 1.0/F;
-        const double translation0_5 = 1.0/translation0_3;
-        const double translation0_6 = F*a2*translation0_5;
-        const double ok = F > EQ_DEGENERATE_RTOL*F && translation0_0 > EQ_DEGENERATE_RTOL*translation0_0 && translation0_1 > EQ_DEGENERATE_RTOL*translation0_1 && fabs(translation0_3) > EQ_DEGENERATE_RTOL*(fabs(a2) + fabs(translation0_2));
-        const double dxpp = a2*translation0_4*1.0/a8;
-        const double dypp = a4*translation0_4*1.0/a7;
-        const double app = a7*translation0_6;
-        const double bpp = a8*translation0_6;
-        const double cbar = translation0_2*translation0_5;
+        const double translation0_2 = a1*a8;
+        const double translation0_3 = a2*a7;
+        const double translation0_4 = translation0_2 - translation0_3;
+        const double translation0_5 = 1.0/F;
+        const double translation0_6 = 1.0/translation0_4;
+        const double translation0_7 = F*translation0_6;
+        const double ok = F > EQ_DEGENERATE_RTOL*F && translation0_0 > EQ_DEGENERATE_RTOL*translation0_0 && translation0_1 > EQ_DEGENERATE_RTOL*translation0_1 && fabs(translation0_4) > EQ_DEGENERATE_RTOL*(fabs(translation0_2) + fabs(translation0_3));
+        const double dxpp = a2*translation0_5*1.0/a8;
+        const double dypp = a4*translation0_5*1.0/a7;
+        const double app = a7*a8*translation0_7;
+        const double bpp = translation0_7*(a8*a8);
+        const double cbar = -translation0_6*(a1*a8 - a8 - translation0_3);
         if (!ok)
             return EQ_ERR_DEGENERATE;
         out[0] = dxpp; out[1] = dypp; out[2] = app; out[3] = bpp; out[4] = cbar;

@@ -631,8 +631,8 @@ def planar_small_motion(inp):
 def planar_translation(inp):
     """Pure translation in closed form (Part I, eq. (18) corrected); see eq_planar_translation."""
     x, finite = _inputs(inp, 9)
+    a1 = x[..., 0]
     a2 = x[..., 1]
-    a3 = x[..., 2]
     a4 = x[..., 3]
     a7 = x[..., 6]
     a8 = x[..., 7]
@@ -641,17 +641,18 @@ def planar_translation(inp):
         # eqaudit.derivations.planar.part1.pure_translation
         translation0_0 = abs(a7)
         translation0_1 = abs(a8)
-        translation0_2 = a3*a8
-        translation0_3 = a2 - translation0_2
-        translation0_4 = F**(-1.0)
-        translation0_5 = translation0_3**(-1.0)
-        translation0_6 = F*a2*translation0_5
-        ok = numpy.logical_and.reduce((numpy.greater(F, EQ_DEGENERATE_RTOL*F),numpy.greater(translation0_0, EQ_DEGENERATE_RTOL*translation0_0),numpy.greater(translation0_1, EQ_DEGENERATE_RTOL*translation0_1),numpy.greater(abs(translation0_3), EQ_DEGENERATE_RTOL*(abs(a2) + abs(translation0_2)))))
-        dxpp = a2*translation0_4/a8
-        dypp = a4*translation0_4/a7
-        app = a7*translation0_6
-        bpp = a8*translation0_6
-        cbar = translation0_2*translation0_5
+        translation0_2 = a1*a8
+        translation0_3 = a2*a7
+        translation0_4 = translation0_2 - translation0_3
+        translation0_5 = F**(-1.0)
+        translation0_6 = translation0_4**(-1.0)
+        translation0_7 = F*translation0_6
+        ok = numpy.logical_and.reduce((numpy.greater(F, EQ_DEGENERATE_RTOL*F),numpy.greater(translation0_0, EQ_DEGENERATE_RTOL*translation0_0),numpy.greater(translation0_1, EQ_DEGENERATE_RTOL*translation0_1),numpy.greater(abs(translation0_4), EQ_DEGENERATE_RTOL*(abs(translation0_2) + abs(translation0_3)))))
+        dxpp = a2*translation0_5/a8
+        dypp = a4*translation0_5/a7
+        app = a7*a8*translation0_7
+        bpp = a8**2*translation0_7
+        cbar = -translation0_6*(a1*a8 - a8 - translation0_3)
         out = _stack(dxpp, dypp, app, bpp, cbar)
     status = numpy.where(~finite, ERR_NONFINITE, numpy.where(ok, 1, ERR_DEGENERATE))
     return _finish(out, status)
