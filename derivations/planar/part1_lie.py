@@ -233,8 +233,8 @@ def order_check(printed: list[sp.Expr]) -> Evidence:
     return Evidence(holds, False, f"signs {signs}; {len(orders)} orders",
                     (f"The first-order terms of (24) fix the signs: (24) needs exp(−λ_k X_k) for "
                      f"{', '.join(flipped) or 'no k'} (a7 = −λ7 to first order, while (19)/(20) make a7 = +λ7). With "
-                     f"these signs, of the 8! orders exactly {len(orders)} reproduce (24) at two random λ (they differ "
-                     f"only by commuting factors): {text} (point maps, the rightmost acts first). Neither reading of "
+                     f"these signs, of the 8! orders exactly {len(orders)} reproduce (24) at two random λ (all give "
+                     f"the same product): {text} (point maps, the rightmost acts first). Neither reading of "
                      f"(22) — the Lie-series reading Φ1∘Φ2∘···∘Φ8 nor the point-map reading Φ8∘···∘Φ1 — is among them."),
                     counterexample=None if holds else {"point": {"stated order": "exp(λ8X8)···exp(λ1X1)"},
                                                        "note": f"reproducing orders: {text}; signs {signs}"})
