@@ -162,3 +162,31 @@ def test_24_needs_flipped_lambda7_lambda8_and_another_order():
 
 def test_flows_solve_their_ode():
     assert lie.flow_ode_holds()
+
+
+@pytest.mark.parametrize("claim_id, corrected", [
+    ("th1.eq12.a8", "a8 = (varphi1 + b*Deltaz)/((1 + c*Deltaz)*F)"),
+    ("th1.eq15.d4", "d4 = -h3^2*(a50 + 5*a10) + a10*(2*h6^2 - h2^2) - 3*h2*h3*h6 + 4*a10^2*a50"),
+    ("th1.eq17.phi1.1", "varphi1 = (barc + 1)*a8*F - b''"),
+    ("th1.eq17.phi3.2", "varphi3 = Deltax''*b'' - a2*(barc + 1)"),
+    ("th1.eq18.dx", "Deltax'' = a2/(F*a8)"),
+    ("th1.eq18.a.2", "a'' = F*a7*a8/(a1*a8 - a2*a7)"),
+    ("th1.eq18.c.1", "barc = (a2*a7 - a1*a8 + a8)/(a1*a8 - a2*a7)"),
+])
+def test_corrected_formulas_are_confirmed(claims, claim_id, corrected):
+    from eqaudit.verdict import judge
+    assert judge(claims[claim_id], corrected).verdict == "confirmed"
+
+
+def test_counterexamples_carry_differing_values(results):
+    for cid in ("th1.eq12.a8", "th1.eq15.d4", "th1.eq18.dx", "th1.eq24"):
+        cx = results[cid].counterexample
+        assert cx and float(cx["model"]) != pytest.approx(float(cx["published"]), rel=1e-6)
+    assert results["th1.example.pure_parameters"].counterexample["a4"] == "derived 0.02573, printed 0.027"
+
+
+def test_first_order_error_grows_as_theta_squared():
+    from eqaudit.derivations.planar import part1_checks as chk
+    errs = dict(chk.first_order_errors((1, 10)))
+    assert errs[1] < 5e-4 < errs[10]                  # below the example's rounding at 1°, above it at 10°
+    assert 50 < errs[10] / errs[1] < 150              # ≈ (10/1)² = 100
