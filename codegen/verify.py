@@ -168,6 +168,33 @@ def planar_translation_cases(n: int, seed: str = "verify") -> Cases:
     return _part1_cases(part1_scenes.translation(), n, seed, (d.dxpp, d.dypp, d.app, d.bpp, d.cbar))
 
 
+def planar_points_cases(n: int, seed: str = "verify", npts: int = 4) -> Cases:
+    """Part III: ``npts`` points of the plane seen at t1 and t2 (in front both times) for each
+    motion of the Part II motion scene; image points from the model's image map at 50 digits,
+    the truth is the scene's a1..a8 (read off the model, :func:`model.pure_parameters`)."""
+    from eqaudit.derivations.planar import part2 as d
+    from eqaudit.derivations.planar.model import X, Y
+    S = d.MOTION
+    f = _mp(tuple(S.params), (S.values[d.z], S.values[d.zp], S.values[d.Xp], S.values[d.Yp], *(S.values[a] for a in d.a_)))
+    rng = random.Random(f"points/{seed}")
+    rows, truth = [], []
+    iX, iY = S.params.index(X), S.params.index(Y)
+    with mpmath.workdps(DPS):
+        for exact in S.exact_points(n, seed):
+            args = [mpmath.mpf(int(exact[q].p)) / int(exact[q].q) for q in S.params]
+            row, tries = [], 0
+            while len(row) < 4 * npts and tries < 1000:
+                tries += 1
+                args[iX], args[iY] = mpmath.mpf(rng.uniform(-0.6, 0.6)), mpmath.mpf(rng.uniform(-0.6, 0.6))
+                zz, zzp, xp, yp, *a = f(*args)
+                if zz > 0 and zzp > 0:
+                    row += [args[iX], args[iY], xp, yp]
+            if len(row) == 4 * npts:
+                rows.append(row)
+                truth.append(a)
+    return Cases(_mp_array(rows), _mp_array(truth), () if npts == 4 else (npts,))
+
+
 @lru_cache(maxsize=None)
 def _motion_model():
     """A (Part II (7)) as an mpmath function of a quaternion, t and n, from part2.A_matrix."""
@@ -223,6 +250,8 @@ def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) 
 
 
 CASES: dict[str, Callable[[int, str], Cases]] = {
+    "planar_pure4": planar_points_cases,
+    "planar_pure_lsq": lambda n, seed="verify": planar_points_cases(n, seed, 8),
     "planar_small_motion": planar_small_motion_cases,
     "planar_translation": planar_translation_cases,
     "planar_motion": planar_motion_cases,

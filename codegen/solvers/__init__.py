@@ -1,4 +1,4 @@
-"""The solvers, in generation order: one module per solver, each exposing ``SOLVER``."""
-from . import lzk_angle, lzk_depth, planar_motion, planar_small_motion, planar_translation
+"""The solvers, in generation order (one module per solver or per pair sharing a derivation)."""
+from . import lzk_angle, lzk_depth, planar_motion, planar_pure, planar_small_motion, planar_translation
 
-SOLVERS = [lzk_depth.SOLVER, lzk_angle.SOLVER, planar_motion.SOLVER, planar_small_motion.SOLVER, planar_translation.SOLVER]
+SOLVERS = [lzk_depth.SOLVER, lzk_angle.SOLVER, planar_pure.FOUR, planar_pure.LSQ, planar_motion.SOLVER, planar_small_motion.SOLVER, planar_translation.SOLVER]
