@@ -7,12 +7,13 @@ import mpmath
 import sympy as sp
 
 from .claim import Target
-from .numeric import NotReal, close, evaluate
+from .numeric import MP, Arithmetic, NotReal, close, evaluate
 from .statement import Statement
 
 POINTS = 24      # random admissible points per claim (>= 20, see the brief)
 DPS = 50         # working precision of the numeric check
 DIGITS = 35      # digits that must agree
+MODEL_PROOF_OPS = 1500  # larger substituted residuals are left to the numeric check (keeps the audit fast)
 
 
 @dataclass(frozen=True)
@@ -47,18 +48,23 @@ def pairs(statement: Statement, target: Target, expanded: bool = False) -> list[
     return [(d, l - r) for d, (l, r) in zip(derived, prs)]
 
 
-def values_at(statement: Statement, target: Target, point: dict):
-    """(model, published) values at ``point``, or a string saying why they are undefined."""
+def values_at(statement: Statement, target: Target, point: dict, arith: Arithmetic = MP, cache: dict | None = None):
+    """(model, published) values at ``point``, or a string saying why they are undefined.
+
+    ``cache`` (optional) keeps definition values across statements that share definition
+    objects (the repair search edits one equation at a time).
+    """
     try:
-        pt = statement.with_definitions(point)
-        return [(evaluate(m, pt), evaluate(p, pt)) for m, p in pairs(statement, target)]
-    except (NotReal, ZeroDivisionError) as exc:
+        pt = statement.with_definitions(point, arith, cache)
+        return [(evaluate(m, pt, arith), evaluate(p, pt, arith)) for m, p in pairs(statement, target)]
+    except (NotReal, ZeroDivisionError, ValueError) as exc:
         return f"not defined at this point ({exc})"
 
 
-def numeric(statement: Statement, target: Target, points: list[dict], digits: int = DIGITS) -> Comparison:
+def numeric(statement: Statement, target: Target, points: list[dict], digits: int = DIGITS,
+            arith: Arithmetic = MP, cache: dict | None = None) -> Comparison:
     """Find the relation (equal / sign / scale) that holds at every point, if any."""
-    vals = [values_at(statement, target, p) for p in points]
+    vals = [values_at(statement, target, p, arith, cache) for p in points]
     first_bad = None
     for i, v in enumerate(vals):
         if isinstance(v, str) or not all(close(m, p, digits) for m, p in v):
@@ -71,28 +77,45 @@ def numeric(statement: Statement, target: Target, points: list[dict], digits: in
     flat = [(m, p) for v in vals for m, p in v]
     if all(close(m, -p, digits) for m, p in flat) and any(abs(m) > 0 for m, _ in flat):
         return Comparison("sign", None, first_bad, vals)
-    ratios = [p / m for m, p in flat if abs(m) > mpmath.mpf(10) ** (-digits)]
+    tiny = arith.num(10) ** (-digits)
+    ratios = [p / m for m, p in flat if abs(m) > tiny]
     if ratios and len(ratios) == len(flat) and all(close(q, ratios[0], digits) for q in ratios) \
-            and abs(ratios[0]) > mpmath.mpf(10) ** (-digits):
+            and abs(ratios[0]) > tiny:
         return Comparison("scale", ratios[0], first_bad, vals)
     return Comparison(None, None, first_bad, vals)
 
 
-def is_zero(expr: sp.Expr) -> bool:
-    """Exact zero test by arithmetic in the field of rational functions (no blind simplify).
+def _trig_as_symbols(expr: sp.Expr) -> tuple[sp.Expr, list[sp.Expr]]:
+    """Replace cos(u), sin(u) by symbols; return the relations cos² + sin² − 1 they satisfy."""
+    rels, repl = [], {}
+    for arg in sorted({f.args[0] for f in expr.atoms(sp.cos, sp.sin)}, key=sp.default_sort_key):
+        c, s = sp.Dummy("c"), sp.Dummy("s")
+        repl[sp.cos(arg)], repl[sp.sin(arg)] = c, s
+        rels.append((s, c ** 2 + s ** 2 - 1))
+    return expr.xreplace(repl), rels
 
-    Expressions that are not rational in their symbols (radicals, unexpanded functions)
-    fall back to cancelling the numerator of ``together``.
+
+def is_zero(expr: sp.Expr) -> bool:
+    """Exact zero test by polynomial arithmetic (no blind simplify).
+
+    cos u, sin u become indeterminates reduced modulo cos² u + sin² u = 1; a rational
+    expression is tested in the field of rational functions; anything else (radicals)
+    falls back to cancelling the numerator of ``together``.
     """
-    expr = sp.sympify(expr)
+    expr, rels = _trig_as_symbols(sp.sympify(expr))
     gens = sorted(expr.free_symbols, key=lambda s: s.name)
     if not gens:
         return sp.nsimplify(expr) == 0 if expr.has(sp.Float) else expr == 0
     try:
-        return sp.QQ.frac_field(*gens).from_sympy(expr) == 0
+        value = sp.QQ.frac_field(*gens).from_sympy(expr)
+        if value == 0 or not rels:
+            return value == 0
+        num = value.numer.as_expr()
     except (sp.polys.polyerrors.CoercionFailed, ValueError, TypeError):
         num, _ = sp.fraction(sp.cancel(sp.together(sp.expand(expr))))
-        return sp.expand(num) == 0
+    for s, rel in rels:
+        num = sp.rem(sp.expand(num), rel, s)
+    return sp.expand(num) == 0
 
 
 def symbolic(statement: Statement, target: Target, relation: str = "equal", factor=None) -> str:
@@ -102,12 +125,10 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
         prs = [(m.xreplace(defs), p.xreplace(defs)) for m, p in pairs(statement, target, expanded=True)]
     except ValueError:
         return ""
-    derived = target.derived if isinstance(target.derived, list) else [target.derived]
-    derived_rhs = {}
-    for d in derived:
-        if isinstance(d, sp.Eq) and not _derived_is_quantity(target):
-            for (l, r) in Statement(d).pairs():
-                derived_rhs[l] = r.xreplace(defs)
+    derived_pairs = []
+    if not _derived_is_quantity(target):
+        for d in (target.derived if isinstance(target.derived, list) else [target.derived]):
+            derived_pairs += [(l.xreplace(defs), r.xreplace(defs)) for l, r in Statement(d).pairs()]
 
     def rel(m, p):
         if relation == "equal":
@@ -117,11 +138,11 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
         c = sp.nsimplify(factor, rational=True) if factor is not None else None
         return p - c * m if c is not None else None
 
-    # 1. in the claim's own symbols, against the derived formula
-    if derived_rhs and all(m in derived_rhs for m, _ in prs):
-        exprs = [rel(derived_rhs[m], p) for m, p in prs]
-        if all(e is not None for e in exprs) and all(is_zero(e) for e in exprs):
-            return "published − derived cancels to 0 by rational-function arithmetic in the claim's symbols"
+    # 1. in the claim's own symbols: the same equation as the derived one (either orientation)
+    if relation == "equal" and len(derived_pairs) == len(prs):
+        if all(is_zero((l - r) - (dl - dr)) or is_zero((l - r) + (dl - dr))
+               for (l, r), (dl, dr) in zip(prs, derived_pairs)):
+            return "published − derived cancels to 0 by polynomial arithmetic in the claim's symbols"
     if _derived_is_quantity(target):
         exprs = [rel(m, p) for m, p in prs]
         if all(e is not None for e in exprs) and all(is_zero(e) for e in exprs):
@@ -129,7 +150,9 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
     # 2. on the forward model, in its free parameters
     if target.prove_on_model:
         exprs = [rel(target.scene.substitute(m), target.scene.substitute(p)) for m, p in prs]
-        if all(e is not None for e in exprs) and all(is_zero(e) for e in exprs):
+        if any(e is None or sp.count_ops(e) > MODEL_PROOF_OPS for e in exprs):
+            return ""
+        if all(is_zero(e) for e in exprs):
             return "with the forward model substituted, the residual cancels to 0 in the model's free parameters"
     return ""
 

@@ -1,10 +1,15 @@
-"""Evaluate SymPy trees in mpmath at a point, node by node.
+"""Evaluate SymPy trees at a point, node by node, in mpmath or in floats.
 
 A hand-written evaluator (rather than ``lambdify``) so that the repair search can
-evaluate hundreds of edited trees without compiling each one, and so that high
-precision survives (lambdify loses it, see ANCHORS.md).
+evaluate thousands of edited trees without compiling each one, and so that high
+precision survives (lambdify loses it, see ANCHORS.md).  ``FLOAT`` is for fast
+screening only; every verdict is decided in ``MP``.
 """
 from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
 
 import mpmath
 import sympy as sp
@@ -16,66 +21,89 @@ class NotReal(ArithmeticError):
     """The expression leaves the reals at this point (e.g. sqrt of a negative)."""
 
 
-_FUNCS = {
-    sp.sin: mpmath.sin, sp.cos: mpmath.cos, sp.tan: mpmath.tan,
-    sp.atan: mpmath.atan, sp.asin: mpmath.asin, sp.acos: mpmath.acos,
-    sp.exp: mpmath.exp, sp.log: mpmath.log, sp.Abs: abs,
-    sp.sinh: mpmath.sinh, sp.cosh: mpmath.cosh,
-}
+@dataclass(frozen=True)
+class Arithmetic:
+    """The number system an expression is evaluated in."""
+
+    num: Callable[[int], object]
+    fsum: Callable
+    funcs: dict
+    pi: Callable[[], object]
+    e: Callable[[], object]
 
 
-def evaluate(expr: sp.Basic, point: dict) -> mpmath.mpf:
-    """Value of ``expr`` at ``point`` (symbol -> mpf) at the current mpmath precision."""
+def _float_cbrt(v):
+    return math.copysign(abs(v) ** (1.0 / 3.0), v)
+
+
+def _mp_cbrt(v):
+    return mpmath.cbrt(v) if v >= 0 else -mpmath.cbrt(-v)
+
+
+MP = Arithmetic(mpmath.mpf, mpmath.fsum, {
+    sp.sin: mpmath.sin, sp.cos: mpmath.cos, sp.tan: mpmath.tan, sp.atan: mpmath.atan, sp.asin: mpmath.asin,
+    sp.acos: mpmath.acos, sp.exp: mpmath.exp, sp.log: mpmath.log, sp.Abs: abs, sp.sinh: mpmath.sinh,
+    sp.cosh: mpmath.cosh, sp.atan2: mpmath.atan2, sp.sign: mpmath.sign, RealCbrt: _mp_cbrt,
+}, lambda: +mpmath.pi, lambda: +mpmath.e)
+
+FLOAT = Arithmetic(float, math.fsum, {
+    sp.sin: math.sin, sp.cos: math.cos, sp.tan: math.tan, sp.atan: math.atan, sp.asin: math.asin,
+    sp.acos: math.acos, sp.exp: math.exp, sp.log: math.log, sp.Abs: abs, sp.sinh: math.sinh,
+    sp.cosh: math.cosh, sp.atan2: math.atan2, sp.sign: lambda v: math.copysign(1.0, v) if v else 0.0,
+    RealCbrt: _float_cbrt,
+}, lambda: math.pi, lambda: math.e)
+
+
+def evaluate(expr: sp.Basic, point: dict, arith: Arithmetic = MP):
+    """Value of ``expr`` at ``point`` (symbol -> number) in ``arith`` (default: mpmath at its precision)."""
     if expr.is_Symbol:
         try:
             return point[expr]
         except KeyError:
             raise KeyError(f"symbol {expr} has no value at this point") from None
-    if expr.is_Integer:
-        return mpmath.mpf(int(expr))
-    if expr.is_Rational:
-        return mpmath.mpf(int(expr.p)) / int(expr.q)
-    if expr.is_Float:
-        return mpmath.mpf(expr)
     if expr is sp.zoo or expr is sp.nan:  # e.g. a repair candidate that divides by an exact zero
         raise ZeroDivisionError("division by zero")
+    if expr.is_Integer:
+        return arith.num(int(expr))
+    if expr.is_Rational:
+        return arith.num(int(expr.p)) / arith.num(int(expr.q))
+    if expr.is_Float:
+        return arith.num(expr) if arith is MP else float(expr)
     if expr is sp.pi:
-        return +mpmath.pi
+        return arith.pi()
     if expr is sp.E:
-        return mpmath.e
+        return arith.e()
     if expr.is_Add:
-        return mpmath.fsum(evaluate(a, point) for a in expr.args)
+        return arith.fsum(evaluate(a, point, arith) for a in expr.args)
     if expr.is_Mul:
-        out = mpmath.mpf(1)
+        out = arith.num(1)
         for a in expr.args:
-            out *= evaluate(a, point)
+            out *= evaluate(a, point, arith)
         return out
     if expr.is_Pow:
-        base = evaluate(expr.base, point)
+        base = evaluate(expr.base, point, arith)
         e = expr.exp
         if e.is_Integer:
             if base == 0 and e < 0:
                 raise ZeroDivisionError("division by zero")
             return base ** int(e)
         if base < 0:
-            raise NotReal(f"{sp.sstr(expr.base)} < 0 under a fractional power")
-        if base == 0 and evaluate(e, point) < 0:
+            raise NotReal("a negative number under a fractional power")
+        ev = evaluate(e, point, arith)
+        if base == 0 and ev < 0:
             raise ZeroDivisionError("division by zero")
-        return base ** evaluate(e, point)
-    if isinstance(expr, RealCbrt):
-        v = evaluate(expr.args[0], point)
-        return mpmath.cbrt(v) if v >= 0 else -mpmath.cbrt(-v)
-    if isinstance(expr, sp.atan2):
-        return mpmath.atan2(evaluate(expr.args[0], point), evaluate(expr.args[1], point))
-    if isinstance(expr, sp.sign):
-        return mpmath.sign(evaluate(expr.args[0], point))
-    f = _FUNCS.get(expr.func)
+        return base ** ev
+    f = arith.funcs.get(expr.func)
     if f is not None:
-        return f(*(evaluate(a, point) for a in expr.args))
+        try:
+            return f(*(evaluate(a, point, arith) for a in expr.args))
+        except (ValueError, OverflowError) as exc:  # math domain errors in FLOAT
+            raise NotReal(str(exc)) from None
     raise TypeError(f"cannot evaluate {expr.func.__name__} numerically")
 
 
 def close(a, b, digits: int) -> bool:
     """Whether a and b agree to ``digits`` significant digits (absolute near zero)."""
-    scale = max(abs(a), abs(b), mpmath.mpf(1))
-    return abs(a - b) <= scale * mpmath.mpf(10) ** (-digits)
+    scale = max(abs(a), abs(b), 1)
+    tol = 10.0 ** (-digits) if isinstance(a, float) and isinstance(b, float) else mpmath.mpf(10) ** (-digits)
+    return abs(a - b) <= scale * tol

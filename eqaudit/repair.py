@@ -10,10 +10,8 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from functools import lru_cache
 from typing import Callable, Iterator
 
-import mpmath
 import sympy as sp
 
 from .formula import alias
@@ -24,8 +22,16 @@ Path = tuple[int, ...]
 
 @dataclass(frozen=True)
 class Edit:
-    description: str
+    """One candidate: the edited statement and what was edited (rendered only when asked)."""
+
+    template: str          # e.g. "replace {} by {}"; each {} is one of ``objects`` in LaTeX
+    objects: tuple
+    where: str
     statement: Statement
+
+    @property
+    def description(self) -> str:
+        return self.template.format(*(f"${sp.latex(o)}$" for o in self.objects)) + self.where
 
 
 def family(sym: sp.Symbol) -> str:
@@ -56,45 +62,38 @@ def _replace(expr: sp.Basic, path: Path, new: sp.Basic) -> sp.Basic:
     return expr.func(*args)
 
 
-@lru_cache(maxsize=4096)
-def _tex(e: sp.Basic) -> str:
-    return f"${sp.latex(e)}$"
-
-
-def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol]) -> Iterator[tuple[str, sp.Basic]]:
-    """(description, replacement) for one node."""
+def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol]) -> Iterator[tuple[str, tuple, sp.Basic]]:
+    """(template, objects, replacement) for every single edit of one node."""
     if node.is_Symbol:
         for t in pool:
             if t != node and family(t) == family(node):
-                yield f"replace {_tex(node)} by {_tex(t)}", t
+                yield "replace {} by {}", (node, t), t
         if not (parent is not None and parent.is_Pow):
-            yield f"square {_tex(node)}", node ** 2
+            yield "square {}", (node,), node ** 2
     if node.is_Pow and node.exp.is_Integer:
         for d in (1, -1):
             e = node.exp + d
             if e != 0:
-                yield f"change the exponent of {_tex(node.base)} from {node.exp} to {e}", node.base ** e
+                yield f"change the exponent of {{}} from {node.exp} to {e}", (node.base,), node.base ** e
     if node.is_Add:
         for i, a in enumerate(node.args):
             rest = node.args[:i] + node.args[i + 1:]
-            yield f"flip the sign of the term {_tex(a)}", sp.Add(*rest, -a)
-            yield f"drop the term {_tex(a)}", sp.Add(*rest)
+            yield "flip the sign of the term {}", (a,), sp.Add(*rest, -a)
+            yield "drop the term {}", (a,), sp.Add(*rest)
         for s in pool:
-            yield f"add the term {_tex(s)}", node + s
-            yield f"add the term {_tex(-s)}", node - s
+            yield "add the term {}", (s,), node + s
+            yield "add the term {}", (-s,), node - s
     if node.is_Mul:
         for i, a in enumerate(node.args):
-            if a == -1:
-                continue
-            rest = node.args[:i] + node.args[i + 1:]
-            yield f"drop the factor {_tex(a)} from {_tex(node)}", sp.Mul(*rest)
+            if a != -1:
+                yield "drop the factor {} from {}", (a, node), sp.Mul(*(node.args[:i] + node.args[i + 1:]))
     if not node.is_Number and not isinstance(node, sp.MatrixBase):
         if parent is None or parent.is_Add or parent.is_Pow or parent.is_Function or isinstance(parent, sp.Eq):
             for s in list(pool) + [sp.Integer(2)]:
-                yield f"multiply {_tex(node)} by {_tex(s)}", node * s
-                yield f"divide {_tex(node)} by {_tex(s)}", node / s
+                yield "multiply {} by {}", (node, s), node * s
+                yield "divide {} by {}", (node, s), node / s
             if parent is None or isinstance(parent, sp.Eq):
-                yield f"flip the sign of {_tex(node)}", -node
+                yield "flip the sign of {}", (node,), -node
 
 
 def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
@@ -107,7 +106,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
             for path, node in _nodes(expr):
                 parent = parents.get(path[:-1]) if path else eq
                 parents[path] = node
-                for desc, new in _node_edits(node, parent, pool):
+                for template, objects, new in _node_edits(node, parent, pool):
                     try:
                         edited = _replace(expr, path, new)
                     except (TypeError, ValueError):
@@ -118,16 +117,16 @@ def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
                     if key in seen:
                         continue
                     seen.add(key)
-                    where = "" if k == 0 else f" (in the definition of {_tex(eq.lhs)})"
-                    yield Edit(desc + where, st)
+                    where = "" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)"
+                    yield Edit(template, objects, where, st)
 
 
 def search(statement: Statement, pool: list[sp.Symbol], agrees: Callable[[Statement, int], bool],
            limit: int = 20000) -> tuple[list[Edit], int]:
     """Edits whose statement agrees with the derivation.
 
-    ``agrees(statement, n)`` checks a candidate at ``n`` points: called with a small ``n``
-    at low precision to screen, then with ``n = 0`` meaning "all points, full precision".
+    ``agrees(statement, n)`` checks a candidate: with ``n > 0`` a cheap screen at ``n``
+    points, with ``n = 0`` the decisive check at every point at full precision.
     Returns the confirmed edits and the number of candidates tried.
     """
     found, tried = [], 0
@@ -135,9 +134,8 @@ def search(statement: Statement, pool: list[sp.Symbol], agrees: Callable[[Statem
         tried += 1
         if tried > limit:
             break
-        with mpmath.workdps(30):
-            if not agrees(edit.statement, 3):
-                continue
+        if not agrees(edit.statement, 3):
+            continue
         if agrees(edit.statement, 0):
             found.append(edit)
     return found, tried

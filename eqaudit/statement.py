@@ -2,11 +2,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property, lru_cache
 
 import mpmath
 import sympy as sp
 
-from .numeric import evaluate
+from .numeric import MP, Arithmetic, evaluate
 
 
 def _sides(eq: sp.Eq) -> list[tuple[sp.Expr, sp.Expr]]:
@@ -17,6 +18,12 @@ def _sides(eq: sp.Eq) -> list[tuple[sp.Expr, sp.Expr]]:
             raise ValueError(f"the two sides have shapes {lhs.shape} and {rhs.shape}")
         return list(zip(lhs, rhs))
     return [(lhs, rhs)]
+
+
+@lru_cache(maxsize=8192)
+def _free(expr: sp.Basic) -> frozenset:
+    """Free symbols, memoised: the repair search asks for the same definitions many times."""
+    return frozenset(expr.free_symbols)
 
 
 @dataclass(frozen=True)
@@ -35,18 +42,24 @@ class Statement:
         return _sides(self.main)
 
     def ordered_definitions(self) -> list[sp.Eq]:
-        """Definitions in an order where each uses only those before it."""
+        """Definitions in an order where each uses only those before it (raises on a cycle)."""
+        if isinstance(self._order, ValueError):
+            raise self._order
+        return self._order
+
+    @cached_property
+    def _order(self) -> list[sp.Eq] | ValueError:
         pending, done, names = list(self.definitions), [], set()
         defined = {d.lhs for d in self.definitions}
         while pending:
             for d in pending:
-                if not ((d.rhs.free_symbols & defined) - names):
+                if not ((_free(d.rhs) & defined) - names):
                     done.append(d)
                     names.add(d.lhs)
                     pending.remove(d)
                     break
             else:
-                raise ValueError("the definitions refer to each other in a cycle")
+                return ValueError("the definitions refer to each other in a cycle")
         return done
 
     def expanded(self) -> list[tuple[sp.Expr, sp.Expr]]:
@@ -56,17 +69,28 @@ class Statement:
             subs[d.lhs] = d.rhs.xreplace(subs)
         return [(l.xreplace(subs), r.xreplace(subs)) for l, r in self.pairs()]
 
-    def with_definitions(self, point: dict) -> dict:
-        """``point`` extended by the values of the definitions, evaluated in order."""
-        pt = dict(point)
+    def with_definitions(self, point: dict, arith: Arithmetic = MP, cache: dict | None = None) -> dict:
+        """``point`` extended by the values of the definitions, evaluated in order.
+
+        With ``cache``, a definition's value is kept per point and per identity of the
+        definition objects it depends on, so statements one edit apart reuse the rest.
+        """
+        pt, sig = dict(point), {}
         for d in self.ordered_definitions():
-            pt[d.lhs] = evaluate(d.rhs, pt)
+            sig[d.lhs] = (id(d),) + tuple(sig[s] for s in sorted(_free(d.rhs) & sig.keys(), key=str))
+            key = (id(point), sig[d.lhs])
+            if cache is not None and key in cache:
+                pt[d.lhs] = cache[key]
+                continue
+            pt[d.lhs] = evaluate(d.rhs, pt, arith)
+            if cache is not None:
+                cache[key] = pt[d.lhs]
         return pt
 
-    def values(self, point: dict) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
+    def values(self, point: dict, arith: Arithmetic = MP) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
         """(left, right) values at ``point``."""
-        pt = self.with_definitions(point)
-        return [(evaluate(l, pt), evaluate(r, pt)) for l, r in self.pairs()]
+        pt = self.with_definitions(point, arith)
+        return [(evaluate(l, pt, arith), evaluate(r, pt, arith)) for l, r in self.pairs()]
 
     def replace(self, index: int, eq: sp.Eq) -> "Statement":
         """A copy with equation ``index`` (0 = main) replaced."""

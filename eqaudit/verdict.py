@@ -14,7 +14,7 @@ import sympy as sp
 from . import compare, repair
 from .claim import Claim, PolynomialTarget, PropertyTarget, Target
 from .formula import FormulaError, parse, parse_latex_statement
-from .numeric import close
+from .numeric import FLOAT, close
 from .result import Result
 from .statement import Statement
 
@@ -132,24 +132,31 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
 
 
 def find_repairs(statement: Statement, target: Target, points: list[dict]):
-    pool = sorted(statement.main.free_symbols | set().union(*(d.free_symbols for d in statement.definitions)),
-                  key=lambda s: s.name)
+    """Single edits of ``statement`` that make it agree with ``target`` (see :mod:`eqaudit.repair`).
+
+    Candidates are screened in floating point at three points (9 digits), then confirmed
+    at every point at full precision.
+    """
+    pool = statement.main.free_symbols | set().union(*(d.free_symbols for d in statement.definitions))
+    families = {repair.family(p) for p in pool}
     derived = target.derived if isinstance(target.derived, list) else [target.derived]
     used = set().union(*(d.free_symbols for d in derived)) & set(target.namespace.symbols)  # e.g. a factor the parser cancelled
-    pool_all = sorted(set(pool) | used | {s for s in target.namespace.symbols
-                                          if repair.family(s) in {repair.family(p) for p in pool}}, key=lambda s: s.name)
-    screen = points[:3]
+    pool = sorted(pool | used | {s for s in target.namespace.symbols if repair.family(s) in families},
+                  key=lambda s: s.name)
+    screen = [{k: float(v) for k, v in p.items()} for p in points[:3]]
+    cache_float, cache_mp = {}, {}
 
     def agrees(st: Statement, n: int) -> bool:
-        pts = screen[:n] if n else points
-        digits = 20 if n else compare.DIGITS
-        c = compare.numeric(st, target, pts, digits)
+        if n:
+            c = compare.numeric(st, target, screen[:n], 9, FLOAT, cache_float)
+        else:
+            c = compare.numeric(st, target, points, compare.DIGITS, cache=cache_mp)
         if c.relation == "equal":
             return True
         return target.relation == "proportional" and c.relation in ("sign", "scale")
 
     with mpmath.workdps(compare.DPS):
-        return repair.search(statement, pool_all, agrees)
+        return repair.search(statement, pool, agrees)
 
 
 def _judge_property(claim: Claim, target: PropertyTarget) -> Result:

@@ -1,1 +1,113 @@
-CLAIMS = []
+"""Appendix A of the turntable paper: the proof of Theorem 2.1, steps (20)-(34).
+
+The two-column layout of the PDF interleaved several displays in the plain text
+(e.g. (21) with (26), (24)-(25) with (33)); each claim says what was reconstructed.
+Derivations: :mod:`eqaudit.derivations.lzk.section2`.
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from eqaudit import Target
+from eqaudit.derivations.lzk import section2 as d
+
+from .common import claim
+from .section2 import RT, RTH, T, TC
+
+SECTION = "A Proof of Theorem 2.1"
+EP, EE = "Matrix([e1', e2', 1])", "Matrix([e1, e2, 1])"
+AZB = "Matrix([a1*Zk + b1, a2*Zk + b2, a3*Zk + b3])"
+ROW1 = "cos(theta)*(a1*Zk + b1) + sin(theta)*(a3*Zk + b3)"
+ROW3 = "-sin(theta)*(a1*Zk + b1) + cos(theta)*(a3*Zk + b3)"
+B_EQUALS_B = {d.b1p: d.b1, d.b2p: d.b2, d.b3p: d.b3}  # proven as lzk.def.b'
+INTERLEAVED = "The plain text interleaves this display with others from the second column; reconstructed from the derivation around it."
+
+
+def _model(derived, **kw):
+    return lambda: Target(derived=derived(), scene=d.SCENE, **kw)
+
+
+def _rotated():
+    """R_θ (a Z_k + b): the right-hand side of (20) in the abbreviations."""
+    return d.turntable_rotation() * (d.a * d.Zk + d.b)
+
+
+def _second():
+    """a' Z'_k + b': the left-hand side of (20) in the abbreviations."""
+    return d.ap * d.Zkp + d.bp
+
+
+def _sq(v):
+    return sp.expand(v[0] ** 2 + v[2] ** 2)
+
+
+CLAIMS = [
+    claim("eq20", "(20)", SECTION, r"R^T \cdot (Z'_k \cdot E' - T) - T_c = R_\theta \cdot (R^T \cdot (Z_k \cdot E - T) - T_c)(20)",
+          f"{RT}*(Zk'*{EP} - {T}) - {TC} = {RTH}*({RT}*(Zk*{EE} - {T}) - {TC})",
+          _model(lambda: sp.Eq(d.world_point(d.Zkp, d.Ep) - d.Tc, d.turntable_rotation() * (d.world_point(d.Zk, d.E) - d.Tc))),
+          try_latex_parser=False),
+    claim("eq21", "(21)", SECTION,
+          r"= \left| \begin{array}{c} a_1' Z_k' + b_1' \\ a_2' Z_k' + b_2' \\ a_1' Z_1' + b_1' \end{array} \right|.",
+          f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a3'*Zk' + b3'])",
+          _model(lambda: sp.Eq(d.world_point(d.Zkp, d.Ep) - d.Tc, _second())),
+          transcription="The third row prints as a_1' Z_1' + b_1'; the definitions of a', b' and the later use in (26) "
+                        "show it is a_3' Z_k' + b_3'. " + INTERLEAVED, try_latex_parser=False),
+    claim("eq22", "(22)", SECTION, r"= R_{\theta} \begin{vmatrix} a_1 Z_k + b_1 \\ a_2 Z_k + b_2 \\ a_3 Z_k + b_3 \end{vmatrix}.(22)",
+          f"{RTH}*({RT}*(Zk*{EE} - {T})) - {RTH}*{TC} = {RTH}*{AZB}",
+          _model(lambda: sp.Eq(d.turntable_rotation() * (d.world_point(d.Zk, d.E) - d.Tc), _rotated())),
+          transcription="The first line of (22) prints X_{u_1}/f, Y_{u_1}/f (capitals) for x_{u_1}/f, y_{u_1}/f = e_1, e_2.",
+          try_latex_parser=False),
+    claim("eq23", "(23)", SECTION,
+          r"\begin{bmatrix} \cos \theta & 0 & \sin \theta \\ 0 & 1 & 0 \\ -\sin \theta & 0 & \cos \theta \end{bmatrix} \begin{bmatrix} a_1 Z_k + b_1 \\ a_2 Z_k + b_2 \\ a_3 Z_k + b_3 \end{bmatrix} = \begin{bmatrix} \cos\theta \cdot (a_{1}Z_{k} + b_{1}) + \sin\theta \cdot (a_{3}Z_{k} + b_{3}) \\ a_{2}Z_{k} + b_{2} \\ (-\sin\theta) \cdot (a_{1}Z_{k} + b_{1}) + \cos\theta \cdot (a_{3}Z_{k} + b_{3}) \end{bmatrix}",
+          f"{RTH}*{AZB} = Matrix([{ROW1}, a2*Zk + b2, {ROW3}])", _model(lambda: sp.Eq(_rotated(), sp.expand(_rotated()))),
+          try_latex_parser=False),
+    claim("eq24", "(24)", SECTION, r"\cos\theta \cdot (a_1 Z_k + b_1) + \sin\theta \cdot (a_3 Z_k + b_3) = a'_1 Z'_k + b'_1,",
+          f"{ROW1} = a1'*Zk' + b1'", _model(lambda: sp.Eq(_rotated()[0], _second()[0])),
+          transcription="The label (24) is printed detached from its display; " + INTERLEAVED, try_latex_parser=False),
+    claim("eq25", "(25)", SECTION, r"a_2Z_k + b_2 = a'_2Z'_k + b'_2, \text{ and}", "a2*Zk + b2 = a2'*Zk' + b2'",
+          _model(lambda: sp.Eq(_rotated()[1], _second()[1])), transcription=INTERLEAVED, try_latex_parser=False),
+    claim("eq26", "(26)", SECTION, r"(-\sin\theta) \cdot (a_1 Z_k + b_1) + \cos\theta \cdot (a_3 Z_k + b_3) = a'_3 Z'_k + b'_3.",
+          f"{ROW3} = a3'*Zk' + b3'", _model(lambda: sp.Eq(_rotated()[2], _second()[2])), try_latex_parser=False),
+    claim("eq27", "(27)", SECTION, r"a_2 Z_k = a_2' Z_k'. (27)", "a2*Zk = a2'*Zk'", _model(d.height_equation),
+          notes="From (25) with b_2 = b_2'.", try_latex_parser=False),
+    claim("eq28", "(28)", SECTION, r"a_1'Z_k' + b_1' = \cos\theta \cdot (a_1Z_k + b_1) + \sin\theta \cdot (a_3Z_k + b_3).",
+          f"a1'*Zk' + b1' = {ROW1}", _model(lambda: sp.Eq(_second()[0], _rotated()[0])),
+          notes="The text says 'From equation (10)': (10) is a Section 3 equation; the step follows from (24).",
+          try_latex_parser=False),
+    claim("eq29", "(29)", SECTION, r"a_3'Z_k' + b_3' = (-\sin\theta) \cdot (a_1Z_k + b_1) + \cos\theta \cdot (a_3Z_k + b_3).",
+          f"a3'*Zk' + b3' = {ROW3}", _model(lambda: sp.Eq(_second()[2], _rotated()[2])),
+          notes="The text says 'From equation (24)'; the step follows from (26).", try_latex_parser=False),
+    claim("eq30", "(30)", SECTION,
+          r"(a_1'Z_k' + b_1')^2 + (a_3'Z_k' + b_3')^2 = [\cos\theta \cdot (a_1Z_k + b_1) + \sin\theta \cdot (a_3Z_k + b_3)]^2 + [(-\sin\theta) \cdot (a_1Z_k + b_1) + \cos\theta \cdot (a_3Z_k + b_3)]^2",
+          f"(a1'*Zk' + b1')^2 + (a3'*Zk' + b3')^2 = ({ROW1})^2 + ({ROW3})^2",
+          _model(lambda: sp.Eq(_second()[0] ** 2 + _second()[2] ** 2, _rotated()[0] ** 2 + _rotated()[2] ** 2)),
+          try_latex_parser=False),
+    claim("eq31", "(31)", SECTION,
+          r"(a_1^{\prime 2} + a_3^{\prime 2})Z_k^{\prime 2} + 2(a_1^{\prime}b_1^{\prime} + a_3^{\prime}b_3^{\prime})Z_k^{\prime} + (b_1^2 + b_3^2)",
+          "(a1'*Zk' + b1')^2 + (a3'*Zk' + b3')^2 = (a1'^2 + a3'^2)*Zk'^2 + 2*(a1'*b1' + a3'*b3')*Zk' + (b1^2 + b3^2)",
+          _model(lambda: sp.Eq(_second()[0] ** 2 + _second()[2] ** 2, _sq(_second())), definitions=B_EQUALS_B),
+          transcription="(31) prints only the expanded left-hand side; the statement is that it equals the left-hand side of (30).",
+          try_latex_parser=False),
+    claim("eq32", "(32)", SECTION,
+          r"= (a_1 Z_k + b_1)^2 (\cos^2 \theta + \sin^2 \theta) + (a_3 Z_k + b_3)^2 (\sin^2 \theta + \cos^2 \theta) + 2\cos \theta \cdot (a_1 Z_k + b_1) \cdot \sin \theta \cdot (a_3 Z_k + b_3) - 2\cos \theta \cdot (a_1 Z_k + b_1) \cdot \sin \theta \cdot (a_3 Z_k + b_3) = (a_1^2 + a_3^2) Z_k^2 + 2(a_1 b_1 + a_3 b_3) Z_k + (b_1^2 + b_3^2)",
+          f"({ROW1})^2 + ({ROW3})^2 = (a1^2 + a3^2)*Zk^2 + 2*(a1*b1 + a3*b3)*Zk + (b1^2 + b3^2)",
+          _model(lambda: sp.Eq(_rotated()[0] ** 2 + _rotated()[2] ** 2, _sq(d.a * d.Zk + d.b))),
+          notes="The middle expression of (32) is checked implicitly: it is an algebraic rearrangement of both ends.",
+          try_latex_parser=False),
+    claim("eq33", "(33)", SECTION,
+          r"(a_1'^2 + a_3'^2)Z_k'^2 + 2(a_1'b_1' + a_3'b_3')Z_k' = (a_1^2 + a_3^2)Z_k^2 + 2(a_1b_1 + a_3b_3)Z_k.",
+          "(a1'^2 + a3'^2)*Zk'^2 + 2*(a1'*b1' + a3'*b3')*Zk' = (a1^2 + a3^2)*Zk^2 + 2*(a1*b1 + a3*b3)*Zk",
+          _model(d.distance_equation, definitions=B_EQUALS_B), transcription="The label (25) and the display (33) share a line in the plain text.",
+          try_latex_parser=False),
+    claim("eq34", "(34)", SECTION, r"Z'_{k} = \frac{a_{2}}{a'_{2}} Z_{k} = k' Z_{k}, \text{ where } k' = \frac{a_{2}}{a'_{2}}.",
+          "Zk' = a2/a2'*Zk", _model(lambda: sp.Eq(d.Zkp, sp.solve(d.height_equation(), d.Zkp)[0])),
+          notes="Uses the hypothesis a'_2 != 0 (called 'the second condition in the theorem').", try_latex_parser=False),
+    claim("quadratic", "Appendix A, quadratic in Z_k", SECTION,
+          r"[(a_1^2 + a_3^2) - k'^2(a_1'^2 + a_3'^2)]Z_k^2 + 2[(a_1b_1 + a_3b_3) - k'(a'_1b_1 + a'_3b_3)]Z_k = 0.",
+          "((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))*Zk^2 + 2*((a1*b1 + a3*b3) - k'*(a1'*b1 + a3'*b3))*Zk = 0",
+          _model(lambda: sp.Eq(d.depth_quadratic(), 0)), try_latex_parser=False),
+    claim("zk.form1", "Appendix A, Z_k (first form)", SECTION,
+          r"Z_k = \frac{-2[(a_1b_1 + a_3b_3) - k'(a'_1b_1 + a'_3b_3)]}{(a_1^2 + a_3^2) - k'^2(a'_1^2 + a'_3^2)}.",
+          "Zk = -2*((a1*b1 + a3*b3) - k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))",
+          _model(lambda: sp.Eq(d.Zk, d.depth()[0])), try_latex_parser=False),
+]
