@@ -41,6 +41,27 @@ def factor_report(target: PolynomialTarget) -> tuple[list[str], sp.Expr | None]:
     return lines, physical
 
 
+def printed_coefficients(expr: sp.Expr, x: sp.Symbol) -> dict[int, sp.Expr] | None:
+    """The coefficients as printed (unexpanded), when ``expr`` is written as Σ c_k x^k.
+
+    The repair search needs the printed form: expanding merges terms and hides a
+    single-character typo (e.g. 2 a₃b₂c₂ + a₃b₂c₂ = 3 a₃b₂c₂).
+    """
+    out: dict[int, sp.Expr] = {}
+    for term in sp.Add.make_args(expr):
+        coeff, xpart = term.as_independent(x, as_Add=False)
+        if xpart == 1:
+            k = 0
+        elif xpart == x:
+            k = 1
+        elif xpart.is_Pow and xpart.base == x and xpart.exp.is_Integer and xpart.exp > 0:
+            k = int(xpart.exp)
+        else:
+            return None
+        out[k] = out.get(k, 0) + coeff
+    return out
+
+
 def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None = None) -> Result:
     x = target.var
     ns = target.namespace
@@ -87,8 +108,11 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
         lam = sp.Integer(1)
     points = target.scene.points(compare.POINTS, compare.DPS)
     repairs, cex, bad = [], None, []
+    printed = printed_coefficients(lhs - rhs, x) or {}
     for k, (a, b) in enumerate(zip(pc, dc)):
         power = deg_p - k
+        if power in printed and compare.is_zero(printed[power] - a):
+            a = printed[power]
         ref = sp.expand(lam * b)
         if compare.is_zero(a - ref):
             continue

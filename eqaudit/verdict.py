@@ -68,14 +68,19 @@ def _derived_latex(target: Target) -> str:
 
 
 def _counterexample(target: Target, comp: compare.Comparison, points: list[dict]) -> dict:
-    i = comp.first_bad
-    p = points[i]
-    v = comp.values[i]
-    params = {s.name: fmt(p[s], 20) for s in target.scene.params}
-    if isinstance(v, str):
-        return {"point": params, "note": v}
-    worst = max(v, key=lambda mp: abs(mp[0] - mp[1]))
-    return {"point": params, "model": fmt(worst[0]), "published": fmt(worst[1])}
+    """The first point where both sides are defined and differ (else the first undefined one)."""
+    undefined = [i for i, v in enumerate(comp.values) if isinstance(v, str)]
+    differ = [i for i, v in enumerate(comp.values) if not isinstance(v, str)
+              and not all(close(m, p, compare.DIGITS) for m, p in v)]
+    i = differ[0] if differ else undefined[0]
+    p, v = points[i], comp.values[i]
+    out = {"point": {s.name: fmt(p[s], 20) for s in target.scene.params}}
+    if undefined:
+        out["note"] = f"the published formula is not defined at {len(undefined)} of {len(points)} points ({comp.values[undefined[0]]})"
+    if not isinstance(v, str):
+        worst = max(v, key=lambda mp: abs(mp[0] - mp[1]))
+        out.update(model=fmt(worst[0]), published=fmt(worst[1]))
+    return out
 
 
 def judge(claim: Claim, formula: str | None = None) -> Result:

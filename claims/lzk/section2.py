@@ -5,12 +5,14 @@ Derivations: :mod:`eqaudit.derivations.lzk.sensor`, :mod:`eqaudit.derivations.lz
 """
 from __future__ import annotations
 
+import mpmath
 import sympy as sp
 
 from eqaudit import Convention, Evidence, PropertyTarget, Target
 from eqaudit.derivations.lzk import section2 as d
 from eqaudit.derivations.lzk import sensor as s
 from eqaudit.derivations.models.camera import pixel, radial_factor
+from eqaudit.numeric import evaluate
 
 from .common import claim
 
@@ -62,6 +64,22 @@ def _zprime_unused() -> Evidence:
         details="The proof never divides by Z'_k, so this hypothesis is not used; Z'_k = (a_2/a'_2) Z_k, so given the "
                 f"other hypotheses it only excludes a_2 = 0 (numerator factors: {', '.join(factors)}), which a point in "
                 "front of the camera in both views never meets.")
+
+
+def _angle_from_one_correspondence() -> Evidence:
+    """θ from one correspondence: Theorem 2.1's depths, (3)-(4) for P and P', then the angle between them."""
+    z, zp = d.depth()
+    P, P2 = d.world_point(z, d.E), d.world_point(zp, d.Ep)
+    theta = d.rotation_angle().xreplace(dict(zip((d.Xw, d.Yw, d.Zw, d.Xwp, d.Ywp, d.Zwp), [*P, *P2])))
+    points = d.SCENE.points(24, 50)
+    with mpmath.workdps(50):
+        errors = [abs(evaluate(theta, p) - p[d.theta]) for p in points]
+    worst = max(errors)
+    return Evidence(holds=worst < mpmath.mpf(10) ** -35, proved=False,
+                    derived=r"$\theta = \operatorname{atan2}(u_z v_x - u_x v_z,\ u_x v_x + u_z v_z)$, u, v the horizontal offsets of P, P' from the axis",
+                    details=f"θ recovered from e, e', R, T, X_c, Z_c alone (Theorem 2.1, then (3), (4) and the angle between "
+                            f"the offsets of P and P' from the axis) at {len(points)} admissible points: largest error "
+                            f"{mpmath.nstr(worst, 3)} at 50 digits. The paper states the claim but prints no formula for θ.")
 
 
 CLAIMS = [
@@ -139,6 +157,9 @@ CLAIMS += [
           f"{RT}*(Zk'*{E2} - {T}) = {TC} + {RTH}*({RT}*(Zk*{E1} - {T}) - {TC})",
           _model(lambda: sp.Eq(d.world_point(d.Zkp, d.Ep), d.Tc + d.turntable_rotation() * (d.world_point(d.Zk, d.E) - d.Tc))),
           try_latex_parser=False),
+    claim("angle", "Section 2, θ from one correspondence", SECTION,
+          r"\text{it is known that in general the rotation angle } \theta \text{ can be determined from one pair of corresponding projections of the same surface point [5]. [...] We will prove that the rotation angle is unnecessary to be known.}",
+          None, lambda: PropertyTarget(check=_angle_from_one_correspondence)),
     claim("theorem2.1", "Theorem 2.1", SECTION,
           r"Z_k = \frac{2[-(a_1b_1 + a_3b_3) + k'(a'_1b_1 + a'_3b_3)]}{(a_1^2 + a_3^2) - k'^2(a'_1^2 + a'_3^2)}",
           "Zk = 2*(-(a1*b1 + a3*b3) + k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))",
