@@ -197,12 +197,19 @@ def planar_points_cases(n: int, seed: str = "verify", npts: int = 4) -> Cases:
 
 @lru_cache(maxsize=None)
 def _motion_model():
-    """A (Part II (7)) as an mpmath function of a quaternion, t and n, from part2.A_matrix."""
+    """(A of a quaternion, t and n; R of a quaternion) as mpmath functions: A = H / H_33 with
+    H = R + t n^T from :func:`model.homography` (Part II (9), (10))."""
     from eqaudit.derivations.models.rigid import quaternion_rotation
-    from eqaudit.derivations.planar import part2 as d
+    from eqaudit.derivations.planar import model
     q, t, n = sp.symbols("q0:4", real=True), sp.symbols("t0:3", real=True), sp.symbols("n0:3", real=True)
-    A = d.A_matrix(quaternion_rotation(*q), sp.Matrix(t), sp.Matrix(n))
-    return _mp((*q, *t, *n), tuple(A)), _mp(tuple(q), tuple(quaternion_rotation(*q)))
+    r = sp.symbols("r0:9", real=True)
+    H = _mp((*r, *t, *n), tuple(model.homography(sp.Matrix(3, 3, r), sp.Matrix(t), sp.Matrix(n))))
+    R = _mp(tuple(q), tuple(quaternion_rotation(*q)))
+
+    def A_of(*args):
+        h = H(*R(*args[:4]), *args[4:])
+        return [v / h[8] for v in h]
+    return A_of, R
 
 
 def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) -> list[dict]:
@@ -249,7 +256,47 @@ def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) 
     return out
 
 
+def planar_three_views_cases(n: int, seed: str = "verify", npts: int = 4) -> Cases:
+    """Part III, Section IV: a plane at distance 1 at t2 (unit normal, n_3 >= 0.6) seen in three
+    views related by random rigid motions t2 -> t1 and t2 -> t3 (|t| <= 0.5), with ``npts``
+    points in front of the camera in all views.  A21 and A23 from the model
+    (:func:`part2.A_matrix`), A12 = A21^-1 at 50 digits; all normalised to A_33 = 1."""
+    A_of, R_of = _motion_model()
+    rng = random.Random(f"three/{seed}")
+    rows, truth = [], []
+    with mpmath.workdps(DPS):
+        while len(rows) < n:
+            q21, q23 = ([mpmath.mpf(rng.uniform(-1, 1)) for _ in range(4)] for _ in range(2))
+            if R_of(*q21)[8] < 0.3 or R_of(*q23)[8] < 0.3:
+                continue
+            nv = [mpmath.mpf(rng.uniform(-0.5, 0.5)), mpmath.mpf(rng.uniform(-0.5, 0.5)), mpmath.mpf(1)]
+            nn = mpmath.sqrt(sum(v * v for v in nv))
+            nv = [v / nn for v in nv]
+            t21, t23 = ([mpmath.mpf(rng.uniform(-0.5, 0.5)) for _ in range(3)] for _ in range(2))
+            a21, a23 = A_of(*q21, *t21, *nv), A_of(*q23, *t23, *nv)
+            M21 = mpmath.matrix([a21[0:3], a21[3:6], a21[6:9]])
+            A12 = M21 ** -1
+            A12 = A12 / A12[2, 2]
+            pts = []
+            r21, r23 = R_of(*q21), R_of(*q23)
+            for _ in range(200):
+                X, Y = mpmath.mpf(rng.uniform(-0.5, 0.5)), mpmath.mpf(rng.uniform(-0.5, 0.5))
+                z2 = 1 / (nv[0] * X + nv[1] * Y + nv[2])
+                z1 = z2 * (r21[6] * X + r21[7] * Y + r21[8]) + t21[2]   # depth of R21 x2 + t21 (n . x2 = 1)
+                z3 = z2 * (r23[6] * X + r23[7] * Y + r23[8]) + t23[2]
+                if z2 > 0 and z1 > 0.05 and z3 > 0.05:
+                    pts += [X, Y]
+                if len(pts) == 2 * npts:
+                    break
+            if len(pts) < 2 * npts:
+                continue
+            rows.append([A12[i, j] for i in range(3) for j in range(3)] + list(a23) + [mpmath.mpf("1e-9")] + pts)
+            truth.append(list(R_of(*q21)) + t21 + list(R_of(*q23)) + t23 + nv)
+    return Cases(_mp_array(rows), _mp_array(truth), (npts,))
+
+
 CASES: dict[str, Callable[[int, str], Cases]] = {
+    "planar_three_views": planar_three_views_cases,
     "planar_pure4": planar_points_cases,
     "planar_pure_lsq": lambda n, seed="verify": planar_points_cases(n, seed, 8),
     "planar_small_motion": planar_small_motion_cases,

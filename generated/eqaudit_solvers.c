@@ -705,22 +705,15 @@ static int eq_planar_keep(int npts, const double *pts, double *o)
     return 1;
 }
 
-int eq_planar_motion(int npts, const double *in, double *out)
+/* eq_planar_motion with A, tol and the points passed separately (inputs already checked). */
+static int eq_planar_motion_core(const double *A, double tol, int npts, const double *pts, double *out)
 {
     double Ak[9], Um[9], lam[3], Vm[9], sol[32], sgnA = 1.0;
-    const double *pts = in + 10;
-    const double tol = in[9];
     int rc, nsol, i, kept = 0;
-    if (npts < 0)
-        return EQ_ERR_ARGUMENT;
-    if (!eq_finite(in, 10 + 2 * (size_t)npts))
-        return EQ_ERR_NONFINITE;
-    if (!(tol >= 0.0))
-        return EQ_ERR_ARGUMENT;
-    if (npts > 0 && in[6] * pts[0] + in[7] * pts[1] + in[8] < 0.0)
+    if (npts > 0 && A[6] * pts[0] + A[7] * pts[1] + A[8] < 0.0)
         sgnA = -1.0; /* the pure parameters fix A up to sign: choose k A with (k A m)_3 > 0 (depth at t2) */
     for (i = 0; i < 9; ++i)
-        Ak[i] = sgnA * in[i];
+        Ak[i] = sgnA * A[i];
     rc = eq_svd3(Ak, Um, lam, Vm);
     if (rc)
         return rc;
@@ -909,11 +902,106 @@ int eq_planar_motion(int npts, const double *in, double *out)
     return kept ? kept : EQ_ERR_NO_SOLUTION;
 }
 
+int eq_planar_motion(int npts, const double *in, double *out)
+{
+    if (npts < 0)
+        return EQ_ERR_ARGUMENT;
+    if (!eq_finite(in, 10 + 2 * (size_t)npts))
+        return EQ_ERR_NONFINITE;
+    if (!(in[9] >= 0.0))
+        return EQ_ERR_ARGUMENT;
+    return eq_planar_motion_core(in, in[9], npts, in + 10, out);
+}
+
 void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, int *status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
         status[i] = eq_planar_motion(npts, in + (size_t)(10 + 2 * npts) * i, out + (size_t)(32) * i);
+}
+
+/* ===== Planar patch: the unique motion from three views (Tsai & Huang, Part III, Section IV) ===== */
+
+int eq_planar_three_views(int npts, const double *in, double *out)
+{
+    double A21[9], s21[32], s23[32], best = INFINITY, second = INFINITY;
+    const double tol = in[18];
+    const double *pts = in + 19;
+    int n21, n23, i, j, bi = -1, bj = -1;
+    if (npts < 0)
+        return EQ_ERR_ARGUMENT;
+    if (!eq_finite(in, 19 + 2 * (size_t)npts))
+        return EQ_ERR_NONFINITE;
+    if (!(tol >= 0.0))
+        return EQ_ERR_ARGUMENT;
+    {
+        const double A1 = in[0], A2 = in[1], A3 = in[2], A4 = in[3], A5 = in[4], A6 = in[5];
+        const double A7 = in[6], A8 = in[7], A9 = in[8];
+        /* A21 = A12^-1 (Part III eq. (36)), as sign(det A12) adj(A12) */
+        const double inverse0_0 = A5*A9;
+        const double inverse0_1 = A2*A6;
+        const double inverse0_2 = A6*A8;
+        const double inverse0_3 = A2*A9;
+        const double inverse0_4 = A3*A5;
+        const double det12 = A1*inverse0_0 - A1*inverse0_2 + A3*A4*A8 - A4*inverse0_3 + A7*inverse0_1 - A7*inverse0_4;
+        const double B1 = inverse0_0 - inverse0_2;
+        const double B2 = A3*A8 - inverse0_3;
+        const double B3 = inverse0_1 - inverse0_4;
+        const double B4 = -A4*A9 + A6*A7;
+        const double B5 = A1*A9 - A3*A7;
+        const double B6 = -A1*A6 + A3*A4;
+        const double B7 = A4*A8 - A5*A7;
+        const double B8 = -A1*A8 + A2*A7;
+        const double B9 = A1*A5 - A2*A4;
+        const double b[9] = {B1, B2, B3, B4, B5, B6, B7, B8, B9};
+        const double sg = det12 < 0.0 ? -1.0 : 1.0;
+        if (det12 == 0.0)
+            return EQ_ERR_DEGENERATE;
+        for (i = 0; i < 9; ++i)
+            A21[i] = sg * b[i];
+    }
+    n21 = eq_planar_motion_core(A21, tol, npts, pts, s21);
+    n23 = eq_planar_motion_core(in + 9, tol, npts, pts, s23);
+    if (n21 < 0 || n23 < 0)
+        return n21 == EQ_ERR_NO_SOLUTION || n23 == EQ_ERR_NO_SOLUTION ? EQ_ERR_NO_SOLUTION : EQ_ERR_DEGENERATE;
+    if (s21[15] == 3.0 || s23[15] == 3.0) /* a pure rotation leaves the normal undetermined */
+        return EQ_ERR_DEGENERATE;
+    for (i = 0; i < n21; ++i) {
+        for (j = 0; j < n23; ++j) {
+            const double *na = s21 + 16 * i + 12, *nb = s23 + 16 * j + 12;
+            const double d = sqrt((na[0] - nb[0]) * (na[0] - nb[0]) + (na[1] - nb[1]) * (na[1] - nb[1]) +
+                                  (na[2] - nb[2]) * (na[2] - nb[2]));
+            if (d < best) {
+                second = best;
+                best = d;
+                bi = i;
+                bj = j;
+            } else if (d < second) {
+                second = d;
+            }
+        }
+    }
+    if (!(best <= EQ_THREE_VIEW_NTOL))
+        return EQ_ERR_NO_SOLUTION;
+    if (second <= EQ_THREE_VIEW_NTOL)
+        return EQ_ERR_DEGENERATE;
+    memcpy(out, s21 + 16 * bi, 12 * sizeof(double));
+    memcpy(out + 12, s23 + 16 * bj, 12 * sizeof(double));
+    for (i = 0; i < 3; ++i)
+        out[24 + i] = 0.5 * (s21[16 * bi + 12 + i] + s23[16 * bj + 12 + i]);
+    {
+        const double nn = sqrt(out[24] * out[24] + out[25] * out[25] + out[26] * out[26]);
+        for (i = 0; i < 3; ++i)
+            out[24 + i] /= nn;
+    }
+    return 1;
+}
+
+void eq_planar_three_views_batch(size_t n, int npts, const double *in, double *out, int *status)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        status[i] = eq_planar_three_views(npts, in + (size_t)(19 + 2 * npts) * i, out + (size_t)(27) * i);
 }
 
 /* ===== Planar patch, small rotation: all solutions from the sextic (Tsai & Huang, Part I, eqs. (12)-(17)) ===== */

@@ -20,6 +20,7 @@ extern "C" {
 #define EQ_DEGENERATE_RTOL 1e-12    /* |denominator| <= this * (sum of |its terms|): degenerate */
 #define EQ_PIVOT_RTOL 1e-13         /* pivot <= this * max |entry|: singular system */
 #define EQ_STURM_RTOL 1e-13         /* Sturm remainder <= this * |dividend|: exact divisor */
+#define EQ_THREE_VIEW_NTOL 1e-6     /* plane normals of two decompositions agree: |n_a - n_b| <= this */
 #define EQ_JACOBI_MAX_SWEEPS 40
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
@@ -139,6 +140,27 @@ int eq_planar_motion(int npts, const double *in, double *out);
 /* eq_planar_motion over n contiguous instances (in: n x (10 + 2 * npts), out: n x (32));
  * status[i] is the return value of instance i. */
 void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, int *status);
+
+/* Planar patch: the unique motion from three views (Tsai & Huang, Part III, Section IV)
+ *
+ * in  = {A12 (9, row-major, the pure parameters t1 -> t2), A23 (9, t2 -> t3), tol, then npts
+ *       image points X_1, Y_1, ..., in view 2 (npts may be 0)}.
+ * out = {R21 (9), t21 (3), R23 (9), t23 (3), n (3)}: the motions from t2 to t1 and from t2 to
+ *       t3 and the unit normal of the plane at t2, with the plane n . x = d at t2 and
+ *       t21 = Delta_21 / d, t23 = Delta_23 / d (the convention of eq_planar_motion, same d).
+ *       The motion t1 -> t2 is R21^T, -R21^T t21.
+ * The solutions of eq_planar_motion for A21 = A12^-1 and for A23 are paired by their plane
+ * normals at t2; the pair that agrees (|n_a - n_b| <= EQ_THREE_VIEW_NTOL) is the answer.
+ * Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0, tol < 0); EQ_ERR_DEGENERATE (A12
+ * singular, a decomposition degenerate, or no unique agreeing pair, e.g. the motions share
+ * both candidate normals or one of them is a pure rotation); EQ_ERR_NO_SOLUTION (no pair
+ * agrees).
+ * Generated from eqaudit.derivations.planar.part2. */
+int eq_planar_three_views(int npts, const double *in, double *out);
+
+/* eq_planar_three_views over n contiguous instances (in: n x (19 + 2 * npts), out: n x (27));
+ * status[i] is the return value of instance i. */
+void eq_planar_three_views_batch(size_t n, int npts, const double *in, double *out, int *status);
 
 /* Planar patch, small rotation: all solutions from the sextic (Tsai & Huang, Part I, eqs. (12)-(17))
  *

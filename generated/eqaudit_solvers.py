@@ -18,6 +18,7 @@ ERR_ARGUMENT = -4
 EPS = 2.220446049250313e-16
 DEGENERATE_RTOL = EQ_DEGENERATE_RTOL = 1e-12
 PIVOT_RTOL = 1e-13
+THREE_VIEW_NTOL = 1e-6
 
 
 def _inputs(x, n_in):
@@ -522,6 +523,59 @@ def planar_motion(inp, npts=0):
     out[:, 16:][~(keep1 & keep2)] = numpy.nan
     out[:, :16][status < 1] = numpy.nan
     return out.reshape(shape + (32,)), status.reshape(shape)
+
+
+def planar_three_views(inp, npts=0):
+    """The unique motion from three views (Part III, Section IV); see eq_planar_three_views."""
+    if not isinstance(npts, (int, numpy.integer)) or npts < 0:
+        raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
+    x, finite = _inputs(inp, 19 + 2 * npts)
+    shape = x.shape[:-1]
+    x = numpy.where(finite[..., None], x, 1.0).reshape(-1, x.shape[-1])
+    A1, A2, A3, A4, A5, A6, A7, A8, A9 = x[:, :9].T
+    with numpy.errstate(all="ignore"):
+        # A21 = A12^-1 (Part III eq. (36)), as sign(det A12) adj(A12)
+        inverse0_0 = A5*A9
+        inverse0_1 = A2*A6
+        inverse0_2 = A6*A8
+        inverse0_3 = A2*A9
+        inverse0_4 = A3*A5
+        det12 = A1*inverse0_0 - A1*inverse0_2 + A3*A4*A8 - A4*inverse0_3 + A7*inverse0_1 - A7*inverse0_4
+        B1 = inverse0_0 - inverse0_2
+        B2 = A3*A8 - inverse0_3
+        B3 = inverse0_1 - inverse0_4
+        B4 = -A4*A9 + A6*A7
+        B5 = A1*A9 - A3*A7
+        B6 = -A1*A6 + A3*A4
+        B7 = A4*A8 - A5*A7
+        B8 = -A1*A8 + A2*A7
+        B9 = A1*A5 - A2*A4
+        A21 = numpy.where(det12 < 0.0, -1.0, 1.0)[:, None] * _stack(B1, B2, B3, B4, B5, B6, B7, B8, B9)
+    rest = x[:, 18:]
+    s21, n21 = planar_motion(numpy.concatenate([A21, rest], axis=1), npts)
+    s23, n23 = planar_motion(numpy.concatenate([x[:, 9:18], rest], axis=1), npts)
+    s21, s23 = s21.reshape(-1, 2, 16), s23.reshape(-1, 2, 16)
+    d = numpy.linalg.norm(s21[:, :, None, 12:15] - s23[:, None, :, 12:15], axis=-1)        # (N, 2, 2)
+    d = numpy.where(numpy.isnan(d), numpy.inf, d).reshape(-1, 4)
+    order = numpy.argsort(d, axis=1)
+    best, second = numpy.take_along_axis(d, order[:, :2], axis=1).T
+    bi, bj = order[:, 0] // 2, order[:, 0] % 2
+    rows = numpy.arange(len(x))
+    a, b = s21[rows, bi], s23[rows, bj]
+    n = a[:, 12:15] + b[:, 12:15]
+    n = n / numpy.linalg.norm(n, axis=-1, keepdims=True)
+    out = numpy.concatenate([a[:, :12], b[:, :12], n], axis=1)
+    rotation = (s21[:, 0, 15] == 3.0) | (s23[:, 0, 15] == 3.0)
+    status = numpy.where(best <= THREE_VIEW_NTOL, numpy.where(second <= THREE_VIEW_NTOL, ERR_DEGENERATE, 1),
+                         ERR_NO_SOLUTION)
+    status = numpy.where(rotation, ERR_DEGENERATE, status)
+    failed = (n21 < 0) | (n23 < 0)
+    status = numpy.where(failed, numpy.where((n21 == ERR_NO_SOLUTION) | (n23 == ERR_NO_SOLUTION),
+                                             ERR_NO_SOLUTION, ERR_DEGENERATE), status)
+    status = numpy.where(det12 == 0.0, ERR_DEGENERATE, status)
+    status = numpy.where(x[:, 18] >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where(finite.reshape(-1), status, ERR_NONFINITE)
+    return _finish(out.reshape(shape + (27,)), status.reshape(shape))
 
 
 def planar_small_motion(inp):

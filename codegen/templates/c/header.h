@@ -9,6 +9,7 @@
 #define EQ_DEGENERATE_RTOL 1e-12    /* |denominator| <= this * (sum of |its terms|): degenerate */
 #define EQ_PIVOT_RTOL 1e-13         /* pivot <= this * max |entry|: singular system */
 #define EQ_STURM_RTOL 1e-13         /* Sturm remainder <= this * |dividend|: exact divisor */
+#define EQ_THREE_VIEW_NTOL 1e-6     /* plane normals of two decompositions agree: |n_a - n_b| <= this */
 #define EQ_JACOBI_MAX_SWEEPS 40
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */

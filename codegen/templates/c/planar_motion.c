@@ -30,22 +30,15 @@ static int eq_planar_keep(int npts, const double *pts, double *o)
     return 1;
 }
 
-int eq_planar_motion(int npts, const double *in, double *out)
+/* eq_planar_motion with A, tol and the points passed separately (inputs already checked). */
+static int eq_planar_motion_core(const double *A, double tol, int npts, const double *pts, double *out)
 {
     double Ak[9], Um[9], lam[3], Vm[9], sol[32], sgnA = 1.0;
-    const double *pts = in + 10;
-    const double tol = in[9];
     int rc, nsol, i, kept = 0;
-    if (npts < 0)
-        return EQ_ERR_ARGUMENT;
-    if (!eq_finite(in, 10 + 2 * (size_t)npts))
-        return EQ_ERR_NONFINITE;
-    if (!(tol >= 0.0))
-        return EQ_ERR_ARGUMENT;
-    if (npts > 0 && in[6] * pts[0] + in[7] * pts[1] + in[8] < 0.0)
+    if (npts > 0 && A[6] * pts[0] + A[7] * pts[1] + A[8] < 0.0)
         sgnA = -1.0; /* the pure parameters fix A up to sign: choose k A with (k A m)_3 > 0 (depth at t2) */
     for (i = 0; i < 9; ++i)
-        Ak[i] = sgnA * in[i];
+        Ak[i] = sgnA * A[i];
     rc = eq_svd3(Ak, Um, lam, Vm);
     if (rc)
         return rc;
@@ -100,4 +93,15 @@ int eq_planar_motion(int npts, const double *in, double *out)
         }
     }
     return kept ? kept : EQ_ERR_NO_SOLUTION;
+}
+
+int eq_planar_motion(int npts, const double *in, double *out)
+{
+    if (npts < 0)
+        return EQ_ERR_ARGUMENT;
+    if (!eq_finite(in, 10 + 2 * (size_t)npts))
+        return EQ_ERR_NONFINITE;
+    if (!(in[9] >= 0.0))
+        return EQ_ERR_ARGUMENT;
+    return eq_planar_motion_core(in, in[9], npts, in + 10, out);
 }

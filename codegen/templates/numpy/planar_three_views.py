@@ -1,0 +1,36 @@
+def planar_three_views(inp, npts=0):
+    """The unique motion from three views (Part III, Section IV); see eq_planar_three_views."""
+    if not isinstance(npts, (int, numpy.integer)) or npts < 0:
+        raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
+    x, finite = _inputs(inp, 19 + 2 * npts)
+    shape = x.shape[:-1]
+    x = numpy.where(finite[..., None], x, 1.0).reshape(-1, x.shape[-1])
+    A1, A2, A3, A4, A5, A6, A7, A8, A9 = x[:, :9].T
+    with numpy.errstate(all="ignore"):
+        #@inverse@
+        A21 = numpy.where(det12 < 0.0, -1.0, 1.0)[:, None] * _stack(B1, B2, B3, B4, B5, B6, B7, B8, B9)
+    rest = x[:, 18:]
+    s21, n21 = planar_motion(numpy.concatenate([A21, rest], axis=1), npts)
+    s23, n23 = planar_motion(numpy.concatenate([x[:, 9:18], rest], axis=1), npts)
+    s21, s23 = s21.reshape(-1, 2, 16), s23.reshape(-1, 2, 16)
+    d = numpy.linalg.norm(s21[:, :, None, 12:15] - s23[:, None, :, 12:15], axis=-1)        # (N, 2, 2)
+    d = numpy.where(numpy.isnan(d), numpy.inf, d).reshape(-1, 4)
+    order = numpy.argsort(d, axis=1)
+    best, second = numpy.take_along_axis(d, order[:, :2], axis=1).T
+    bi, bj = order[:, 0] // 2, order[:, 0] % 2
+    rows = numpy.arange(len(x))
+    a, b = s21[rows, bi], s23[rows, bj]
+    n = a[:, 12:15] + b[:, 12:15]
+    n = n / numpy.linalg.norm(n, axis=-1, keepdims=True)
+    out = numpy.concatenate([a[:, :12], b[:, :12], n], axis=1)
+    rotation = (s21[:, 0, 15] == 3.0) | (s23[:, 0, 15] == 3.0)
+    status = numpy.where(best <= THREE_VIEW_NTOL, numpy.where(second <= THREE_VIEW_NTOL, ERR_DEGENERATE, 1),
+                         ERR_NO_SOLUTION)
+    status = numpy.where(rotation, ERR_DEGENERATE, status)
+    failed = (n21 < 0) | (n23 < 0)
+    status = numpy.where(failed, numpy.where((n21 == ERR_NO_SOLUTION) | (n23 == ERR_NO_SOLUTION),
+                                             ERR_NO_SOLUTION, ERR_DEGENERATE), status)
+    status = numpy.where(det12 == 0.0, ERR_DEGENERATE, status)
+    status = numpy.where(x[:, 18] >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where(finite.reshape(-1), status, ERR_NONFINITE)
+    return _finish(out.reshape(shape + (27,)), status.reshape(shape))
