@@ -6,10 +6,18 @@ symmetry) and :mod:`eqaudit.derivations.planar.part1_example` (both reproduction
 from __future__ import annotations
 
 from eqaudit import Claim, PropertyTarget
-from eqaudit.derivations.planar import part1_example as ex, part1_roots as rt
+from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_roots as rt
+from eqaudit.formula import Namespace, parse
+from .section3 import D_PLAIN
 
 SOURCE = "001_0e42c9827a20e409.txt (Part I)"
 SECTION = "III. Motion of planar patches"
+
+
+def printed_coefficients() -> list:
+    """d0..d6 of (15) as printed (transcriptions of section3), in h2, h3, h6, a10, a50, a1, a5."""
+    ns = Namespace((p.h2, p.h3, p.h6, p.a10, p.a50, p.a1, p.a5, p.dxpp))
+    return [parse(f"Deltax'' = {D_PLAIN[k]}", ns)[0].rhs for k in range(7)]
 
 
 def _claim(key, label, latex, check, **kw):
@@ -30,7 +38,7 @@ CLAIMS = [
            r"\Delta x = .9 \; \Delta y = .9 \; \Delta z = 1 \; \theta = 1^{\circ} \; n_{1} = \cos 90^{\circ} \; "
            r"n_{2} = \cos 90^{\circ} \; n_{3} = \cos 0^{\circ} \; a/A = \cos 60^{\circ} \; b/A = \cos 60^{\circ} \; "
            r"c/A = \cos 45^{\circ} \; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/10",
-           ex.solution1_check),
+           lambda: ex.solution1_check(printed_coefficients())),
     _claim("example.solution2", "example, Solution 2",
            r"\Delta x = .707 \; \Delta y = .707 \; \Delta z = 1 \; \theta = 1.59^{\circ} \; n_{1} = \cos 58.4^{\circ} \; "
            r"n_{2} = \cos 121.6^{\circ} \; n_{3} = \cos 47 \; a/A = \cos 56.2^{\circ} \; b/A = \cos 56.2^{\circ} \; "

@@ -11,9 +11,10 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+import sympy as sp
 
 from eqaudit import Evidence
-from . import part1_roots as roots
+from . import part1 as p, part1_roots as roots
 
 FOCAL = 1.0
 PRINTED_A = (0.976, 0.058, 0.059, 0.027, 0.976, 0.059, 0.047, 0.047)
@@ -140,7 +141,17 @@ def pure_parameters_check() -> Evidence:
                     counterexample=cex)
 
 
-def _solution_check(k: int, printed) -> Evidence:
+def real_roots_with(coefficients_h, a=None, focal: float = FOCAL) -> list[float]:
+    """Real roots of Σ d_k Δx''^k with the given d_k (expressions in h2, h3, h6, a10, a50, a1, a5) at pure
+    parameters ``a`` (default: Solution 1's, computed forward)."""
+    a = forward_pure_parameters(-1) if a is None else a
+    hv = {p.h2: a[1] + a[3], p.h3: a[2] / focal + a[6] * focal, p.h6: a[5] / focal + a[7] * focal,
+          p.a10: a[0] - 1, p.a50: a[4] - 1, p.a1: a[0], p.a5: a[4]}
+    coeffs = [float(sp.sympify(c).xreplace(hv)) for c in coefficients_h]
+    return roots.real_roots(np.roots(coeffs[::-1]))
+
+
+def _solution_check(k: int, printed, printed_coefficients=None) -> Evidence:
     r = reproduce()
     fp, ff = r["from_printed"][k], r["from_forward"][k]
     cloud = rounding_cloud()
@@ -155,6 +166,10 @@ def _solution_check(k: int, printed) -> Evidence:
                f"(Solution 1's correctly rounded value) the real roots are "
                f"{', '.join(f'{x:.4f}' for x in r['corrected_roots'])}. "
                f"φ is reported with the sign of (17); Δz = 1 fixes the scale.")
+    if printed_coefficients is not None:
+        details += (" With the printed coefficients (15) (d4 as printed) the sextic at Solution 1's a_i has the real "
+                    f"roots {', '.join(f'{x:.4f}' for x in real_roots_with(printed_coefficients))} instead: the "
+                    "example was computed with the corrected d4, so the printed d4 is a typographical error.")
     if k == 2:
         details += (" Solution 2 is Solution 1 with the translation direction and the plane normal swapped "
                     "(Δ₂ ∝ (a, b, c)₁; see th1.sec3.two_real_roots).")
@@ -162,8 +177,9 @@ def _solution_check(k: int, printed) -> Evidence:
     return Evidence(holds=not fp.mismatches, proved=False, derived=_table(ff), details=details, counterexample=cex)
 
 
-def solution1_check() -> Evidence:
-    return _solution_check(1, SOLUTION1)
+def solution1_check(printed_coefficients=None) -> Evidence:
+    """Solution 1; with ``printed_coefficients`` (d0..d6 of (15) as printed) also the roots of the printed sextic."""
+    return _solution_check(1, SOLUTION1, printed_coefficients)
 
 
 def solution2_check() -> Evidence:

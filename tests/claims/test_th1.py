@@ -190,3 +190,11 @@ def test_first_order_error_grows_as_theta_squared():
     errs = dict(chk.first_order_errors((1, 10)))
     assert errs[1] < 5e-4 < errs[10]                  # below the example's rounding at 1°, above it at 10°
     assert 50 < errs[10] / errs[1] < 150              # ≈ (10/1)² = 100
+
+
+def test_example_was_computed_with_the_corrected_d4():
+    from eqaudit.claims.th1.example import printed_coefficients
+    printed = ex.real_roots_with(printed_coefficients())
+    assert np.allclose(printed, [0.4090, 2.2544], atol=1e-4)
+    _, derived = p.sextic_h()
+    assert np.allclose(ex.real_roots_with(derived), [np.sqrt(0.5), 0.9], atol=1e-8)
