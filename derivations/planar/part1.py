@@ -18,7 +18,7 @@ import sympy as sp
 from eqaudit import symbols
 from ..models.rigid import rodrigues
 from . import model
-from .model import F, X, Y, pa, pb, pc
+from .model import F
 
 A = symbols("a_1 a_2 a_3 a_4 a_5 a_6 a_7 a_8")
 a1, a2, a3, a4, a5, a6, a7, a8 = A
