@@ -212,11 +212,14 @@ def _motion_model():
     return A_of, R
 
 
-def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) -> list[dict]:
-    """Accuracy of planar_motion as |t|/d -> 0 (all singular values merge toward 1).
+def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9, toward: str = "zero") -> list[dict]:
+    """Accuracy of planar_motion toward a degeneracy of Part II.
 
-    For each scale ε: n random rotations (R_33 > 0.3, so k > 0), unit normals with n_3 > 0.5 and translations
-    t = ε u (|u| = 1), the plane at distance 1 (so |t|/d = ε); A from the model at 50 digits;
+    ``toward="zero"``: |t|/d = ε -> 0, all singular values merge toward 1 (Theorem III);
+    ``toward="normal"``: |t|/d = 0.3 and the angle between t and the normal at t2 (R n) is
+    ε -> 0, so two singular values merge (Theorem I: translation along the normal).
+    For each ε: n random rotations (R_33 > 0.3, so k > 0), unit normals with n_3 > 0.5 and
+    the plane at distance 1; A from the model at 50 digits;
     the truth has t n^T = ε u n^T.  Reports, in C and NumPy, the median / max error of R and
     of t n^T (the product is what A determines when the normal is undetermined) and the
     distribution of solution counts.
@@ -236,6 +239,15 @@ def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) 
                 u = [mpmath.mpf(rng.gauss(0, 1)) for _ in range(3)]
                 nn, un = mpmath.sqrt(sum(v * v for v in nv)), mpmath.sqrt(sum(v * v for v in u))
                 nv, tv = [v / nn for v in nv], [mpmath.mpf(eps) * v / un for v in u]
+                if toward == "normal":   # t = 0.3 (m + ε w) / |m + ε w|, m = R n the normal at t2, w ⊥ m
+                    r = R_of(*q)
+                    m = [sum(r[3 * i + j] * nv[j] for j in range(3)) for i in range(3)]
+                    dot = sum(a * b for a, b in zip(tv, m))
+                    w = [a - dot * b for a, b in zip(tv, m)]
+                    wn = mpmath.sqrt(sum(v * v for v in w))
+                    tv = [b + mpmath.mpf(eps) * a / wn for a, b in zip(w, m)]
+                    tn = mpmath.sqrt(sum(v * v for v in tv))
+                    tv = [mpmath.mpf("0.3") * v / tn for v in tv]
                 rows.append([float(v) for v in A_of(*q, *tv, *nv)] + [tol])
                 Rs.append([float(v) for v in R_of(*q)])
                 TN.append([float(a * b) for a in tv for b in nv])
@@ -246,7 +258,7 @@ def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9) 
             sols = o.reshape(n, 2, 16)
             eR = np.abs(sols[:, :, :9] - Rs[:, None, :]).max(axis=-1)
             tn = np.einsum("nsi,nsj->nsij", sols[:, :, 9:12], sols[:, :, 12:15]).reshape(n, 2, 9)
-            eT = np.abs(tn - TN[:, None, :]).max(axis=-1) / eps
+            eT = np.abs(tn - TN[:, None, :]).max(axis=-1) / np.abs(TN).max(axis=-1)[:, None]
             best = np.nanargmin(np.where(np.isnan(eR), np.inf, eR), axis=1)
             eR, eT = eR[np.arange(n), best], eT[np.arange(n), best]
             res[lang] = {"R_median": float(np.median(eR)), "R_max": float(np.max(eR)),
@@ -293,6 +305,89 @@ def planar_three_views_cases(n: int, seed: str = "verify", npts: int = 4) -> Cas
             rows.append([A12[i, j] for i in range(3) for j in range(3)] + list(a23) + [mpmath.mpf("1e-9")] + pts)
             truth.append(list(R_of(*q21)) + t21 + list(R_of(*q23)) + t23 + nv)
     return Cases(_mp_array(rows), _mp_array(truth), (npts,))
+
+
+def collinear_sweep(scales, n: int = 200, seed: str = "sweep") -> list[dict]:
+    """planar_pure4 as the third point approaches the line through the first two (in view 1;
+    the plane's points stay coplanar, so the images stay consistent): point 3 is moved to
+    (1 - s) p1 + s p2 + ε e with e ⊥ (p2 - p1), its t2 image from the model."""
+    from eqaudit.derivations.planar import part2 as d
+    from eqaudit.derivations.planar.model import X, Y
+    from .bindings import library, numpy_solvers
+    S = d.MOTION
+    f = _mp(tuple(S.params), (S.values[d.Xp], S.values[d.Yp]))
+    base = planar_points_cases(n, seed, 4)
+    iX, iY = S.params.index(X), S.params.index(Y)
+    exact = S.exact_points(n, seed)
+    out = []
+    for eps in scales:
+        rows = []
+        with mpmath.workdps(DPS):
+            for x, ex in zip(base.inputs, exact):
+                p1, p2 = x[0:2], x[4:6]
+                e = np.array([-(p2 - p1)[1], (p2 - p1)[0]]) / np.linalg.norm(p2 - p1)
+                X3, Y3 = 0.5 * (p1 + p2) + eps * e
+                args = [mpmath.mpf(int(ex[q].p)) / int(ex[q].q) for q in S.params]
+                args[iX], args[iY] = mpmath.mpf(X3), mpmath.mpf(Y3)
+                xp, yp = f(*args)
+                rows.append(np.r_[x[:8], X3, Y3, float(xp), float(yp), x[12:]])
+        cases = Cases(np.array(rows), base.truth)
+        res = {"eps": eps}
+        for lang, mod in (("C", library()), ("NumPy", numpy_solvers())):
+            o, st = mod.planar_pure4(cases.inputs)
+            res[lang] = summary(errors(cases, o, st), st)
+        out.append(res)
+    return out
+
+
+def a2p_sweep(scales, n: int = 200, seed: str = "sweep") -> list[dict]:
+    """lzk_depth as a'_2 -> 0 (the point at the height of the camera centre: the second ray
+    is parallel to the turntable plane, eq. (27) divides by a'_2).  The section-2 scene with
+    P_y replaced by c_y + ε, c = -R^T T the camera centre in world coordinates."""
+    from eqaudit.derivations.lzk import section2 as d
+    from eqaudit.derivations.lzk import sensor as sn
+    from .bindings import library, numpy_solvers
+    S = d.SCENE
+    syms = (d.xu1, d.yu1, d.xu2, d.yu2, d.f, *d.r, d.Tx, d.Ty, d.Tz, d.Xc, d.Zc,
+            d.Zk, d.Zkp, d.Xw, d.Yw, d.Zw, d.Xwp, d.Ywp, d.Zwp, d.theta)
+    fn = _mp(tuple(S.params), tuple(S.values[s_] for s_ in syms))
+    iPy = S.params.index(d.Py)
+    out = []
+    for eps in scales:
+        rng = random.Random(f"a2p/{seed}")
+        rows, truth = [], []
+        with mpmath.workdps(DPS):
+            for ex in S.exact_points(n, seed):
+                args = [mpmath.mpf(int(ex[q].p)) / int(ex[q].q) for q in S.params]
+                v = dict(zip(syms, fn(*args)))
+                R = [v[ri] for ri in d.r]
+                cy = -(R[1] * v[d.Tx] + R[4] * v[d.Ty] + R[7] * v[d.Tz])
+                args[iPy] = cy + mpmath.mpf(eps)
+                v = dict(zip(syms, fn(*args)))
+                cam = _camera_draw(rng, v[d.f])
+                try:
+                    px = _pixel_of(v[d.xu1], v[d.yu1], cam) + _pixel_of(v[d.xu2], v[d.yu2], cam)
+                except ValueError:  # the moved point falls where this distortion is not invertible
+                    continue
+                rows.append([*px, *(cam[k] for k in (sn.sx, sn.dxp, sn.dy, sn.cx, sn.cy, sn.k1, sn.k2)), v[d.f],
+                             *(v[ri] for ri in d.r), v[d.Tx], v[d.Ty], v[d.Tz], v[d.Xc], v[d.Zc]])
+                truth.append([v[d.Zk], v[d.Zkp], v[d.Xw], v[d.Yw], v[d.Zw], v[d.Xwp], v[d.Ywp], v[d.Zwp], v[d.theta]])
+        cases = Cases(_mp_array(rows), _mp_array(truth))
+        res = {"eps": eps}
+        for lang, mod in (("C", library()), ("NumPy", numpy_solvers())):
+            o, st = mod.lzk_depth(cases.inputs)
+            res[lang] = summary(errors(cases, o, st), st)
+        out.append(res)
+    return out
+
+
+def sweeps(n: int = 200) -> dict:
+    """Every degeneracy sweep of the issue, with the distance to the degeneracy as the key."""
+    scales = [1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10]
+    return {"planar_motion |t|/d -> 0": planar_motion_sweep(scales, n),
+            "planar_motion angle(t, n) -> 0": planar_motion_sweep(scales, n, toward="normal"),
+            "planar_pure4 third point -> line": collinear_sweep(scales, n),
+            "lzk_depth a'_2 -> 0": a2p_sweep(scales, n)}
 
 
 CASES: dict[str, Callable[[int, str], Cases]] = {
@@ -350,7 +445,26 @@ def main(argv=None) -> int:
     ap.add_argument("-n", type=int, default=10000)
     ap.add_argument("--only", action="append")
     ap.add_argument("--json", help="write the numbers to this file")
+    ap.add_argument("--sweeps", type=int, metavar="N", help="run the degeneracy sweeps with N instances per step instead")
     args = ap.parse_args(argv)
+    if args.sweeps:
+        res = sweeps(args.sweeps)
+        for title, rows in res.items():
+            print(title)
+            for r in rows:
+                cells = []
+                for lang in ("C", "NumPy"):
+                    v = r[lang]
+                    if "R_max" in v:
+                        cells.append(f"{lang}: R median {v['R_median']:.1e} max {v['R_max']:.1e}, "
+                                     f"t n^T rel. max {v['tn_rel_max']:.1e}, counts {v['counts']}")
+                    else:
+                        cells.append(f"{lang}: median {v['median']:.1e} max {v['max']:.1e} returned {v['returned']:.3f}")
+                print(f"  eps={r['eps']:.0e}  " + "  |  ".join(cells))
+        if args.json:
+            with open(args.json, "w") as fh:
+                json.dump(res, fh, indent=2)
+        return 0
     res = {}
     for name in CASES:
         if args.only and name not in args.only:
