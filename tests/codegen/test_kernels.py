@@ -129,3 +129,11 @@ def test_numpy_real_roots_matches(npm):
         ref = _real_roots_mp(c)
         assert ni == len(ref)
         assert np.all(np.abs(xi[:ni] - ref) <= 16 * np.finfo(float).eps * _root_condition(c, np.array(ref)))
+
+
+def test_numpy_real_roots_degree_drop_matches_c(lib, npm):
+    coefs = np.array([[-2.0, 1, 0, 0], [2, -3, 1, 0], [1, 0, 1, 0], [0, 0, 0, 0]])
+    x, cnt = npm.real_roots(coefs)
+    for c, xi, ni in zip(coefs, x, cnt):
+        r, rc = lib.real_roots(c)
+        assert ni == rc and np.allclose(xi[:max(ni, 0)], r)

@@ -64,7 +64,8 @@ def real_roots(coef):
     within a tolerance, then polished by two Newton steps on the polynomial.
     """
     coef = numpy.asarray(coef, dtype=numpy.float64)
-    d = coef.shape[-1] - 1
+    shape, d = coef.shape[:-1], coef.shape[-1] - 1
+    coef = coef.reshape(-1, d + 1)
     lead = coef[..., -1]
     ok = (lead != 0.0) & numpy.isfinite(coef).all(axis=-1)
     monic = coef[..., :-1] / numpy.where(ok, lead, 1.0)[..., None]
@@ -84,4 +85,13 @@ def real_roots(coef):
         step = numpy.where(dp != 0.0, p / numpy.where(dp != 0.0, dp, 1.0), 0.0)
         x = x - step
     x = numpy.sort(x, axis=-1)
-    return x, numpy.where(ok, numpy.isfinite(x).sum(axis=-1), ERR_DEGENERATE)
+    count = numpy.where(ok, numpy.isfinite(x).sum(axis=-1), ERR_DEGENERATE)
+    lower = (lead == 0.0) & numpy.isfinite(coef).all(axis=-1) & (coef != 0.0).any(axis=-1)
+    for i in numpy.flatnonzero(lower):   # rare: the degree drops; recurse on the trimmed polynomial
+        c = coef[i]
+        k = int(numpy.flatnonzero(c)[-1])
+        r, n = real_roots(c[:k + 1]) if k > 0 else (numpy.empty(0), 0)
+        x[i] = numpy.nan
+        x[i, :int(n)] = r[:int(n)]
+        count[i] = n
+    return x.reshape(shape + (d,)), count.reshape(shape)
