@@ -31,8 +31,8 @@ SOLVER = Solver(
 in  = {a1, a2, a3, b1, b2, b3, c1, c2, c3}: the viewing rays a (view 1) and b (view 2) of
       one surface point and the camera position c, in the notation of [5] (eqs. (6)-(8):
       z1 a - c = R(theta) (z2 b - c), R(theta) a rotation about the vertical third axis).
-out = {theta}: the rotation angle in (-pi, pi], from tan(theta/2) of the corrected closed
-      form (the published eq. (13) is wrong; see report/audit.md, lzk.section3).
+out = {theta}: the rotation angle in (-pi, pi], from tan(theta/2) in the closed form of the
+      corrected derivation (the printed eqs. (13)-(19) are audited in report/audit.md).
 Returns 1, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE when numerator and denominator of
 tan(theta/2) both vanish to EQ_DEGENERATE_RTOL (the angle is undetermined).""",
     inputs=tuple(NAMES.values()), n_in="9", n_out="1", blocks=blocks)
