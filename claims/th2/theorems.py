@@ -1,0 +1,310 @@
+"""Part II, Theorems I-III with the equations their proofs state, (17)-(70).
+
+Derivations: :mod:`eqaudit.derivations.planar.part2` (the solutions, derived from the
+circular-section condition), :mod:`eqaudit.derivations.planar.part2_frames` (scenes with
+the SVD in closed form), :mod:`eqaudit.derivations.planar.part2_numeric` (random motions,
+mpmath SVD at 50 digits).
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import mpmath as mp
+import sympy as sp
+
+from eqaudit import Evidence, PropertyTarget, Target
+from eqaudit.derivations.models.rigid import quaternion_rotation
+from eqaudit.derivations.planar import part2 as d
+from eqaudit.derivations.planar import part2_frames as fr
+from eqaudit.derivations.planar import part2_numeric as nu
+
+from .common import ABC, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
+
+claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
+FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"
+DD = "dd = delta/abs(delta)*sqrt((lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2))"
+AL = "al = (lambda1 + s*lambda3*dd^2)/(lambda2*(1 + dd^2))"
+BE = "be = -dd/abs(dd)*sqrt(1 - al^2)"
+PM = ("The printed ± signs are read as the solution the scene's motion belongs to: δ takes the sign of "
+      "the true δ, and β = -sgn(δ)(1-α²)^{1/2} as the theorem's parenthesis states.")
+
+
+def _on(case, derived=None, prove=True):
+    """A target on Theorem ``case``'s scene; the published statement is checked on the model."""
+    return lambda: Target(derived=derived() if derived else _CHECK_ON_MODEL, scene=fr.scene(case), prove_on_model=prove)
+
+
+def _signed(case):
+    """Statements with the printed ± read through |δ| and square roots: numeric check only."""
+    return _on(case, prove=False)
+
+
+# no closed form to compare with in the claim's symbols: the published equation is checked on the model
+_CHECK_ON_MODEL = sp.Eq(d.s, d.s, evaluate=False)
+
+
+def _world(case, key, sol):
+    return lambda: Target(derived=sp.Eq(_lhs(key), sol()[key]), scene=fr.scene(case))
+
+
+def _lhs(key):
+    return {"R": d.Rs, "delta": d.T, "normal": d.N}[key]
+
+
+def _t1():
+    return d.theorem1_solution()
+
+
+def _frame_eq(case):
+    """U^T R V against a printed frame matrix: numeric only (the substituted product is too large to cancel quickly)."""
+    return lambda: Target(derived=_CHECK_ON_MODEL, scene=fr.scene(case), prove_on_model=False)
+
+
+# --- property checks -------------------------------------------------------------------
+
+def _count(case, expect_consistent, expect_candidates, what):
+    def check() -> Evidence:
+        t = nu.tally(case, 30)
+        ok = t.consistent_counts == (expect_consistent,) and t.truth_found == t.instances \
+            and t.derived_agree == t.instances
+        details = (f"{t.instances} random motions ({what}), mpmath SVD at {nu.DPS} digits: of the {t.candidates} "
+                   f"candidate sign choices the printed theorem allows, {'/'.join(map(str, t.consistent_counts))} "
+                   f"consistent (R a rotation and R + Δ n^T = A/λ); the true motion among them in {t.truth_found}/"
+                   f"{t.instances}; the derived solutions of part2 equal the consistent candidates in "
+                   f"{t.derived_agree}/{t.instances}; s = sgn det A in {t.s_is_sign_det}/{t.instances}.")
+        return Evidence(ok, False, f"{expect_consistent} consistent solution(s) aside from scale", details,
+                        None if ok else (t.failures or [None])[0])
+    return lambda: PropertyTarget(check=check)
+
+
+def _exact_reflection_motion():
+    """R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1: points (x, y, 1) go to (x, -y, 1)."""
+    R = sp.diag(1, -1, -1)
+    t = sp.Matrix([0, 0, 2])
+    n = sp.Matrix([0, 0, 1])
+    H = d.homography(R, t, n)
+    return R, t, n, H
+
+
+def _singular_values_sq(H):
+    return sorted(set((H.T * H / H[2, 2]**2).eigenvals()))
+
+
+def _theorem1_condition() -> Evidence:
+    # necessity: on Theorem I's scene, Δ × R (a, b, c) cancels to 0
+    sc = fr.scene("I")
+    cr = (d.T.cross(d.Rs * d.N)).xreplace({k_: v for k_, v in sc.values.items() if k_ not in sc.params})
+    necessary = all(sp.cancel(sp.together(e)) == 0 for e in cr)
+    # sufficiency: Δ = q R n gives R + Δ n^T = R (I + q n n^T), so A^T A ∝ (I + q n n^T)^2
+    q = sp.Symbol("q", real=True)
+    Rm, nn = quaternion_rotation(*sp.symbols("q0:4", real=True)), d.N
+    M = sp.eye(3) + q * nn * nn.T
+    same = all(sp.expand(e) == 0 for e in d.homography(Rm, q * Rm * nn, nn) - Rm * M)
+    ev = M.eigenvals()
+    R, t, n, Hx = _exact_reflection_motion()
+    sv = _singular_values_sq(Hx)
+    holds = False
+    details = (f"Necessity proved: on Theorem I's scene Δ × R(a, b, c) cancels to 0 ({necessary}). "
+               f"Sufficiency: with Δ = q R n, R + Δ n^T = R (I + q n n^T) ({same}) and I + q n n^T has eigenvalues "
+               f"{sorted(map(str, ev))}, so the multiplicity is two only if 1 + q|n|^2 != ±1: it fails for "
+               f"q|n|^2 = -2 (n·R^TΔ = -2), where the singular values are all equal. Exact counterexample: "
+               f"R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1 (every point (x, y, 1) goes to (x, -y, 1), in front "
+               f"of the camera at t1 and t2, k = 1): translation along the normal at t2, yet λ^2 = {sv}.")
+    return Evidence(holds and necessary, necessary, "λ1 = λ2 != λ3  ⇔  Δ = q R(a, b, c) with q != 0 and q|n|^2 != -2",
+                    details, {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"})
+
+
+def _k_positive() -> Evidence:
+    """The proof of (29): z' = k z at x = y = 0 -- needs the optical axis point on the patch."""
+    R = sp.Matrix([[sp.Rational(-3, 5), 0, sp.Rational(4, 5)], [0, 1, 0], [sp.Rational(-4, 5), 0, sp.Rational(-3, 5)]])
+    n = sp.Matrix([0, 0, 1])
+    t = sp.zeros(3, 1)
+    pts = [(-1, 0), (-sp.Rational(3, 2), sp.Rational(1, 2)), (-2, -sp.Rational(1, 2)), (-sp.Rational(5, 4), -1)]
+    depths = []
+    for X_, Y_ in pts:
+        p = sp.Matrix([X_, Y_, 1])
+        depths.append((p[2], (R * p + t)[2]))
+    kk = d.k_value(R, t, n)
+    in_front = all(z1 > 0 and z2 > 0 for z1, z2 in depths)
+    tl = nu.tally("II", 10, k_positive=False)
+    details = (f"Counterexample: plane z = 1, R = rotation about the y axis with cos = -3/5, sin = 4/5, Δ = 0; the four "
+               f"image points {pts} are in front of the camera at t1 and t2 (depths {depths}), but k = {kk} < 0. The "
+               f"proof's step 'x = y = 0 gives z' = k z' assumes the point of the plane on the optical axis is in front at "
+               f"both times. On {tl.instances} random motions with k < 0 (four points in front at both times) the "
+               f"printed Theorem II returns {'/'.join(map(str, tl.consistent_counts))} consistent solution(s) and the "
+               f"true motion is among them in {tl.truth_found}/{tl.instances}.")
+    return Evidence(not (in_front and kk < 0), False, "k > 0 only if the patch's point on the optical axis is in front at t1 and t2",
+                    details, {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "Delta": "0", "plane": "z = 1", "k": str(kk)})
+
+
+def _beta_sign() -> Evidence:
+    Rp, _, _ = d.theorem2_frame()
+    l1, l2, l3 = d.lam
+    prod = sp.factor(Rp[0, 2] * d.delta)
+    expected = -d.delta**2 * (l1 - d.s * l3) / (l2 * (1 + d.delta**2))
+    proved = sp.cancel(prod - expected) == 0
+    t = nu.tally("II", 30)
+    return Evidence(proved and t.consistent_counts == (2,), proved, sp.latex(prod),
+                    f"Derived: β δ = {prod}; with λ1 > λ3 >= 0 and s = ±1, λ1 - s λ3 > 0, so β δ < 0 whenever δ != 0. "
+                    f"On {t.instances} random motions exactly the two sign choices with sgn β = -sgn δ are consistent.")
+
+
+def _theorem2_condition() -> Evidence:
+    import random
+    rng = random.Random("th2/condition")
+    gaps, along = [], []
+    with mp.workdps(nu.DPS):
+        for _ in range(20):
+            m = nu.random_motion(rng, "II")
+            lam, _, _ = nu.svd(m.A)
+            gaps.append(min(lam[0] - lam[1], lam[1] - lam[2]) / lam[0])
+            m1 = nu.random_motion(rng, "I")
+            l1, _, _ = nu.svd(m1.A)
+            along.append(min(l1[0] - l1[1], l1[1] - l1[2]) / l1[0])
+    ok = min(gaps) > mp.mpf(10)**-30 and max(along) < mp.mpf(10)**-40
+    return Evidence(ok, False, "distinct singular values ⇔ Δ not along R(a, b, c)",
+                    f"20 random motions with Δ not along the normal at t2: smallest relative gap {mp.nstr(min(gaps), 5)}; "
+                    f"20 with Δ = q R n: largest relative gap {mp.nstr(max(along), 5)} (a repeated value). The necessity "
+                    f"proof (58)-(63) is checked in th2.eq61-eq63.")
+
+
+def _theorem3_condition() -> Evidence:
+    R, t, n, H = _exact_reflection_motion()
+    sv = _singular_values_sq(H)
+    tl = nu.tally("III-", 20)
+    # sufficiency: Δ = 0 gives R + 0 n^T = R, orthogonal: A^T A = I/k^2
+    Rm = quaternion_rotation(*sp.symbols("q0:4", real=True))
+    H0 = d.homography(Rm, sp.zeros(3, 1))
+    suff = all(sp.cancel(e) == 0 for e in H0.T * H0 - sp.eye(3))
+    return Evidence(False, suff, "λ1 = λ2 = λ3 ⇔ Δ = 0, or Δ = -2 R n/|n|^2 (det A < 0)",
+                    f"Sufficiency proved (Δ = 0: (R + 0)^T (R + 0) = I, {suff}). Necessity fails: R = diag(1,-1,-1), "
+                    f"Δ = (0, 0, 2), plane z = 1 moves every point (x, y, 1) to (x, -y, 1) (in front at t1 and t2, k = 1) "
+                    f"with λ^2 = {sv} and Δ != 0. The proof's step from (68) equates coefficients 'for all x'_n', but (68) "
+                    f"only holds on the plane, where k λ1 = 1 leaves 2 Δ'·x'_n = |Δ'|^2, a plane, not a contradiction. "
+                    f"On {tl.instances} random motions Δ = -2 R n/|n|^2 (det A < 0) the printed R = A/λ1 is never a "
+                    f"rotation ({tl.truth_found} found); the derived family R = U(I - 2 m m^T)V^T contains the truth in "
+                    f"{tl.derived_agree}/{tl.instances}.",
+                    {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"})
+
+
+def _prop(check):
+    return lambda: PropertyTarget(check=check)
+
+
+def _necessity(derived=None):
+    return lambda: Target(derived=derived() if derived else _CHECK_ON_MODEL, scene=fr.necessity_scene())
+
+
+def _eq63_residual():
+    v = fr.necessity_values()
+    return sp.factor(-v[d.delta_n[0]] - d.s * d.delta * v[d.delta_n[2]])
+
+
+FRAC = "w*h*delta/(1 + w*h*(1 + delta^2))"
+
+CLAIMS = [
+    # --- Theorem I -------------------------------------------------------------------------
+    claim("theorem1.R", "Theorem I, R", r"R = \lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T",
+          f"{mat('R')} = {A_MAT}/lambda1 - (lambda3/lambda1 - s)*{col('U', 3)}*{row('V', 3)}", _world("I", "R", _t1),
+          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), notes="Also (33)."),
+    claim("theorem1.Delta", "Theorem I, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3",
+          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), notes="Also (32)."),
+    claim("theorem1.abc", "Theorem I, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w V_3",
+          f"{ABC} = w*{col('V', 3)}", _world("I", "normal", _t1), notes="Also (19)."),
+    claim("theorem1.count", "Theorem I, uniqueness", "the solution for the motion and geometrical parameters is unique aside from a common scale factor for the translation parameters",
+          None, _count("I", 1, 2, "Δ = q R n, the repeated singular value on either side of the third")),
+    claim("theorem1.condition", "Theorem I, condition", "a necessary and sufficient condition for the multiplicity of the singular values of A to be 2 is that the motion can be realized by rotating the object around the origin and then translating it along the normal direction of the object surface",
+          None, _prop(_theorem1_condition)),
+    claim("eq25", "(25)", r"R' = \begin{bmatrix} k\lambda_1 & 0 & -w \cdot \Delta x' \\ 0 & k\lambda_1 & -w \cdot \Delta y' \\ 0 & 0 & k\lambda_3 - w \cdot \Delta z' \end{bmatrix}",
+          f"{FRAME} = Matrix([[k*lambda1, 0, -w*Deltax'], [0, k*lambda1, -w*Deltay'], [0, 0, k*lambda3 - w*Deltaz']])",
+          _frame_eq("I"), notes="R' = U^T R V (23), Δ' = U^T Δ (24)."),
+    claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0", _on("I"), try_latex_parser=True),
+    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I"),
+          transcription="'+1 or -1' transcribed as (k λ1)^2 = 1."),
+    claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1", _on("I"),
+          transcription="'+1 or -1' transcribed as a square equal to 1."),
+    claim("eq29", "(29)", r"z' = k(a_7x + a_8y + z)", "z' = k*(a7*x + a8*y + z)",
+          lambda: Target(derived=sp.Eq(d.zp, (d.homography() * sp.Matrix([d.x, d.y, d.z]))[2]), scene=d.MOTION),
+          try_latex_parser=True),
+    claim("k_positive", "(29) k > 0", "We show that k has to be positive: ... For x = 0 and y = 0, z' = kz. Since the object must be in front of the camera, z and z' are both positive, which implies that k is positive.",
+          None, _prop(_k_positive)),
+    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I"), try_latex_parser=True),
+    claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & \\ & 1 & \\ & & s \end{bmatrix}",
+          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _frame_eq("I")),
+    claim("eq30.s", "(30) s", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("I")),
+    claim("eq31", "(31)", r"\Delta z' = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w", _on("I")),
+    claim("eq34", "(34)", r"A A^T U_3 = \lambda_3^2 U_3", f"{A_MAT}*{A_MAT_T}*{col('U', 3)} = lambda3^2*{col('U', 3)}", _on("I")),
+    claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \quad q = w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
+          f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I")),
+    claim("eq40", "(40)", r"A V_3 = \lambda_3 U_3", f"{A_MAT}*{col('V', 3)} = lambda3*{col('U', 3)}", _on("I")),
+    # --- Theorem II ------------------------------------------------------------------------
+    claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^T",
+          f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
+          _signed("II"), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57)."),
+    claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
+          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II"),
+          transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56)."),
+    claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
+          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II"), transcription=PM, notes="Also (41)."),
+    claim("theorem2.delta", "Theorem II, δ", r"\delta = \pm \left(\frac{\lambda_1^2 - \lambda_2^2}{\lambda_2^2 - \lambda_3^2}\right)^{\frac{1}{2}}",
+          "delta^2 = (lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2)",
+          lambda: Target(derived=sp.Eq(d.delta**2, d.circular_section_delta()), scene=fr.scene("II")),
+          transcription="± transcribed as the square."),
+    claim("theorem2.alpha", "Theorem II, α", r"\alpha = \frac{\lambda_1 + s\lambda_3 \delta^2}{\lambda_2 (1 + \delta^2)}",
+          "alpha = (lambda1 + s*lambda3*delta^2)/(lambda2*(1 + delta^2))",
+          lambda: Target(derived=sp.Eq(d.alpha, d.theorem2_frame()[0][0, 0]), scene=fr.scene("II")), try_latex_parser=True),
+    claim("theorem2.beta", "Theorem II, β", r"\beta = \pm \sqrt{1 - \alpha^2}", "beta^2 = 1 - alpha^2", _on("II"),
+          transcription="± transcribed as the square."),
+    claim("theorem2.sign", "Theorem II, sgn β", r"\operatorname{sgn}(\beta) = -\operatorname{sgn}(\delta)", None, _prop(_beta_sign)),
+    claim("theorem2.count", "Theorem II, two solutions", "there are exactly two solutions for the motion and geometrical parameters aside from a scale factor for the translation and geometrical parameters",
+          None, _count("II", 2, 8, "distinct singular values, k > 0")),
+    claim("theorem2.condition", "Theorem II, condition", "a necessary and sufficient condition for distinct singular values is that the motion can be decomposed into rotation around an axis through the origin followed by translation along a direction different from the normal direction of the object surface at time t_2",
+          None, _prop(_theorem2_condition)),
+    claim("eq46", "(46)", r"R' = \begin{bmatrix} k\lambda_1 - \delta \cdot \Delta x' & 0 & -\Delta x' \\ -\delta \cdot \Delta y' & k\lambda_2 & -\Delta y' \\ -\delta \cdot \Delta z' & 0 & k\lambda_3 - \Delta z' \end{bmatrix}",
+          f"{FRAME} = Matrix([[k*lambda1 - delta*Deltax', 0, -Deltax'], [-delta*Deltay', k*lambda2, -Deltay'], [-delta*Deltaz', 0, k*lambda3 - Deltaz']])",
+          _frame_eq("II"), notes="R' = U^T R V (44), Δ' = w U^T Δ (45)."),
+    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0", _on("II")),
+    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2",
+          _on("II")),
+    claim("eq49", "(49)", r"R' = \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix}",
+          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _frame_eq("II")),
+    claim("eq50", "(50)", r"\alpha = \frac{\lambda_1}{\lambda_2} - \delta \cdot \Delta x' = s(k\lambda_3 - \Delta z')",
+          "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II")),
+    claim("eq51", "(51)", r"\beta = -\Delta x' = s \delta \cdot \Delta z' = \pm \sqrt{1 - \alpha^2}",
+          "Matrix([beta, beta, beta^2]) = Matrix([-Deltax', s*delta*Deltaz', 1 - alpha^2])", _on("II"),
+          transcription="The chain of equalities as three components; ± as the square."),
+    claim("eq52", "(52)", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("II")),
+    claim("eq53", "(53)", r"\alpha - \frac{\lambda_1}{\lambda_2} = \beta \cdot \delta", "alpha - lambda1/lambda2 = beta*delta", _on("II"),
+          try_latex_parser=True),
+    claim("eq54", "(54)", r"\delta(\alpha + s \frac{\lambda_3}{\lambda_2}) = \beta", "delta*(alpha + s*lambda3/lambda2) = beta", _on("II"),
+          try_latex_parser=True,
+          notes="With the printed (54), (53) and (54) would give α = (λ1 + sλ3δ²)/(λ2(1 - δ²)), not the printed α; the second form of (50) with the second form of (51) gives δ(sλ3/λ2 - α) = β, which does give it."),
+    claim("eq55", "(55)", r"\begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} = \begin{bmatrix} -\beta \\ 0 \\ \frac{\lambda_3}{\lambda_2} - s\alpha \end{bmatrix}",
+          f"{DELTAP} = Matrix([-beta, 0, lambda3/lambda2 - s*alpha])", _on("II")),
+    claim("eq61", "(61)", r"\Delta x' = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_1}{\lambda_2}",
+          f"Deltax' = {FRAC}*lambda1/lambda2", _necessity(),
+          notes="Checked on the proof's hypothetical (58): Δx', Δz' solved from (59), (60) with (50), (51) substituted."),
+    claim("eq62", "(62)", r"\Delta z' = \frac{\text{wh}}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2}",
+          "Deltaz' = w*h/(1 + w*h*(1 + delta^2))*lambda3/lambda2", _necessity()),
+    claim("eq63.substituted", "(63) substituted", r"\frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2} = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{-s\lambda_3}{\lambda_2}",
+          f"{FRAC}*lambda3/lambda2 = {FRAC}*(-s*lambda3)/lambda2",
+          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), relation="proportional"),
+          notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
+    # --- Theorem III -----------------------------------------------------------------------
+    claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III"),
+          hypotheses=("λ1 = λ2 = λ3",)),
+    claim("theorem3.condition", "Theorem III, condition", "The necessary and sufficient condition for the multiplicity for the singular values of A to be three is that the motion consist of rotation around an axis through the origin only, i.e. Δx = Δy = Δz = 0",
+          None, _prop(_theorem3_condition)),
+    claim("eq64", "(64)", r"x_n^{\prime 2} + y_n^{\prime 2} + z_n^{\prime 2} = k^2 \lambda_1^2 (x_n^2 + y_n^2 + z_n^2)",
+          "xn'^2 + yn'^2 + zn'^2 = k^2*lambda1^2*(xn^2 + yn^2 + zn^2)", _on("III"),
+          transcription="Primes printed as 'i' in the seed."),
+    claim("eq67", "(67)", r"x_{n}^{2} + y_{n}^{2} + z_{n}^{2} = (x_{n}^{i} - \Delta x^{i})^{2} + (y_{n}^{i} - \Delta y^{i})^{2} + (z_{n}^{i} - \Delta z^{i})^{2}",
+          "xn^2 + yn^2 + zn^2 = (xn' - Deltax')^2 + (yn' - Deltay')^2 + (zn' - Deltaz')^2", _on("III"),
+          transcription="Primes printed as 'i' in the seed; Δ' = U^T Δ as (66) says ('as defined by (23) and (24)').",
+          notes="x'_n = V^T x' by (12), so (67) needs Δ' = V^T Δ; with (24)'s U^T Δ it fails whenever Δ != 0, i.e. on the det A < 0 family of th2.theorem3.condition."),
+    claim("eq68", "(68)", r"(k^{2}\lambda_{1}^{2}-1)x_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)y_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)z_{n}^{2} - [2\Delta x' \cdot x_{n}' + 2\Delta y' \cdot y_{n}' + 2\Delta z' \cdot z_{n}' - \Delta x^{2} - \Delta y'^{2} - \Delta z'^{2}] k^{2}\lambda_{1}^{2} = 0",
+          "(k^2*lambda1^2 - 1)*(xn^2 + yn^2 + zn^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn' - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0",
+          _on("III"),
+          transcription="As printed the first group is unprimed; the text ('true for all x'_n') and (64), (67) give it primed: "
+                        "(k²λ1²-1)|x'_n|² - k²λ1²(2Δ'·x'_n - |Δ'|²) = 0. 'Δx^2' read as Δx'^2."),
+]

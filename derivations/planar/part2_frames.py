@@ -1,0 +1,193 @@
+"""Scenes for Part II's theorems: motions drawn in the frames of their own SVD.
+
+A motion of the planar patch is drawn through its SVD frame, so that the SVD of A is
+known in closed form and stays rational: rotations ``U`` (det +1) and ``V`` (det s) from
+rational quaternions, a frame rotation ``R'`` (det s), a frame normal ``n'`` and a frame
+translation ``Δ'_w`` with ``D = R' + Δ'_w n'^T`` diagonal.  The world motion is then
+``R = U R' V^T``, ``(a, b, c) = w V n'``, ``Δ = U Δ'_w / w``; the model gives
+``H = R + Δ (a b c) = U D V^T`` (Part II (9)), ``k = H_33``, ``A = H / k``, and the
+singular values of A are ``D_ii / k`` (draws keep k > 0 and the order λ1 >= λ2 >= λ3).
+Every motion with the stated multiplicity arises this way, so these are honest scenes of
+the theorems' hypotheses; nothing here uses the formulas being audited.
+"""
+from __future__ import annotations
+
+import random
+from functools import lru_cache
+
+import sympy as sp
+
+from eqaudit import Scene, rational, symbols
+from ..models.rigid import half_angle, quaternion_rotation
+from . import model
+from .model import pa, pb, pc, X, Y
+from .part2 import (Rs, T, U, V, Xp, Yp, a_, alpha, beta, delta, delta_n, k, lam, s, w, x, xn, xnp, xp,
+                    y, yp, z, zp)
+
+uq = symbols("u_1 u_2 u_3")
+vq = symbols("v_1 v_2 v_3")
+tR, rr = symbols("t_R r")
+mq = symbols("m_1 m_2 m_3")
+
+
+def _rot(q) -> sp.Matrix:
+    return quaternion_rotation(1, *q)
+
+
+def frame_motion(case: str):
+    """(R', n', Δ'_w, D, extra values, shape params) for ``case`` in {"I", "II", "III"}."""
+    if case == "II":
+        ca, sa = half_angle(tR)
+        Rp = sp.Matrix([[ca, 0, sa], [0, 1, 0], [-s * sa, 0, s * ca]])
+        nprime = sp.Matrix([delta, 0, 1])
+        dw = sp.Matrix([-sa, 0, s * sa / delta])
+        return Rp, nprime, dw, (tR, delta), {alpha: ca, beta: sa, delta: delta}
+    if case == "I":
+        Rp = sp.diag(1, 1, s)
+        return Rp, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, rr - s]), (rr,), {}
+    if case == "III":
+        m = sp.Matrix(mq)
+        mm = (m.T * m)[0]
+        Rp = sp.eye(3) - (1 - s) * m * m.T / mm
+        return Rp, m, (1 - s) * m / mm, tuple(mq), {}
+    raise ValueError(f"unknown case {case!r}; use 'I', 'II' or 'III'")
+
+
+@lru_cache(maxsize=None)
+def frame_values(case: str) -> dict:
+    """Every claim symbol of the theorem's proof as a rational function of the scene's params."""
+    Rp, nprime, dw, _, extra = frame_motion(case)
+    Um = _rot(uq)
+    Vm = _rot(vq) * sp.diag(1, 1, s)
+    D = sp.simplify(Rp + dw * nprime.T)
+    R = Um * Rp * Vm.T
+    n = w * Vm * nprime
+    t = Um * dw / w
+    H = Um * D * Vm.T
+    kk = H[2, 2]
+    A = H / kk
+    p = model.backproject_on_plane(X, Y, n, 1)
+    q = H * p
+    vals = {lam[i]: D[i, i] / kk for i in range(3)}
+    vals.update({s: s, w: w, k: kk, pa: n[0], pb: n[1], pc: n[2], X: X, Y: Y,
+                 x: p[0], y: p[1], z: p[2], xp: q[0], yp: q[1], zp: q[2], Xp: q[0] / q[2], Yp: q[1] / q[2]})
+    vals.update({U[i]: Um[i] for i in range(9)})
+    vals.update({V[i]: Vm[i] for i in range(9)})
+    vals.update({Rs[i]: R[i] for i in range(9)})
+    vals.update({T[i]: t[i] for i in range(3)})
+    vals.update({a_[i]: A[i // 3, i % 3] for i in range(8)})
+    # the frame translation: (24) Δ' = U^T Δ in Theorems I and III, (45) Δ' = w U^T Δ in Theorem II
+    dprime = dw if case == "II" else dw / w
+    vals.update({delta_n[i]: dprime[i] for i in range(3)})
+    pn, qn = Vm.T * p, Vm.T * q
+    vals.update({xn[i]: pn[i] for i in range(3)})
+    vals.update({xnp[i]: qn[i] for i in range(3)})
+    vals.update(extra)
+    return vals
+
+
+def _admissible(case: str, p: dict) -> bool:
+    """The draw's hypotheses, screened in floating point (every margin is >= 5 %)."""
+    params, f = _check_function(case)
+    try:
+        l1, l2, l3, kk, zz, zzp = f(*(float(p[q]) for q in params))
+    except ZeroDivisionError:
+        return False
+    if kk <= 0.05 or zz <= 0.05 or zzp <= 0.05:
+        return False
+    if case == "II":
+        return l1 > l2 * 1.05 and l2 > l3 * 1.05 and l3 > 0.05
+    if case == "I":
+        return abs(l3 - l1) > l1 / 20 and l3 > 0.05
+    return True
+
+
+@lru_cache(maxsize=None)
+def _check_function(case: str):
+    v = frame_values(case)
+    params = scene_params(case)
+    return params, sp.lambdify(params, [v[sym] for sym in (lam[0], lam[1], lam[2], k, z, zp)], "math")
+
+
+def scene_params(case: str) -> tuple:
+    _, _, _, shape, _ = frame_motion(case)
+    return tuple(uq) + tuple(vq) + tuple(shape) + (s, w, X, Y)
+
+
+def _draw(case: str):
+    def draw(rng: random.Random) -> dict:
+        while True:
+            p = {q: rational(rng, -1, 1) for q in uq + vq}
+            p.update({s: rng.choice([sp.Integer(1), sp.Integer(-1)]), w: rational(rng, 0.5, 2),
+                      X: rational(rng, -0.5, 0.5), Y: rational(rng, -0.5, 0.5)})
+            if case == "II":
+                p[tR] = rational(rng, -0.9, 0.9)
+                p[delta] = rng.choice([1, -1]) * rational(rng, 0.3, 2.5)
+            elif case == "I":
+                p[rr] = rational(rng, 0.2, 3)
+            else:
+                p.update({m: rational(rng, -1, 1) for m in mq})
+                p[mq[2]] = rational(rng, 0.5, 1.5)
+            if _admissible(case, p):
+                return p
+    return draw
+
+
+HYPOTHESES = {
+    "I": ("λ1 = λ2 != λ3 (translation along the normal at t2)",),
+    "II": ("λ1 > λ2 > λ3 > 0 (each gap at least 5 %)",),
+    "III": ("λ1 = λ2 = λ3 (A is a multiple of an orthogonal matrix; both signs of det A drawn)",),
+}
+
+
+@lru_cache(maxsize=None)
+def scene(case: str) -> Scene:
+    """The scene of Theorem ``case``: motions with that multiplicity of singular values."""
+    params = scene_params(case)
+    hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2",
+                              "s = det U det V drawn as +1 and -1", "F = 1")
+    return Scene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp)
+
+
+# --- Theorem II's proof by contradiction, (58)-(63) ------------------------------------
+
+h = symbols("h")[0]
+
+
+@lru_cache(maxsize=None)
+def necessity_values() -> dict:
+    """Δx', Δz' solved from (59), (60) after substituting (50), (51), as the proof does.
+
+    (59) is -β = w h (α δ + β) with α = λ1/λ2 - δ Δx', β = -Δx' (first forms of (50), (51));
+    (60) is λ3/λ2 - s α = w h (-s β δ + s α) with s α = λ3/λ2 - Δz', β = s δ Δz' (second forms,
+    s^2 = 1).  The two linear equations are solved for Δx' and Δz'.
+    """
+    dxp, dzp = delta_n[0], delta_n[2]
+    wh = w * h
+    l1, l2, l3 = lam
+    e59 = sp.Eq(dxp, wh * ((l1 / l2 - delta * dxp) * delta - dxp))
+    sa = l3 / l2 - dzp                      # s α, from the second form of (50)
+    e60 = sp.Eq(dzp, wh * (-delta**2 * dzp + sa))   # -s β δ = -s (s δ Δz') δ = -δ^2 Δz'
+    sol = sp.solve([e59, e60], [dxp, dzp], dict=True)[0]
+    vals = {v: v for v in (l1, l2, l3, s, w, h, delta)}
+    vals.update({dxp: sp.factor(sol[dxp]), dzp: sp.factor(sol[dzp])})
+    return vals
+
+
+def _necessity_draw(rng: random.Random) -> dict:
+    while True:
+        l3 = rational(rng, 0.1, 1)
+        l2 = l3 + rational(rng, 0.1, 1)
+        l1 = l2 + rational(rng, 0.1, 1)
+        p = {lam[0]: l1, lam[1]: l2, lam[2]: l3, s: rng.choice([sp.Integer(1), sp.Integer(-1)]),
+             w: rational(rng, 0.5, 2), h: rational(rng, -2, 2), delta: rational(rng, 0.2, 2)}
+        if 1 + p[w] * p[h] * (1 + p[delta]**2) != 0 and p[h] != 0:
+            return p
+
+
+@lru_cache(maxsize=None)
+def necessity_scene() -> Scene:
+    """The hypothetical of (58): translation along the t2 normal with distinct singular values."""
+    vals = necessity_values()
+    return Scene("th2.necessity", tuple(k_ for k_ in vals if vals[k_] == k_), vals, _necessity_draw,
+                 hypotheses=("(58): Δ = h R (a, b, c) assumed, with λ1 > λ2 > λ3 > 0 and (50), (51) substituted",))

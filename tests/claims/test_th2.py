@@ -1,0 +1,123 @@
+"""Part II (seed 001): every claim's verdict pinned, and the key findings asserted."""
+from __future__ import annotations
+
+import pytest
+
+from eqaudit.derivations.planar import part2_numeric as nu
+
+VERDICTS = {
+    "th2.eq1": "confirmed",
+    "th2.eq5": "confirmed",
+    "th2.eq6.a1": "confirmed",
+    "th2.eq6.a2": "confirmed",
+    "th2.eq6.a3": "confirmed",
+    "th2.eq6.a4": "confirmed",
+    "th2.eq6.a5": "confirmed",
+    "th2.eq6.a6": "discrepancy",
+    "th2.eq6.a7": "confirmed",
+    "th2.eq6.a8": "confirmed",
+    "th2.eq9": "confirmed",
+    "th2.eq9.k": "confirmed",
+    "th2.eq10": "confirmed",
+    "th2.eq13": "confirmed_numerically",
+    "th2.eq14": "confirmed_numerically",
+    "th2.eq16": "confirmed",
+    "th2.theorem1.R": "confirmed",
+    "th2.theorem1.Delta": "confirmed",
+    "th2.theorem1.abc": "confirmed",
+    "th2.theorem1.count": "confirmed_numerically",
+    "th2.theorem1.condition": "discrepancy",
+    "th2.eq25": "confirmed_numerically",
+    "th2.eq26": "confirmed",
+    "th2.eq27": "confirmed",
+    "th2.eq28": "confirmed_numerically",
+    "th2.eq29": "confirmed",
+    "th2.k_positive": "discrepancy",
+    "th2.eq30.k": "confirmed",
+    "th2.eq30": "confirmed_numerically",
+    "th2.eq30.s": "confirmed",
+    "th2.eq31": "confirmed",
+    "th2.eq34": "confirmed_numerically",
+    "th2.eq38": "confirmed_numerically",
+    "th2.eq40": "confirmed_numerically",
+    "th2.theorem2.R": "confirmed_numerically",
+    "th2.theorem2.Delta": "confirmed_numerically",
+    "th2.theorem2.abc": "confirmed_numerically",
+    "th2.theorem2.delta": "confirmed",
+    "th2.theorem2.alpha": "confirmed",
+    "th2.theorem2.beta": "confirmed",
+    "th2.theorem2.sign": "confirmed",
+    "th2.theorem2.count": "confirmed_numerically",
+    "th2.theorem2.condition": "confirmed_numerically",
+    "th2.eq46": "confirmed_numerically",
+    "th2.eq47": "confirmed",
+    "th2.eq48.k": "confirmed",
+    "th2.eq49": "confirmed_numerically",
+    "th2.eq50": "confirmed_numerically",
+    "th2.eq51": "confirmed_numerically",
+    "th2.eq52": "confirmed",
+    "th2.eq53": "confirmed",
+    "th2.eq54": "discrepancy",
+    "th2.eq55": "confirmed",
+    "th2.eq61": "confirmed",
+    "th2.eq62": "confirmed",
+    "th2.eq63.substituted": "discrepancy",
+    "th2.theorem3.R": "discrepancy",
+    "th2.theorem3.condition": "discrepancy",
+    "th2.eq64": "confirmed_numerically",
+    "th2.eq67": "discrepancy",
+    "th2.eq68": "discrepancy",
+}
+
+
+@pytest.mark.parametrize("claim_id", sorted(VERDICTS))
+def test_verdict(results, claim_id):
+    assert results[claim_id].verdict == VERDICTS[claim_id], results[claim_id].summary
+
+
+def test_every_th2_claim_is_pinned(claims):
+    assert {c for c in claims if c.startswith("th2.")} == set(VERDICTS)
+
+
+def test_a6_sign_of_n1_sin_theta_is_the_repair(results):
+    r = results["th2.eq6.a6"]
+    assert len(r.repairs) == 1 and "flip the sign" in r.repairs[0] and "n_{1}" in r.repairs[0]
+
+
+def test_eq54_repaired_by_flipping_alpha(results):
+    assert any("alpha" in e for e in results["th2.eq54"].repairs)
+
+
+def test_eq63_needs_lambda1_on_the_left(results):
+    assert any("lambda_{1}" in e for e in results["th2.eq63.substituted"].repairs)
+
+
+def test_theorem2_two_of_eight_sign_choices_and_truth_found():
+    t = nu.tally("II", 30)
+    assert t.candidates == 8 and t.consistent_counts == (2,)
+    assert t.truth_found == t.derived_agree == t.instances
+
+
+def test_theorem1_unique_and_theorem3_pure_rotation():
+    for case, n in (("I", 1), ("III", 1)):
+        t = nu.tally(case, 30)
+        assert t.consistent_counts == (n,) and t.truth_found == t.instances
+
+
+def test_theorem3_fails_for_the_reflection_family():
+    t = nu.tally("III-", 20)
+    assert t.consistent_counts == (0,) and t.truth_found == 0 and t.derived_agree == t.instances
+
+
+def test_negative_k_motions_are_missed():
+    t = nu.tally("II", 10, k_positive=False)
+    assert t.truth_found == 0
+
+
+def test_eq68_with_primes_restored(claims):
+    from eqaudit.verdict import judge
+    f = ("(k^2*lambda1^2 - 1)*(xn'^2 + yn'^2 + zn'^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn'"
+         " - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0")
+    r = judge(claims["th2.eq68"], f)
+    # primed, (68) still fails, and only on the det A < 0 family (Δ' = U^T Δ is not the frame of x'_n)
+    assert r.verdict == "discrepancy" and r.counterexample["point"]["s"].startswith("-1")
