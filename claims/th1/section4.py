@@ -91,6 +91,13 @@ def _eq24():
 
 
 CLAIMS = [
+    _claim("sec4.group", "IV, the group G",
+           r"Let us consider the collection G of transformation corresponding to all (a_1,a_2,\ldots,a_8)\in\mathbb{R}^8. "
+           r"We shall show that it is a continuous (Lie) group of dimension eight ... G satisfies the four group axioms",
+           None, lambda: PropertyTarget(check=lie.group_check)),
+    _claim("sec4.essential", "IV, essential parameters",
+           r"the a_i's in (10) are essential parameters in the sense that the a_i's are functionally independent",
+           None, lambda: PropertyTarget(check=lie.essential_check)),
     _claim("sec4.identity", "identity e", r"e = (1,0,0,0,1,0,0,0)", None,
            lambda: PropertyTarget(check=lie.identity_check)),
     _claim("eq20", "(20)", r"X_{1} = X \frac{\partial}{\partial X} \; X_{2} = Y \frac{\partial}{\partial X} \; "

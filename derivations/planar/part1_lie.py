@@ -269,3 +269,49 @@ def taylor_check() -> Evidence:
                      + ", ".join(f"{r:.4f} at ε = {float(e)}" for e, r in rows) + " (bounded, so O(ε²)). Note: Δf is "
                      "defined as f(X', Y') − f(X, Y) with the same f; the observable difference of two frames, "
                      "I2(X, Y) − I1(X, Y) with I2(X', Y') = I1(X, Y), is −Σ β_i X_i I1 to first order."))
+
+
+def matrix(a) -> sp.Matrix:
+    """The homography of (10) in homogeneous image coordinates: (X', Y', 1) ∝ M (X, Y, 1)."""
+    return sp.Matrix([[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], 1]])
+
+
+def group_check() -> Evidence:
+    """'G, the transformations for all (a1, ..., a8) in R^8, is a group': test closure and inverses exactly."""
+    a, b = (1, 0, 0, 0, 1, 0, 1, 0), (1, 0, -1, 0, 1, 0, 0, 0)
+    prod = matrix(a) * matrix(b)  # T_a ∘ T_b
+    T1, T2 = transformation(a)
+    U1, U2 = transformation(b)
+    comp = [sp.cancel(T.xreplace({X: U1, Y: U2})) for T in (T1, T2)]
+    den = sp.fraction(comp[0])[1]
+    closure_fails = prod[2, 2] == 0 and den.subs({X: 0, Y: 0}) == 0
+    zero = (0,) * 8
+    singular = matrix(zero).det() == 0
+    holds = not (closure_fails or singular)
+    return Evidence(holds, True, "G is the chart M33 ≠ 0 of the projective group PGL(3, R)",
+                    (f"Closure fails: for a = {a} and b = {b} the composite T_a∘T_b = ({sp.sstr(comp[0])}, "
+                     f"{sp.sstr(comp[1])}) has a denominator without constant term (M_a M_b has entry (3,3) = "
+                     f"{prod[2, 2]}), so it is not of the form (10) for any a. Inverses fail: a = 0 gives the constant map "
+                     "to (0, 0) (det M = 0). The maps of (10) with det M ≠ 0 form an open neighbourhood of e in the "
+                     "projective group PGL(3, R), i.e. a local Lie group (the Lie algebra results (19)-(21) are local "
+                     "and unaffected)."),
+                    counterexample={"point": {"a": str(a), "b": str(b)}, "note": "T_a∘T_b is not of the form (10)"})
+
+
+def essential_check() -> Evidence:
+    """'The a_i in (10) are essential (functionally independent)': rank of ∂(T1, T2)/∂a as functions of (X, Y)."""
+    rng = random.Random(seed_of("th1.sec4.essential"))
+    a = [1 + rational(rng, -0.3, 0.3) if i in (0, 4) else rational(rng, -0.3, 0.3) for i in range(8)]
+    T1, T2 = transformation(p.A)
+    at = dict(zip(p.A, a))
+    den = (p.a7 * X + p.a8 * Y + 1).xreplace(at)
+    rows = []
+    for ai in p.A:
+        polys = [sp.Poly(sp.cancel(sp.diff(T, ai).xreplace(at) * den ** 2), X, Y) for T in (T1, T2)]
+        rows.append(polys)
+    monos = sorted({m for r in rows for q in r for m in q.monoms()})
+    M = sp.Matrix([[q.coeff_monomial(m) for q in r for m in monos] for r in rows])
+    rank = M.rank()
+    return Evidence(rank == 8, rank == 8, f"rank {rank}",
+                    f"At a random rational a the eight functions ∂(T1, T2)/∂a_j of (X, Y) (times the squared denominator) "
+                    f"have coefficient rank {rank} on the monomials: the a_i are essential parameters.")

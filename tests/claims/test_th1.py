@@ -54,6 +54,8 @@ VERDICTS = {
     "th1.example.pure_parameters": "discrepancy",
     "th1.example.solution1": "discrepancy",
     "th1.example.solution2": "discrepancy",
+    "th1.sec4.group": "discrepancy",
+    "th1.sec4.essential": "confirmed",
     "th1.sec4.identity": "confirmed",
     "th1.eq20": "confirmed",
     "th1.eq21": "confirmed",
@@ -198,3 +200,10 @@ def test_example_was_computed_with_the_corrected_d4():
     assert np.allclose(printed, [0.4090, 2.2544], atol=1e-4)
     _, derived = p.sextic_h()
     assert np.allclose(ex.real_roots_with(derived), [np.sqrt(0.5), 0.9], atol=1e-8)
+
+
+def test_g_is_not_closed_under_composition():
+    a, b = (1, 0, 0, 0, 1, 0, 1, 0), (1, 0, -1, 0, 1, 0, 0, 0)
+    assert (lie.matrix(a) * lie.matrix(b))[2, 2] == 0   # T_a∘T_b has no representation with the "+1" of (10)
+    ev = lie.group_check()
+    assert not ev.holds and ev.proved and "(X - 1)/X" in ev.details
