@@ -176,6 +176,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("eqaudit: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `eqaudit audit | head`: the reader left, nothing to report
+        sys.stderr.close()
+        return 0
     except Exception as exc:  # an internal error: say so briefly, never a user-facing traceback
         print(f"eqaudit: internal error: {type(exc).__name__}: {exc} (set EQAUDIT_DEBUG=1 for the traceback)",
               file=sys.stderr)

@@ -26,6 +26,15 @@ def fmt(v, digits: int = compare.DPS) -> str:
     return mpmath.nstr(v, digits, strip_zeros=False) if isinstance(v, mpmath.mpf) else str(v)
 
 
+def nice(v) -> str:
+    """A constant factor as a small fraction when it is one (to 30 digits), else at 15 digits."""
+    from fractions import Fraction
+    q = Fraction(mpmath.nstr(v, 40)).limit_denominator(1000)
+    if abs(v - mpmath.mpf(q.numerator) / q.denominator) < mpmath.mpf(10) ** -30:
+        return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
+    return fmt(v, 15)
+
+
 def published_statement(claim: Claim, namespace, formula: str | None = None) -> Statement:
     text = formula if formula is not None else claim.formula
     return Statement.from_eqs(parse(text, namespace))
@@ -102,7 +111,7 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
     pub_tex = statement.latex()
     if comp.relation == "equal" or (target.relation == "proportional" and comp.relation in ("sign", "scale")):
         proof = compare.symbolic(statement, target, comp.relation, comp.factor)
-        scale = "" if comp.relation == "equal" else f" (as a condition; the factor is {fmt(comp.factor or -1, 15)})"
+        scale = "" if comp.relation == "equal" else f" (as a condition; the factor is {nice(comp.factor or -1)})"
         if proof:
             return _base(claim, "confirmed", pub_tex, derived_tex,
                          f"Agrees with the derivation{scale}: symbolic proof and {len(points)} random admissible points at {compare.DPS} digits.",
@@ -111,7 +120,7 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
                      f"Agrees at {len(points)} random admissible points at {compare.DPS} digits{scale}; no symbolic proof was found.",
                      **common)
     if comp.relation in ("sign", "scale"):
-        up_to = "sign" if comp.relation == "sign" else f"scale (published = {fmt(comp.factor, 15)} × derived)"
+        up_to = "sign" if comp.relation == "sign" else f"scale (published = {nice(comp.factor)} × derived)"
         proof = compare.symbolic(statement, target, comp.relation, comp.factor)
         return _base(claim, "confirmed_up_to", pub_tex, derived_tex,
                      f"Agrees with the derivation up to {up_to}.", up_to=up_to, proof=proof, **common)
