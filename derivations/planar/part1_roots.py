@@ -68,14 +68,32 @@ def back_substitute(x: float, a, focal) -> dict:
             "phi": np.array([sol[p.phi[0]], sol[p.phi[1]], sol[p.phi[2]]])}
 
 
-def is_valid(sol: dict, focal: float) -> bool:
-    """Physically valid: finite; the patch stays in front (1 + c̄ > 0); the plane does not cross the
-    line of sight inside the image window (so z > 0 there for one sign of the scale Δz); small rotation."""
+def rejection(sol: dict, focal: float) -> str:
+    """Why a solution is not a physical motion ("" when it is one): not finite; the patch would be behind the
+    camera at t2 (1 + c̄ <= 0); the plane crosses the line of sight inside the image window |X|, |Y| <= WINDOW·F
+    (so z > 0 there for neither sign of the scale Δz); the rotation is not small (|φ| > MAX_ROTATION)."""
     vals = [sol["dx"], sol["dy"], sol["cbar"], sol["a"], sol["b"], *sol["phi"]]
     if not all(np.isfinite(vals)) or max(abs(v) for v in vals) > 1e6:
-        return False
-    visible = abs(sol["cbar"]) * focal > WINDOW * focal * (abs(sol["a"]) + abs(sol["b"]))
-    return 1 + sol["cbar"] > 0 and visible and np.linalg.norm(sol["phi"]) <= MAX_ROTATION
+        return "not finite"
+    if 1 + sol["cbar"] <= 0:
+        return "behind the camera at t2"
+    if abs(sol["cbar"]) <= WINDOW * (abs(sol["a"]) + abs(sol["b"])):
+        return "plane crosses the view"
+    if np.linalg.norm(sol["phi"]) > MAX_ROTATION:
+        return "large rotation"
+    return ""
+
+
+def eigen_roots(a, focal) -> list[float]:
+    """The two Δx'' values predicted without the sextic: k = 1/μ for the middle eigenvalue μ of sym(A),
+    S = k sym(A) − I = p pᵀ − q qᵀ (its positive and negative eigen-parts), t, n = p ± q; Δx'' = t1/t3, n1/n3."""
+    A = np.array([[a[0], a[1], a[2] / focal], [a[3], a[4], a[5] / focal], [a[6] * focal, a[7] * focal, 1.0]])
+    mu = np.linalg.eigvalsh((A + A.T) / 2)
+    S = (A + A.T) / 2 / mu[1] - np.eye(3)
+    lam, vec = np.linalg.eigh(S)
+    pp, qq = np.sqrt(lam[2]) * vec[:, 2], np.sqrt(-lam[0]) * vec[:, 0]
+    t, n = pp + qq, pp - qq
+    return sorted([t[0] / t[2], n[0] / n[2]])
 
 
 def draw_motion(rng: np.random.Generator) -> dict:
@@ -96,6 +114,8 @@ class RootStatistics:
     valid_solutions: dict[int, int]   # number of physically valid solutions -> instances
     true_found: int                   # instances where a real root reproduces the true motion
     swap_found: int                   # instances whose other real root is the swapped solution a''/c̄
+    eigen_found: int                  # instances whose real roots are the two of :func:`eigen_roots`
+    rejected: dict[str, int]          # why the solutions that are not physical motions fail (see rejection)
     first_exception: dict | None      # an instance with a number of real roots other than two
 
 
@@ -103,22 +123,27 @@ class RootStatistics:
 def root_statistics(n: int = 2000, seed: int = 14) -> RootStatistics:
     """Distribution of real roots / valid solutions over ``n`` random admissible instances."""
     rng = np.random.default_rng(seed)
-    real, valid, true_found, swap_found, exception = {}, {}, 0, 0, None
+    real, valid, rejected, true_found, swap_found, eigen_found, exception = {}, {}, {}, 0, 0, 0, None
     for _ in range(n):
         m = draw_motion(rng)
         a = pure_parameters(m)
         roots = real_roots(sextic_roots(a, m["F"]))
         real[len(roots)] = real.get(len(roots), 0) + 1
         sols = [back_substitute(x, a, m["F"]) for x in roots]
-        nv = int(sum(is_valid(s, m["F"]) for s in sols))
+        reasons = [rejection(s, m["F"]) for s in sols]
+        nv = reasons.count("")
         valid[nv] = valid.get(nv, 0) + 1
+        for why in filter(None, reasons):
+            rejected[why] = rejected.get(why, 0) + 1
+        eigen_found += int(len(roots) == 2 and np.allclose(eigen_roots(a, m["F"]), roots, rtol=1e-6, atol=1e-9))
         d, pl = m["delta"], m["plane"]
         x_true, x_swap = d[0] / d[2], pl[0] / pl[2]
         true_found += int(any(abs(x - x_true) < 1e-6 * max(1, abs(x_true)) for x in roots))
         swap_found += int(any(abs(x - x_swap) < 1e-6 * max(1, abs(x_swap)) for x in roots))
         if len(roots) != 2 and exception is None:
             exception = {"motion": {k: np.round(v, 6).tolist() for k, v in m.items()}, "real_roots": roots}
-    return RootStatistics(n, dict(sorted(real.items())), dict(sorted(valid.items())), true_found, swap_found, exception)
+    return RootStatistics(n, dict(sorted(real.items())), dict(sorted(valid.items())), true_found, swap_found,
+                          eigen_found, dict(sorted(rejected.items())), exception)
 
 
 def swap_identity() -> bool:
@@ -145,16 +170,17 @@ def _distribution() -> str:
     s = root_statistics()
     return (f"{s.instances} random admissible instances (|φ_i| <= 0.2, Δ in [-1, 1]² × ±[0.2, 1], patch visible in "
             f"|X|, |Y| <= {WINDOW} F): number of real roots {s.real_roots}; physically valid solutions "
-            f"(1 + c̄ > 0, plane visible in the window, |φ| <= {MAX_ROTATION}) {s.valid_solutions}; the true motion "
-            f"is a real root in {s.true_found}/{s.instances}; the other real root is the swapped solution "
-            f"Δx'' = a''/c̄ in {s.swap_found}/{s.instances}")
+            f"(1 + c̄ > 0, plane visible in the window, |φ| <= {MAX_ROTATION}) {s.valid_solutions}, the others "
+            f"rejected as {s.rejected}; the true motion is a real root in {s.true_found}/{s.instances}; the other "
+            f"real root is the swapped solution Δx'' = a''/c̄ in {s.swap_found}/{s.instances}; both real roots equal "
+            f"the eigenvalue construction below (no sextic) in {s.eigen_found}/{s.instances}")
 
 
 def two_real_roots_check() -> Evidence:
     """'For all the numerical examples we have tried, only two real roots are found for Eq. (14).'"""
     s = root_statistics()
     swap = swap_identity()
-    holds = s.real_roots == {2: s.instances} and swap
+    holds = s.real_roots == {2: s.instances} and swap and s.eigen_found == s.instances
     return Evidence(holds=holds, proved=False, derived=f"real roots per instance: {s.real_roots}",
                     details=(f"{_distribution()}. The swap (Δx'', Δy'', a'', b'', c̄, φ) -> (a''/c̄, b''/c̄, c̄Δx'', "
                              f"c̄Δy'', c̄, φ + n × t) leaves every pure parameter of (12) unchanged "

@@ -119,7 +119,8 @@ def test_eq18_printed_forms_fail_without_single_edit_repair(results):
 def test_root_distribution_always_two_real_roots_true_and_swapped_among_them():
     s = rt.root_statistics()
     assert s.real_roots == {2: s.instances} and s.instances >= 1000
-    assert s.true_found == s.instances and s.swap_found == s.instances
+    assert s.true_found == s.instances and s.swap_found == s.instances and s.eigen_found == s.instances
+    assert set(s.rejected) <= {"large rotation", "plane crosses the view"}   # c̄ (hence 1 + c̄ > 0) is shared
     assert set(s.valid_solutions) <= {1, 2} and sum(s.valid_solutions.values()) == s.instances
     assert s.valid_solutions.get(2, 0) > 0 and s.valid_solutions.get(1, 0) > 0
     assert rt.swap_identity()
