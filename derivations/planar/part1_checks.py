@@ -80,8 +80,9 @@ def h_check() -> Evidence:
         rewritten = {n: p.to_h(el[n]) for n in names}
     except AssertionError as exc:
         return Evidence(False, False, "", f"A φ-free eliminant is not a function of (16)'s combinations: {exc}")
-    forms = "; ".join(f"{n}: ${sp.latex(sp.factor(rewritten[n]))} = 0$" for n in ("phi3", "phi2", "phi1"))
-    return Evidence(holds=True, proved=True, derived=forms,
+    tex = [f"{sp.latex(sp.factor(rewritten[n]))} = 0" for n in ("phi3", "phi2", "phi1")]
+    forms = "; ".join(f"{n}: ${t}$" for n, t in zip(("φ3 removed", "φ2 removed", "φ1 removed"), tex))
+    return Evidence(holds=True, proved=True, derived=r",\quad ".join(tex),
                     details="Eliminating φ3 (a2, a4 equations), φ2 (a3, a7), φ1 (a6, a8) by resultants leaves "
                             "equations in which a2, a4 occur only as a2 + a4, a3, a7 only as a3/F + a7F and a6, a8 "
                             "only as a6/F + a8F; with a1 = a10 + 1, a5 = a50 + 1 all further eliminants (through the "

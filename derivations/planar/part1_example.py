@@ -131,9 +131,10 @@ def pure_parameters_check() -> Evidence:
     text = "; ".join(f"with {k}: " + (", ".join(f"{n} = {v:.4f} (printed {pr})" for n, pr, v in bad) or "all agree")
                      for k, bad in rows.items())
     cex = {"point": {"convention": best, "F": FOCAL},
-           **{n: f"derived {v:.5f}, printed {pr}" for n, pr, v in rows[best]}} if rows[best] else None
+           "model": ", ".join(f"{n} = {v:.5f}" for n, _, v in rows[best]),
+           "published": ", ".join(f"{n} = {pr}" for n, pr, _ in rows[best])} if rows[best] else None
     return Evidence(holds=not rows[best], proved=False,
-                    derived="a = (" + ", ".join(f"{v:.4f}" for v in r["forward_a"]) + ") (convention of (17), F = 1)",
+                    derived="a = (" + ", ".join(f"{v:.4f}" for v in r["forward_a"]) + r")\ \text{(convention of (17), } F = 1)",
                     details=(f"Solution 1 (Δ = (.9, .9, 1), θ = 1° about the z axis, plane (cos 60°, cos 60°, cos 45°)/10) "
                              f"pushed through (12) with F = 1 (F is not printed; a3 = a6 = .059 fix it). Mismatches at "
                              f"the printed 3 decimals {text}. Only the sign convention of (17) puts .058 in a2; "
@@ -173,8 +174,8 @@ def _solution_check(k: int, printed, printed_coefficients=None) -> Evidence:
     if k == 2:
         details += (" Solution 2 is Solution 1 with the translation direction and the plane normal swapped "
                     "(Δ₂ ∝ (a, b, c)₁; see th1.sec3.two_real_roots).")
-    cex = {"point": {"a": "printed", "F": FOCAL}, "mismatches": "; ".join(fp.mismatches)} if fp.mismatches else None
-    return Evidence(holds=not fp.mismatches, proved=False, derived=_table(ff), details=details, counterexample=cex)
+    cex = {"point": {"a": "printed", "F": FOCAL}, "note": "; ".join(fp.mismatches)} if fp.mismatches else None
+    return Evidence(holds=not fp.mismatches, proved=False, derived=rf"\text{{{_table(ff)}}}", details=details, counterexample=cex)
 
 
 def solution1_check(printed_coefficients=None) -> Evidence:

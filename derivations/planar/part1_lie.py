@@ -192,8 +192,10 @@ def closure_check() -> Evidence:
     if sc is None or rank != 8:
         return Evidence(False, True, f"rank {rank}", "A bracket leaves the span of X1..X8, or the operators are dependent.")
     table = "; ".join(f"[X{i},X{j}] = " + " + ".join(f"{c}·X{k}" for k, c in v.items()) for (i, j), v in sc.items() if v)
+    tex = r",\ ".join(f"[X_{i}, X_{j}] = " + " + ".join(f"{c} X_{k}" for k, c in v.items())
+                       for (i, j), v in sc.items() if v)
     zero = sum(1 for v in sc.values() if not v)
-    return Evidence(True, True, table,
+    return Evidence(True, True, tex,
                     f"Rank of the coefficient matrix on the monomials 1, X, Y, X², XY, Y²: {rank} (independent). Every "
                     f"bracket [X_i, X_j] = X_i X_j − X_j X_i is a constant combination (linear solve over the monomial "
                     f"coefficients); {zero} of the 28 brackets vanish; the others: {table}.{_sl3()}")
@@ -230,7 +232,7 @@ def order_check(printed: list[sp.Expr]) -> Evidence:
     holds = bool(stated) and all(s == 1 for s in signs)
     flipped = [f"λ{k + 1}" for k, s in enumerate(signs) if s < 0]
     text = ", ".join("Φ" + "∘Φ".join(map(str, o)) for o in orders)
-    return Evidence(holds, False, f"signs {signs}; {len(orders)} orders",
+    return Evidence(holds, False, rf"\text{{signs }} {signs}\text{{; {len(orders)} orders}}",
                     (f"The first-order terms of (24) fix the signs: (24) needs exp(−λ_k X_k) for "
                      f"{', '.join(flipped) or 'no k'} (a7 = −λ7 to first order, while (19)/(20) make a7 = +λ7). With "
                      f"these signs, of the 8! orders exactly {len(orders)} reproduce (24) at two random λ (all give "
@@ -288,7 +290,7 @@ def group_check() -> Evidence:
     zero = (0,) * 8
     singular = matrix(zero).det() == 0
     holds = not (closure_fails or singular)
-    return Evidence(holds, True, "G is the chart M33 ≠ 0 of the projective group PGL(3, R)",
+    return Evidence(holds, True, r"G = \{M : M_{33} \neq 0\} \subset PGL(3, \mathbb{R})\ \text{(not closed)}",
                     (f"Closure fails: for a = {a} and b = {b} the composite T_a∘T_b = ({sp.sstr(comp[0])}, "
                      f"{sp.sstr(comp[1])}) has a denominator without constant term (M_a M_b has entry (3,3) = "
                      f"{prod[2, 2]}), so it is not of the form (10) for any a. Inverses fail: a = 0 gives the constant map "
@@ -312,6 +314,6 @@ def essential_check() -> Evidence:
     monos = sorted({m for r in rows for q in r for m in q.monoms()})
     M = sp.Matrix([[q.coeff_monomial(m) for q in r for m in monos] for r in rows])
     rank = M.rank()
-    return Evidence(rank == 8, rank == 8, f"rank {rank}",
+    return Evidence(rank == 8, rank == 8, rf"\operatorname{{rank}} = {rank}",
                     f"At a random rational a the eight functions ∂(T1, T2)/∂a_j of (X, Y) (times the squared denominator) "
                     f"have coefficient rank {rank} on the monomials: the a_i are essential parameters.")

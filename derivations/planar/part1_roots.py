@@ -181,7 +181,7 @@ def two_real_roots_check() -> Evidence:
     s = root_statistics()
     swap = swap_identity()
     holds = s.real_roots == {2: s.instances} and swap and s.eigen_found == s.instances
-    return Evidence(holds=holds, proved=False, derived=f"real roots per instance: {s.real_roots}",
+    return Evidence(holds=holds, proved=False, derived=rf"\text{{real roots per instance: {s.real_roots}}}",
                     details=(f"{_distribution()}. The swap (Δx'', Δy'', a'', b'', c̄, φ) -> (a''/c̄, b''/c̄, c̄Δx'', "
                              f"c̄Δy'', c̄, φ + n × t) leaves every pure parameter of (12) unchanged "
                              f"(symbolic: {swap}). {STRUCTURE}"),
@@ -192,7 +192,7 @@ def at_most_two_check() -> Evidence:
     """'Aside from a scaling factor ... the number of real solutions never exceeds two' (abstract, Section V 2))."""
     s = root_statistics()
     most = max(s.real_roots)
-    return Evidence(holds=most <= 2, proved=False, derived=f"at most {most} real solutions per instance",
+    return Evidence(holds=most <= 2, proved=False, derived=rf"\text{{at most {most} real solutions per instance}}",
                     details=(f"Each real root of the sextic gives one real solution of (12) (the back-substitution "
                              f"(17) is rational in Δx''), so real solutions = real roots. {_distribution()}. "
                              f"{STRUCTURE} The statement holds for the first-order model (12); the numbers are "

@@ -49,7 +49,7 @@ def linear_check() -> Evidence:
     M = sp.Matrix(rows)
     sol = list(M.LUsolve(sp.Matrix(rhs))) if M.det() != 0 else None
     holds = sol is not None and sol == a_true
-    return Evidence(holds, holds, "a = M^{-1} b (8 × 8, exact)",
+    return Evidence(holds, holds, r"a = M^{-1} b\ (8 \times 8,\ \text{exact})",
                     "(10) times its denominator is linear in a1..a8: a1X + a2Y + a3 − a7XX' − a8YX' = X', "
                     "a4X + a5Y + a6 − a7XY' − a8YY' = Y'. With 4 generic point pairs the 8 × 8 system has "
                     f"det = {M.det()} ≠ 0 (exact rationals) and returns the true a_i; (25) is linear in the β_i as well. "

@@ -185,7 +185,8 @@ def test_counterexamples_carry_differing_values(results):
     for cid in ("th1.eq12.a8", "th1.eq15.d4", "th1.eq18.dx", "th1.eq24"):
         cx = results[cid].counterexample
         assert cx and float(cx["model"]) != pytest.approx(float(cx["published"]), rel=1e-6)
-    assert results["th1.example.pure_parameters"].counterexample["a4"] == "derived 0.02573, printed 0.027"
+    cx = results["th1.example.pure_parameters"].counterexample
+    assert (cx["model"], cx["published"]) == ("a4 = 0.02573", "a4 = 0.027")
 
 
 def test_first_order_error_grows_as_theta_squared():
