@@ -15,6 +15,7 @@ import sympy as sp
 
 from eqaudit import Evidence
 from . import part1 as p, part1_roots as roots
+from .model import F, pa, pb, pc
 
 FOCAL = 1.0
 PRINTED_A = (0.976, 0.058, 0.059, 0.027, 0.976, 0.059, 0.047, 0.047)
@@ -78,6 +79,14 @@ def forward_pure_parameters(sign: int = -1) -> np.ndarray:
     return roots.pure_parameters(solution1_motion(sign))
 
 
+def forward_pure_parameters_exact(sign: int = -1) -> np.ndarray:
+    """a1..a8 of Solution 1 with the exact rotation (Rodrigues) instead of the first-order (12)."""
+    m = solution1_motion(sign)
+    th = float(np.linalg.norm(m["phi"]))
+    f = sp.lambdify((*p.nvec, p.theta, p.dx, p.dy, p.dz, pa, pb, pc, F), p.pure_parameters_exact(), "numpy")
+    return np.array(f(*(m["phi"] / th), th, *m["delta"], *m["plane"], m["F"]), dtype=float)
+
+
 def _nearest(sols: list[dict], dx: float) -> dict:
     return min(sols, key=lambda s: abs(s["dx"] - dx))
 
@@ -128,6 +137,7 @@ def pure_parameters_check() -> Evidence:
         rows[name] = [(f"a{i + 1}", pr, float(v)) for i, (pr, v) in enumerate(zip(PRINTED_A, a))
                       if not matches(float(v), pr, A_DECIMALS)]
     best = min(rows, key=lambda k: len(rows[k]))
+    exact = forward_pure_parameters_exact(-1)
     text = "; ".join(f"with {k}: " + (", ".join(f"{n} = {v:.4f} (printed {pr})" for n, pr, v in bad) or "all agree")
                      for k, bad in rows.items())
     cex = {"point": {"convention": best, "F": FOCAL},
@@ -138,7 +148,9 @@ def pure_parameters_check() -> Evidence:
                     details=(f"Solution 1 (Δ = (.9, .9, 1), θ = 1° about the z axis, plane (cos 60°, cos 60°, cos 45°)/10) "
                              f"pushed through (12) with F = 1 (F is not printed; a3 = a6 = .059 fix it). Mismatches at "
                              f"the printed 3 decimals {text}. Only the sign convention of (17) puts .058 in a2; "
-                             f"a4 = {r['forward_a'][3]:.5f} rounds to .026, not .027."),
+                             f"a4 = {r['forward_a'][3]:.5f} rounds to .026, not .027. With the exact rotation instead "
+                             f"of (12) the a_i change by at most {np.max(np.abs(exact - r['forward_a'])):.1e} "
+                             f"(a4 = {exact[3]:.5f}): the misprint is not the first-order approximation."),
                     counterexample=cex)
 
 

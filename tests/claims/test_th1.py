@@ -209,3 +209,9 @@ def test_g_is_not_closed_under_composition():
     assert (lie.matrix(a) * lie.matrix(b))[2, 2] == 0   # T_a∘T_b has no representation with the "+1" of (10)
     ev = lie.group_check()
     assert not ev.holds and ev.proved and "(X - 1)/X" in ev.details
+
+
+def test_exact_rotation_does_not_explain_the_printed_a4():
+    exact = ex.forward_pure_parameters_exact(-1)
+    assert np.max(np.abs(exact - ex.forward_pure_parameters(-1))) < 5e-4
+    assert round(exact[3], 3) == 0.026
