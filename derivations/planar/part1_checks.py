@@ -33,6 +33,20 @@ def first_order_errors(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
         return [(deg, float(max(abs(v) for v in f(mpmath.radians(deg))))) for deg in angles_deg]
 
 
+def first_order_bias(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
+    """(θ in degrees, |Δx'' recovered − Δx'' true|) when the sextic of the first-order model is solved with
+    the exact rotation's pure parameters (example geometry, axis (2, 3, 6)/7, true Δx'' = 0.9)."""
+    from . import part1_roots as roots
+    geo = _example_geometry()
+    f = sp.lambdify(p.theta, [e.xreplace(geo) for e in p.pure_parameters_exact()], "numpy")
+    out = []
+    for deg in angles_deg:
+        a = [float(v) for v in f(float(sp.pi.evalf()) * deg / 180)]
+        found = roots.real_roots(roots.sextic_roots(a, 1.0))
+        out.append((deg, min(abs(x - 0.9) for x in found)))
+    return out
+
+
 def first_order_check() -> Evidence:
     """(12) agrees with the exact rotation's pure parameters to first order in θ, not beyond."""
     on_axis = {f: p.theta * n for f, n in zip(p.phi, p.nvec)}
@@ -47,7 +61,9 @@ def first_order_check() -> Evidence:
                     details=("(12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the first "
                              "derivative (symbolic); the θ² term is non-zero (e.g. in a1 it is "
                              f"${sp.latex(second)}$). Largest error over a1..a8 on the example's geometry with axis "
-                             f"(2, 3, 6)/7: {table} — it grows as θ².") if holds else
+                             f"(2, 3, 6)/7: {table} — it grows as θ². Solving the sextic (14) with the exact a_i, the root near the "
+                             f"true Δx'' = 0.9 is off by " + ", ".join(f"{e:.1e} at {d}°" for d, e in first_order_bias())
+                             + ".") if holds else
                     "(12) does not agree with the exact rotation to first order in θ.")
 
 

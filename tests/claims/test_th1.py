@@ -215,3 +215,9 @@ def test_exact_rotation_does_not_explain_the_printed_a4():
     exact = ex.forward_pure_parameters_exact(-1)
     assert np.max(np.abs(exact - ex.forward_pure_parameters(-1))) < 5e-4
     assert round(exact[3], 3) == 0.026
+
+
+def test_first_order_sextic_is_biased_on_exactly_rotated_data():
+    from eqaudit.derivations.planar import part1_checks as chk
+    bias = dict(chk.first_order_bias((1, 5)))
+    assert 1e-4 < bias[1] < 1e-2 < bias[5]
