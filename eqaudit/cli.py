@@ -41,17 +41,25 @@ def _audit(args) -> int:
         if not claims:
             print(f"eqaudit: no claim id starts with {', '.join(args.only)}", file=sys.stderr)
             return USAGE
+    from .cache import ResultCache, source_hash
+    cache = None if args.no_cache else ResultCache(source_hash(args.modules))
     t0 = time.perf_counter()
-    results, errors = [], 0
+    results, errors, hits = [], 0, 0
     width = len(str(len(claims)))
     for i, c in enumerate(claims, 1):
         t = time.perf_counter()
-        try:
-            r = judge(c)
-        except FormulaError as exc:
-            errors += 1
-            print(f"[{i:>{width}}/{len(claims)}] {c.id}: cannot read its formula: {exc}", file=sys.stderr)
-            continue
+        r = cache.get(c.id) if cache else None
+        if r is not None:
+            hits += 1
+        else:
+            try:
+                r = judge(c)
+            except FormulaError as exc:
+                errors += 1
+                print(f"[{i:>{width}}/{len(claims)}] {c.id}: cannot read its formula: {exc}", file=sys.stderr)
+                continue
+            if cache:
+                cache.put(r)
         results.append(r)
         if not args.quiet:
             print(f"[{i:>{width}}/{len(claims)}] {c.id:<34} {r.verdict:<22} {time.perf_counter() - t:5.2f} s",
@@ -60,7 +68,7 @@ def _audit(args) -> int:
     print(_summary_table(results))
     cnt = counts(results)
     print("\n" + ", ".join(f"{n} {v}" for v, n in cnt.items() if n) +
-          f" — {len(results)} claims in {time.perf_counter() - t0:.1f} s")
+          f" — {len(results)} claims in {time.perf_counter() - t0:.1f} s" + (f" ({hits} from the cache)" if hits else ""))
     print(f"report: {md}  {js}")
     if errors:
         return USAGE
@@ -138,6 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--only", action="append", metavar="PREFIX", help="only claims whose id starts with PREFIX")
     a.add_argument("--strict", action="store_true", help="exit 1 if any discrepancy is found")
     a.add_argument("-q", "--quiet", action="store_true", help="no per-claim progress lines")
+    a.add_argument("--no-cache", action="store_true", help="recompute every claim (ignore and do not write the cache)")
     a.set_defaults(func=_audit)
     c = sub.add_parser("check", help="audit your own formula against a claim's derivation")
     c.add_argument("claim", help="claim id, e.g. lzk.eq19")

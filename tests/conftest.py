@@ -7,6 +7,13 @@ from eqaudit.registry import builtin_claims
 from eqaudit.verdict import judge
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _private_cache(tmp_path_factory):
+    """Keep the result cache of in-process `eqaudit audit` calls inside the test session."""
+    import os
+    os.environ["EQAUDIT_CACHE"] = str(tmp_path_factory.mktemp("eqaudit-cache"))
+
+
 @pytest.fixture(scope="session")
 def claims():
     return {c.id: c for c in builtin_claims()}

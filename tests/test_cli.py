@@ -101,11 +101,19 @@ def test_check_a_statement_without_formula_target(capsys):
     assert "statement, not a formula" in capsys.readouterr().err
 
 
+def test_cached_run_gives_the_same_report(tmp_path):
+    env = {"EQAUDIT_CACHE": str(tmp_path / "cache")}
+    first = run("audit", "-q", "--only", "lzk.def", "--out", str(tmp_path / "a"), env=env)
+    second = run("audit", "-q", "--only", "lzk.def", "--out", str(tmp_path / "b"), env=env)
+    assert first[0] == second[0] == 0 and "from the cache" in second[1] and "from the cache" not in first[1]
+    assert (tmp_path / "a" / "audit.json").read_bytes() == (tmp_path / "b" / "audit.json").read_bytes()
+
+
 def test_report_is_byte_identical_across_processes(tmp_path):
     outs = []
     for seed in ("1", "2"):
         folder = tmp_path / seed
-        code, _, _ = run("audit", "-q", "--only", "lzk.", "--out", str(folder), env={"PYTHONHASHSEED": seed})
+        code, _, _ = run("audit", "-q", "--no-cache", "--only", "lzk.", "--out", str(folder), env={"PYTHONHASHSEED": seed})
         assert code == 0
         outs.append(((folder / "audit.md").read_bytes(), (folder / "audit.json").read_bytes()))
     assert outs[0] == outs[1]
