@@ -107,9 +107,14 @@ def lzk_depth_cases(n: int, seed: str = "verify") -> Cases:
     rows, truth = [], []
     with mpmath.workdps(DPS):
         for p in d.SCENE.points(n, DPS, seed):
-            cam = _camera_draw(rng, p[d.f])
-            px1 = _pixel_of(p[d.xu1], p[d.yu1], cam)
-            px2 = _pixel_of(p[d.xu2], p[d.yu2], cam)
+            while True:  # redraw the distortion until it is invertible on both image points
+                cam = _camera_draw(rng, p[d.f])
+                try:
+                    px1 = _pixel_of(p[d.xu1], p[d.yu1], cam)
+                    px2 = _pixel_of(p[d.xu2], p[d.yu2], cam)
+                    break
+                except ValueError:
+                    continue
             rows.append([*px1, *px2, *(cam[k] for k in (s.sx, s.dxp, s.dy, s.cx, s.cy, s.k1, s.k2)), p[d.f],
                          *(p[ri] for ri in d.r), p[d.Tx], p[d.Ty], p[d.Tz], p[d.Xc], p[d.Zc]])
             truth.append([p[d.Zk], p[d.Zkp], p[d.Xw], p[d.Yw], p[d.Zw], p[d.Xwp], p[d.Ywp], p[d.Zwp], p[d.theta]])

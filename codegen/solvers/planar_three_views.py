@@ -2,31 +2,34 @@
 
 Part III's argument, as an algorithm: the motions t2 -> t1 (A21 = A12^-1, eq. (36)) and
 t2 -> t3 (A23) see the same plane at t2; each has at most two solutions (Part II), and
-the theorem says exactly one pair agrees on the plane's normal.  The inverse is the
-adjugate (scale is irrelevant for pure parameters) with the sign of det A12, generated
-from SymPy; each decomposition is :func:`.planar_motion`'s.
+the theorem says exactly one pair agrees on the plane's normal.  The reverse motion's
+matrix is :func:`eqaudit.derivations.planar.part3.invert`; each decomposition is
+:func:`.planar_motion`'s.
 """
 from __future__ import annotations
 
 import sympy as sp
 
-from ..printing import step
+from eqaudit.derivations.planar import part3
+
+from ..printing import nonzero_denominators, step
 from ..spec import Solver
 
 A12 = sp.Matrix(3, 3, sp.symbols("A1:10", real=True))
 
 
 def blocks():
-    adj = A12.adjugate()
+    inv = part3.invert(A12)
     names = {s: str(s) for s in A12}
-    return {"inverse": [step("A21 = A12^-1 (Part III eq. (36)), as sign(det A12) adj(A12)",
-                             ("det12",) + tuple(f"B{i + 1}" for i in range(9)), (A12.det(), *adj), names)]}
+    return {"inverse": [step("eqaudit.derivations.planar.part3.invert (A21 = A12^-1, Part III eq. (36))",
+                             ("ok",) + tuple(f"B{i + 1}" for i in range(9)),
+                             (nonzero_denominators(list(inv)), *inv), names)]}
 
 
 SOLVER = Solver(
     name="planar_three_views",
     title="Planar patch: the unique motion from three views (Tsai & Huang, Part III, Section IV)",
-    sources=("eqaudit.derivations.planar.part2",),
+    sources=("eqaudit.derivations.planar.part2", "eqaudit.derivations.planar.part3"),
     doc="""\
 in  = {A12 (9, row-major, the pure parameters t1 -> t2), A23 (9, t2 -> t3), tol, then npts
       image points X_1, Y_1, ..., in view 2 (npts may be 0)}.

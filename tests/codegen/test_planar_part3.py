@@ -27,8 +27,7 @@ def three():
 def _well_conditioned(cases):
     """Instances whose 8x8 four-point system has condition number below 1e6."""
     import sympy as sp
-    from eqaudit.codegen.solvers.planar_rows import Xp, Yp, correspondence_rows
-    from eqaudit.derivations.planar.model import X, Y
+    from eqaudit.codegen.solvers.planar_rows import X, Xp, Y, Yp, correspondence_rows
     rows = sp.lambdify((X, Y, Xp, Yp), [list(r[:8]) for r in correspondence_rows()])
     conds = []
     for x in cases.inputs[:, :16].reshape(-1, 4, 4):

@@ -15,11 +15,9 @@ int eq_planar_three_views(int npts, const double *in, double *out)
         const double A7 = in[6], A8 = in[7], A9 = in[8];
         /*@inverse@*/
         const double b[9] = {B1, B2, B3, B4, B5, B6, B7, B8, B9};
-        const double sg = det12 < 0.0 ? -1.0 : 1.0;
-        if (det12 == 0.0)
+        if (!ok)
             return EQ_ERR_DEGENERATE;
-        for (i = 0; i < 9; ++i)
-            A21[i] = sg * b[i];
+        memcpy(A21, b, sizeof b);
     }
     n21 = eq_planar_motion_core(A21, tol, npts, pts, s21);
     n23 = eq_planar_motion_core(in + 9, tol, npts, pts, s23);

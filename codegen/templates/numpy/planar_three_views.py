@@ -8,7 +8,7 @@ def planar_three_views(inp, npts=0):
     A1, A2, A3, A4, A5, A6, A7, A8, A9 = x[:, :9].T
     with numpy.errstate(all="ignore"):
         #@inverse@
-        A21 = numpy.where(det12 < 0.0, -1.0, 1.0)[:, None] * _stack(B1, B2, B3, B4, B5, B6, B7, B8, B9)
+        A21 = _stack(B1, B2, B3, B4, B5, B6, B7, B8, B9)
     rest = x[:, 18:]
     s21, n21 = planar_motion(numpy.concatenate([A21, rest], axis=1), npts)
     s23, n23 = planar_motion(numpy.concatenate([x[:, 9:18], rest], axis=1), npts)
@@ -30,7 +30,7 @@ def planar_three_views(inp, npts=0):
     failed = (n21 < 0) | (n23 < 0)
     status = numpy.where(failed, numpy.where((n21 == ERR_NO_SOLUTION) | (n23 == ERR_NO_SOLUTION),
                                              ERR_NO_SOLUTION, ERR_DEGENERATE), status)
-    status = numpy.where(det12 == 0.0, ERR_DEGENERATE, status)
+    status = numpy.where(ok, status, ERR_DEGENERATE)
     status = numpy.where(x[:, 18] >= 0.0, status, ERR_ARGUMENT)
     status = numpy.where(finite.reshape(-1), status, ERR_NONFINITE)
     return _finish(out.reshape(shape + (27,)), status.reshape(shape))
