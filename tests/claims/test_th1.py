@@ -221,3 +221,29 @@ def test_first_order_sextic_is_biased_on_exactly_rotated_data():
     from eqaudit.derivations.planar import part1_checks as chk
     bias = dict(chk.first_order_bias((1, 5)))
     assert 1e-4 < bias[1] < 1e-2 < bias[5]
+
+
+def test_api_exact_on_rational_instances():
+    """sextic() vanishes exactly at the true and the swapped Δx''; back_substitution() returns the true motion."""
+    import random
+    from eqaudit import rational
+    from eqaudit.derivations.planar.model import F, pa, pb, pc
+    rng = random.Random(3)
+    var, d = p.sextic()
+    back = p.back_substitution()
+    for _ in range(3):
+        truth = {f: rational(rng, -0.2, 0.2) for f in p.phi}
+        truth.update({p.dx: rational(rng, -1, 1), p.dy: rational(rng, -1, 1), p.dz: rational(rng, 0.2, 1),
+                      pa: rational(rng, -0.5, 0.5), pb: rational(rng, -0.5, 0.5), pc: rational(rng, 0.4, 1.5),
+                      F: rational(rng, 0.5, 2)})
+        a = {ai: e.xreplace(truth) for ai, e in zip(p.A, p.pure_parameters_rigid())}
+        a[F] = truth[F]
+        coeffs = [c.xreplace(a) for c in d]
+        x_true = truth[p.dx] / truth[p.dz]
+        x_swap = truth[pa] / truth[pc]
+        assert sum(c * x_true ** k for k, c in enumerate(coeffs)) == 0
+        assert sum(c * x_swap ** k for k, c in enumerate(coeffs)) == 0
+        at = {**a, var: x_true}
+        assert back[p.dypp].xreplace(at) == truth[p.dy] / truth[p.dz]
+        assert back[p.cbar].xreplace(at) == truth[pc] * truth[p.dz]
+        assert [back[f].xreplace(at) for f in p.phi] == [truth[f] for f in p.phi]
