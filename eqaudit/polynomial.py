@@ -132,7 +132,7 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
         repairs += [f"{label}: {e.description}" for e in edits]
         notes.append(f"{label}: published ${sp.latex(a)}$, derived ${sp.latex(sp.factor(ref))}$.")
     summary = "Disagrees with the derived polynomial in the " + ", ".join(bad) + "."
-    summary += f" {len(repairs)} single edit(s) repair it." if repairs else " No single edit repairs it."
+    summary += (" 1 single edit repairs it." if len(repairs) == 1 else f" {len(repairs)} single edits repair it.") if repairs else " No single edit repairs it."
     r = _base(claim, "discrepancy", pub_tex, derived_tex, summary, repairs=repairs, counterexample=cex, **common)
     r.notes += notes
     return r

@@ -106,6 +106,12 @@ CLAIMS = [
           r"[(a_1^2 + a_3^2) - k'^2(a_1'^2 + a_3'^2)]Z_k^2 + 2[(a_1b_1 + a_3b_3) - k'(a'_1b_1 + a'_3b_3)]Z_k = 0.",
           "((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))*Zk^2 + 2*((a1*b1 + a3*b3) - k'*(a1'*b1 + a3'*b3))*Zk = 0",
           _model(lambda: sp.Eq(d.depth_quadratic(), 0)), try_latex_parser=False),
+    claim("hyp3.used", "Appendix A, third condition", SECTION,
+          r"\text{In accordance with the third condition in the theorem: } a_1^2 + a_3^2 - k'^2(a_1'^2 + a_3'^2) \neq 0.",
+          "a1^2 + a3^2 - k'^2*(a1'^2 + a3'^2)",
+          lambda: Target(derived=d.depth_divisors()["leading"], scene=d.SCENE, relation="proportional"),
+          notes="The condition as the proof uses it (the theorem's list calls it the third condition; its printed form there is garbled, "
+                "see lzk.theorem2.1.hyp4).", try_latex_parser=False),
     claim("zk.form1", "Appendix A, Z_k (first form)", SECTION,
           r"Z_k = \frac{-2[(a_1b_1 + a_3b_3) - k'(a'_1b_1 + a'_3b_3)]}{(a_1^2 + a_3^2) - k'^2(a'_1^2 + a'_3^2)}.",
           "Zk = -2*((a1*b1 + a3*b3) - k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))",

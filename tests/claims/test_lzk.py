@@ -58,6 +58,7 @@ VERDICTS = {
     'lzk.eq33': 'confirmed',
     'lzk.eq34': 'confirmed',
     'lzk.quadratic': 'confirmed',
+    'lzk.hyp3.used': 'confirmed',
     'lzk.zk.form1': 'confirmed',
     'lzk.eq6': 'confirmed',
     'lzk.eq7': 'confirmed',
