@@ -1,4 +1,4 @@
 """Claims of Tsai & Huang, Part I (seed ``001_0e42c9827a20e409.txt``), in the paper's order."""
-from . import example, section3, section4, section5
+from . import example, section2, section3, section4, section5
 
-CLAIMS = section3.CLAIMS + example.CLAIMS + section4.CLAIMS + section5.CLAIMS
+CLAIMS = section2.CLAIMS + section3.CLAIMS + example.CLAIMS + section4.CLAIMS + section5.CLAIMS

@@ -11,7 +11,7 @@ import sympy as sp
 from eqaudit import Evidence
 from eqaudit.scene import rational, seed_of
 from . import part1 as p
-from .model import F, pa, pb, pc
+from .model import F, pa, pb, pc, rotation_generator
 
 ANGLES_DEG = (1, 5, 10, 20, 45)
 
@@ -103,3 +103,15 @@ def h_check() -> Evidence:
                             "equations in which a2, a4 occur only as a2 + a4, a3, a7 only as a3/F + a7F and a6, a8 "
                             "only as a6/F + a8F; with a1 = a10 + 1, a5 = a50 + 1 all further eliminants (through the "
                             f"sextic) are polynomials in h2, h3, h6, a10, a50 (a4, a7, a8 drop out exactly). {forms}.")
+
+
+def decomposition_check() -> Evidence:
+    """Eq. (2) vs (7): every affine map B x + Δ is S x + R x + Δ with S symmetric (3) and R of the form (4)."""
+    S = (p.B + p.B.T) / 2
+    R = (p.B - p.B.T) / 2
+    phis = (R[2, 1], R[0, 2], R[1, 0])
+    holds = S == S.T and sp.simplify(rotation_generator(phis) - R) == sp.zeros(3) and sp.simplify(S + R - p.B) == sp.zeros(3)
+    return Evidence(holds, holds, r"S = \tfrac12 (B + B^T),\ R = \tfrac12 (B - B^T)",
+                    "Every B splits uniquely into its symmetric part S (the form (3)) and its skew part R, which is of "
+                    "the form (4) with φ1 = (b32 − b23)/2, φ2 = (b13 − b31)/2, φ3 = (b21 − b12)/2. (R + I is a rotation "
+                    "only to first order; see th1.eq12.first_order.)")

@@ -10,6 +10,7 @@ from eqaudit.claims.th1.section4 import printed_24
 from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_lie as lie, part1_roots as rt
 
 VERDICTS = {
+    "th1.eq7": "confirmed",
     "th1.eq9": "confirmed",
     "th1.eq10": "confirmed",
     "th1.eq11": "confirmed",
