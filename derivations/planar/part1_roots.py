@@ -146,6 +146,18 @@ def root_statistics(n: int = 2000, seed: int = 14) -> RootStatistics:
                           eigen_found, dict(sorted(rejected.items())), exception)
 
 
+@lru_cache(maxsize=None)
+def arbitrary_counts(n: int = 1000, seed: int = 15) -> dict[int, int]:
+    """Number of real roots of the sextic for arbitrary pure parameters a = e + N(0, 0.5²) (not from a motion)."""
+    rng = np.random.default_rng(seed)
+    out = {}
+    for _ in range(n):
+        a = np.array([1, 0, 0, 0, 1, 0, 0, 0]) + rng.normal(0, 0.5, 8)
+        k = len(real_roots(sextic_roots(a, rng.uniform(0.5, 2))))
+        out[k] = out.get(k, 0) + 1
+    return dict(sorted(out.items()))
+
+
 def swap_identity() -> bool:
     """Symbolic check that the swapped solution gives the same pure parameters (12).
 
@@ -191,10 +203,13 @@ def two_real_roots_check() -> Evidence:
 def at_most_two_check() -> Evidence:
     """'Aside from a scaling factor ... the number of real solutions never exceeds two' (abstract, Section V 2))."""
     s = root_statistics()
-    most = max(s.real_roots)
+    arbitrary = arbitrary_counts()
+    most = max(max(s.real_roots), max(arbitrary))
     return Evidence(holds=most <= 2, proved=False, derived=rf"\text{{at most {most} real solutions per instance}}",
                     details=(f"Each real root of the sextic gives one real solution of (12) (the back-substitution "
-                             f"(17) is rational in Δx''), so real solutions = real roots. {_distribution()}. "
+                             f"(17) is rational in Δx''), so real solutions = real roots. {_distribution()}. For "
+                             f"{sum(arbitrary.values())} arbitrary pure parameters (a = e + N(0, 0.5²), not from a "
+                             f"motion) the number of real roots is {arbitrary}. "
                              f"{STRUCTURE} The statement holds for the first-order model (12); the numbers are "
                              f"measured, the structural argument is not machine-checked."),
                     counterexample=s.first_exception)

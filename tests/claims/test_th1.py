@@ -125,6 +125,7 @@ def test_root_distribution_always_two_real_roots_true_and_swapped_among_them():
     assert set(s.valid_solutions) <= {1, 2} and sum(s.valid_solutions.values()) == s.instances
     assert s.valid_solutions.get(2, 0) > 0 and s.valid_solutions.get(1, 0) > 0
     assert rt.swap_identity()
+    assert rt.arbitrary_counts() == {2: 1000}    # also for pure parameters that come from no motion
 
 
 def test_example_forward_pure_parameters_swap_a2_a4_and_a4_misrounded():
