@@ -3,4 +3,4 @@
 Each package's ``CLAIMS`` lists its claims in the paper's order; ``PAPERS`` is the
 audit order.
 """
-PAPERS = ["lzk", "th1", "th2"]
+PAPERS = ["lzk", "th1", "th2", "th3"]
