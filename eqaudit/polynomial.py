@@ -107,7 +107,7 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
     if lam is None or lam.has(x):
         lam = sp.Integer(1)
     points = target.scene.points(compare.POINTS, compare.DPS)
-    repairs, cex, bad = [], None, []
+    repairs, cex, bad, tried = [], None, [], 0
     printed = printed_coefficients(lhs - rhs, x) or {}
     for k, (a, b) in enumerate(zip(pc, dc)):
         power = deg_p - k
@@ -128,11 +128,12 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
                            "coefficient": label, "model": fmt(evaluate(ref, p)), "published": fmt(evaluate(a, p))}
                 except (NotReal, ZeroDivisionError):
                     cex = None
-        edits, _ = find_repairs(st, sub, points)
+        edits, n = find_repairs(st, sub, points)
+        tried += n
         repairs += [f"{label}: {e.description}" for e in edits]
         notes.append(f"{label}: published ${sp.latex(a)}$, derived ${sp.latex(sp.factor(ref))}$.")
     summary = "Disagrees with the derived polynomial in the " + ", ".join(bad) + "."
     summary += (" 1 single edit repairs it." if len(repairs) == 1 else f" {len(repairs)} single edits repair it.") if repairs else " No single edit repairs it."
-    r = _base(claim, "discrepancy", pub_tex, derived_tex, summary, repairs=repairs, counterexample=cex, **common)
+    r = _base(claim, "discrepancy", pub_tex, derived_tex, summary, repairs=repairs, repairs_tried=tried, counterexample=cex, **common)
     r.notes += notes
     return r

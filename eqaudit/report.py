@@ -79,8 +79,9 @@ def _claim_md(r: Result) -> list[str]:
         for k in ("coefficient", "model", "published", "note"):
             if k in cx:
                 out.append(f"| {k} value | {cx[k]} |" if k in ("model", "published") else f"| {k} | {_cell(str(cx[k]))} |")
-    if r.verdict == "discrepancy":
-        out.append(f"| repairs | {_cell('; '.join(r.repairs)) if r.repairs else 'no single edit repairs it'} |")
+    if r.repairs_tried:
+        none = f"none of {r.repairs_tried} single edits repairs it"
+        out.append(f"| repairs | {_cell('; '.join(r.repairs)) if r.repairs else none} |")
     for n in r.notes:
         out.append(f"| note | {_cell(n)} |")
     return out

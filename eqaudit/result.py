@@ -13,7 +13,8 @@ class Result:
     ``verdict`` is one of :data:`VERDICTS`: ``confirmed`` (symbolic proof and agreement at
     every random admissible point), ``confirmed_numerically`` (agreement at every point, no
     symbolic proof found), ``confirmed_up_to`` (``up_to`` says which sign, scale or
-    convention), ``discrepancy`` (``counterexample`` holds both values), ``unverifiable``.
+    convention), ``discrepancy`` (``counterexample`` holds both values; ``repairs`` the single
+edits that fix it, out of ``repairs_tried`` candidates), ``unverifiable``.
     """
 
     id: str
@@ -26,6 +27,7 @@ class Result:
     derived: str
     summary: str
     repairs: list[str] = field(default_factory=list)
+    repairs_tried: int = 0  # candidates the repair search tried (0: no search ran)
     counterexample: dict | None = None
     up_to: str | None = None
     proof: str = ""

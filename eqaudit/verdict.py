@@ -134,6 +134,7 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
                          f"Agrees with the derivation under the convention: {conv.name}.",
                          up_to=f"convention: {conv.name}", proof=proof, **common)
     cex = _counterexample(target, comp, points)
+    tried = 0
     if target.no_repair:
         repairs, fix = [], f" Repair search not run: {target.no_repair}."
     else:
@@ -142,7 +143,7 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
         fix = f" Single-edit repair: {repairs[0]}." if len(repairs) == 1 else (
             f" {len(repairs)} single edits repair it." if repairs else f" None of {tried} single edits repairs it.")
     return _base(claim, "discrepancy", pub_tex, derived_tex,
-                 "Disagrees with the derivation." + fix, repairs=repairs, counterexample=cex, **common)
+                 "Disagrees with the derivation." + fix, repairs=repairs, repairs_tried=tried, counterexample=cex, **common)
 
 
 def find_repairs(statement: Statement, target: Target, points: list[dict]):
