@@ -71,14 +71,13 @@ def _cse(st: Step, tag: str):
     return sp.cse(list(st.exprs), symbols=temps, order="canonical")
 
 
-def c_lines(st: Step, tag: str, declare: bool = True) -> list[str]:
+def c_lines(st: Step, tag: str) -> list[str]:
     """C99 statements: ``const double`` temporaries, then the named results."""
     p = _C()
     repl, red = _cse(st, tag)
     lines = [f"/* {st.source} */"]
     lines += [f"const double {s} = {p.doprint(_expand_pow(e))};" for s, e in repl]
-    kw = "const double " if declare else ""
-    lines += [f"{kw}{n} = {p.doprint(_expand_pow(e))};" for n, e in zip(st.names, red)]
+    lines += [f"const double {n} = {p.doprint(_expand_pow(e))};" for n, e in zip(st.names, red)]
     return lines
 
 

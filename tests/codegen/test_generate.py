@@ -4,44 +4,43 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-from pathlib import Path
+import time
+
+import pytest
+import sympy
 
 from eqaudit.codegen.bindings import CFLAGS, build
-from eqaudit.codegen.generate import GENERATED, LIB, check, render
+from eqaudit.codegen.generate import GENERATED, LIB, render
 
 
-def test_committed_tree_is_up_to_date():
-    assert check() == "", "generated/ is stale: run `eqaudit codegen`"
+@pytest.fixture(scope="module")
+def rendered():
+    return render()
 
 
-def test_regeneration_is_byte_identical_across_processes(tmp_path):
-    """A fresh process (another hash seed) writes exactly the committed bytes."""
-    env = dict(os.environ, PYTHONHASHSEED="12345")
-    proc = subprocess.run([sys.executable, "-m", "eqaudit.cli", "codegen", "--out", str(tmp_path)],
-                          capture_output=True, text=True, env=env)
-    assert proc.returncode == 0, proc.stderr
-    for name in render():
-        assert (tmp_path / name).read_bytes() == (GENERATED / name).read_bytes(), name
+def test_committed_tree_is_up_to_date(rendered):
+    for name, text in rendered.items():
+        assert (GENERATED / name).read_text() == text, f"generated/{name} is stale: run `eqaudit codegen`"
 
 
-def test_check_reports_drift(tmp_path):
-    for name, text in render().items():
+def test_check_in_a_fresh_process_reports_exactly_the_drift(rendered, tmp_path):
+    """`eqaudit codegen --check` in another process (another hash seed) regenerates every file
+    byte-identically: its diff against a copy with one edited line is that line and nothing else."""
+    for name, text in rendered.items():
         (tmp_path / name).write_text(text)
-    assert check(tmp_path) == ""
     c = tmp_path / f"{LIB}.c"
     c.write_text(c.read_text().replace("EQ_DEGENERATE_RTOL * scale", "0.0 * scale"))
-    diff = check(tmp_path)
-    assert "-        if (!(hypot(num, den) > 0.0 * scale))" in diff
+    env = dict(os.environ, PYTHONHASHSEED="12345")
     proc = subprocess.run([sys.executable, "-m", "eqaudit.cli", "codegen", "--check", "--out", str(tmp_path)],
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, env=env)
     assert proc.returncode == 1 and "stale" in proc.stderr
+    changed = [ln for ln in proc.stdout.splitlines() if ln[:1] in "+-" and ln[:3] not in ("+++", "---")]
+    assert changed == ["-        if (!(hypot(num, den) > 0.0 * scale))",
+                       "+        if (!(hypot(num, den) > EQ_DEGENERATE_RTOL * scale))"], proc.stdout
 
 
-def test_no_version_stamps_and_do_not_edit_banner():
-    import time
-
-    import sympy
-    for name, text in render().items():
+def test_no_version_stamps_and_do_not_edit_banner(rendered):
+    for name, text in rendered.items():
         assert "do not edit" in text.lower()[:400], name
         assert sympy.__version__ not in text and time.strftime("%Y-%m") not in text, name
 
@@ -55,8 +54,11 @@ def test_compiles_with_strict_flags_and_example_runs(tmp_path):
     assert "rc = 1" in proc.stdout and not proc.stderr
 
 
-def test_header_documents_every_error_code():
-    h = render()[f"{LIB}.h"]
+def test_header_documents_every_error_code_and_no_allocation(rendered):
+    h = rendered[f"{LIB}.h"]
     for code in ("EQ_ERR_NONFINITE", "EQ_ERR_DEGENERATE", "EQ_ERR_NO_SOLUTION", "EQ_ERR_ARGUMENT"):
         assert f"#define {code}" in h
-    assert "malloc" not in render()[f"{LIB}.c"]
+    src = rendered[f"{LIB}.c"]
+    assert "alloc" not in src
+    globals_ = [ln for ln in src.splitlines() if ln[:1].isalpha() and "(" not in ln and ln.rstrip().endswith(";")]
+    assert globals_ == [], globals_      # file-scope variables (no function declarator)

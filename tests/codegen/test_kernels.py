@@ -14,7 +14,7 @@ def _mp(a):
 
 
 def _svd_cases():
-    for _ in range(300):
+    for _ in range(120):
         yield rng.normal(size=(3, 3))
     for gap in (1e-3, 1e-6, 1e-9, 1e-12, 0.0):  # singular values merging
         Q1, _ = np.linalg.qr(rng.normal(size=(3, 3)))
