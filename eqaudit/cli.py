@@ -32,37 +32,32 @@ def _claims(modules: list[str]):
 
 
 def _audit(args) -> int:
-    from .formula import FormulaError
     from .report import counts, write
-    from .verdict import judge
     claims = _claims(args.modules)
+    if args.jobs is None:
+        from .run import default_jobs
+        args.jobs = default_jobs()
     if args.only:
         claims = [c for c in claims if c.id.startswith(tuple(args.only))]
         if not claims:
             print(f"eqaudit: no claim id starts with {', '.join(args.only)}", file=sys.stderr)
             return USAGE
     from .cache import ResultCache, source_hash
+    from .run import audit
     cache = None if args.no_cache else ResultCache(source_hash(args.modules))
     t0 = time.perf_counter()
     results, errors, hits = [], 0, 0
     width = len(str(len(claims)))
-    for i, c in enumerate(claims, 1):
-        t = time.perf_counter()
-        r = cache.get(c.id) if cache else None
-        if r is not None:
-            hits += 1
-        else:
-            try:
-                r = judge(c)
-            except FormulaError as exc:
-                errors += 1
-                print(f"[{i:>{width}}/{len(claims)}] {c.id}: cannot read its formula: {exc}", file=sys.stderr)
-                continue
-            if cache:
-                cache.put(r)
+    for i, r, seconds, from_cache in audit(claims, cache, args.jobs):
+        head = f"[{i + 1:>{width}}/{len(claims)}] {claims[i].id}"
+        if isinstance(r, str):
+            errors += 1
+            print(f"{head}: {r}", file=sys.stderr)
+            continue
+        hits += from_cache
         results.append(r)
         if not args.quiet:
-            print(f"[{i:>{width}}/{len(claims)}] {c.id:<34} {r.verdict:<22} {time.perf_counter() - t:5.2f} s",
+            print(f"{head:<{width * 2 + 38}} {r.verdict:<22} " + ("cached" if from_cache else f"{seconds:5.2f} s"),
                   file=sys.stderr, flush=True)
     md, js = write(results, Path(args.out))
     print(_summary_table(results))
@@ -147,6 +142,8 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--strict", action="store_true", help="exit 1 if any discrepancy is found")
     a.add_argument("-q", "--quiet", action="store_true", help="no per-claim progress lines")
     a.add_argument("--no-cache", action="store_true", help="recompute every claim (ignore and do not write the cache)")
+    a.add_argument("-j", "--jobs", type=int, default=None, metavar="N",
+                   help="worker processes (default: the number of cores, at most 8)")
     a.set_defaults(func=_audit)
     c = sub.add_parser("check", help="audit your own formula against a claim's derivation")
     c.add_argument("claim", help="claim id, e.g. lzk.eq19")
