@@ -109,6 +109,12 @@ def test_cached_run_gives_the_same_report(tmp_path):
     assert (tmp_path / "a" / "audit.json").read_bytes() == (tmp_path / "b" / "audit.json").read_bytes()
 
 
+def test_parallel_and_serial_audits_agree(tmp_path):
+    for jobs in ("1", "2"):
+        assert run("audit", "-q", "--no-cache", "-j", jobs, "--only", "lzk.def", "--out", str(tmp_path / jobs))[0] == 0
+    assert (tmp_path / "1" / "audit.md").read_bytes() == (tmp_path / "2" / "audit.md").read_bytes()
+
+
 def test_report_is_byte_identical_across_processes(tmp_path):
     outs = []
     for seed in ("1", "2"):
