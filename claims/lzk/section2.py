@@ -105,7 +105,7 @@ CLAIMS += [
     claim("distortion", "Section 2, display 3", SECTION,
           r"\left[\begin{array}{c} x_v \\ y_v \end{array}\right] = \left[\begin{array}{c} x_u \\ y_u \end{array}\right] - \left[\begin{array}{c} D_x \\ D_y \end{array}\right]",
           "Matrix([xv, yv]) = Matrix([xu, yu]) - Matrix([Dx, Dy])",
-          _sensor(lambda: sp.Eq(sp.Matrix([s.xv, s.yv]), sp.Matrix([s.xu, s.yu]) - s.xv * radial_factor(s.xv, s.yv, s.k1, s.k2) * sp.Matrix([1, s.yv / s.xv]))),
+          _sensor(lambda: sp.Eq(sp.Matrix([s.xv, s.yv]), sp.Matrix([s.xu, s.yu]) - sp.Matrix([s.xv, s.yv]) * radial_factor(s.xv, s.yv, s.k1, s.k2))),
           try_latex_parser=False),
     claim("distortion.D", "Section 2, display 4", SECTION,
           r"D_x = x_v(k_1r^2 + k_2r^4) \text{ and } D_y = y_v(k_1r^2 + k_2r^4), r = \sqrt{x_v^2 + y_v^2}",
