@@ -7,7 +7,9 @@ an instance is the smallest error over the solutions returned (relative to max(1
 
 ``python -m eqaudit.codegen.verify [-n 10000]`` prints, per solver, in C and NumPy:
 error median / 99th percentile / max, and how often solutions were returned, were valid
-and included the truth (error below ``FOUND``).
+(every returned solution passes a model check: a proper rotation with R + t n^T ∝ A, or
+eq. (12) reproduced; for one-answer solvers valid = returned) and included the truth
+(error below ``FOUND``).
 """
 from __future__ import annotations
 
@@ -426,11 +428,62 @@ def errors(cases: Cases, out: np.ndarray, status: np.ndarray) -> np.ndarray:
     return np.where(np.isnan(err), np.inf, err)
 
 
-def summary(err: np.ndarray, status: np.ndarray) -> dict:
+def _proportional(M: np.ndarray, A: np.ndarray, tol: float = 1e-8) -> bool:
+    """M = c A for some real c (compared after normalising both to unit Frobenius norm)."""
+    m, a = M / np.linalg.norm(M), A / np.linalg.norm(A)
+    return min(np.abs(m - a).max(), np.abs(m + a).max()) < tol
+
+
+def _motion_valid(R, t, n, A) -> bool:
+    """A proper rotation, and R + t n^T proportional to A (Part II (9))."""
+    return (abs(np.linalg.det(R) - 1) < 1e-9 and np.abs(R.T @ R - np.eye(3)).max() < 1e-9
+            and _proportional(R + np.outer(t, n), A))
+
+
+def _valid_planar_motion(x, sols):
+    A = x[:9].reshape(3, 3)
+    return all(_motion_valid(s[:9].reshape(3, 3), s[9:12], s[12:15], A) for s in sols.reshape(-1, 16))
+
+
+def _valid_three_views(x, o):
+    A21, A23 = np.linalg.inv(x[:9].reshape(3, 3)), x[9:18].reshape(3, 3)
+    return (_motion_valid(o[:9].reshape(3, 3), o[9:12], o[24:27], A21)
+            and _motion_valid(o[12:21].reshape(3, 3), o[21:24], o[24:27], A23))
+
+
+@lru_cache(maxsize=None)
+def _eq12():
+    from eqaudit.derivations.planar import part1 as d
+    return sp.lambdify((*d.A, d.F, d.dxpp, d.dypp, d.app, d.bpp, d.cbar, *d.phi), d.pure_parameters_scaled())
+
+
+def _valid_small_motion(x, sols):
+    """Every solution reproduces a1..a8 through eq. (12) and keeps the patch in front (1 + c̄ > 0)."""
+    f = _eq12()
+    return all(np.allclose(f(*x[:9], *s), x[:8], rtol=1e-7, atol=1e-7) and 1 + s[4] > 0
+               for s in sols.reshape(-1, 8))
+
+
+VALID = {"planar_motion": _valid_planar_motion, "planar_three_views": _valid_three_views,
+         "planar_small_motion": _valid_small_motion}
+"""Model checks of the returned solutions, independent of the truth (solvers with several answers)."""
+
+
+def valid(name: str, cases: Cases, out: np.ndarray, status: np.ndarray) -> np.ndarray:
+    """Per instance: solutions were returned and each one passes the model check of ``name``."""
+    check = VALID.get(name)
+    k = cases.per_solution or out.shape[1]
+    return np.array([n > 0 and (check is None or check(x, o[:n * k])) for x, o, n in zip(cases.inputs, out, status)])
+
+
+def summary(err: np.ndarray, status: np.ndarray, ok: np.ndarray | None = None) -> dict:
     returned = status > 0
     fin = err[np.isfinite(err)]
     q = (lambda p: float(np.quantile(fin, p))) if len(fin) else (lambda p: float("nan"))
-    return {"n": int(len(err)), "returned": float(returned.mean()), "found": float((err < FOUND).mean()),
+    out = {"n": int(len(err)), "returned": float(returned.mean())}
+    if ok is not None:
+        out["valid"] = float(ok.mean())
+    return {**out, "found": float((err < FOUND).mean()),
             "median": q(0.5), "p99": q(0.99), "max": float(fin.max()) if len(fin) else float("nan")}
 
 
@@ -441,8 +494,8 @@ def run(name: str, n: int, seed: str = "verify") -> dict:
     solver = name.split()[0]
     c_out, c_st = getattr(library(), solver)(cases.inputs, *cases.args)
     np_out, np_st = getattr(numpy_solvers(), solver)(cases.inputs, *cases.args)
-    return {"C": summary(errors(cases, c_out, c_st), c_st),
-            "NumPy": summary(errors(cases, np_out, np_st), np_st)}
+    return {"C": summary(errors(cases, c_out, c_st), c_st, valid(solver, cases, c_out, c_st)),
+            "NumPy": summary(errors(cases, np_out, np_st), np_st, valid(solver, cases, np_out, np_st))}
 
 
 def main(argv=None) -> int:
@@ -477,7 +530,7 @@ def main(argv=None) -> int:
         t = time.perf_counter()
         res[name] = run(name, args.n)
         for lang, s in res[name].items():
-            print(f"{name:<22} {lang:<6} n={s['n']} returned={s['returned']:.4f} found={s['found']:.4f} "
+            print(f"{name:<22} {lang:<6} n={s['n']} returned={s['returned']:.4f} valid={s['valid']:.4f} found={s['found']:.4f} "
                   f"median={s['median']:.2e} p99={s['p99']:.2e} max={s['max']:.2e}  ({time.perf_counter() - t:.0f} s)")
         sys.stdout.flush()
     if args.json:
