@@ -1,0 +1,112 @@
+"""Part III (seed 001): every claim's verdict pinned, and the key findings asserted."""
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from eqaudit.derivations.planar import part3 as d
+from eqaudit.derivations.planar import part3_numeric as nu
+from eqaudit.verdict import judge
+
+VERDICTS = {
+    "th3.eq3": "confirmed",
+    "th3.eq5": "confirmed",
+    "th3.eq9": "confirmed",
+    "th3.lemma1": "confirmed_numerically",
+    "th3.lemma1.cof1": "discrepancy",
+    "th3.lemma1.cof2": "discrepancy",
+    "th3.lemma1.cof3": "discrepancy",
+    "th3.eq16": "discrepancy",
+    "th3.d_positive": "discrepancy",
+    "th3.lemma2.i_ii": "confirmed",
+    "th3.lemma2.ii_iii": "confirmed_numerically",
+    "th3.eq21": "confirmed",
+    "th3.eq22": "discrepancy",
+    "th3.eq23": "confirmed",
+    "th3.eq24": "confirmed",
+    "th3.eq25": "discrepancy",
+    "th3.eq26": "discrepancy",
+    "th3.eq30": "discrepancy",
+    "th3.III2.cross_ratio": "confirmed_numerically",
+    "th3.III2.construction": "confirmed_numerically",
+    "th3.eq32": "confirmed_numerically",
+    "th3.eq35": "discrepancy",
+    "th3.eq35.k": "discrepancy",
+    "th3.eq36": "discrepancy",
+    "th3.eq37": "discrepancy",
+    "th3.eq40": "confirmed_numerically",
+    "th3.eq40.product": "confirmed_numerically",
+    "th3.threeviews": "confirmed_numerically",
+    "th3.eq52_56": "confirmed_numerically",
+    "th3.eq71_80": "unverifiable",
+    "th3.eq83_87": "confirmed_numerically",
+}
+
+
+@pytest.mark.parametrize("claim_id", sorted(VERDICTS))
+def test_verdict(results, claim_id):
+    assert results[claim_id].verdict == VERDICTS[claim_id], results[claim_id].summary
+
+
+def test_every_th3_claim_is_pinned(claims):
+    assert {c for c in claims if c.startswith("th3.")} == set(VERDICTS)
+
+
+def test_four_point_system_solves_for_the_pure_parameters():
+    M, rhs, unknowns = d.four_point_system()
+    assert M.shape == (8, 8) and rhs.shape == (8, 1) and unknowns == list(d.a_)
+    # a generic homography and four points: the system returns its parameters exactly
+    a = [sp.Rational(v, 7) for v in (3, 1, -2, -1, 5, 2, 1, -1)]
+    pts = [(0, 0), (1, 0), (0, 1), (sp.Rational(1, 2), sp.Rational(-1, 3))]
+    sub = {}
+    for i, (X, Y) in enumerate(pts, 1):
+        den = a[6] * X + a[7] * Y + 1
+        sub.update({d.Xs[i]: X, d.Ys[i]: Y, d.Xps[i]: (a[0] * X + a[1] * Y + a[2]) / den,
+                    d.Yps[i]: (a[3] * X + a[4] * Y + a[5]) / den})
+    sol = M.xreplace(sub).LUsolve(rhs.xreplace(sub))
+    assert list(sol) == a
+
+
+def test_reconstructed_D_is_the_reduced_system():
+    assert all(sp.expand(e) == 0 for e in d.reduced_system_check())
+
+
+def test_lemma1_determinant_identity_is_polynomial():
+    D = d.D_matrix()
+    G = sp.Matrix([d.e_, d.f_, d.d_])
+    X, Y = d.Xs, d.Ys
+    claimed = (d.d_[0] * d.d_[1] * d.d_[2] * G.det() * (X[1] * Y[2] - X[2] * Y[1]) * (X[2] * Y[3] - X[3] * Y[2])
+               * (X[3] * Y[1] - X[1] * Y[3]))
+    assert sp.expand(D.det(method="berkowitz") - claimed) == 0
+
+
+def test_eq22_with_the_reciprocal_root(claims):
+    r = judge(claims["th3.eq22"], "Matrix([r13, r23, r33]) = Matrix([s*X0, s*Y0, s]); s = (X0^2 + Y0^2 + 1)^(-1/2)")
+    assert r.verdict in ("confirmed", "confirmed_numerically")
+
+
+def test_eq25_with_unprimed_X0(claims):
+    r = judge(claims["th3.eq25"], "Xni' = (r11*X1' + r21*Y1' + r31)/(s*(X0*X1' + Y0*Y1' + 1))")
+    assert r.verdict in ("confirmed", "confirmed_numerically")
+
+
+def test_eq16_divides_by_k0(claims):
+    assert judge(claims["th3.eq16"], "a7*X1 + a8*Y1 + 1 = z1'/(z1*k0)").verdict == "confirmed"
+
+
+def test_eq35_k_holds_after_normalisation(claims):
+    # k12 = (A21^{-1})_33 / k21, with (A21^{-1})_33 = minor_33(A21) / det(A21)
+    det = ("(A2111*(A2122*A2133 - A2123*A2132) - A2112*(A2121*A2133 - A2123*A2131)"
+           " + A2113*(A2121*A2132 - A2122*A2131))")
+    r = judge(claims["th3.eq35.k"], f"k12 = (A2111*A2122 - A2112*A2121)/({det}*k21)")
+    assert r.verdict in ("confirmed", "confirmed_numerically")
+
+
+def test_three_views_select_one_solution():
+    t = nu.three_views(20)
+    assert t.two_each == t.instances and t.common_normals == (1,) and t.truth_is_common == t.instances
+
+
+def test_construction_of_E_prime():
+    r = nu.construction(20)
+    assert r["construction"] == r["cross_ratio"] == r["n"]
