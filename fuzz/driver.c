@@ -1,6 +1,7 @@
 /* Plain driver for fuzz/harness.c where libFuzzer is not available (gcc):
  *   driver RUNS [SEED_FILE ...]
- * feeds RUNS inputs to LLVMFuzzerTestOneInput: random bytes of random length, grid-decoded
+ * with RUNS = 0 replays each file once, exactly (a crash file, like libFuzzer given files);
+ * otherwise feeds RUNS inputs to LLVMFuzzerTestOneInput: random bytes of random length, grid-decoded
  * inputs (byte 0 odd), and, when seed files are given (raw inputs, e.g. fuzz/corpus/<target>/),
  * copies of them with a few bytes or doubles mutated.  Deterministic (fixed xorshift seed).
  * The harness aborts on a violated contract, so a clean exit means every input passed. */
@@ -51,6 +52,15 @@ int main(int argc, char **argv)
         seed_size[n_seeds] = fread(seeds[n_seeds], 1, MAX_SIZE, f);
         fclose(f);
         ++n_seeds;
+    }
+    if (runs == 0) {
+        for (i = 0; i < n_seeds; ++i) {
+            memcpy(buf, seeds[i], seed_size[i]);
+            size = seed_size[i];
+            LLVMFuzzerTestOneInput(buf, size);
+        }
+        printf("%s: %d files replayed, no contract violated\n", eq_fuzz_target_name(), n_seeds);
+        return 0;
     }
     for (r = 0; r < runs; ++r) {
         size_t k;

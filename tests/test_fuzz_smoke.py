@@ -1,0 +1,115 @@
+"""A short fuzzing run of every C entry point (fuzz/harness.c), fit for CI.
+
+With clang's libFuzzer (``clang -fsanitize=fuzzer``) each harness is built with
+AddressSanitizer and UndefinedBehaviorSanitizer and run for RUNS executions from the seed
+corpus (fuzz/seeds.py); without it, the same harness is linked with the plain driver
+fuzz/driver.c under gcc (with the sanitizers when gcc has them) and fed RUNS random and
+mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer report, a NaN in
+a valid solution, a wrong error code or a batch/single mismatch.  A failure is accepted only
+when its signature is that of a finding documented in bench/FINDINGS.md; the committed
+reproducers in fuzz/regressions/ are replayed as strict expected failures.
+``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
+"""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from functools import lru_cache
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+FUZZ, GEN = ROOT / "fuzz", ROOT / "generated"
+RUNS = 20000
+TARGETS = re.findall(r'\{"([a-z_0-9]+)"', (FUZZ / "harness.c").read_text().split("TARGETS[] = {")[1].split("};")[0])
+# target -> failure signatures of documented findings (bench/FINDINGS.md F1, F2)
+KNOWN = {"real_roots": ("roots not strictly ascending", "in eq_real_roots"),
+         "planar_small_motion": ("in eq_real_roots",)}
+REGRESSIONS = {"planar_small_motion-stack-overflow": ("planar_small_motion", "F1"),
+               "real_roots-not-ascending": ("real_roots", "F2")}
+
+
+def _compiles(cmd: list[str], tmp: Path) -> bool:
+    src = tmp / "probe.c"
+    src.write_text("#include <stdint.h>\n#include <stddef.h>\n"
+                   "int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }\n"
+                   + ("" if "-fsanitize=fuzzer" in " ".join(cmd) else "int main(void) { return 0; }\n"))
+    try:
+        return subprocess.run([*cmd, str(src), "-o", str(tmp / "probe")], capture_output=True).returncode == 0
+    except OSError:
+        return False
+
+
+@lru_cache(maxsize=None)
+def toolchain() -> tuple[str, list[str]]:
+    """("libfuzzer", clang flags) if clang has libFuzzer, else ("driver", gcc flags)."""
+    t = Path(tempfile.mkdtemp(prefix="eqaudit-fuzz-probe-"))
+    for clang in () if os.environ.get("EQAUDIT_FUZZ_DRIVER") == "gcc" else ("clang-14", "clang"):
+        if shutil.which(clang):
+            cmd = [clang, "-O1", "-g", "-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
+            if _compiles(cmd, t):
+                return "libfuzzer", cmd
+    cmd = ["gcc", "-std=c99", "-O1", "-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=undefined"]
+    if not _compiles(cmd, t):
+        cmd = ["gcc", "-std=c99", "-O1", "-g"]
+    return "driver", cmd
+
+
+def build(target: str, tmp: Path) -> tuple[str, Path]:
+    kind, cmd = toolchain()
+    exe = tmp / target
+    srcs = [FUZZ / "harness.c", GEN / "eqaudit_solvers.c"] + ([] if kind == "libfuzzer" else [FUZZ / "driver.c"])
+    subprocess.run([*cmd, "-Wall", "-Wextra", "-Werror", f"-DEQ_FUZZ_TARGET={TARGETS.index(target)}",
+                    "-DEQ_FUZZ_MAX_EXP=64", f"-I{GEN}", *map(str, srcs), "-lm", "-o", str(exe)], check=True)
+    return kind, exe
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("corpus")
+    subprocess.run([sys.executable, str(FUZZ / "seeds.py"), str(out), "-n", "4"], check=True, capture_output=True)
+    return out
+
+
+def run(kind: str, exe: Path, files: list[Path], runs: int, tmp: Path) -> subprocess.CompletedProcess:
+    if kind == "libfuzzer":
+        args = [f"-runs={runs}", "-seed=1", "-max_len=512", f"-artifact_prefix={tmp}/"] if runs else []
+        if runs:
+            work = tmp / "work"
+            work.mkdir(exist_ok=True)
+            files = [work, *files]
+        return subprocess.run([str(exe), *args, *map(str, files)], capture_output=True, text=True, timeout=600)
+    return subprocess.run([str(exe), str(runs), *map(str, files)], capture_output=True, text=True, timeout=600, cwd=tmp)
+
+
+def test_every_entry_point_has_a_harness():
+    header = (GEN / "eqaudit_solvers.h").read_text()
+    entries = set(re.findall(r"^(?:int|void) eq_([a-z_0-9]+)\(", header, re.M))
+    entries -= {f"{t}_batch" for t in TARGETS} | {"finite"}  # batches are checked with their solver
+    assert entries == set(TARGETS), entries ^ set(TARGETS)
+
+
+@pytest.mark.parametrize("target", TARGETS)
+def test_short_fuzz_run(target, corpus, tmp_path):
+    kind, exe = build(target, tmp_path)
+    seeds = [corpus / target] if kind == "libfuzzer" else sorted((corpus / target).iterdir())[:64]
+    proc = run(kind, exe, seeds, RUNS, tmp_path)
+    if proc.returncode != 0:
+        log = proc.stdout + proc.stderr
+        assert any(sig in log for sig in KNOWN.get(target, ())), log[-4000:]
+    else:
+        assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
+
+
+@pytest.mark.parametrize("name", sorted(REGRESSIONS))
+def test_regression_input(name, tmp_path, request):
+    target, finding = REGRESSIONS[name]
+    request.applymarker(pytest.mark.xfail(strict=True, reason=f"bench/FINDINGS.md {finding}"))
+    kind, exe = build(target, tmp_path)
+    proc = run(kind, exe, [FUZZ / "regressions" / name], 0, tmp_path)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
