@@ -105,7 +105,8 @@ def write(name: str, payload: dict) -> Path:
 
 def c_ns(mode: str, inputs: np.ndarray, *args: int, repeat: int = 5) -> float | None:
     """ns per instance of a kernel timed in C (bench/c/kernel_time.c, no Python in the loop):
-    ``mode`` "roots" (args: degree) or "motion"; None if gcc is missing."""
+    ``mode`` "roots" (args: degree), "motion" or "svd" (eq_svd3 of the same A alone);
+    None if gcc is missing."""
     from eqaudit.codegen.bindings import CFLAGS
     exe = ROOT / "bench" / "c" / "build" / "kernel_time"
     src = [ROOT / "bench" / "c" / "kernel_time.c", ROOT / "generated" / "eqaudit_solvers.c"]

@@ -25,9 +25,9 @@ from instances import Motions, motions
 TOL = 1e-9  # planar_motion's multiplicity tolerance (the header's suggested default)
 
 
-def ours(m: Motions, lang: str, batch: bool = True):
+def ours(m: Motions, lang: str, batch: bool = True, tol: float = TOL):
     """(solutions (N, 2, 15) as R, t, n; counts (N,)) from planar_motion with npts = 0."""
-    X = np.c_[m.A.reshape(-1, 9), np.full(len(m.A), TOL)]
+    X = np.c_[m.A.reshape(-1, 9), np.full(len(m.A), tol)]
     mod = library() if lang == "C" else numpy_solvers()
     if batch:
         out, st = mod.planar_motion(X, 0)
@@ -105,6 +105,7 @@ def main() -> None:
     in_c = c_ns("motion", X, repeat=a.repeat)
     if in_c is not None:
         ns["eqaudit C batch (timed in C, no Python)"] = in_c
+        ns["  of which eq_svd3 alone (timed in C)"] = c_ns("svd", X, repeat=a.repeat)
     svd, pl = ns["np.linalg.svd batch (N,3,3)"], ns.get("poselib.motion_from_homography")
     rows = []
     for k, t in ns.items():

@@ -2,7 +2,7 @@
 -> III), eqaudit's planar_motion (C batch, NumPy) against cv2.decomposeHomographyMat and
 poselib.motion_from_homography on the same instances (bench/instances.py, |t| fixed).
 
-    python bench/small_translation.py [-n 1000]
+    python bench/small_translation.py [-n 1000] [--tol 1e-9 1e-12]
 
 Per |t|/d and solver: solutions returned (mean), and for the returned solution closest to
 the truth the errors of R (max entry), of t/d (relative, max entry / |t|) and of n (max entry;
@@ -10,6 +10,9 @@ n is determined only to about eps / |t|); the maximum over the instances.  "both
 fraction of instances with two distinct physically valid solutions, one the truth
 (R to 1e-12) and the other a decomposition of A (R orthonormal with det 1 to 1e-12,
 |R + t n^T - A / σ_2(A)| <= 1e-12): the two solutions of Theorem II.
+eqaudit runs with each multiplicity tolerance ``--tol`` (1e-9 is the header's suggested
+default; below |t|/d ~ 1e-6 some relative singular gaps fall under 1e-9 and Theorem I's
+single solution is used where Theorem II applies, with an error of the size of the gap).
 Writes bench/results/small_translation.json.
 """
 from __future__ import annotations
@@ -57,12 +60,16 @@ def assess(m: Motions, sols: np.ndarray, counts: np.ndarray) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("-n", type=int, default=1000)
+    ap.add_argument("--tol", type=float, nargs="+", default=[1e-9, 1e-12])
     a = ap.parse_args()
     p = peers()
     rows = []
     for s in SCALES:
         m = motions(a.n, seed=7, scale=s)
-        res = {"eqaudit C": ours(m, "C"), "eqaudit NumPy": ours(m, "NumPy")}
+        res = {}
+        for tol in a.tol:
+            res[f"eqaudit C, tol {tol:.0e}"] = ours(m, "C", tol=tol)
+            res[f"eqaudit NumPy, tol {tol:.0e}"] = ours(m, "NumPy", tol=tol)
         if "cv2" in p:
             res["OpenCV"] = opencv(p["cv2"], m)
         if "poselib" in p:
@@ -73,7 +80,7 @@ def main() -> None:
                        ("R_median", "R err median", ".1e"), ("R_max", "R err max", ".1e"), ("t_rel_max", "t/d rel err max", ".1e"),
                        ("n_max", "n err max", ".1e"), ("solutions", "sols", ".2f")],
                 title=f"small translations, {a.n} instances per |t|/d"))
-    print("written to", write("small_translation", {"n": a.n, "rows": rows}))
+    print("written to", write("small_translation", {"n": a.n, "tol": a.tol, "rows": rows}))
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 /* Time eq_real_roots and eq_planar_motion_batch in C, without Python's call overhead.
  *   kernel_time roots DEGREE N REPEAT < coefficients   (N x (DEGREE + 1) float64, coef[i] of x^i)
  *   kernel_time motion N REPEAT < inputs               (N x 10 float64: A, tol; npts = 0)
+ *   kernel_time svd N REPEAT < inputs                  (the same inputs: eq_svd3 of each A alone)
  * prints the best time over REPEAT passes in ns per instance.  Built by bench/sextic_roots.py
  * with the library's flags (gcc -std=c99 -O2). */
 #define _POSIX_C_SOURCE 199309L
@@ -20,7 +21,7 @@ static double now(void)
 
 int main(int argc, char **argv)
 {
-    int roots = argc > 1 && !strcmp(argv[1], "roots");
+    int roots = argc > 1 && !strcmp(argv[1], "roots"), svd = argc > 1 && !strcmp(argv[1], "svd");
     int degree = roots && argc > 2 ? atoi(argv[2]) : 0;
     long n = argc > 2 + roots ? atol(argv[2 + roots]) : 0, i;
     int repeat = argc > 3 + roots ? atoi(argv[3 + roots]) : 5, r;
@@ -29,7 +30,7 @@ int main(int argc, char **argv)
     int *status = malloc((size_t)n * sizeof(int));
     double best = 1e300, sink = 0.0;
     if (!in || !out || !status || n <= 0 || fread(in, sizeof(double), (size_t)n * width, stdin) != (size_t)n * width) {
-        fprintf(stderr, "usage: kernel_time roots DEGREE N REPEAT | motion N REPEAT, inputs on stdin\n");
+        fprintf(stderr, "usage: kernel_time roots DEGREE N REPEAT | motion N REPEAT | svd N REPEAT, inputs on stdin\n");
         return 2;
     }
     for (r = 0; r < repeat; ++r) {
@@ -37,6 +38,9 @@ int main(int argc, char **argv)
         if (roots) {
             for (i = 0; i < n; ++i)
                 sink += eq_real_roots(degree, in + (size_t)i * width, out);
+        } else if (svd) {
+            for (i = 0; i < n; ++i)
+                sink += eq_svd3(in + (size_t)i * width, out, out + 9, out + 12);
         } else {
             eq_planar_motion_batch((size_t)n, 0, in, out, status);
             sink += status[0];
