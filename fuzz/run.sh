@@ -7,7 +7,8 @@
 # to all of them (fuzz/harness.c lists them).  Environment: CLANG (default clang-14, else
 # clang), JOBS (parallel targets, default 1), EQ_FUZZ_MAX_EXP (default 64: inputs within
 # 2^+-64; 0 = every double, which finds the overflow class of bench/FINDINGS.md at once),
-# FUZZ_OUT (default fuzz/out).  Each run is `nice`d; its log is $FUZZ_OUT/<target>.log and
+# FUZZ_OUT (default fuzz/out), KEEP_GOING=1 (libFuzzer's -fork=1 -ignore_crashes=1: go on after
+# a crash, saving each crash input, to count executions past a known finding; use SECONDSs).  Each run is `nice`d; its log is $FUZZ_OUT/<target>.log and
 # any crash input is $FUZZ_OUT/crash-<target>-*.  Exit status 1 if any target failed.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -25,6 +26,7 @@ case $LIMIT in
     *s) FLAGS="-max_total_time=${LIMIT%s}" ;;
     *) FLAGS="-runs=$LIMIT" ;;
 esac
+[ "${KEEP_GOING:-0}" = 1 ] && FLAGS="$FLAGS -fork=1 -ignore_crashes=1"
 index() { # the position of a target in fuzz/harness.c's TARGETS table
     sed -n '/^static const target TARGETS/,/^};/p' "$HERE/harness.c" | grep -o '{"[a-z_0-9]*"' | tr -d '{"' \
         | grep -nx "$1" | cut -d: -f1
