@@ -227,35 +227,31 @@ static double eq_horner(int d, const double *c, double x, double *dp)
     return p;
 }
 
-/* Number of sign changes of the Sturm chain at x. */
-static int eq_sturm_changes(int len, const int *deg, const double (*chain)[EQ_MAX_DEGREE + 1], double x)
+/* Rounding-error bound of Horner's rule for p at x: 2 d eps sum |c_i| |x|^i. */
+static double eq_horner_error(int d, const double *c, double x)
 {
-    int k, changes = 0;
-    double last = 0.0;
-    for (k = 0; k < len; ++k) {
-        double v = eq_horner(deg[k], chain[k], x, 0);
-        if (v != 0.0) {
-            if ((v < 0.0) != (last < 0.0) && last != 0.0)
-                ++changes;
-            last = v;
-        }
-    }
-    return changes;
+    double e = fabs(c[d]), ax = fabs(x);
+    int i;
+    for (i = d - 1; i >= 0; --i)
+        e = e * ax + fabs(c[i]);
+    return 2.0 * (double)d * EQ_EPS * e;
 }
 
-/* The root of p in [lo, hi] where p changes sign: Newton steps kept inside a shrinking bracket. */
+/* The root of p in [lo, hi] where p changes sign: Newton steps kept inside a shrinking bracket,
+ * and a bisection whenever Newton leaves the bracket or failed to halve it (so the bracket
+ * shrinks geometrically even from a far start on a badly scaled polynomial). */
 static double eq_bracketed_root(int d, const double *c, double lo, double hi)
 {
     double flo = eq_horner(d, c, lo, 0), x = 0.5 * (lo + hi);
     int it;
-    for (it = 0; it < 200; ++it) {
-        double dp, fx = eq_horner(d, c, x, &dp), step, nx;
+    for (it = 0; it < 600; ++it) {
+        const double width = hi - lo;
+        double dp, fx = eq_horner(d, c, x, &dp), nx;
         if (fx == 0.0)
             return x;
         if ((fx < 0.0) == (flo < 0.0)) { lo = x; flo = fx; } else { hi = x; }
-        step = dp != 0.0 ? fx / dp : 0.0;
-        nx = x - step;
-        if (dp == 0.0 || !(nx > lo && nx < hi))
+        nx = dp != 0.0 ? x - fx / dp : 0.5 * (lo + hi);
+        if (!(nx > lo && nx < hi) || hi - lo > 0.5 * width)
             nx = 0.5 * (lo + hi);
         if (fabs(nx - x) <= 2.0 * EQ_EPS * fabs(nx) || hi - lo <= 2.0 * EQ_EPS * fabs(nx) || nx == x)
             return nx;
@@ -264,12 +260,31 @@ static double eq_bracketed_root(int d, const double *c, double lo, double hi)
     return x;
 }
 
+/* The real roots of p (degree m) given the sorted real roots crit[0..nc) of p': p is monotone
+ * between consecutive critical points, so each such interval (and the two out to the Cauchy
+ * bound) holds a root exactly when p changes sign across it; a critical point where p is zero
+ * to rounding is a multiple root.  At most m roots, ascending and distinct. */
+static int eq_roots_between(int m, const double *c, const double *crit, int nc, double bound, double *out)
+{
+    double u = -bound, fu = eq_horner(m, c, u, 0);
+    int j, n = 0, zu = 0;
+    for (j = 0; j <= nc && n < m; ++j) {
+        const double v = j < nc ? crit[j] : bound, fv = eq_horner(m, c, v, 0);
+        const double err = eq_horner_error(m, c, v);
+        const int zv = j < nc && isfinite(err) && fabs(fv) <= err;
+        if (!zu && !zv && v > u && (fu < 0.0) != (fv < 0.0))
+            out[n++] = eq_bracketed_root(m, c, u, v);
+        if (zv && n < m && (n == 0 || v > out[n - 1]))
+            out[n++] = v;
+        u = v; fu = fv; zu = zv;
+    }
+    return n;
+}
+
 int eq_real_roots(int degree, const double *coef, double *roots)
 {
-    double chain[EQ_MAX_DEGREE + 2][EQ_MAX_DEGREE + 1], bound = 0.0;
-    double stack_lo[EQ_ROOT_STACK], stack_hi[EQ_ROOT_STACK];
-    int deg[EQ_MAX_DEGREE + 2], vlo_s[EQ_ROOT_STACK], vhi_s[EQ_ROOT_STACK];
-    int len, d = degree, i, k, top = 0, found = 0;
+    double der[EQ_MAX_DEGREE][EQ_MAX_DEGREE + 1], crit[EQ_MAX_DEGREE], next[EQ_MAX_DEGREE], bound = 0.0;
+    int d = degree, i, k, nc;
     if (degree < 0 || degree > EQ_MAX_DEGREE)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(coef, (size_t)degree + 1))
@@ -278,74 +293,26 @@ int eq_real_roots(int degree, const double *coef, double *roots)
         --d;
     if (d == 0)
         return coef[0] == 0.0 ? EQ_ERR_DEGENERATE : 0;
-    for (i = 0; i <= d; ++i) /* monic p */
-        chain[0][i] = coef[i] / coef[d];
-    for (i = 0; i < d; ++i) {
-        chain[1][i] = (double)(i + 1) * chain[0][i + 1] / (double)d;
-        if (fabs(chain[0][i]) > bound)
-            bound = fabs(chain[0][i]);
+    for (i = 0; i <= d; ++i) /* der[0]: monic p */
+        der[0][i] = coef[i] / coef[d];
+    for (i = 0; i < d; ++i)
+        bound = fmax(bound, fabs(der[0][i]));
+    if (!eq_finite(der[0], (size_t)d + 1) || !isfinite(bound + 1.0))
+        return EQ_ERR_DEGENERATE; /* too badly scaled to normalise in double precision */
+    bound += 1.0; /* Cauchy's bound; by Gauss-Lucas it also bounds the roots of every derivative */
+    for (k = 1; k < d; ++k) /* der[k]: the k-th derivative, monic */
+        for (i = 0; i <= d - k; ++i)
+            der[k][i] = (double)(i + 1) * der[k - 1][i + 1] / (double)(d - k + 1);
+    crit[0] = -der[d - 1][0]; /* the root of the linear (d-1)-th derivative */
+    nc = 1;
+    for (k = d - 2; k >= 0; --k) { /* the roots of der[k] from those of der[k+1] */
+        nc = eq_roots_between(d - k, der[k], crit, nc, bound, next);
+        for (i = 0; i < nc; ++i)
+            crit[i] = next[i];
     }
-    if (!isfinite(bound))
-        return EQ_ERR_NONFINITE;
-    bound += 1.0; /* Cauchy's bound */
-    deg[0] = d;
-    deg[1] = d - 1;
-    for (len = 2; deg[len - 1] > 0; ++len) { /* chain[len] = -rem(chain[len-2], chain[len-1]) */
-        const int da = deg[len - 2], db = deg[len - 1];
-        double rem[EQ_MAX_DEGREE + 1], norm = 0.0, rnorm = 0.0;
-        int dr;
-        for (i = 0; i <= da; ++i) {
-            rem[i] = chain[len - 2][i];
-            if (fabs(rem[i]) > norm)
-                norm = fabs(rem[i]);
-        }
-        for (k = da - db; k >= 0; --k) {
-            const double q = rem[db + k] / chain[len - 1][db];
-            for (i = 0; i <= db; ++i)
-                rem[k + i] -= q * chain[len - 1][i];
-        }
-        for (i = 0; i < db; ++i)
-            if (fabs(rem[i]) > rnorm)
-                rnorm = fabs(rem[i]);
-        if (rnorm <= EQ_STURM_RTOL * norm)
-            break; /* exact divisor: the chain ends at gcd(p, p') */
-        for (dr = db - 1; dr > 0 && fabs(rem[dr]) <= EQ_STURM_RTOL * norm; --dr)
-            ;
-        for (i = 0; i <= dr; ++i)
-            chain[len][i] = -rem[i] / rnorm;
-        deg[len] = dr;
-    }
-    stack_lo[0] = -bound;
-    stack_hi[0] = bound;
-    vlo_s[0] = eq_sturm_changes(len, deg, (const double (*)[EQ_MAX_DEGREE + 1])chain, -bound);
-    vhi_s[0] = eq_sturm_changes(len, deg, (const double (*)[EQ_MAX_DEGREE + 1])chain, bound);
-    top = 1;
-    while (top > 0) {
-        double lo, hi, mid;
-        int vlo, vhi, count, vmid;
-        --top;
-        lo = stack_lo[top]; hi = stack_hi[top]; vlo = vlo_s[top]; vhi = vhi_s[top];
-        count = vlo - vhi;
-        if (count <= 0)
-            continue;
-        if (count == 1 && (eq_horner(d, chain[0], lo, 0) < 0.0) != (eq_horner(d, chain[0], hi, 0) < 0.0)) {
-            roots[found++] = eq_bracketed_root(d, chain[0], lo, hi);
-            continue;
-        }
-        mid = 0.5 * (lo + hi);
-        if (hi - lo <= 4.0 * EQ_EPS * (fabs(mid) + EQ_EPS) || top + 2 > EQ_ROOT_STACK) {
-            for (k = 0; k < count && found < d; ++k) /* a cluster (or a multiple root) at mid */
-                roots[found++] = mid;
-            continue;
-        }
-        if (eq_horner(d, chain[0], mid, 0) == 0.0) /* Sturm's theorem needs ends that are not roots */
-            mid += 0.0078125 * (hi - lo);
-        vmid = eq_sturm_changes(len, deg, (const double (*)[EQ_MAX_DEGREE + 1])chain, mid);
-        /* push the upper half first so that the lower half is processed first: ascending roots */
-        stack_lo[top] = mid; stack_hi[top] = hi; vlo_s[top] = vmid; vhi_s[top] = vhi; ++top;
-        stack_lo[top] = lo; stack_hi[top] = mid; vlo_s[top] = vlo; vhi_s[top] = vmid; ++top;
-    }
-    return found;
+    for (i = 0; i < nc; ++i)
+        roots[i] = crit[i];
+    return nc;
 }
 
 /* ===== Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1) ===== */

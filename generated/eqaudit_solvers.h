@@ -19,12 +19,10 @@ extern "C" {
 #define EQ_EPS 2.220446049250313e-16
 #define EQ_DEGENERATE_RTOL 1e-12    /* |denominator| <= this * (sum of |its terms|): degenerate */
 #define EQ_PIVOT_RTOL 1e-13         /* pivot <= this * max |entry|: singular system */
-#define EQ_STURM_RTOL 1e-13         /* Sturm remainder <= this * |dividend|: exact divisor */
 #define EQ_THREE_VIEW_NTOL 1e-6     /* plane normals of two decompositions agree: |n_a - n_b| <= this */
 #define EQ_JACOBI_MAX_SWEEPS 40
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
-#define EQ_ROOT_STACK 256
 
 /* 1 if all n values are finite, else 0. */
 int eq_finite(const double *x, size_t n);
@@ -43,8 +41,11 @@ int eq_sym_eig(int n, const double *S, double *w, double *V);
 int eq_solve(int n, const double *A, const double *b, double *x);
 
 /* The distinct real roots, ascending, of sum_{i<=degree} coef[i] x^i (degree <= EQ_MAX_DEGREE):
- * Sturm sequence isolation, bisection, Newton polishing inside the bracket.  Returns their
- * number (roots[] must hold degree values), EQ_ERR_DEGENERATE for the zero polynomial. */
+ * isolation by the derivative cascade (p is monotone between the real roots of p', found
+ * the same way), Newton steps inside each sign-changing bracket, and a critical point where
+ * p vanishes to rounding kept as a multiple root, so close pairs are never lost.  Returns their
+ * number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for the
+ * zero polynomial or one too badly scaled to normalise. */
 int eq_real_roots(int degree, const double *coef, double *roots);
 
 /* Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1)

@@ -5,9 +5,8 @@ AddressSanitizer and UndefinedBehaviorSanitizer and run for RUNS executions from
 corpus (fuzz/seeds.py); without it, the same harness is linked with the plain driver
 fuzz/driver.c under gcc (with the sanitizers when gcc has them) and fed RUNS random and
 mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer report, a NaN in
-a valid solution, a wrong error code or a batch/single mismatch.  A failure is accepted only
-when its signature is that of a finding documented in bench/FINDINGS.md; the committed
-reproducers in fuzz/regressions/ are replayed as strict expected failures.
+a valid solution, a wrong error code or a batch/single mismatch, and the test fails.  The
+committed reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, since fixed) are replayed.
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
 from __future__ import annotations
@@ -27,11 +26,8 @@ ROOT = Path(__file__).resolve().parents[1]
 FUZZ, GEN = ROOT / "fuzz", ROOT / "generated"
 RUNS = 20000
 TARGETS = re.findall(r'\{"([a-z_0-9]+)"', (FUZZ / "harness.c").read_text().split("TARGETS[] = {")[1].split("};")[0])
-# target -> failure signatures of documented findings (bench/FINDINGS.md F1, F2)
-KNOWN = {"real_roots": ("roots not strictly ascending", "in eq_real_roots"),
-         "planar_small_motion": ("in eq_real_roots",)}
-REGRESSIONS = {"planar_small_motion-stack-overflow": ("planar_small_motion", "F1"),
-               "real_roots-not-ascending": ("real_roots", "F2")}
+REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",  # bench/FINDINGS.md F1
+               "real_roots-not-ascending": "real_roots"}                      # bench/FINDINGS.md F2
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:
@@ -99,17 +95,13 @@ def test_short_fuzz_run(target, corpus, tmp_path):
     kind, exe = build(target, tmp_path)
     seeds = [corpus / target] if kind == "libfuzzer" else sorted((corpus / target).iterdir())[:64]
     proc = run(kind, exe, seeds, RUNS, tmp_path)
-    if proc.returncode != 0:
-        log = proc.stdout + proc.stderr
-        assert any(sig in log for sig in KNOWN.get(target, ())), log[-4000:]
-    else:
-        assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-4000:]
+    assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
 
 
 @pytest.mark.parametrize("name", sorted(REGRESSIONS))
-def test_regression_input(name, tmp_path, request):
-    target, finding = REGRESSIONS[name]
-    request.applymarker(pytest.mark.xfail(strict=True, reason=f"bench/FINDINGS.md {finding}"))
+def test_regression_input(name, tmp_path):
+    target = REGRESSIONS[name]
     kind, exe = build(target, tmp_path)
     proc = run(kind, exe, [FUZZ / "regressions" / name], 0, tmp_path)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]

@@ -1,7 +1,7 @@
 """Property tests (hypothesis) on the real-root kernels of the sextic (Part I, eq. (14)): the
 C eq_real_roots (Sturm, bisection, Newton) and the NumPy real_roots return every real root
 of a polynomial built from chosen roots, ascending and distinct, and nothing else; the
-documented failures (bench/FINDINGS.md F2, F3) are pinned as strict expected failures."""
+failures found earlier (bench/FINDINGS.md F2, F3, since fixed) are regression tests."""
 from __future__ import annotations
 
 import numpy as np
@@ -37,7 +37,6 @@ def test_every_separated_real_root_is_found(real, data, scale):
         assert np.abs(r - real).max(initial=0) <= 1e-9 * (1 + np.abs(real).max(initial=0)), (name, r, real)
 
 
-@pytest.mark.xfail(strict=True, reason="bench/FINDINGS.md F3: eq_real_roots loses two real roots 2e-4 apart")
 def test_finding_f3_close_roots_kept():
     c = [432.5838863920722, 164.61988765734932, -364.32437011080754, -100.67995316601134,
          42.21606356466978, 25.61133029950937, 6.474335000416325]
@@ -45,7 +44,6 @@ def test_finding_f3_close_roots_kept():
     assert n == 4 and np.allclose(r, [-2.46395544, -1.05378209, 1.54004194, 1.54024079], atol=1e-7), (r, n)
 
 
-@pytest.mark.xfail(strict=True, reason="bench/FINDINGS.md F2: eq_real_roots returns a repeated non-root")
 def test_finding_f2_no_duplicate_non_roots():
     c = np.array([480086261847928.12, 120672212919.75195, 9.6662197034963473, -1.481189514352265e+18,
                   9.8263128456806189e-20, 0, 0, 0, 0])
