@@ -306,5 +306,7 @@ CLAIMS = [
           "(k^2*lambda1^2 - 1)*(xn^2 + yn^2 + zn^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn' - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0",
           _on("III"),
           transcription="As printed the first group is unprimed; the text ('true for all x'_n') and (64), (67) give it primed: "
-                        "(k²λ1²-1)|x'_n|² - k²λ1²(2Δ'·x'_n - |Δ'|²) = 0. 'Δx^2' read as Δx'^2."),
+                        "(k²λ1²-1)|x'_n|² - k²λ1²(2Δ'·x'_n - |Δ'|²) = 0. 'Δx^2' read as Δx'^2.",
+          notes="The repair the search finds (drop the bracket) is degenerate: k λ1 = 1 on every motion of Theorem III's "
+                "scene. With the primes restored (68) still fails on the det A < 0 family, for the frame reason of th2.eq67."),
 ]
