@@ -529,7 +529,7 @@ def planar_motion(inp, npts=0):
     status = numpy.where(tol >= 0.0, status, ERR_ARGUMENT)
     status = numpy.where(finite, status, ERR_NONFINITE)
     out[:, 16:][~(keep1 & keep2)] = numpy.nan
-    out[:, :16][status < 1] = numpy.nan
+    out[status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
     return out.reshape(shape + (32,)), status.reshape(shape)
 
 

@@ -244,8 +244,7 @@ def test_finding_translation_overflow(x):
     assert status < 0 or np.isfinite(out).all(), (status, out)
 
 
-@pytest.mark.xfail(strict=True, reason="bench/FINDINGS.md F5: NumPy planar_motion leaves the second solution slot non-NaN on an error status")
-def test_finding_motion_error_rows_are_nan():
+def test_finding_motion_error_rows_are_nan():  # bench/FINDINGS.md F5, fixed
     x = np.zeros(12)
     x[11] = -np.inf
     out, status = S.planar_motion(x, 1)
