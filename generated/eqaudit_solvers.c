@@ -1196,7 +1196,7 @@ int eq_planar_translation(const double *in, double *out)
             return EQ_ERR_DEGENERATE;
         out[0] = dxpp; out[1] = dypp; out[2] = app; out[3] = bpp; out[4] = cbar;
     }
-    return 1;
+    return eq_finite(out, 5) ? 1 : EQ_ERR_DEGENERATE; /* overflow of a quotient: no representable solution */
 }
 
 void eq_planar_translation_batch(size_t n, const double *in, double *out, int *status)

@@ -798,5 +798,6 @@ def planar_translation(inp):
         bpp = a8**2*translation0_7
         cbar = -translation0_6*(a1*a8 - a8 - translation0_3)
         out = _stack(dxpp, dypp, app, bpp, cbar)
+    ok = ok & numpy.isfinite(out).all(axis=-1)   # overflow of a quotient: no representable solution
     status = numpy.where(~finite, ERR_NONFINITE, numpy.where(ok, 1, ERR_DEGENERATE))
     return _finish(out, status)

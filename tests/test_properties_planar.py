@@ -236,10 +236,9 @@ def test_motion_pure_rotation_is_theorem_three(c, flip, q):
 
 
 # --------------------------------------------------------------------------- findings (bench/FINDINGS.md)
-@pytest.mark.xfail(strict=True, reason="bench/FINDINGS.md F4: a subnormal or huge input overflows to an infinite solution with status 1")
 @pytest.mark.parametrize("x", [[0, 1, 0, 0, 0, 0, 1, 1, 5e-324],
                                [-1.0, 2.0, -1.0, 1.0, 1e-300, 1.0, -1.0, 1e300, 0.5]])
-def test_finding_translation_overflow(x):
+def test_finding_translation_overflow(x):  # bench/FINDINGS.md F4, fixed for planar_translation
     out, status = S.planar_translation(np.array(x, dtype=float))
     assert status < 0 or np.isfinite(out).all(), (status, out)
 

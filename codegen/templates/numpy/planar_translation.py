@@ -5,5 +5,6 @@ def planar_translation(inp):
     with numpy.errstate(all="ignore"):
         #@translation@
         out = _stack(dxpp, dypp, app, bpp, cbar)
+    ok = ok & numpy.isfinite(out).all(axis=-1)   # overflow of a quotient: no representable solution
     status = numpy.where(~finite, ERR_NONFINITE, numpy.where(ok, 1, ERR_DEGENERATE))
     return _finish(out, status)
