@@ -95,14 +95,36 @@ def _trig_as_symbols(expr: sp.Expr) -> tuple[sp.Expr, list[sp.Expr]]:
     return expr.xreplace(repl), rels
 
 
+def _radicals_as_symbols(expr: sp.Expr) -> tuple[sp.Expr, list]:
+    """Replace each base^(p/q) by a power of a symbol w with w^q = base; return those relations."""
+    groups: dict = {}
+    for a in expr.atoms(sp.Pow):
+        if a.exp.is_Rational and not a.exp.is_Integer:
+            groups.setdefault(a.base, []).append(a)
+    repl, rels = {}, []
+    for base in sorted(groups, key=sp.default_sort_key):
+        q = sp.ilcm(*[a.exp.q for a in groups[base]]) if len(groups[base]) > 1 else groups[base][0].exp.q
+        w = sp.Dummy("w")
+        repl.update({a: w ** int(a.exp * q) for a in groups[base]})
+        num, den = sp.fraction(sp.together(base))
+        rels.append((w, w ** q * den - num))
+    return expr.xreplace(repl), rels
+
+
+FALLBACK_OPS = 300  # larger non-polynomial residuals are left to the numeric check (expand can explode)
+
+
 def is_zero(expr: sp.Expr) -> bool:
     """Exact zero test by polynomial arithmetic (no blind simplify).
 
-    cos u, sin u become indeterminates reduced modulo cos² u + sin² u = 1; a rational
-    expression is tested in the field of rational functions; anything else (radicals)
-    falls back to cancelling the numerator of ``together``.
+    cos u, sin u become indeterminates reduced modulo cos² u + sin² u = 1, and each radical
+    b^(p/q) a power of an indeterminate w reduced modulo w^q = b; the result is tested in the
+    field of rational functions.  Anything else falls back to cancelling the numerator of
+    ``together`` when it is small; ``False`` means "no proof found", never "non-zero".
     """
     expr, rels = _trig_as_symbols(sp.sympify(expr))
+    expr, radicals = _radicals_as_symbols(expr)
+    rels += radicals
     gens = sorted(expr.free_symbols, key=lambda s: s.name)
     if not gens:
         return sp.nsimplify(expr) == 0 if expr.has(sp.Float) else expr == 0
@@ -112,9 +134,14 @@ def is_zero(expr: sp.Expr) -> bool:
             return value == 0
         num = value.numer.as_expr()
     except (sp.polys.polyerrors.CoercionFailed, ValueError, TypeError):
+        if sp.count_ops(expr) > FALLBACK_OPS:
+            return False
         num, _ = sp.fraction(sp.cancel(sp.together(sp.expand(expr))))
-    for s, rel in rels:
-        num = sp.rem(sp.expand(num), rel, s)
+    try:
+        for s, rel in rels:
+            num = sp.rem(sp.expand(num), rel, s)
+    except (sp.polys.polyerrors.PolynomialError, sp.polys.polyerrors.CoercionFailed):
+        return False
     return sp.expand(num) == 0
 
 
