@@ -358,10 +358,10 @@ def planar_motion(inp, npts=0):
     tol = x[:, 9]
     A = numpy.where(finite[:, None], x[:, :9], 1.0).reshape(-1, 3, 3)
     pts = x[:, 10:].reshape(len(x), npts, 2)
-    if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
-        A = A * numpy.where(A[:, 2, 0] * pts[:, 0, 0] + A[:, 2, 1] * pts[:, 0, 1] + A[:, 2, 2] < 0.0,
-                            -1.0, 1.0)[:, None, None]
-    with numpy.errstate(all="ignore"):
+    with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
+        if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
+            A = A * numpy.where(A[:, 2, 0] * pts[:, 0, 0] + A[:, 2, 1] * pts[:, 0, 1] + A[:, 2, 2] < 0.0,
+                                -1.0, 1.0)[:, None, None]
         U, lam, V = svd3(A)
         U11, U12, U13, U21, U22, U23, U31, U32, U33 = U.reshape(-1, 9).T
         V11, V12, V13, V21, V22, V23, V31, V32, V33 = V.reshape(-1, 9).T
@@ -579,7 +579,8 @@ def planar_three_views(inp, npts=0):
     rows = numpy.arange(len(x))
     a, b = s21[rows, bi], s23[rows, bj]
     n = a[:, 12:15] + b[:, 12:15]
-    n = n / numpy.linalg.norm(n, axis=-1, keepdims=True)
+    with numpy.errstate(all="ignore"):   # a zero normal is flagged by the status
+        n = n / numpy.linalg.norm(n, axis=-1, keepdims=True)
     out = numpy.concatenate([a[:, :12], b[:, :12], n], axis=1)
     rotation = (s21[:, 0, 15] == 3.0) | (s23[:, 0, 15] == 3.0)
     status = numpy.where(best <= THREE_VIEW_NTOL, numpy.where(second <= THREE_VIEW_NTOL, ERR_DEGENERATE, 1),

@@ -21,7 +21,8 @@ def planar_three_views(inp, npts=0):
     rows = numpy.arange(len(x))
     a, b = s21[rows, bi], s23[rows, bj]
     n = a[:, 12:15] + b[:, 12:15]
-    n = n / numpy.linalg.norm(n, axis=-1, keepdims=True)
+    with numpy.errstate(all="ignore"):   # a zero normal is flagged by the status
+        n = n / numpy.linalg.norm(n, axis=-1, keepdims=True)
     out = numpy.concatenate([a[:, :12], b[:, :12], n], axis=1)
     rotation = (s21[:, 0, 15] == 3.0) | (s23[:, 0, 15] == 3.0)
     status = numpy.where(best <= THREE_VIEW_NTOL, numpy.where(second <= THREE_VIEW_NTOL, ERR_DEGENERATE, 1),
