@@ -69,8 +69,7 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
     (lhs, rhs), = statement.expanded()
     P = sp.Poly(sp.expand((lhs - rhs).xreplace(dict(target.definitions))), x)
     D = sp.Poly(sp.expand(target.poly), x)
-    eq_target = Target(derived=sp.Eq(x, x), scene=target.scene)  # namespace/scene holder for the parser check
-    parser = latex_parser_status(claim, ns, statement, eq_target) if formula is None else "not applicable (user formula)"
+    parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
     factor_lines, physical = factor_report(target)
     derived_tex = sp.latex(sp.factor(target.poly, x)) + " = 0"
     notes = [f"Factors of the derived polynomial: " + "; ".join(factor_lines)] if factor_lines else []

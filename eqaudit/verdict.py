@@ -40,7 +40,7 @@ def published_statement(claim: Claim, namespace, formula: str | None = None) -> 
     return Statement.from_eqs(parse(text, namespace))
 
 
-def latex_parser_status(claim: Claim, namespace, statement: Statement, target: Target) -> str:
+def latex_parser_status(claim: Claim, namespace, statement: Statement, scene) -> str:
     """What SymPy's LaTeX parser makes of the printed LaTeX, compared with the transcription."""
     if not claim.try_latex_parser or not claim.latex:
         return "not attempted (the printed text is not a single formula)"
@@ -52,7 +52,7 @@ def latex_parser_status(claim: Claim, namespace, statement: Statement, target: T
     if unknown:
         names = ", ".join(sorted(s.name for s in unknown))
         return f"parses, but yields names outside the model ({names}); the hand transcription is used"
-    pts = target.scene.points(3, 30)
+    pts = scene.points(3, 30)
     try:
         a = [statement.values(p) for p in pts]
         b = [parsed.values(p) for p in pts]
@@ -104,7 +104,7 @@ def judge(claim: Claim, formula: str | None = None) -> Result:
     statement = published_statement(claim, ns, formula)
     points = target.scene.points(compare.POINTS, compare.DPS)
     derived_tex = _derived_latex(target)
-    parser = latex_parser_status(claim, ns, statement, target) if formula is None else "not applicable (user formula)"
+    parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
     with mpmath.workdps(compare.DPS):
         comp = compare.numeric(statement, target, points)
     common = dict(points=len(points), digits=compare.DIGITS, latex_parser=parser)
