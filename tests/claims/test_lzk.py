@@ -8,6 +8,7 @@ import sympy as sp
 from eqaudit.derivations.lzk import section2 as d2
 from eqaudit.derivations.lzk import section3 as d3
 from eqaudit.numeric import evaluate
+from pins import pinned
 
 VERDICTS = {
     'lzk.sensor': 'confirmed',
@@ -83,14 +84,7 @@ VERDICTS = {
     'lzk.ref5.eq29': 'unverifiable',
 }
 
-
-def test_every_lzk_claim_is_pinned(claims):
-    assert sorted(c for c in claims if c.startswith("lzk.")) == sorted(VERDICTS)
-
-
-@pytest.mark.parametrize("claim_id", list(VERDICTS))
-def test_verdict(results, claim_id):
-    assert results[claim_id].verdict == VERDICTS[claim_id], results[claim_id].summary
+test_verdict, test_every_claim_is_pinned = pinned("lzk", VERDICTS)
 
 
 def test_b3_typo_is_r8_for_r9(results):

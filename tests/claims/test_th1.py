@@ -8,6 +8,7 @@ import numpy as np
 
 from eqaudit.claims.th1.section4 import printed_24
 from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_lie as lie, part1_roots as rt
+from pins import pinned
 
 VERDICTS = {
     "th1.eq7": "confirmed",
@@ -69,14 +70,7 @@ VERDICTS = {
     "th1.sec5.result3": "confirmed",
 }
 
-
-def test_every_th1_claim_is_pinned(claims):
-    assert sorted(c for c in claims if c.startswith("th1.")) == sorted(VERDICTS)
-
-
-@pytest.mark.parametrize("claim_id", list(VERDICTS))
-def test_verdict(results, claim_id):
-    assert results[claim_id].verdict == VERDICTS[claim_id], results[claim_id].summary
+test_verdict, test_every_claim_is_pinned = pinned("th1", VERDICTS)
 
 
 def test_a8_repair_restores_the_missing_1_over_F(results):

@@ -1,9 +1,8 @@
 """Part II (seed 001): every claim's verdict pinned, and the key findings asserted."""
 from __future__ import annotations
 
-import pytest
-
 from eqaudit.derivations.planar import part2_numeric as nu
+from pins import pinned
 
 VERDICTS = {
     "th2.eq1": "confirmed",
@@ -69,14 +68,7 @@ VERDICTS = {
     "th2.eq68": "discrepancy",
 }
 
-
-@pytest.mark.parametrize("claim_id", sorted(VERDICTS))
-def test_verdict(results, claim_id):
-    assert results[claim_id].verdict == VERDICTS[claim_id], results[claim_id].summary
-
-
-def test_every_th2_claim_is_pinned(claims):
-    assert {c for c in claims if c.startswith("th2.")} == set(VERDICTS)
+test_verdict, test_every_claim_is_pinned = pinned("th2", VERDICTS)
 
 
 def test_a6_sign_of_n1_sin_theta_is_the_repair(results):

@@ -1,12 +1,12 @@
 """Part III (seed 001): every claim's verdict pinned, and the key findings asserted."""
 from __future__ import annotations
 
-import pytest
 import sympy as sp
 
 from eqaudit.derivations.planar import part3 as d
 from eqaudit.derivations.planar import part3_numeric as nu
 from eqaudit.verdict import judge
+from pins import pinned
 
 VERDICTS = {
     "th3.eq3": "confirmed",
@@ -42,14 +42,7 @@ VERDICTS = {
     "th3.eq83_87": "confirmed_numerically",
 }
 
-
-@pytest.mark.parametrize("claim_id", sorted(VERDICTS))
-def test_verdict(results, claim_id):
-    assert results[claim_id].verdict == VERDICTS[claim_id], results[claim_id].summary
-
-
-def test_every_th3_claim_is_pinned(claims):
-    assert {c for c in claims if c.startswith("th3.")} == set(VERDICTS)
+test_verdict, test_every_claim_is_pinned = pinned("th3", VERDICTS)
 
 
 def test_four_point_system_solves_for_the_pure_parameters():
