@@ -187,6 +187,45 @@ def _theorem3_condition() -> Evidence:
                     {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"})
 
 
+def _svd_orbit():
+    """The SVDs of A = λ (U1 V1^T + U2 V2^T) (λ1 = λ2 = λ, λ3 = 0), from one of them.
+
+    V'_1, V'_2 is any orthonormal basis of V_3^⊥, so V'_{12} = V_{12} Q with Q in O(2);
+    U'_i = A V'_i / λ forces U'_{12} = U_{12} Q; A V_3 = 0 and A^T U_3 = 0 leave the signs
+    of U'_3 and V'_3 free and independent.  Yields (name, G_U, G_V) with U' = U G_U,
+    V' = V G_V, for Q a rotation or a reflection (angle 2 atan t) and the four signs.
+    """
+    t = sp.Symbol("t", real=True)
+    c, sn = (1 - t**2) / (1 + t**2), 2 * t / (1 + t**2)
+    for name, Q in (("rotation", sp.Matrix([[c, -sn], [sn, c]])), ("reflection", sp.Matrix([[c, sn], [sn, -c]]))):
+        for eu in (1, -1):
+            for ev in (1, -1):
+                yield f"{name}, U3 sign {eu:+d}, V3 sign {ev:+d}", sp.diag(Q, eu), sp.diag(Q, ev)
+
+
+def _eq37_unique() -> Evidence:
+    """(37): det(U) U_3 det(V) V_3^T is the same for every SVD of A when λ1 = λ2, λ3 = 0.
+
+    Every SVD is U' = U G_U, V' = V G_V (:func:`_svd_orbit`), so it suffices to prove, in the
+    frame of one SVD, G_U Λ G_V^T = Λ (the same A) and det(G_U) G_U e_3 (det(G_V) G_V e_3)^T = e_3 e_3^T.
+    """
+    lm = sp.Symbol("lambda", positive=True)
+    Lam = sp.diag(lm, lm, 0)
+    e3 = sp.Matrix([0, 0, 1])
+    svd_ok, same = [], []
+    for _, GU, GV in _svd_orbit():
+        svd_ok.append(all(sp.cancel(e) == 0 for e in GU * Lam * GV.T - Lam))
+        same.append(all(sp.cancel(e) == 0 for e in GU.det() * GU * e3 * (GV.det() * GV * e3).T - e3 * e3.T))
+    ok = all(svd_ok) and all(same)
+    return Evidence(ok, ok, r"\det(U') U'_3 \det(V') V_3'^T = \det(U) U_3 \det(V) V_3^T \text{ for every SVD } A = U' \Lambda V'^T",
+                    f"Proved symbolically for λ1 = λ2 = λ, λ3 = 0, in the frame of one SVD A = U Λ V^T: every SVD of A is "
+                    f"U' = U diag(Q, ±1), V' = V diag(Q, ±1) with Q in O(2) (a rotation or a reflection by 2 atan t; the "
+                    f"reflection includes the interchange of V1 and V2, with U1 and U2 following as U_i = A V_i/λ1); these are "
+                    f"SVDs of the same A in {sum(svd_ok)}/{len(svd_ok)} cases, and det(U')U'_3 det(V')V'_3^T is unchanged in "
+                    f"{sum(same)}/{len(same)} (a sign flip of U_3 flips det U, an interchange of V1, V2 flips det U and det V "
+                    f"together). So R = λ1^{{-1}}A + s U_3 V_3^T of (37) does not depend on the SVD chosen, as the text argues.")
+
+
 def _prop(check):
     return lambda: PropertyTarget(check=check)
 
@@ -234,6 +273,14 @@ CLAIMS = [
     claim("eq30.s", "(30) s", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("I")),
     claim("eq31", "(31)", r"\Delta z' = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w", _on("I")),
     claim("eq34", "(34)", r"A A^T U_3 = \lambda_3^2 U_3", f"{A_MAT}*{A_MAT_T}*{col('U', 3)} = lambda3^2*{col('U', 3)}", _on("I")),
+    claim("eq37", "(37)", r"R = \lambda_{1}^{-1}A + det(U) \cdot U_{3} \cdot det(V) \cdot V_{3}^{T}",
+          f"{mat('R')} = {A_MAT}/lambda1 + {det('U')}*{col('U', 3)}*{det('V')}*{row('V', 3)}",
+          lambda: Target(derived=sp.Eq(d.Rs, d.theorem1_solution(l3=0)["R"]), scene=fr.scene("I0")),
+          hypotheses=("λ1 = λ2, λ3 = 0",),
+          notes="The line before, R = λ1^{-1}A + s U3 V3^T, is (33) at λ3 = 0 (th2.theorem1.R); checked on motions "
+                "with the t2 plane through the origin (A singular), drawn in their SVD frame."),
+    claim("eq37.unique", "(37) uniqueness", "If U_3 changes its sign, det(U) will also ... when V_1 and V_2 are interchanged, U_1 and U_2 will also. Therefore, when det(V) changes sign, det(U) will also. Thus for the case when λ_3 = 0, the product [Δx Δy Δz]^T [a b c] as well as R in (33) are unique.",
+          None, _prop(_eq37_unique), hypotheses=("λ1 = λ2, λ3 = 0",)),
     claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \quad q = w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
           f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I")),
     claim("eq40", "(40)", r"A V_3 = \lambda_3 U_3", f"{A_MAT}*{col('V', 3)} = lambda3*{col('U', 3)}", _on("I")),

@@ -35,7 +35,7 @@ def _rot(q) -> sp.Matrix:
 
 
 def frame_motion(case: str):
-    """(R', n', Δ'_w, D, extra values, shape params) for ``case`` in {"I", "II", "III"}."""
+    """(R', n', Δ'_w, D, extra values, shape params) for ``case`` in {"I", "I0", "II", "III"}."""
     if case == "II":
         ca, sa = half_angle(tR)
         Rp = sp.Matrix([[ca, 0, sa], [0, 1, 0], [-s * sa, 0, s * ca]])
@@ -45,12 +45,14 @@ def frame_motion(case: str):
     if case == "I":
         Rp = sp.diag(1, 1, s)
         return Rp, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, rr - s]), (rr,), {}
+    if case == "I0":  # Theorem I with λ3 = 0 (A singular: the t2 plane through the origin), Part II (37)
+        return sp.diag(1, 1, s), sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, -s]), (), {}
     if case == "III":
         m = sp.Matrix(mq)
         mm = (m.T * m)[0]
         Rp = sp.eye(3) - (1 - s) * m * m.T / mm
         return Rp, m, (1 - s) * m / mm, tuple(mq), {}
-    raise ValueError(f"unknown case {case!r}; use 'I', 'II' or 'III'")
+    raise ValueError(f"unknown case {case!r}; use 'I', 'I0', 'II' or 'III'")
 
 
 @lru_cache(maxsize=None)
@@ -99,7 +101,7 @@ def _admissible(case: str, p: dict) -> bool:
         return l1 > l2 * 1.05 and l2 > l3 * 1.05 and l3 > 0.05
     if case == "I":
         return abs(l3 - l1) > l1 / 20 and l3 > 0.05
-    return True
+    return case != "I0" or l3 == 0
 
 
 @lru_cache(maxsize=None)
@@ -135,6 +137,7 @@ def _draw(case: str):
 
 HYPOTHESES = {
     "I": ("λ1 = λ2 != λ3 (translation along the normal at t2)",),
+    "I0": ("λ1 = λ2 > λ3 = 0 (translation along the normal at t2, the t2 plane through the origin)",),
     "II": ("λ1 > λ2 > λ3 > 0 (each gap at least 5 %)",),
     "III": ("λ1 = λ2 = λ3 (A is a multiple of an orthogonal matrix; both signs of det A drawn)",),
 }

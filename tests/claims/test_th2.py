@@ -37,6 +37,8 @@ VERDICTS = {
     "th2.eq30.s": "confirmed",
     "th2.eq31": "confirmed",
     "th2.eq34": "confirmed_numerically",
+    "th2.eq37": "confirmed",
+    "th2.eq37.unique": "confirmed",
     "th2.eq38": "confirmed_numerically",
     "th2.eq40": "confirmed_numerically",
     "th2.theorem2.R": "confirmed_numerically",
