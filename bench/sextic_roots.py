@@ -1,7 +1,8 @@
 """Real roots of sextics (the polynomial of Part I, eq. (14)): eqaudit's C kernel eq_real_roots
-(Sturm sequences, bisection, Newton; one call from Python per polynomial, there is no batch
-entry point) and the generated NumPy real_roots (batched companion eigenvalues) against
-numpy.roots (one call per polynomial) and mpmath.polyroots (the reference, 50 digits).
+(derivative cascade, safeguarded Halley steps, compensated Horner where a sign or a root needs
+it; one call from Python per polynomial, and the batch entry point eq_real_roots_batch) and
+the generated NumPy real_roots (batched companion eigenvalues) against numpy.roots (one call
+per polynomial) and mpmath.polyroots (the reference, 50 digits).
 
     python bench/sextic_roots.py [-n 2000]
 
@@ -77,7 +78,8 @@ def main() -> None:
     lib, npm = library(), numpy_solvers()
     sets = {"random": sextics(a.n)} | {f"δ={d:.0e}": sextics(max(a.n // 10, 100), seed=15, delta=d) for d in DELTAS}
     truths = {k: truth(v) for k, v in sets.items()}
-    fns = {"eqaudit C eq_real_roots (single call)": lambda c: [lib.real_roots(r)[0] for r in c],
+    fns = {"eqaudit C eq_real_roots_batch": lambda c: list(lib.real_roots(c)[0]),
+           "eqaudit C eq_real_roots (single call)": lambda c: [lib.real_roots(r)[0] for r in c],
            "eqaudit NumPy real_roots (batch)": lambda c: list(npm.real_roots(c)[0]),
            "numpy.roots (per call)": lambda c: [np.real(z[np.abs(z.imag) <= 1e-7 * (1 + np.abs(z))])
                                                 for z in (np.roots(r[::-1]) for r in c)]}

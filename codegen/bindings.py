@@ -107,6 +107,9 @@ class Library:
             fn = getattr(self.dll, name)
             fn.argtypes, fn.restype = args, ctypes.c_int
             setattr(self, name, fn)
+        self.eq_real_roots_batch = self.dll.eq_real_roots_batch
+        self.eq_real_roots_batch.argtypes = [ctypes.c_size_t, ctypes.c_int, _P, _P, _P]
+        self.eq_real_roots_batch.restype = None
 
     def svd3(self, A):
         """(U, s, V, rc) from eq_svd3 for one row-major 3x3 A."""
@@ -116,11 +119,20 @@ class Library:
         return U, s, V, rc
 
     def real_roots(self, coef):
-        """(ascending distinct real roots, rc) from eq_real_roots; coef[i] multiplies x^i."""
+        """From eq_real_roots, coef[..., i] multiplying x^i: for one polynomial (shape (d + 1,)) the
+        ascending distinct real roots and the return code; for a batch (shape (n, d + 1),
+        eq_real_roots_batch) roots (n, max(d, 1)) padded with NaN and the codes (n,)."""
         c = np.ascontiguousarray(coef, dtype=np.float64)
-        r = np.empty(max(len(c) - 1, 1))
-        rc = self.eq_real_roots(len(c) - 1, c.ctypes.data, r.ctypes.data)
-        return r[:max(rc, 0)], rc
+        d = c.shape[-1] - 1
+        if c.ndim == 1:
+            r = np.empty(max(d, 1))
+            rc = self.eq_real_roots(d, c.ctypes.data, r.ctypes.data)
+            return r[:max(rc, 0)], rc
+        r = np.empty((len(c), max(d, 1)))
+        status = np.empty(len(c), dtype=np.intc)
+        self.eq_real_roots_batch(len(c), d, _addr(c), _addr(r), _addr(status))
+        r[np.arange(r.shape[1])[None, :] >= status[:, None]] = np.nan
+        return r, status
 
     def solve(self, A, b):
         A = np.ascontiguousarray(A, dtype=np.float64)

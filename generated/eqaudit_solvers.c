@@ -213,77 +213,176 @@ int eq_solve(int n, const double *A, const double *b, double *x)
     return 0;
 }
 
-/* Horner evaluation of p (coefficients c[0..d], c[i] of x^i) and of its derivative. */
-static double eq_horner(int d, const double *c, double x, double *dp)
+/* p(x) by Horner's rule (coefficients c[0..d], c[i] of x^i), p'(x) and p''(x) in dp[0], dp[1],
+ * and in *err Higham's running bound on the rounding error of p(x) (Accuracy and Stability of
+ * Numerical Algorithms, Alg. 5.1). */
+static double eq_horner(int d, const double *c, double x, double dp[2], double *err)
 {
-    double p = c[d], q = 0.0;
+    double p = c[d], q = 0.0, r = 0.0, mu = 0.5 * fabs(p);
+    const double ax = fabs(x);
     int i;
     for (i = d - 1; i >= 0; --i) {
+        r = r * x + q;
         q = q * x + p;
         p = p * x + c[i];
+        mu = mu * ax + fabs(p);
     }
-    if (dp)
-        *dp = q;
+    dp[0] = q;
+    dp[1] = 2.0 * r;
+    *err = EQ_EPS * (2.0 * mu - fabs(p));
     return p;
 }
 
-/* Rounding-error bound of Horner's rule for p at x: 2 d eps sum |c_i| |x|^i. */
-static double eq_horner_error(int d, const double *c, double x)
+/* p(x) to twice the working precision: the compensated Horner scheme (Graillat, Langlois,
+ * Louvet 2009; TwoProduct by fma, TwoSum by Knuth), and in *err its error bound
+ * eps |p| + (2 d eps)^2 sum |c_i x^i|. */
+static double eq_horner_compensated(int d, const double *c, double x, double *err)
 {
-    double e = fabs(c[d]), ax = fabs(x);
+    double p = c[d], e = 0.0, mu = fabs(p);
+    const double ax = fabs(x);
     int i;
-    for (i = d - 1; i >= 0; --i)
-        e = e * ax + fabs(c[i]);
-    return 2.0 * (double)d * EQ_EPS * e;
+    for (i = d - 1; i >= 0; --i) {
+        const double prod = p * x, perr = fma(p, x, -prod), sum = prod + c[i], z = sum - prod;
+        e = e * x + (perr + ((prod - (sum - z)) + (c[i] - z)));
+        p = sum;
+        mu = mu * ax + fabs(c[i]);
+    }
+    *err = EQ_EPS * fabs(p + e) + 4.0 * (double)(d * d) * EQ_EPS * EQ_EPS * mu;
+    return p + e;
 }
 
-/* The root of p in [lo, hi] where p changes sign: Newton steps kept inside a shrinking bracket,
- * and a bisection whenever Newton leaves the bracket or failed to halve it (so the bracket
- * shrinks geometrically even from a far start on a badly scaled polynomial). */
-static double eq_bracketed_root(int d, const double *c, double lo, double hi)
+/* p(x) with its sign certain whenever possible: the compensated value where the plain one is
+ * zero to rounding and precise is allowed; *zero is set when even that is zero to rounding,
+ * *d2 is p''(x). */
+static double eq_sign_value(int d, const double *c, double x, int precise, int *zero, double *d2)
 {
-    double flo = eq_horner(d, c, lo, 0), x = 0.5 * (lo + hi);
-    int it;
-    for (it = 0; it < 600; ++it) {
-        const double width = hi - lo;
-        double dp, fx = eq_horner(d, c, x, &dp), nx;
-        if (fx == 0.0)
-            return x;
-        if ((fx < 0.0) == (flo < 0.0)) { lo = x; flo = fx; } else { hi = x; }
-        nx = dp != 0.0 ? x - fx / dp : 0.5 * (lo + hi);
-        if (!(nx > lo && nx < hi) || hi - lo > 0.5 * width)
+    double dp[2], err, f = eq_horner(d, c, x, dp, &err);
+    if (fabs(f) <= err && precise)
+        f = eq_horner_compensated(d, c, x, &err);
+    *zero = !(fabs(f) > err);
+    *d2 = dp[1];
+    return f;
+}
+
+/* The root of p in [lo, hi] where p changes sign (rising: p(lo) < 0 < p(hi)), from x: Halley
+ * steps kept inside the shrinking bracket, a bisection whenever a step would leave it or is not
+ * half the one before (rtsafe, Numerical Recipes 9.4).  The bracket moves only on certain signs.
+ * Once p(x) is zero to rounding, if precise and the root is not yet known to a few units in the
+ * last place, the search goes on with compensated values (and the last plain derivatives). */
+static double eq_bracketed_root(int d, const double *c, double lo, double hi, int rising, int precise, double x)
+{
+    double step = hi - lo, last = step, dp[2], f, err;
+    int it, compensated = 0;
+    for (it = 0; it < 200; ++it) {
+        double nx;
+        f = compensated ? eq_horner_compensated(d, c, x, &err) : eq_horner(d, c, x, dp, &err);
+        if (fabs(f) <= err) {
+            if (compensated || !precise || err <= 4.0 * EQ_EPS * fabs(x * dp[0]))
+                break;
+            compensated = 1;
+            last = step = hi - lo;
+            continue;
+        }
+        if ((f < 0.0) == rising) lo = x; else hi = x;
+        if (fabs(f) <= EQ_EPS * fabs(x * dp[0]))
+            break; /* the Newton step is below the rounding of x */
+        nx = x - 2.0 * f * dp[0] / (2.0 * dp[0] * dp[0] - f * dp[1]); /* Halley */
+        if (!(nx > lo && nx < hi) || fabs(nx - x) > 0.5 * last)
             nx = 0.5 * (lo + hi);
-        if (fabs(nx - x) <= 2.0 * EQ_EPS * fabs(nx) || hi - lo <= 2.0 * EQ_EPS * fabs(nx) || nx == x)
-            return nx;
+        last = step;
+        step = fabs(nx - x);
         x = nx;
+        if (step <= EQ_EPS * fabs(x))
+            break;
     }
     return x;
 }
 
 /* The real roots of p (degree m) given the sorted real roots crit[0..nc) of p': p is monotone
- * between consecutive critical points, so each such interval (and the two out to the Cauchy
- * bound) holds a root exactly when p changes sign across it; a critical point where p is zero
- * to rounding is a multiple root.  At most m roots, ascending and distinct. */
-static int eq_roots_between(int m, const double *c, const double *crit, int nc, double bound, double *out)
+ * between consecutive critical points, so each such interval (and the two out to the bound)
+ * holds a root exactly when p changes sign across it; a critical point where p is zero to
+ * rounding is a multiple root.  At most m roots, ascending and distinct. */
+static int eq_roots_between(int m, const double *c, const double *crit, int nc, double bound, int precise,
+                            double *out)
 {
-    double u = -bound, fu = eq_horner(m, c, u, 0);
-    int j, n = 0, zu = 0;
+    int j, n = 0, zu = 0, zv = 0;
+    double u = -bound, fu = m % 2 ? -c[m] : c[m], d2u = 0.0, d2v = 0.0; /* beyond the bound: the sign of c_m x^m */
     for (j = 0; j <= nc && n < m; ++j) {
-        const double v = j < nc ? crit[j] : bound, fv = eq_horner(m, c, v, 0);
-        const double err = eq_horner_error(m, c, v);
-        const int zv = j < nc && isfinite(err) && fabs(fv) <= err;
-        if (!zu && !zv && v > u && (fu < 0.0) != (fv < 0.0))
-            out[n++] = eq_bracketed_root(m, c, u, v);
-        if (zv && n < m && (n == 0 || v > out[n - 1]))
+        const double v = j < nc ? crit[j] : bound, fv = j < nc ? eq_sign_value(m, c, v, precise, &zv, &d2v) : c[m];
+        if (!zu && !zv && v > u && (fu < 0.0) != (fv < 0.0)) {
+            /* start where p's Taylor parabola at the nearer critical end (p' = 0 there) vanishes */
+            const int from_u = j > 0 && (j == nc || fabs(fu) < fabs(fv));
+            const double q = from_u ? -2.0 * fu / d2u : -2.0 * fv / d2v;
+            const double x0 = q > 0.0 ? (from_u ? u + sqrt(q) : v - sqrt(q)) : 0.5 * (u + v);
+            out[n++] = eq_bracketed_root(m, c, u, v, fu < 0.0, precise, x0 > u && x0 < v ? x0 : 0.5 * (u + v));
+        }
+        if (zv && j < nc && n < m && (n == 0 || v > out[n - 1]))
             out[n++] = v;
-        u = v; fu = fv; zu = zv;
+        u = v; fu = fv; zu = zv; d2u = d2v;
     }
     return n;
 }
 
+/* floor(a / b) for b > 0. */
+static int eq_floor_div(int a, int b)
+{
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+
+/* Whether 2^e bounds the moduli of the roots of the monic p of degree d (c[0..d)): Cauchy's
+ * sum_{i<d} |c_i| 2^(e(i-d)) < 1, with room for the rounding of the sum. */
+static int eq_bounds_roots(int d, const double *c, int e)
+{
+    const double inv = ldexp(1.0, -e);
+    double s = 0.0;
+    int i;
+    for (i = 0; i < d; ++i)
+        s = (s + fabs(c[i])) * inv;
+    return s * (1.0 + 4.0 * (double)d * EQ_EPS) < 1.0;
+}
+
+/* A power of two B beyond every root of the monic p of degree d (c[0..d)), within a factor 2 of
+ * the positive root of Cauchy's polynomial: bisection on the exponent, started between
+ * max |c_i|^(1/(d-i)) and Fujiwara's bound 2 max |c_i|^(1/(d-i)) from the exponents of c_i. */
+static double eq_root_bound(int d, const double *c)
+{
+    int lo = -1022, hi = -1021, i;
+    for (i = 0; i < d; ++i)
+        if (c[i] != 0.0) {
+            const int e = ilogb(c[i]), l = eq_floor_div(e, d - i) - 1, h = 2 - eq_floor_div(-e - 1, d - i);
+            lo = lo > l ? lo : l;
+            hi = hi > h ? hi : h;
+        }
+    while (!eq_bounds_roots(d, c, hi))
+        ++hi;
+    while (hi - lo > 1) {
+        const int mid = lo + (hi - lo) / 2;
+        if (eq_bounds_roots(d, c, mid)) hi = mid; else lo = mid;
+    }
+    return ldexp(1.0, hi);
+}
+
+/* The distinct real roots, ascending, of the monic x^2 + c[1] x + c[0] (a derivative of p: a root
+ * counts as double when the discriminant is zero to rounding). */
+static int eq_quadratic_roots(const double *c, double *out)
+{
+    const double h = 0.5 * c[1], disc = h * h - c[0], err = 2.0 * EQ_EPS * (h * h + fabs(c[0]));
+    double r;
+    if (fabs(disc) <= err) {
+        out[0] = -h;
+        return 1;
+    }
+    if (disc < 0.0)
+        return 0;
+    r = -h - (h >= 0.0 ? sqrt(disc) : -sqrt(disc)); /* the root of larger modulus, no cancellation */
+    out[0] = fmin(r, c[0] / r);
+    out[1] = fmax(r, c[0] / r);
+    return 2;
+}
+
 int eq_real_roots(int degree, const double *coef, double *roots)
 {
-    double der[EQ_MAX_DEGREE][EQ_MAX_DEGREE + 1], crit[EQ_MAX_DEGREE], next[EQ_MAX_DEGREE], bound = 0.0;
+    double der[EQ_MAX_DEGREE][EQ_MAX_DEGREE + 1], crit[EQ_MAX_DEGREE], next[EQ_MAX_DEGREE], bound;
     int d = degree, i, k, nc;
     if (degree < 0 || degree > EQ_MAX_DEGREE)
         return EQ_ERR_ARGUMENT;
@@ -295,24 +394,38 @@ int eq_real_roots(int degree, const double *coef, double *roots)
         return coef[0] == 0.0 ? EQ_ERR_DEGENERATE : 0;
     for (i = 0; i <= d; ++i) /* der[0]: monic p */
         der[0][i] = coef[i] / coef[d];
-    for (i = 0; i < d; ++i)
-        bound = fmax(bound, fabs(der[0][i]));
-    if (!eq_finite(der[0], (size_t)d + 1) || !isfinite(bound + 1.0))
+    if (!eq_finite(der[0], (size_t)d + 1))
         return EQ_ERR_DEGENERATE; /* too badly scaled to normalise in double precision */
-    bound += 1.0; /* Cauchy's bound; by Gauss-Lucas it also bounds the roots of every derivative */
+    bound = eq_root_bound(d, der[0]); /* by Gauss-Lucas it also bounds the roots of every derivative */
+    if (!isfinite(bound))
+        return EQ_ERR_DEGENERATE;
     for (k = 1; k < d; ++k) /* der[k]: the k-th derivative, monic */
         for (i = 0; i <= d - k; ++i)
             der[k][i] = (double)(i + 1) * der[k - 1][i + 1] / (double)(d - k + 1);
-    crit[0] = -der[d - 1][0]; /* the root of the linear (d-1)-th derivative */
-    nc = 1;
-    for (k = d - 2; k >= 0; --k) { /* the roots of der[k] from those of der[k+1] */
-        nc = eq_roots_between(d - k, der[k], crit, nc, bound, next);
+    if (d > 2) { /* the roots of the quadratic (d-2)-th derivative */
+        nc = eq_quadratic_roots(der[d - 2], crit);
+        k = d - 3;
+    } else { /* the root of the linear (d-1)-th derivative */
+        crit[0] = -der[d - 1][0];
+        nc = 1;
+        k = d - 2;
+    }
+    for (; k >= 0; --k) { /* the roots of der[k] from those of der[k+1]; p itself unrounded */
+        nc = eq_roots_between(d - k, k ? der[k] : coef, crit, nc, bound, k == 0, next);
         for (i = 0; i < nc; ++i)
             crit[i] = next[i];
     }
     for (i = 0; i < nc; ++i)
         roots[i] = crit[i];
     return nc;
+}
+
+void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots, int *status)
+{
+    size_t i;
+    const size_t w = degree > 0 ? (size_t)degree : 1;
+    for (i = 0; i < n; ++i)
+        status[i] = eq_real_roots(degree, coef + (size_t)(degree + 1) * i, roots + w * i);
 }
 
 /* ===== Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1) ===== */

@@ -42,11 +42,17 @@ int eq_solve(int n, const double *A, const double *b, double *x);
 
 /* The distinct real roots, ascending, of sum_{i<=degree} coef[i] x^i (degree <= EQ_MAX_DEGREE):
  * isolation by the derivative cascade (p is monotone between the real roots of p', found
- * the same way), Newton steps inside each sign-changing bracket, and a critical point where
- * p vanishes to rounding kept as a multiple root, so close pairs are never lost.  Returns their
- * number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for the
- * zero polynomial or one too badly scaled to normalise. */
+ * the same way), safeguarded Halley steps inside each sign-changing bracket, signs decided by
+ * Horner's rule with a running error bound and, where that is inconclusive, by the compensated
+ * (twice-the-precision) Horner scheme, so close pairs are resolved and roots are accurate to a
+ * few ulps; a critical point where p vanishes even then is kept as a multiple root.  Returns
+ * their number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for
+ * the zero polynomial or one too badly scaled to normalise. */
 int eq_real_roots(int degree, const double *coef, double *roots);
+
+/* eq_real_roots over n polynomials of the same degree (coef: n x (degree + 1), roots:
+ * n x max(degree, 1)); status[i] is the return value for polynomial i. */
+void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots, int *status);
 
 /* Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1)
  *
