@@ -15,7 +15,7 @@ from eqaudit.derivations.planar import part3 as d
 from eqaudit.derivations.planar import part3_numeric as nu
 from eqaudit.derivations.planar import part3_scenes as sc
 
-from ..th2.common import claimer, mat, mat_t
+from ..th2.common import A_MAT, claimer, mat, mat_t
 
 claim = claimer("th3", "III.1 Algebraic proof for the uniqueness of the eight pure parameters")
 SEC2 = "II The eight pure parameters and the A matrix"
@@ -101,10 +101,48 @@ def _iii2(key, what):
     return lambda: PropertyTarget(check=check)
 
 
+def _projection():
+    """(0) from the model: central projection with F = 1 of the point and of its moved position."""
+    x, xp = sp.Matrix([p2.x, p2.y, p2.z]), sp.Matrix([p2.xp, p2.yp, p2.zp])
+    return lambda: Target(derived=sp.Eq(sp.Matrix([p2.X, p2.Y, p2.Xp, p2.Yp]),
+                                        sp.Matrix([*model.project(x, 1), *model.project(xp, 1)])), scene=p2.MOTION)
+
+
+def _an_unique() -> Evidence:
+    """(30)'s remark: R0 is fixed up to R0 G (G = diag(Q, 1), Q in O(2)); A_n changes, A does not.
+
+    With M = R0^T A R0 (a generic matrix), A_n = M/M_33 and R0 A_n R0^T = A/M_33; for R0 G,
+    A_n' = G^T M G/(G^T M G)_33, so it suffices that (G^T M G)_33 = M_33 and G A_n' G^T = A_n.
+    """
+    M = sp.Matrix(3, 3, sp.symbols("m1:10", real=True))
+    t = sp.Symbol("t", real=True)
+    c, sn = (1 - t**2) / (1 + t**2), 2 * t / (1 + t**2)
+    same, differs = [], []
+    for Q in (sp.Matrix([[c, -sn], [sn, c]]), sp.Matrix([[c, sn], [sn, -c]])):
+        G = sp.diag(Q, 1)
+        An1, _ = d.pure(M)
+        An2, _ = d.pure(G.T * M * G)
+        same.append(all(sp.cancel(e) == 0 for e in G.T * G - sp.eye(3)) and sp.cancel((G.T * M * G)[2, 2] - M[2, 2]) == 0
+                    and all(sp.cancel(e) == 0 for e in G * An2 * G.T - An1))
+        differs.append(any(sp.cancel(e) != 0 for e in An1 - An2))
+    ok = all(same) and all(differs)
+    return Evidence(ok, ok, r"A = R_0 A_n R_0^T / (R_0 A_n R_0^T)_{33} \text{ for every admissible } R_0",
+                    f"Proved symbolically (M = R0^T A R0 a generic matrix): every R0 with third column the unit ray of (X0, Y0) "
+                    f"is R0 G with G = diag(Q, 1), Q a rotation or reflection (angle 2 atan t). Then A_n' = G^T A_n G (the "
+                    f"(3,3) entry is G-invariant, so the normalisation agrees) and R0 G A_n' (R0 G)^T = R0 A_n R0^T ∝ A, in "
+                    f"{sum(same)}/{len(same)} cases; A_n' != A_n in {sum(differs)}/{len(differs)}. So A does not depend on "
+                    f"the choice of R0, as stated (with (30) read up to its (3,3) normalisation, th3.eq30).")
+
+
+AN = "Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]])"
+XN, XNP = "Matrix([xn, yn, zn])", "Matrix([xn', yn', zn'])"
 J1 = "(X0*X1 + Y0*Y1 + 1)"
 J2 = "(X0'*X1' + Y0'*Y1' + 1)"
 
 CLAIMS = [
+    claim("eq0", "(0)", r"X = \frac{x}{z} \qquad Y = \frac{y}{z} \qquad X' = \frac{x'}{z'} \qquad Y' = \frac{y'}{z'}",
+          "Matrix([X, Y, X', Y']) = Matrix([x/z, y/z, x'/z', y'/z'])", _projection(), section=SEC2,
+          notes="The focal length normalised to one; checked on Part II's motion scene (the same model)."),
     claim("eq3", "(3)", r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1} \qquad Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_9 Y + 1}",
           "Matrix([X1', Y1']) = Matrix([(a1*X1 + a2*Y1 + a3)/(a7*X1 + a8*Y1 + 1), (a4*X1 + a5*Y1 + a6)/(a7*X1 + a8*Y1 + 1)])",
           _four(), section=SEC2, transcription="The printed a_9 in the second denominator is a misprint for a_8 (there is no a_9; (5)-(7) use a_8).",
@@ -146,9 +184,29 @@ CLAIMS = [
           transcription="J'' is printed (X_i, Y_i, 1) but must be (X'_i, Y'_i, 1) (primes lost); 'l' is 1.",
           notes="The camera rotation is the same R0 at t2, so the denominator must be R03^T J'' = s[X0 Y0 1]J'' (unprimed X0, Y0)."),
     claim("eq26", "(26)", r"Y_{ni}' = \frac{R_{o2}^T J''}{s[X_o'Y_o'1] J''}", f"Yni' = (r12*X1' + r22*Y1' + r32)/(s*{J2})", _camera()),
+    claim("eq27", "(27)", r"\begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k_n A_n \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
+          f"{XNP} = kn*{AN}*{XN}", _camera(prove=False),
+          notes="x_n = R0^T x, x'_n = R0^T x'; A_n, k_n are the pure parameters of the new configuration: A_n = H_n/(H_n)_33, "
+                "k_n = (H_n)_33 for H_n = R0^T H R0."),
+    claim("eq28", "(28)", r"\begin{bmatrix} x' \\ y' \\ z' \end{bmatrix} = k A \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
+          f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])", _camera(), notes="Part II (10) (th2.eq10), restated.",
+          try_latex_parser=True),
+    claim("eq29.step", "(28) in the R0 frame", r"\begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix} = k A R_{0} \begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix}",
+          f"{mat('r')}*{XNP} = k*{A_MAT}*{mat('r')}*{XN}", _camera(prove=False),
+          transcription="Garbled: the seed prints x_n (unprimed, without R0) on the left. Reconstructed from the two substitutions "
+                        "before it, x = R0 x_n and x' = R0 x'_n, into (28): R0 x'_n = k A R0 x_n."),
+    claim("eq29", "(29)", r"\begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k R_0^T A R_0 \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
+          f"{XNP} = k*{mat_t('r')}*{A_MAT}*{mat('r')}*{XN}", _camera(prove=False)),
+    claim("eq29.An", "(27), (29) compared", r"A_n = R_0^T A R_0",
+          f"{AN} = {mat_t('r')}*{A_MAT}*{mat('r')}",
+          _camera(prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"),
+          notes="Comparing (27) with (29) gives k_n A_n = k R0^T A R0 (both true); A_n has 1 in the (3,3) place and R0^T A R0 "
+                "does not, so A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33. (30) inherits this (th3.eq30)."),
     claim("eq30", "(30)", r"A = R_0 A_n R_0^T", f"Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]]) = {mat('r')}*Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]])*{mat_t('r')}",
           _camera(prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"), notes="From (27), (29): k_n A_n = k R0^T A R0; both A and A_n have 1 in the (3,3) place, so "
                                       "A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33, not k_n = k. Uniqueness is unaffected."),
+    claim("eq30.unique", "(30) uniqueness", "Although R_o in (22) is not unique, A is still unique since for any arbitrary choice of R_o in (22) (Note that different R_o would result in a different A_n), (30) is the necessary condition for all possible A's.",
+          None, lambda: PropertyTarget(check=_an_unique)),
     claim("III2.cross_ratio", "III.2 cross ratio", "the cross ratios for the two sets of four points, one at t_1 and the other at t_2, are the same",
           None, _iii2("cross_ratio", "cross ratio of four collinear image points equal at t1 and t2"), section=SEC32),
     claim("III2.construction", "III.2 E'", "the corresponding point E' of E in frame 2 ... which lies on the intersection of I'H' and J'K', is fixed",

@@ -1,7 +1,9 @@
 """Part III on random instances at 50 digits: Lemma II, the construction of III.2, three views.
 
 Motions are drawn as in :mod:`.part2_numeric`; the two-view solutions are the derived
-Theorem II solutions of :mod:`.part2` evaluated at the mpmath SVD.
+Theorem II solutions of :mod:`.part2` evaluated at the mpmath SVD.  Three views come in
+three families (:func:`_second_motion`): independent motions t2 -> t1 and t2 -> t3, and two
+special families in which both normals are common (the third view does not decide).
 """
 from __future__ import annotations
 
@@ -142,6 +144,13 @@ class ViewsTally:
     truth_is_common: int
     two_each: int
     identities: int
+    identities23: int = 0       # (57)-(59): the same identities for the pair (2, 3)
+    printed_normals: int = 0    # (46)-(49): the derived normals are w V (±δ, 0, 1), δ as printed
+    alternative_valid: int = 0  # a second common normal whose plane has the points in front at t2
+    equal_13: int = 0           # A13 has three equal singular values (step (iii)'s Λ13 ∝ I)
+    same_frame: int = 0         # V21 = V23 diag(±1): the columns pairwise parallel (step (i))
+    swapped_frame: int = 0      # V1, V3 of V21 parallel to V3, V1 of V23 (columns 1 and 3 interchanged)
+    example: dict = None
 
 
 def _normals(A):
@@ -155,41 +164,152 @@ def _parallel(a, b):
     return mp.norm(_cross(a, b)) < TOL
 
 
+def _col(M, j):
+    return mp.matrix([M[0, j], M[1, j], M[2, j]])
+
+
 def _section4_identities(n1, n2, V) -> bool:
     """(52) (d1+d2)/|d1+d2| = ±V3, (55) (d1×d2)/|d1×d2| = ±V2, (54) d1×d2 ∥ V1×V3, for d_i = V (±δ, 0, 1)."""
-    d1, d2 = n1, n2
-    V1, V2, V3 = ([V[r, c] for r in range(3)] for c in range(3))
-    V1, V2, V3 = mp.matrix(V1), mp.matrix(V2), mp.matrix(V3)
+    V1, V2, V3 = (_col(V, c) for c in range(3))
     # scale each normal so that its V3 component is 1 (w = 1 in (46), (47))
-    d1 = d1 / (V3.T * d1)[0]
-    d2 = d2 / (V3.T * d2)[0]
+    d1 = n1 / (V3.T * n1)[0]
+    d2 = n2 / (V3.T * n2)[0]
     s = _unit(d1 + d2)
     c = _unit(_cross(d1, d2))
     return _parallel(s, V3) and _parallel(c, V2) and _parallel(_cross(d1, d2), _cross(V1, V3))
 
 
+def _printed_normals(normals, lam, V) -> bool:
+    """(46)-(49): the two derived normals are parallel to V (δ, 0, 1) and V (-δ, 0, 1), δ = ((λ1²-λ2²)/(λ2²-λ3²))^½."""
+    dl = mp.sqrt((lam[0]**2 - lam[1]**2) / (lam[1]**2 - lam[2]**2))
+    printed = [_unit(V * mp.matrix([sg * dl, 0, 1])) for sg in (1, -1)]
+    return all(any(_parallel(a, b) for b in normals) for a in printed) and not _parallel(*printed)
+
+
+def _fmt(M) -> str:
+    """A matrix or vector on one line, 6 digits."""
+    return "[" + ", ".join("[" + ", ".join(mp.nstr(M[i, j], 6) for j in range(M.cols)) + "]" for i in range(M.rows)) + "]"
+
+
+def _in_front(m: nu.Motion) -> bool:
+    """The four points of ``m`` (at t2, on the plane m.n) in front after the motion, and k > 0."""
+    rays = [mp.matrix([X, Y, 1]) for X, Y in m.points]
+    return m.k > mp.mpf("0.05") and all((m.H * r)[2] / (m.n.T * r)[0] > mp.mpf("0.05") for r in rays)
+
+
+def _same_side(n, points) -> bool:
+    """A plane n . x = 1 (n up to sign) that has all the rays of ``points`` in front: n . ray of one sign."""
+    v = [(n.T * mp.matrix([X, Y, 1]))[0] for X, Y in points]
+    return all(x > TOL for x in v) or all(x < -TOL for x in v)
+
+
+def _second_motion(rng, m21: nu.Motion, family: str) -> nu.Motion | None:
+    """A motion t2 -> t3 of the plane of ``m21`` (same points), of the given family; None if not in front.
+
+    "independent": a random rigid motion; "rotated": the motion t2 -> t1 followed by a rotation R_c
+    about the origin (views 1 and 3 share the centre: A13 ∝ R_c); "swapped": the rigid motion of the
+    plane whose A23 = U23 Λ23 V23^T has V23 = V21 with columns 1 and 3 interchanged and δ' = 1/δ.
+    """
+    if family == "independent":
+        m = nu.random_motion(rng, "II")
+        m = nu.Motion(m.R, m.t, m21.n, m21.points)
+    elif family == "rotated":
+        Rc = nu._rotation(rng)
+        m = nu.Motion(Rc * m21.R, Rc * m21.t, m21.n, m21.points)
+    elif family == "swapped":
+        lam, _, V = nu.svd(m21.A)
+        d2 = (lam[0]**2 - lam[1]**2) / (lam[1]**2 - lam[2]**2)
+        l3 = mp.mpf(rng.uniform(0.2, 0.8))
+        l1 = mp.sqrt(1 + (1 - l3**2) / d2)
+        P = mp.matrix([[0, 0, 1], [0, 1, 0], [1, 0, 0]])
+        A23 = nu._rotation(rng) * mp.diag([l1, 1, l3]) * (V * P).T
+        lamB, UB, VB = nu.svd(A23)
+        sB = int(mp.sign(mp.det(UB) * mp.det(VB)))
+        n0 = _unit(m21.n)
+        sols = [x for x in nu.derived_solutions("II", lamB, UB, VB, sB) if _parallel(_unit(x[2]), n0)]
+        if len(sols) != 1:
+            return None
+        R, t, n, _ = sols[0]
+        c = (n.T * m21.n)[0] / (m21.n.T * m21.n)[0]     # n = c m21.n: rescale Δ so that Δ n^T is kept
+        m = nu.Motion(R, c * t, m21.n, m21.points)
+    else:
+        raise ValueError(f"unknown family {family!r}")
+    return m if _in_front(m) else None
+
+
 @lru_cache(maxsize=None)
-def three_views(n: int = 20) -> ViewsTally:
-    """Random planes seen in three views: the two solutions 2 -> 1 and 2 -> 3 share one normal."""
-    rng = random.Random("th3/views")
-    commons, truth, two, ident = [], 0, 0, 0
+def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
+    """Random planes seen in three views: how many of the two normals of 2 -> 1 and of 2 -> 3 are common.
+
+    ``family`` is how the motion t2 -> t3 is drawn (see :func:`_second_motion`).
+    """
+    rng = random.Random("th3/views" if family == "independent" else f"th3/views/{family}")
+    commons, truth, two, ident, ident23, printed, alt, eq13, frame, swap, example = [], 0, 0, 0, 0, 0, 0, 0, 0, 0, None
     with mp.workdps(DPS):
         for _ in range(n):
             m21 = nu.random_motion(rng, "II")
-            while True:  # a second motion of the same plane (n at t2)
-                m23 = nu.random_motion(rng, "II")
-                m23 = nu.Motion(m23.R, m23.t, m21.n, m21.points)
-                if m23.k > mp.mpf("0.05") and all((m23.R * (mp.matrix([X, Y, 1]) / (m21.n.T * mp.matrix([X, Y, 1]))[0]) + m23.t)[2] > 0
-                                                 for X, Y in m21.points):
-                    break
-            nA, _, _, V21, _ = _normals(m21.A)
-            nB, _, _, _, _ = _normals(m23.A)
+            m23 = None
+            while m23 is None:  # a second motion of the same plane (n at t2)
+                m23 = _second_motion(rng, m21, family)
+            nA, lamA, _, V21, _ = _normals(m21.A)
+            nB, lamB, _, V23, _ = _normals(m23.A)
             two += len(nA) == 2 and len(nB) == 2
             common = [a for a in nA if any(_parallel(a, b) for b in nB)]
             commons.append(len(common))
-            truth += len(common) == 1 and _parallel(common[0], _unit(m21.n))
+            truth += any(_parallel(a, _unit(m21.n)) for a in common)
+            others = [a for a in common if not _parallel(a, _unit(m21.n))]
+            alt += bool(others) and all(_same_side(a, m21.points) for a in others)
             ident += _section4_identities(nA[0], nA[1], V21)
-    return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident)
+            ident23 += _section4_identities(nB[0], nB[1], V23)
+            printed += _printed_normals(nA, lamA, V21) and _printed_normals(nB, lamB, V23)
+            sv13 = mp.svd_r(m23.A * mp.inverse(m21.A), compute_uv=False)
+            eq13 += max(sv13) - min(sv13) < TOL * max(sv13)
+            frame += all(_parallel(_col(V21, c), _col(V23, c)) for c in range(3))
+            swap += _parallel(_col(V21, 0), _col(V23, 2)) and _parallel(_col(V21, 2), _col(V23, 0))
+            if example is None and len(common) == 2:
+                example = {"R21": _fmt(m21.R), "Delta21": _fmt(m21.t.T), "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
+                           "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T) if others else "-"}
+    return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident, ident23, printed, alt, eq13, frame, swap, example)
+
+
+@lru_cache(maxsize=None)
+def multiple_first(n: int = 20) -> dict:
+    """(44)-(45) with an equality: A21 with repeated singular values, A23 distinct, the same plane.
+
+    "I": Δ21 = q R21 n (λ1 = λ2 != λ3): Theorem I's unique normal V3 of A21 selects one of the two
+    normals of A23.  "III": Δ21 = 0 (λ1 = λ2 = λ3): Theorem III's R21 = A21/λ1 holds for every plane,
+    so both normals of A23 give a three-view solution.  Returns, per case, how many of the two
+    solutions t2 -> t3 are compatible with the motion t2 -> t1, and how often the truth is among them.
+    """
+    rng = random.Random("th3/multiple")
+    out = {}
+    with mp.workdps(DPS):
+        for case in ("I", "III"):
+            counts, truth, valid, example = [], 0, 0, None
+            for _ in range(n):
+                m21 = nu.random_motion(rng, case)
+                m23 = None
+                while m23 is None:
+                    m23 = _second_motion(rng, m21, "independent")
+                nB, _, _, _, _ = _normals(m23.A)
+                if case == "I":
+                    lam, U, V = nu.double_first(*nu.svd(m21.A))
+                    fixed = [_unit(_col(V, 2))]
+                    ok = [b for b in nB if any(_parallel(a, b) for a in fixed)]
+                else:  # R = A21/λ1 is a rotation with Δ = 0 whatever the plane
+                    lam, _, _ = nu.svd(m21.A)
+                    R = m21.A / lam[0]
+                    ok = nB if nu._is_rotation(R) else []
+                counts.append(len(ok))
+                truth += any(_parallel(b, _unit(m21.n)) for b in ok)
+                others = [b for b in ok if not _parallel(b, _unit(m21.n))]
+                valid += bool(others) and all(_same_side(b, m21.points) for b in others)
+                if example is None and others:
+                    example = {"R21": _fmt(m21.R), "Delta21": "0", "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
+                               "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T)}
+            out[case] = {"n": n, "counts": tuple(sorted(set(counts))), "truth": truth, "second_valid": valid,
+                         "example": example}
+    return out
 
 
 @lru_cache(maxsize=None)

@@ -69,6 +69,7 @@ def four_scene() -> Scene:
 r0 = sp.Matrix(3, 3, symbols(" ".join(f"r_{{{i}{j}}}" for i in (1, 2, 3) for j in (1, 2, 3))))
 s0 = symbols("s")[0]
 Xn, Yn, Xnp, Ynp = symbols("X_{ni} Y_{ni} X'_{ni} Y'_{ni}")
+kn = symbols("k_n")[0]
 An = symbols(" ".join(f"an_{i}" for i in range(1, 9)))
 
 
@@ -87,8 +88,15 @@ def camera_scene() -> Scene:
     p1 = model.backproject_on_plane(X1, Y1, N, 1)
     pn, qn = R0.T * p1, R0.T * (H * p1)
     vals.update({Xn: pn[0] / pn[2], Yn: pn[1] / pn[2], Xnp: qn[0] / qn[2], Ynp: qn[1] / qn[2]})
-    Anm, _ = d.pure(R0.T * H * R0)
+    Anm, knv = d.pure(R0.T * H * R0)
     vals.update({a: Anm[i // 3, i % 3] for i, a in enumerate(An)})
+    # (27)-(29): the point i in object space and in the R0 frame (x = R0 x_n), k and k_n
+    q1 = H * p1
+    vals.update({v: p1[m] for m, v in enumerate((p2.x, p2.y, p2.z))})
+    vals.update({v: q1[m] for m, v in enumerate((p2.xp, p2.yp, p2.zp))})
+    vals.update({p2.xn[m]: pn[m] for m in range(3)})
+    vals.update({p2.xnp[m]: qn[m] for m in range(3)})
+    vals.update({p2.k: k, kn: knv})
     params = tuple(q) + tuple(tv) + (pa, pb, pc, X0, Y0, X1, Y1)
     keys = [zs[0], zs[1], zps[0], zps[1]]
 

@@ -9,6 +9,7 @@ from eqaudit.verdict import judge
 from pins import pinned
 
 VERDICTS = {
+    "th3.eq0": "confirmed",
     "th3.eq3": "confirmed",
     "th3.eq5": "confirmed",
     "th3.eq9": "confirmed",
@@ -26,7 +27,13 @@ VERDICTS = {
     "th3.eq24": "confirmed",
     "th3.eq25": "discrepancy",
     "th3.eq26": "discrepancy",
+    "th3.eq27": "confirmed_numerically",
+    "th3.eq28": "confirmed",
+    "th3.eq29.step": "confirmed_numerically",
+    "th3.eq29": "confirmed_numerically",
+    "th3.eq29.An": "discrepancy",
     "th3.eq30": "discrepancy",
+    "th3.eq30.unique": "confirmed",
     "th3.III2.cross_ratio": "confirmed_numerically",
     "th3.III2.construction": "confirmed_numerically",
     "th3.eq32": "confirmed_numerically",
@@ -36,8 +43,15 @@ VERDICTS = {
     "th3.eq37": "discrepancy",
     "th3.eq40": "confirmed_numerically",
     "th3.eq40.product": "confirmed_numerically",
-    "th3.threeviews": "confirmed_numerically",
+    "th3.threeviews": "discrepancy",
+    "th3.step_iii": "discrepancy",
+    "th3.eq44_45": "discrepancy",
+    "th3.eq46_49": "confirmed_numerically",
+    "th3.eq50_51": "discrepancy",
     "th3.eq52_56": "confirmed_numerically",
+    "th3.eq57_59": "confirmed_numerically",
+    "th3.eq64_65": "confirmed",
+    "th3.eq66_69": "confirmed",
     "th3.eq71_80": "unverifiable",
     "th3.eq83_87": "confirmed_numerically",
 }
@@ -103,3 +117,37 @@ def test_three_views_select_one_solution():
 def test_construction_of_E_prime():
     r = nu.construction(20)
     assert r["construction"] == r["cross_ratio"] == r["n"]
+
+
+def test_eq29_An_needs_the_33_normalisation(claims):
+    r = judge(claims["th3.eq29.An"], "Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]]) = "
+              "Matrix([[r11, r21, r31], [r12, r22, r32], [r13, r23, r33]])*Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]])"
+              "*Matrix([[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]])/"
+              "(r13*(a1*r13 + a2*r23 + a3*r33) + r23*(a4*r13 + a5*r23 + a6*r33) + r33*(a7*r13 + a8*r23 + r33))")
+    assert r.verdict in ("confirmed", "confirmed_numerically")
+
+
+def test_views_from_one_centre_keep_both_solutions():
+    # (a): t2 -> t3 is t2 -> t1 followed by a rotation about the origin: A13 ∝ rotation, V21 = V23 diag(±1),
+    # and both normals of A21 are normals of A23 (the proof's step (iii) holds, yet there are two solutions)
+    t = nu.three_views(20, "rotated")
+    assert t.common_normals == (2,) and t.truth_is_common == t.instances
+    assert t.equal_13 == t.same_frame == t.instances and t.alternative_valid > 0
+
+
+def test_swapped_frames_keep_both_solutions_and_break_step_i():
+    # (b): V23 = V21 with columns 1 and 3 interchanged, δ' = 1/δ: two common normals, V21 != V23 diag(±1)
+    t = nu.three_views(20, "swapped")
+    assert t.common_normals == (2,) and t.same_frame == 0 and t.swapped_frame == t.instances
+    assert t.equal_13 == 0 and t.alternative_valid > 0
+
+
+def test_pure_rotation_first_leaves_two_solutions():
+    r = nu.multiple_first(20)
+    assert r["I"]["counts"] == (1,) and r["I"]["truth"] == r["I"]["n"]
+    assert r["III"]["counts"] == (2,) and r["III"]["second_valid"] > 0
+
+
+def test_printed_normals_and_eq57_59_on_independent_views():
+    t = nu.three_views(20)
+    assert t.printed_normals == t.identities23 == t.instances
