@@ -70,6 +70,17 @@ def _step_iii() -> Evidence:
                     rot.example)
 
 
+def _step_ii() -> Evidence:
+    rot, swp = nu.three_views(20, "rotated"), nu.three_views(20, "swapped")
+    ok = rot.proportional == rot.instances and swp.proportional == swp.instances
+    return Evidence(ok, False, r"\Lambda_{21} = g \Lambda_{23} \text{ whenever both orientations are common}",
+                    f"Both orientations common in both families of th3.threeviews. (a) views 1 and 3 from one centre: "
+                    f"Λ21 ∝ Λ23 in {rot.proportional}/{rot.instances}. (b) V23 = V21 with columns 1 and 3 interchanged, "
+                    f"δ' = 1/δ: Λ21 ∝ Λ23 in {swp.proportional}/{swp.instances} (there δ' != δ, so the singular value "
+                    f"ratios differ). Step (ii) rests on step (i) (V21 = V23 diag(±1)), which fails in (b) (th3.eq50_51).",
+                    {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})})
+
+
 def _multiple_first() -> Evidence:
     r = nu.multiple_first(20)
     one, three = r["I"], r["III"]
@@ -176,6 +187,9 @@ CLAIMS = [
           notes="What (40) and (41) do give: equality of the products."),
     claim("threeviews", "Section IV result", "given four image point correspondences in three image frames, the solution for the motion parameters is unique",
           None, lambda: PropertyTarget(check=_three_views)),
+    claim("step_ii", "Section IV (ii)", r"\text{(ii) Prove that } \Lambda_{21} = g \Lambda_{23} \text{ for some constant g.}",
+          None, lambda: PropertyTarget(check=_step_ii),
+          notes="Under the proof's hypothesis (both solutions for the orientation at t2 the same for 2 -> 1 and 2 -> 3)."),
     claim("step_iii", "Section IV (iii)", r"\text{(iii) Prove that } \Lambda_{13} = g^{2} I. \text{ Then the three singular values for the motion from } t_1 \text{ to } t_3 \text{ are identical, which implies from [2] that the solution of the motion parameters for the motion from } t_1 \text{ to } t_3 \text{ is unique, contradicting to the assumption that there are two solutions.}",
           None, lambda: PropertyTarget(check=_step_iii),
           notes="The outline prints Λ13 = g² I; (83)-(87) derive g^{-1} I (th3.eq83_87). The finding does not depend on which."),
@@ -183,22 +197,24 @@ CLAIMS = [
           None, lambda: PropertyTarget(check=_multiple_first),
           transcription="The ordering (44)-(45) itself is a labelling (columns of U, V permuted); the claim checked is the case "
                         "analysis that follows it. 'the inequality signs in (34) and (35)' in the seed means (44) and (45)."),
-    claim("eq46_49", "(46)-(49)", r"\vec d_1 = w V_{21} \begin{bmatrix} \delta \\ 0 \\ 1 \end{bmatrix}, \quad \vec d_2 = w V_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix}, \quad \vec d_1' = w' V_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix}, \quad \vec d_2' = w' V_{23} \begin{bmatrix} -\delta' \\ 0 \\ 1 \end{bmatrix}",
+    claim("eq46_49", "(46)-(49)", r"\frac{\Delta}{d_2} \stackrel{\Delta}{=} \begin{bmatrix} a_2 \\ b_2 \\ c_2 \end{bmatrix} \stackrel{\Delta}{=} w v_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix} \quad (47) \qquad \overrightarrow{d_{i}} \stackrel{\triangle}{=} \begin{bmatrix} a_{1}' \\ b_{1}' \\ c_{1}' \end{bmatrix} \stackrel{\triangle}{=} w v_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix} \quad (48) \qquad \frac{1}{d_2!} \stackrel{\Delta}{=} \begin{bmatrix} a_2! \\ b_2! \\ c_2! \end{bmatrix} \stackrel{\Delta}{=} w! v_{23} \begin{bmatrix} -\delta! \\ 0 \\ 1 \end{bmatrix} \quad (49)",
           None, lambda: PropertyTarget(check=_printed_normals),
           transcription="(46) is lost in the seed; reconstructed from (47) and the sum before (52): d1 = w V21 (δ, 0, 1). "
                         "The seed renders the arrows over d as 'Δ/' or '1/' and the primes of (49) as '!'."),
-    claim("eq50_51", "(50)-(51)", r"\vec d_1 = \vec d_1', \; \vec d_2 = \vec d_2' \quad \text{or} \quad \vec d_1 = \vec d_2', \; \vec d_2 = \vec d_1' \quad \Rightarrow \quad V_{21} = V_{23} \begin{bmatrix} \pm 1 & & \\ & \pm 1 & \\ & & \pm 1 \end{bmatrix}",
+    claim("eq50_51", "(50)-(51)", r"\overline{d_1} = \overline{d_1'}, \quad \overline{d_2} = \overline{d_2'} \quad (50) \qquad \frac{1}{d_1} = \frac{1}{d_2}, \quad \frac{1}{d_2} = \frac{1}{d_1} \quad (51) \qquad \Rightarrow \; v_{21} = v_{23} \begin{bmatrix} \pm 1 \\ & \pm 1 \\ & \pm 1 \end{bmatrix}",
           None, lambda: PropertyTarget(check=_eq50_51),
           transcription="(51) is printed '1/d1 = 1/d2, 1/d2 = 1/d1' (arrows and primes lost); read as d1 = d2', d2 = d1'. "
                         "The conclusion is step (i) as the outline states it and the text after (59) draws it."),
     claim("eq52_56", "(52)-(56)", r"\frac{\vec d_1 + \vec d_2}{\| \vec d_1 + \vec d_2 \|} = \pm V_3^{(2,1)}, \quad \vec d_1 \times \vec d_2 = 2w^2 \delta V_1^{(2,1)} \times V_3^{(2,1)}, \quad \frac{\vec d_1 \times \vec d_2}{\| \vec d_1 \times \vec d_2 \|} = \pm V_2^{(2,1)}",
           None, lambda: PropertyTarget(check=_identities)),
-    claim("eq57_59", "(57)-(59)", r"V_3^{(2,3)} = \pm \frac{\vec d_1' + \vec d_2'}{\| \vec d_1' + \vec d_2' \|}, \quad V_2^{(2,3)} = \pm \frac{\vec d_1' \times \vec d_2'}{\| \vec d_1' \times \vec d_2' \|}, \quad V_1^{(2,3)} = \pm \frac{\vec d_1' + \vec d_2'}{\| \vec d_1' + \vec d_2' \|} \times \frac{\vec d_1' \times \vec d_2'}{\| \vec d_1' \times \vec d_2' \|}",
-          None, lambda: PropertyTarget(check=_identities23)),
-    claim("eq64_65", "(64)-(65)", r"\begin{bmatrix} s_1 x_n \\ s_2 y_n \\ s_3 z_n \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
+    claim("eq57_59", "(57)-(59)", r"v_3^{(2,3)} = \pm \frac{\overline{d_1'} + \overline{d_2'}}{\|\overline{d_1'} + \overline{d_2'}\|} \quad (57) \qquad v_{2}^{(2,3)} = \pm \frac{\frac{1}{d_{1}!} \times \frac{1}{d_{2}!}}{\| \frac{1}{d_{1}!} \times \frac{1}{d_{2}!} \|} \quad (58) \qquad v_{1}^{(2,3)} = \pm \frac{\overrightarrow{d_{1}'} + \overrightarrow{d_{2}'}}{\|\overrightarrow{d_{1}'} + \overrightarrow{d_{2}'}\|} \times \frac{\overrightarrow{d_{1}'} \times \overrightarrow{d_{2}'}}{\|\overrightarrow{d_{1}'} \times \overrightarrow{d_{2}'}\|} \quad (59)",
+          None, lambda: PropertyTarget(check=_identities23),
+          transcription="The seed renders the arrows over d as bars or '1/' and the primes of (58) as '!'; read as d'_1, d'_2 of (48)-(49)."),
+    claim("eq64_65", "(64)-(65)", r"\begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix} \quad (64) \qquad \begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x^n \\ y^n \\ z^n \end{bmatrix} \quad (65)",
           None, lambda: PropertyTarget(check=_eq64_65),
           transcription="(60) (V21 = V23 diag(±1), the result of step (i)) and (62)-(63) are lost or garbled in the seed; "
-                        "(61) defines x_n = V21^T x. The printed right side lacks V23^T (see the evidence)."),
+                        "(61) defines x_n = V21^T x. The printed right side lacks V23^T (see the evidence); in (65) x^n, y^n, z^n is "
+                        "x'', y'', z'' and the left side is the V21 coordinates of the t3 point."),
     claim("eq66_69", "(66)-(69)", r"d_{1} = k_{21}^{2} \left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} x_{n}^{2} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2} + \left[ \lambda_{3}^{(2,1)} \right]^{2} z_{n}^{2} \right\}, \quad d_1 = x_n^{12} + y_n^{12} + z_n^{12}",
           "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn'^2 + yn'^2 + zn'^2", _ellipsoid(),
           section="IV Uniqueness of the motion parameters given four point correspondences in three image frames",

@@ -150,6 +150,7 @@ class ViewsTally:
     equal_13: int = 0           # A13 has three equal singular values (step (iii)'s Λ13 ∝ I)
     same_frame: int = 0         # V21 = V23 diag(±1): the columns pairwise parallel (step (i))
     swapped_frame: int = 0      # V1, V3 of V21 parallel to V3, V1 of V23 (columns 1 and 3 interchanged)
+    proportional: int = 0       # Λ21 = g Λ23 for some g (step (ii))
     example: dict = None
 
 
@@ -244,7 +245,7 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
     ``family`` is how the motion t2 -> t3 is drawn (see :func:`_second_motion`).
     """
     rng = random.Random("th3/views" if family == "independent" else f"th3/views/{family}")
-    commons, truth, two, ident, ident23, printed, alt, eq13, frame, swap, example = [], 0, 0, 0, 0, 0, 0, 0, 0, 0, None
+    commons, truth, two, ident, ident23, printed, alt, eq13, frame, swap, prop, example = [], 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, None
     with mp.workdps(DPS):
         for _ in range(n):
             m21 = nu.random_motion(rng, "II")
@@ -266,10 +267,12 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
             eq13 += max(sv13) - min(sv13) < TOL * max(sv13)
             frame += all(_parallel(_col(V21, c), _col(V23, c)) for c in range(3))
             swap += _parallel(_col(V21, 0), _col(V23, 2)) and _parallel(_col(V21, 2), _col(V23, 0))
+            g = lamA[0] / lamB[0]
+            prop += all(abs(lamA[i] - g * lamB[i]) < TOL * lamA[0] for i in range(3))
             if example is None and len(common) == 2:
                 example = {"R21": _fmt(m21.R), "Delta21": _fmt(m21.t.T), "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
                            "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T) if others else "-"}
-    return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident, ident23, printed, alt, eq13, frame, swap, example)
+    return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident, ident23, printed, alt, eq13, frame, swap, prop, example)
 
 
 @lru_cache(maxsize=None)

@@ -44,6 +44,7 @@ VERDICTS = {
     "th3.eq40": "confirmed_numerically",
     "th3.eq40.product": "confirmed_numerically",
     "th3.threeviews": "discrepancy",
+    "th3.step_ii": "discrepancy",
     "th3.step_iii": "discrepancy",
     "th3.eq44_45": "discrepancy",
     "th3.eq46_49": "confirmed_numerically",
@@ -139,7 +140,7 @@ def test_swapped_frames_keep_both_solutions_and_break_step_i():
     # (b): V23 = V21 with columns 1 and 3 interchanged, δ' = 1/δ: two common normals, V21 != V23 diag(±1)
     t = nu.three_views(20, "swapped")
     assert t.common_normals == (2,) and t.same_frame == 0 and t.swapped_frame == t.instances
-    assert t.equal_13 == 0 and t.alternative_valid > 0
+    assert t.equal_13 == t.proportional == 0 and t.alternative_valid > 0
 
 
 def test_pure_rotation_first_leaves_two_solutions():
