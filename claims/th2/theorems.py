@@ -73,7 +73,7 @@ def _count(case, expect_consistent, expect_candidates, what):
                    f"{t.instances}; the derived solutions of part2 equal the consistent candidates in "
                    f"{t.derived_agree}/{t.instances}; s = sgn det A in {t.s_is_sign_det}/{t.instances}.")
         return Evidence(ok, False, f"{expect_consistent} consistent solution(s) aside from scale", details,
-                        None if ok else (t.failures or [None])[0])
+                        None if ok else {"point": (t.failures or [{}])[0]})
     return lambda: PropertyTarget(check=check)
 
 
@@ -111,7 +111,7 @@ def _theorem1_condition() -> Evidence:
                f"R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1 (every point (x, y, 1) goes to (x, -y, 1), in front "
                f"of the camera at t1 and t2, k = 1): translation along the normal at t2, yet λ^2 = {sv}.")
     return Evidence(holds and necessary, necessary, "λ1 = λ2 != λ3  ⇔  Δ = q R(a, b, c) with q != 0 and q|n|^2 != -2",
-                    details, {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"})
+                    details, {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"}})
 
 
 def _k_positive() -> Evidence:
@@ -134,7 +134,7 @@ def _k_positive() -> Evidence:
                f"printed Theorem II returns {'/'.join(map(str, tl.consistent_counts))} consistent solution(s) and the "
                f"true motion is among them in {tl.truth_found}/{tl.instances}.")
     return Evidence(not (in_front and kk < 0), False, "k > 0 only if the patch's point on the optical axis is in front at t1 and t2",
-                    details, {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "Delta": "0", "plane": "z = 1", "k": str(kk)})
+                    details, {"point": {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "Delta": "0", "plane": "z = 1", "k": str(kk)}})
 
 
 def _beta_sign() -> Evidence:
@@ -184,7 +184,7 @@ def _theorem3_condition() -> Evidence:
                     f"On {tl.instances} random motions Δ = -2 R n/|n|^2 (det A < 0) the printed R = A/λ1 is never a "
                     f"rotation ({tl.truth_found} found); the derived family R = U(I - 2 m m^T)V^T contains the truth in "
                     f"{tl.derived_agree}/{tl.instances}.",
-                    {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"})
+                    {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"}})
 
 
 def _svd_orbit():

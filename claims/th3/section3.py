@@ -89,7 +89,7 @@ def _d_positive() -> Evidence:
                     f"means the points move behind the camera' is false: plane z = 1, R about the y axis (cos = -3/5, "
                     f"sin = 4/5), Δ = 0, points {pts} have depths 1 at t1 and {depths} > 0 at t2, k_0 = {k}, and "
                     f"d_i = {ds} < 0. Lemma I needs only d_i != 0, which does hold (z'_i != 0).",
-                    {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "plane": "z = 1", "k0": str(k), "d": str(ds)})
+                    {"point": {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "plane": "z = 1", "k0": str(k), "d": str(ds)}})
 
 
 def _iii2(key, what):

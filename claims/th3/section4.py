@@ -52,7 +52,7 @@ def _three_views() -> Evidence:
                     f"common normal(s), the second valid in {swp.alternative_valid}/{swp.instances}. (In both the same "
                     f"H = A/λ2 serves both solutions, so the second plane has the points in front at all three times "
                     f"as soon as it has them at t2.) Four correspondences in three views then leave two solutions.",
-                    {"family": "views 1 and 3 share the centre", **(rot.example or {})})
+                    {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}})
 
 
 def _step_iii() -> Evidence:
@@ -67,7 +67,7 @@ def _step_iii() -> Evidence:
                     f"valid (points in front at all three times) in {rot.alternative_valid}/{rot.instances}. A unique motion "
                     f"t1 -> t3 (a pure rotation, Theorem III) says nothing about the plane, so it does not contradict two "
                     f"solutions for t2 -> t1 and t2 -> t3: the proof's conclusion is not a contradiction.",
-                    rot.example)
+                    {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}})
 
 
 def _step_ii() -> Evidence:
@@ -78,7 +78,7 @@ def _step_ii() -> Evidence:
                     f"Λ21 ∝ Λ23 in {rot.proportional}/{rot.instances}. (b) V23 = V21 with columns 1 and 3 interchanged, "
                     f"δ' = 1/δ: Λ21 ∝ Λ23 in {swp.proportional}/{swp.instances} (there δ' != δ, so the singular value "
                     f"ratios differ). Step (ii) rests on step (i) (V21 = V23 diag(±1)), which fails in (b) (th3.eq50_51).",
-                    {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})})
+                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}})
 
 
 def _multiple_first() -> Evidence:
@@ -93,7 +93,7 @@ def _multiple_first() -> Evidence:
                     f"{'/'.join(map(str, three['counts']))} of the two solutions t2 -> t3 remain (the second with the points "
                     f"in front at all three times in {three['second_valid']}/{three['n']}); 'the orientation of the object "
                     f"surface at t2 [is] unique according to Theorem I' holds for two equal singular values only.",
-                    three["example"])
+                    {"point": {"case": "Δ21 = 0 (λ1 = λ2 = λ3)", **(three["example"] or {})}})
 
 
 def _printed_normals() -> Evidence:
@@ -116,7 +116,7 @@ def _eq50_51() -> Evidence:
                     f"scale, and V1^(2,1) ∥ V3^(2,3) and V3^(2,1) ∥ V1^(2,3) (computed from the SVDs) in {swp.swapped_frame}/"
                     f"{swp.instances}, not V3^(2,1) = ±V3^(2,3) as (52) with (57) would give. Equal orientations fix the normals "
                     f"only up to independent scales (w is 'some normalizing constant'), so step (i) misses this case.",
-                    {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})})
+                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}})
 
 
 def _identities23() -> Evidence:

@@ -259,7 +259,8 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
             commons.append(len(common))
             truth += any(_parallel(a, _unit(m21.n)) for a in common)
             others = [a for a in common if not _parallel(a, _unit(m21.n))]
-            alt += bool(others) and all(_same_side(a, m21.points) for a in others)
+            valid = bool(others) and all(_same_side(a, m21.points) for a in others)
+            alt += valid
             ident += _section4_identities(nA[0], nA[1], V21)
             ident23 += _section4_identities(nB[0], nB[1], V23)
             printed += _printed_normals(nA, lamA, V21) and _printed_normals(nB, lamB, V23)
@@ -269,9 +270,9 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
             swap += _parallel(_col(V21, 0), _col(V23, 2)) and _parallel(_col(V21, 2), _col(V23, 0))
             g = lamA[0] / lamB[0]
             prop += all(abs(lamA[i] - g * lamB[i]) < TOL * lamA[0] for i in range(3))
-            if example is None and len(common) == 2:
+            if example is None and valid:
                 example = {"R21": _fmt(m21.R), "Delta21": _fmt(m21.t.T), "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
-                           "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T) if others else "-"}
+                           "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T)}
     return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident, ident23, printed, alt, eq13, frame, swap, prop, example)
 
 
@@ -306,8 +307,9 @@ def multiple_first(n: int = 20) -> dict:
                 counts.append(len(ok))
                 truth += any(_parallel(b, _unit(m21.n)) for b in ok)
                 others = [b for b in ok if not _parallel(b, _unit(m21.n))]
-                valid += bool(others) and all(_same_side(b, m21.points) for b in others)
-                if example is None and others:
+                second = bool(others) and all(_same_side(b, m21.points) for b in others)
+                valid += second
+                if example is None and second:
                     example = {"R21": _fmt(m21.R), "Delta21": "0", "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
                                "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T)}
             out[case] = {"n": n, "counts": tuple(sorted(set(counts))), "truth": truth, "second_valid": valid,
