@@ -109,7 +109,8 @@ def render() -> dict[str, str]:
     for s in SOLVERS:
         c.append(f"\n/* ===== {s.title} ===== */\n\n")
         c.append(fill(template(f"c/{s.name}.c"), _blocks(s, c_lines, _c_unpack)))
-        c.append("\n" + _batch(s))
+        if not s.own_batch:
+            c.append("\n" + _batch(s))
         py.append("\n\n" + fill(template(f"numpy/{s.name}.py"), _blocks(s, numpy_lines, _py_unpack)))
     files = {f"{LIB}.h": "".join(h), f"{LIB}.c": "".join(c), f"{LIB}.py": "".join(py)}
     files["Makefile"] = template("c/Makefile")

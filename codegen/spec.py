@@ -16,6 +16,7 @@ class Solver:
     flow around them (checks, kernel calls, loops), and ``doc`` the header comment.
     ``inputs`` names the leading entries of ``in`` (the ``inputs`` placeholder unpacks
     those the generated blocks use); ``args`` are extra leading C parameters (e.g. ``int npts``) and ``n_in`` may use them.
+    ``own_batch``: the C template defines ``eq_<name>_batch`` itself (else it is the plain loop).
     """
 
     name: str
@@ -27,6 +28,7 @@ class Solver:
     blocks: Callable[[], dict[str, list[Step]]]
     inputs: tuple[str, ...] = field(default=())
     args: tuple[str, ...] = field(default=())
+    own_batch: bool = False
 
     @property
     def arg_names(self) -> tuple[str, ...]:

@@ -69,4 +69,4 @@ Returns the number of solutions (1 or 2); EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npt
 tol < 0); EQ_ERR_DEGENERATE (A = 0, or all singular values equal with det A < 0: a
 family of motions, no unique answer); EQ_ERR_NO_SOLUTION (no solution puts the points in
 front of the camera).""",
-    n_in="10 + 2 * npts", n_out="32", args=("int npts",), blocks=blocks)
+    n_in="10 + 2 * npts", n_out="32", args=("int npts",), blocks=blocks, own_batch=True)

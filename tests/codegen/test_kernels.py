@@ -23,8 +23,8 @@ def _svd_cases():
         yield Q1 @ np.diag([1.0 + gap, 1.0, 0.3]) @ Q2.T
     yield np.outer([1.0, 2.0, 3.0], [0.5, -1.0, 2.0])       # rank 1
     yield np.array([[1.0, 2, 3], [4, 5, 6], [7, 8, 9]])      # rank 2
-    yield 1e-150 * rng.normal(size=(3, 3))
-    yield 1e150 * rng.normal(size=(3, 3))
+    for scale in (1e-300, 1e-150, 1e-40, 1e40, 1e150, 1e300):  # scaled by a power of two inside (F4)
+        yield scale * rng.normal(size=(3, 3))
 
 
 @pytest.mark.parametrize("A", list(_svd_cases()))
@@ -42,6 +42,7 @@ def test_svd3_against_mpmath(lib, A):
 
 def test_svd3_error_codes(lib):
     assert lib.svd3(np.zeros((3, 3)))[3] == ERR_DEGENERATE
+    assert lib.svd3(np.full((3, 3), 1.5e308))[3] == ERR_DEGENERATE  # singular value 4.5e308: beyond double
     A = np.eye(3)
     A[1, 2] = np.nan
     assert lib.svd3(A)[3] == ERR_NONFINITE
@@ -58,6 +59,15 @@ def test_sym_eig_against_mpmath(lib):
                 ref = sorted(float(x) for x in mpmath.eigsy(_mp(S), eigvals_only=True))
             assert np.abs(w - ref).max() <= 1e-13 * max(abs(r) for r in ref)
             assert np.abs(S @ V - V * w).max() <= 1e-13 * np.abs(w).max()
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-200, 1e200, 1e300])
+def test_sym_eig_extreme_magnitudes(lib, scale):
+    B = rng.normal(size=(4, 4))
+    S = B @ B.T
+    w, V, rc = lib.sym_eig(scale * S)
+    assert rc == 0 and np.isfinite(w).all() and np.isfinite(V).all()
+    assert np.abs(w / scale - np.linalg.eigvalsh(S)).max() <= 1e-13 * np.abs(w / scale).max()
 
 
 def test_solve_against_mpmath(lib):
@@ -137,3 +147,13 @@ def test_numpy_real_roots_degree_drop_matches_c(lib, npm):
     for c, xi, ni in zip(coefs, x, cnt):
         r, rc = lib.real_roots(c)
         assert ni == rc and np.allclose(xi[:max(ni, 0)], r)
+
+
+def test_real_roots_batch_matches_single_calls(lib):
+    coefs = np.array([_poly([1.0, 2.0, 3.0]), _poly([-1.0, 0.5, 0.5 + 1e-7]), [1.0, 0.0, 1.0, 0.0],
+                      [0.0, 0.0, 0.0, 0.0], [1.0, np.nan, 0.0, 1.0], [-2.0, 1.0, 0.0, 0.0]])
+    roots, st = lib.real_roots(coefs)
+    assert roots.shape == (6, 3) and list(st) == [3, 3, 0, ERR_DEGENERATE, ERR_NONFINITE, 1]
+    for c, r, s in zip(coefs, roots, st):
+        r1, s1 = lib.real_roots(c)
+        assert s1 == s and np.array_equal(r1, r[:max(s, 0)]) and np.isnan(r[max(s, 0):]).all()

@@ -77,3 +77,20 @@ def test_error_codes(solve, lib):
     o, rc = solve("planar_motion", np.r_[A, 1e-9], 0)
     assert rc == 1 and np.allclose(o[:9], A) and o[15] == 3
     assert lib.planar_motion.__call__ and lib.dll.eq_planar_motion(-1, o.ctypes.data, o.ctypes.data) == ERR_ARGUMENT
+
+
+@pytest.mark.parametrize("npts", [0, 1])
+def test_batch_matches_single_calls(lib, npts):
+    """The batch interleaves the SVDs of EQ_LANES instances: the same answers as one call each,
+    for a count that is not a multiple of the lanes and with error rows among good ones."""
+    rows = planar_motion_cases(23, "tests").inputs[:, :10 + 2 * npts].astype(float)
+    rows[4, 2] = np.nan
+    rows[9, 9] = -1.0
+    rows[10, :9] = 0.0
+    out, st = lib.planar_motion(rows, npts)
+    for row, o, s in zip(rows, out, st):
+        o1, s1 = lib.planar_motion(row, npts)
+        assert s1 == s and np.array_equal(o1[: 16 * max(s1, 0)], o[: 16 * max(s, 0)])
+    assert list(st[[4, 9, 10]]) == [ERR_NONFINITE, ERR_ARGUMENT, ERR_DEGENERATE]
+    assert (st[st > 0] >= 1).sum() == 20
+    assert np.all(lib.planar_motion(rows[:, :8], -1)[1] == ERR_ARGUMENT)

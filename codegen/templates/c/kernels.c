@@ -3,6 +3,8 @@
  * against mpmath exactly like the generated parts (tests/codegen/test_kernels.py).
  * ---------------------------------------------------------------------------------- */
 
+#define EQ_LANES 4 /* matrices whose Jacobi sweeps eq_svd3_lanes interleaves */
+
 int eq_finite(const double *x, size_t n)
 {
     size_t i;
@@ -12,13 +14,46 @@ int eq_finite(const double *x, size_t n)
     return 1;
 }
 
-/* Jacobi rotation (c, s) that zeroes the off-diagonal of [[alpha, gamma], [gamma, beta]]. */
-static void eq_jacobi_rotation(double alpha, double beta, double gamma, double *c, double *s)
+/* x 2^e for |e| <= 2200, in two exact steps (2^e itself may overflow or underflow). */
+static double eq_scale2(double x, int e)
 {
-    const double zeta = (beta - alpha) / (2.0 * gamma);
-    const double t = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
-    *c = 1.0 / sqrt(1.0 + t * t);
-    *s = *c * t;
+    return x * ldexp(1.0, e / 2) * ldexp(1.0, e - e / 2);
+}
+
+/* The binary exponent that brings max |x_i| (> 0) into [1/2, 1) when it lies outside [2^-100, 2^100]
+ * (0 otherwise): scaling by a power of two is exact, and keeps the fourth powers (squares of Gram
+ * entries) of the scaled values, times eps^2, in the normal range. */
+static int eq_range_exponent(const double *x, size_t n)
+{
+    double big = 0.0;
+    size_t i;
+    int e = 0;
+    for (i = 0; i < n; ++i)
+        if (fabs(x[i]) > big)
+            big = fabs(x[i]);
+    if (big > 0.0 && (big < 0x1p-100 || big > 0x1p100))
+        frexp(big, &e);
+    return e;
+}
+
+/* The Jacobi rotation (c, s, t = s / c) that zeroes the off-diagonal of [[alpha, gamma], [gamma, beta]]
+ * (gamma != 0): with d = beta - alpha and r = sqrt(d^2 + 4 gamma^2), t = 2 gamma / (d + sign(d) r) is
+ * the smaller root of t^2 + (d / gamma) t - 1 = 0, and c = (|d| + r) / q, s = +-2 gamma / q with
+ * q = sqrt(2 r (|d| + r)), two independent divisions after two square roots; for |gamma| < 1e-8 |d|,
+ * t = gamma / d and c = 1 to double precision (the neglected terms are below (gamma / d)^2). */
+static void eq_jacobi_rotation(double alpha, double beta, double gamma, double *c, double *s, double *t)
+{
+    const double d = beta - alpha;
+    if (fabs(gamma) < 1e-8 * fabs(d)) {
+        *t = *s = gamma / d;
+        *c = 1.0;
+    } else {
+        const double r = sqrt(d * d + 4.0 * gamma * gamma), w = fabs(d) + r;
+        const double g2 = d >= 0.0 ? 2.0 * gamma : -2.0 * gamma, q = sqrt(2.0 * r * w);
+        *t = g2 / w;
+        *c = w / q;
+        *s = g2 / q;
+    }
 }
 
 /* A unit vector orthogonal to the unit vector u. */
@@ -34,95 +69,152 @@ static void eq_orthogonal(const double u[3], double out[3])
     out[0] /= n; out[1] /= n; out[2] /= n;
 }
 
-int eq_svd3(const double A[9], double U[9], double sv[3], double V[9])
+/* Cyclic Jacobi on the Gram matrices G = B^T B of `lanes` (<= EQ_LANES) 3x3 matrices at once,
+ * g[i][j][l] and V[i][l] (row-major 3x3, starts as I) for lane l: on return each G is diagonal to
+ * rounding, G = V^T B^T B V.  The lanes are independent, so their rotations (latency-bound chains
+ * of square roots and divisions) overlap in the pipeline; a lane stops rotating once converged. */
+static void eq_gram_jacobi(int lanes, double g[3][3][EQ_LANES], double V[9][EQ_LANES])
 {
-    double B[9], n[3];
-    int sweep, p, q, r, i, j;
-    if (!eq_finite(A, 9))
-        return EQ_ERR_NONFINITE;
-    memcpy(B, A, sizeof B);
-    for (i = 0; i < 9; ++i)
-        V[i] = (i % 4 == 0) ? 1.0 : 0.0;
+    int sweep, p, q, r, l;
     for (sweep = 0; sweep < EQ_JACOBI_MAX_SWEEPS; ++sweep) {
         int rotated = 0;
         for (p = 0; p < 2; ++p) {
             for (q = p + 1; q < 3; ++q) {
-                double alpha = 0.0, beta = 0.0, gamma = 0.0, c, s;
-                for (r = 0; r < 3; ++r) {
-                    alpha += B[3 * r + p] * B[3 * r + p];
-                    beta += B[3 * r + q] * B[3 * r + q];
-                    gamma += B[3 * r + p] * B[3 * r + q];
-                }
-                if (fabs(gamma) <= EQ_EPS * sqrt(alpha) * sqrt(beta))
-                    continue;
-                rotated = 1;
-                eq_jacobi_rotation(alpha, beta, gamma, &c, &s);
-                for (r = 0; r < 3; ++r) {
-                    double bp = B[3 * r + p], bq = B[3 * r + q], vp = V[3 * r + p], vq = V[3 * r + q];
-                    B[3 * r + p] = c * bp - s * bq;
-                    B[3 * r + q] = s * bp + c * bq;
-                    V[3 * r + p] = c * vp - s * vq;
-                    V[3 * r + q] = s * vp + c * vq;
+                const int k = 3 - p - q;
+                for (l = 0; l < lanes; ++l) {
+                    const double gpq = g[p][q][l];
+                    double c, s, t, xp, xq;
+                    if (gpq * gpq <= EQ_EPS * EQ_EPS * fabs(g[p][p][l] * g[q][q][l]))
+                        continue;
+                    rotated = 1;
+                    eq_jacobi_rotation(g[p][p][l], g[q][q][l], gpq, &c, &s, &t);
+                    g[p][p][l] -= t * gpq;
+                    g[q][q][l] += t * gpq;
+                    g[p][q][l] = g[q][p][l] = 0.0;
+                    xp = g[k][p][l];
+                    xq = g[k][q][l];
+                    g[k][p][l] = g[p][k][l] = c * xp - s * xq;
+                    g[k][q][l] = g[q][k][l] = s * xp + c * xq;
+                    for (r = 0; r < 3; ++r) {
+                        const double vp = V[3 * r + p][l], vq = V[3 * r + q][l];
+                        V[3 * r + p][l] = c * vp - s * vq;
+                        V[3 * r + q][l] = s * vp + c * vq;
+                    }
                 }
             }
         }
         if (!rotated)
             break;
     }
+}
+
+/* U, sv and the sorted V of B = 2^-e A from the eigenvectors V of B^T B (one lane): W = B V has
+ * columns sv_j U_j. */
+static int eq_svd3_finish(const double B[9], int e, double U[9], double sv[3], double V[9])
+{
+    double W[9], n[3], u[3], dot;
+    int i, j, r;
+    for (r = 0; r < 3; ++r)
+        for (j = 0; j < 3; ++j)
+            W[3 * r + j] = B[3 * r] * V[j] + B[3 * r + 1] * V[3 + j] + B[3 * r + 2] * V[6 + j];
     for (j = 0; j < 3; ++j)
-        n[j] = sqrt(B[j] * B[j] + B[3 + j] * B[3 + j] + B[6 + j] * B[6 + j]);
-    /* sort the columns by decreasing singular value (insertion sort of 3) */
-    for (i = 1; i < 3; ++i) {
+        n[j] = sqrt(W[j] * W[j] + W[3 + j] * W[3 + j] + W[6 + j] * W[6 + j]);
+    for (i = 1; i < 3; ++i) { /* sort the columns by decreasing singular value (insertion sort of 3) */
         for (j = i; j > 0 && n[j] > n[j - 1]; --j) {
             double t = n[j];
             n[j] = n[j - 1];
             n[j - 1] = t;
             for (r = 0; r < 3; ++r) {
-                t = B[3 * r + j]; B[3 * r + j] = B[3 * r + j - 1]; B[3 * r + j - 1] = t;
+                t = W[3 * r + j]; W[3 * r + j] = W[3 * r + j - 1]; W[3 * r + j - 1] = t;
                 t = V[3 * r + j]; V[3 * r + j] = V[3 * r + j - 1]; V[3 * r + j - 1] = t;
             }
         }
     }
-    if (!(n[0] > 0.0))
-        return EQ_ERR_DEGENERATE;
-    for (j = 0; j < 3; ++j) {
-        sv[j] = n[j];
+    for (j = 0; j < 3; ++j)
+        sv[j] = e ? eq_scale2(n[j], e) : n[j];
+    if (!(n[0] > 0.0) || !isfinite(sv[0]))
+        return EQ_ERR_DEGENERATE; /* A = 0 to rounding, or singular values beyond double range */
+    for (r = 0; r < 3; ++r)
+        U[3 * r] = W[3 * r] / n[0];
+    if (n[1] > EQ_EPS * n[0]) { /* U2: W2 made orthogonal to U1 (Gram-Schmidt), normalised */
+        dot = U[0] * W[1] + U[3] * W[4] + U[6] * W[7];
         for (r = 0; r < 3; ++r)
-            U[3 * r + j] = n[j] > EQ_EPS * n[0] ? B[3 * r + j] / n[j] : 0.0;
+            u[r] = W[3 * r + 1] - dot * U[3 * r];
+        dot = 1.0 / sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        for (r = 0; r < 3; ++r)
+            U[3 * r + 1] = u[r] * dot;
+    } else { /* rank 1: any unit vector orthogonal to U1 */
+        const double u1[3] = {U[0], U[3], U[6]};
+        eq_orthogonal(u1, u);
+        U[1] = u[0]; U[4] = u[1]; U[7] = u[2];
     }
-    if (!(n[1] > EQ_EPS * n[0])) { /* rank 1: any unit vector orthogonal to U1 */
-        double u[3] = {U[0], U[3], U[6]}, w[3];
-        eq_orthogonal(u, w);
-        U[1] = w[0]; U[4] = w[1]; U[7] = w[2];
-    }
-    if (!(n[2] > EQ_EPS * n[0])) { /* rank <= 2: U3 = U1 x U2 */
-        U[2] = U[3] * U[7] - U[6] * U[4];
-        U[5] = U[6] * U[1] - U[0] * U[7];
-        U[8] = U[0] * U[4] - U[3] * U[1];
-    }
+    /* U3 = +-U1 x U2, on the side of W3 (orthonormal to rounding even when sv3 << sv1) */
+    u[0] = U[3] * U[7] - U[6] * U[4];
+    u[1] = U[6] * U[1] - U[0] * U[7];
+    u[2] = U[0] * U[4] - U[3] * U[1];
+    dot = u[0] * W[2] + u[1] * W[5] + u[2] * W[8] < 0.0 ? -1.0 : 1.0;
+    for (r = 0; r < 3; ++r)
+        U[3 * r + 2] = dot * u[r];
     return 0;
+}
+
+/* eq_svd3 of the matrices A + 9 l, l < lanes (<= EQ_LANES), into U + 9 l, sv + 3 l, V + 9 l,
+ * with the return codes in rc[l]: the Jacobi sweeps of all lanes run interleaved. */
+static void eq_svd3_lanes(int lanes, const double *A, double *U, double *sv, double *V, int *rc)
+{
+    double B[EQ_LANES][9], g[3][3][EQ_LANES], W[9][EQ_LANES];
+    int e[EQ_LANES], i, j, l;
+    for (l = 0; l < lanes; ++l) {
+        const double *a = A + 9 * l;
+        rc[l] = eq_finite(a, 9) ? 0 : EQ_ERR_NONFINITE;
+        e[l] = rc[l] ? 0 : eq_range_exponent(a, 9);
+        for (i = 0; i < 9; ++i) { /* B = 2^-e A, so that B^T B neither overflows nor underflows */
+            B[l][i] = rc[l] ? 0.0 : e[l] ? eq_scale2(a[i], -e[l]) : a[i];
+            W[i][l] = (i % 4 == 0) ? 1.0 : 0.0;
+        }
+        for (i = 0; i < 3; ++i)
+            for (j = i; j < 3; ++j)
+                g[i][j][l] = g[j][i][l] = B[l][i] * B[l][j] + B[l][3 + i] * B[l][3 + j] + B[l][6 + i] * B[l][6 + j];
+    }
+    eq_gram_jacobi(lanes, g, W);
+    for (l = 0; l < lanes; ++l) {
+        if (rc[l])
+            continue;
+        for (i = 0; i < 9; ++i)
+            V[9 * l + i] = W[i][l];
+        rc[l] = eq_svd3_finish(B[l], e[l], U + 9 * l, sv + 3 * l, V + 9 * l);
+    }
+}
+
+int eq_svd3(const double A[9], double U[9], double sv[3], double V[9])
+{
+    int rc;
+    eq_svd3_lanes(1, A, U, sv, V, &rc);
+    return rc;
 }
 
 int eq_sym_eig(int n, const double *S, double *w, double *V)
 {
     double a[EQ_MAX_N * EQ_MAX_N];
-    int sweep, p, q, r, i, j;
+    int sweep, p, q, r, i, j, e;
     if (n < 1 || n > EQ_MAX_N)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(S, (size_t)n * (size_t)n))
         return EQ_ERR_NONFINITE;
-    memcpy(a, S, sizeof(double) * (size_t)n * (size_t)n);
-    for (i = 0; i < n * n; ++i)
+    e = eq_range_exponent(S, (size_t)n * (size_t)n);
+    for (i = 0; i < n * n; ++i) { /* a = 2^-e S: no overflow in the rotations */
+        a[i] = e ? eq_scale2(S[i], -e) : S[i];
         V[i] = (i % (n + 1) == 0) ? 1.0 : 0.0;
+    }
     for (sweep = 0; sweep < EQ_JACOBI_MAX_SWEEPS; ++sweep) {
         int rotated = 0;
         for (p = 0; p < n - 1; ++p) {
             for (q = p + 1; q < n; ++q) {
-                double apq = a[n * p + q], c, s;
+                double apq = a[n * p + q], c, s, t;
                 if (fabs(apq) <= EQ_EPS * sqrt(fabs(a[n * p + p])) * sqrt(fabs(a[n * q + q])) || apq == 0.0)
                     continue;
                 rotated = 1;
-                eq_jacobi_rotation(a[n * p + p], a[n * q + q], apq, &c, &s);
+                eq_jacobi_rotation(a[n * p + p], a[n * q + q], apq, &c, &s, &t);
                 for (r = 0; r < n; ++r) { /* columns p, q */
                     double xp = a[n * r + p], xq = a[n * r + q];
                     a[n * r + p] = c * xp - s * xq;
@@ -145,7 +237,7 @@ int eq_sym_eig(int n, const double *S, double *w, double *V)
             break;
     }
     for (i = 0; i < n; ++i)
-        w[i] = a[n * i + i];
+        w[i] = e ? eq_scale2(a[n * i + i], e) : a[n * i + i];
     for (i = 1; i < n; ++i) { /* ascending eigenvalues, columns of V follow */
         for (j = i; j > 0 && w[j] < w[j - 1]; --j) {
             double t = w[j];
@@ -357,7 +449,7 @@ static double eq_root_bound(int d, const double *c)
 static int eq_quadratic_roots(const double *c, double *out)
 {
     const double h = 0.5 * c[1], disc = h * h - c[0], err = 2.0 * EQ_EPS * (h * h + fabs(c[0]));
-    double r;
+    double r, other;
     if (fabs(disc) <= err) {
         out[0] = -h;
         return 1;
@@ -365,8 +457,9 @@ static int eq_quadratic_roots(const double *c, double *out)
     if (disc < 0.0)
         return 0;
     r = -h - (h >= 0.0 ? sqrt(disc) : -sqrt(disc)); /* the root of larger modulus, no cancellation */
-    out[0] = fmin(r, c[0] / r);
-    out[1] = fmax(r, c[0] / r);
+    other = c[0] / r; /* Vieta */
+    out[0] = h >= 0.0 ? r : other;
+    out[1] = h >= 0.0 ? other : r;
     return 2;
 }
 

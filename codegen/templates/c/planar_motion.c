@@ -30,18 +30,23 @@ static int eq_planar_keep(int npts, const double *pts, double *o)
     return 1;
 }
 
-/* eq_planar_motion with A, tol and the points passed separately (inputs already checked). */
-static int eq_planar_motion_core(const double *A, double tol, int npts, const double *pts, double *out)
+/* k A with k = +-1 and (k A m)_3 > 0 at the first point, if any (the pure parameters fix A only
+ * up to sign; the depth at t2 has the sign of (k A m)_3). */
+static void eq_planar_signed(const double *A, int npts, const double *pts, double *Ak)
 {
-    double Ak[9], Um[9], lam[3], Vm[9], sol[32], sgnA = 1.0;
-    int rc, nsol, i, kept = 0;
-    if (npts > 0 && A[6] * pts[0] + A[7] * pts[1] + A[8] < 0.0)
-        sgnA = -1.0; /* the pure parameters fix A up to sign: choose k A with (k A m)_3 > 0 (depth at t2) */
+    const double sgn = npts > 0 && A[6] * pts[0] + A[7] * pts[1] + A[8] < 0.0 ? -1.0 : 1.0;
+    int i;
     for (i = 0; i < 9; ++i)
-        Ak[i] = sgnA * A[i];
-    rc = eq_svd3(Ak, Um, lam, Vm);
-    if (rc)
-        return rc;
+        Ak[i] = sgn * A[i];
+}
+
+/* The solutions from the SVD Um diag(lam) Vm^T of k A (Theorems I-III), normalised and tested
+ * against the points. */
+static int eq_planar_motion_svd(const double *Um, const double *lam, const double *Vm, double tol, int npts,
+                                const double *pts, double *out)
+{
+    double sol[32];
+    int nsol, i, kept = 0;
     {
         const double U11 = Um[0], U12 = Um[1], U13 = Um[2], U21 = Um[3], U22 = Um[4], U23 = Um[5];
         const double U31 = Um[6], U32 = Um[7], U33 = Um[8];
@@ -95,13 +100,55 @@ static int eq_planar_motion_core(const double *A, double tol, int npts, const do
     return kept ? kept : EQ_ERR_NO_SOLUTION;
 }
 
-int eq_planar_motion(int npts, const double *in, double *out)
+/* eq_planar_motion with A, tol and the points passed separately (inputs already checked). */
+static int eq_planar_motion_core(const double *A, double tol, int npts, const double *pts, double *out)
+{
+    double Ak[9], Um[9], lam[3], Vm[9];
+    int rc;
+    eq_planar_signed(A, npts, pts, Ak);
+    rc = eq_svd3(Ak, Um, lam, Vm);
+    return rc ? rc : eq_planar_motion_svd(Um, lam, Vm, tol, npts, pts, out);
+}
+
+/* The argument checks of eq_planar_motion: 0 or an error code. */
+static int eq_planar_motion_check(int npts, const double *in)
 {
     if (npts < 0)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(in, 10 + 2 * (size_t)npts))
         return EQ_ERR_NONFINITE;
-    if (!(in[9] >= 0.0))
-        return EQ_ERR_ARGUMENT;
-    return eq_planar_motion_core(in, in[9], npts, in + 10, out);
+    return in[9] >= 0.0 ? 0 : EQ_ERR_ARGUMENT;
+}
+
+int eq_planar_motion(int npts, const double *in, double *out)
+{
+    const int rc = eq_planar_motion_check(npts, in);
+    return rc ? rc : eq_planar_motion_core(in, in[9], npts, in + 10, out);
+}
+
+/* The batch takes EQ_LANES instances at a time, their SVDs interleaved (eq_svd3_lanes). */
+void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, int *status)
+{
+    const size_t w = 10 + 2 * (size_t)(npts > 0 ? npts : 0);
+    size_t i;
+    for (i = 0; npts < 0 && i < n; ++i)
+        status[i] = EQ_ERR_ARGUMENT;
+    for (i = 0; npts >= 0 && i < n; i += EQ_LANES) {
+        double Ak[9 * EQ_LANES], Um[9 * EQ_LANES], lam[3 * EQ_LANES], Vm[9 * EQ_LANES];
+        int rc[EQ_LANES], l;
+        const int lanes = n - i < EQ_LANES ? (int)(n - i) : EQ_LANES;
+        for (l = 0; l < lanes; ++l) {
+            const double *x = in + w * (i + (size_t)l);
+            status[i + (size_t)l] = eq_planar_motion_check(npts, x);
+            eq_planar_signed(x, status[i + (size_t)l] ? 0 : npts, x + 10, Ak + 9 * l);
+        }
+        eq_svd3_lanes(lanes, Ak, Um, lam, Vm, rc);
+        for (l = 0; l < lanes; ++l) {
+            const size_t j = i + (size_t)l;
+            const double *x = in + w * j;
+            if (!status[j])
+                status[j] = rc[l] ? rc[l] : eq_planar_motion_svd(Um + 9 * l, lam + 3 * l, Vm + 9 * l, x[9], npts, x + 10,
+                                                                 out + 32 * j);
+        }
+    }
 }
