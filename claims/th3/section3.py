@@ -108,6 +108,18 @@ def _projection():
                                         sp.Matrix([*model.project(x, 1), *model.project(xp, 1)])), scene=p2.MOTION)
 
 
+def _an_normalised():
+    """(27) against (29): k_n A_n = k R0^T A R0 = R0^T H R0, and A_n has (A_n)_33 = 1 (Part III (4))."""
+    M = sc.r0.T * d.A0 * sc.r0
+    return sp.Eq(sp.Matrix(3, 3, [*sc.An, 1]), M / M[2, 2])
+
+
+def _a_normalised():
+    """(30) as (27), (29) give it: A = R0 A_n R0^T normalised to A_33 = 1."""
+    M = sc.r0 * sp.Matrix(3, 3, [*sc.An, 1]) * sc.r0.T
+    return sp.Eq(d.A0, M / M[2, 2])
+
+
 def _an_unique() -> Evidence:
     """(30)'s remark: R0 is fixed up to R0 G (G = diag(Q, 1), Q in O(2)); A_n changes, A does not.
 
@@ -199,11 +211,11 @@ CLAIMS = [
           f"{XNP} = k*{mat_t('r')}*{A_MAT}*{mat('r')}*{XN}", _camera(prove=False)),
     claim("eq29.An", "(27), (29) compared", r"A_n = R_0^T A R_0",
           f"{AN} = {mat_t('r')}*{A_MAT}*{mat('r')}",
-          _camera(prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"),
+          _camera(_an_normalised, prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"),
           notes="Comparing (27) with (29) gives k_n A_n = k R0^T A R0 (both true); A_n has 1 in the (3,3) place and R0^T A R0 "
                 "does not, so A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33. (30) inherits this (th3.eq30)."),
     claim("eq30", "(30)", r"A = R_0 A_n R_0^T", f"Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]]) = {mat('r')}*Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]])*{mat_t('r')}",
-          _camera(prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"), notes="From (27), (29): k_n A_n = k R0^T A R0; both A and A_n have 1 in the (3,3) place, so "
+          _camera(_a_normalised, prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"), notes="From (27), (29): k_n A_n = k R0^T A R0; both A and A_n have 1 in the (3,3) place, so "
                                       "A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33, not k_n = k. Uniqueness is unaffected."),
     claim("eq30.unique", "(30) uniqueness", "Although R_o in (22) is not unique, A is still unique since for any arbitrary choice of R_o in (22) (Note that different R_o would result in a different A_n), (30) is the necessary condition for all possible A's.",
           None, lambda: PropertyTarget(check=_an_unique)),
