@@ -12,7 +12,7 @@ from functools import lru_cache
 import mpmath as mp
 import sympy as sp
 
-from eqaudit import Evidence, PropertyTarget, Target
+from eqaudit import Convention, Evidence, PropertyTarget, Target
 from eqaudit.derivations.models.rigid import quaternion_rotation
 from eqaudit.derivations.planar import part2 as d
 from eqaudit.derivations.planar import part2_frames as fr
@@ -187,6 +187,16 @@ def _theorem3_condition() -> Evidence:
                     {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"}})
 
 
+# (35)-(36) write A A^T = Q^T diag Q: Q's rows are the eigenvectors, the transpose of the column convention of U in (8)
+Q_ROWS = Convention("Q's rows are the eigenvectors (Q = U^T, the transpose of (8)'s column convention)",
+                    lambda e: e.xreplace({d.U[i, j]: d.U[j, i] for i in range(3) for j in range(3)}))
+DET_A = ("(a1*(a5 - a6*a8) - a2*(a4 - a6*a7) + a3*(a4*a8 - a5*a7))")
+
+
+def _eigen(case):
+    return lambda: Target(derived=_CHECK_ON_MODEL, scene=fr.scene(case), conventions=(Q_ROWS,))
+
+
 def _svd_orbit():
     """The SVDs of A = λ (U1 V1^T + U2 V2^T) (λ1 = λ2 = λ, λ3 = 0), from one of them.
 
@@ -273,6 +283,17 @@ CLAIMS = [
     claim("eq30.s", "(30) s", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("I")),
     claim("eq31", "(31)", r"\Delta z' = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w", _on("I")),
     claim("eq34", "(34)", r"A A^T U_3 = \lambda_3^2 U_3", f"{A_MAT}*{A_MAT_T}*{col('U', 3)} = lambda3^2*{col('U', 3)}", _on("I")),
+    claim("eq35", "(35)", r"A A^{T} = Q^{T} \begin{bmatrix} \lambda_{1}^{2} \\ \lambda_{2}^{2} \\ \lambda_{3}^{2} \end{bmatrix} Q",
+          f"{A_MAT}*{A_MAT_T} = {mat_t('U')}*Matrix([[lambda1^2, 0, 0], [0, lambda2^2, 0], [0, 0, lambda3^2]])*{mat('U')}",
+          _eigen("I"), transcription="The column of λ_i^2 is the diagonal matrix diag(λ1², λ2², λ3²) (as the next display shows). "
+                                   "'Q any orthonormal eigenvector matrix' is transcribed with (8)'s convention, eigenvectors as "
+                                   "columns: Q = U."),
+    claim("eq36", "(36)", r"P \stackrel{\triangle}{=} AA^{T} - \lambda_{3}^{2}I = Q^{T} \begin{bmatrix} \lambda_{1}^{2} - \lambda_{3}^{2} & & \\ & \lambda_{1}^{2} - \lambda_{3}^{2} & & \\ & & 0 \end{bmatrix} Q",
+          f"{A_MAT}*{A_MAT_T} - lambda3^2*Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]) = {mat_t('U')}*Matrix([[lambda1^2 - lambda3^2, 0, 0], [0, lambda1^2 - lambda3^2, 0], [0, 0, 0]])*{mat('U')}",
+          _eigen("I"), transcription="The stray '&' in the second row of the printed diagonal matrix is dropped; Q = U as in th2.eq35."),
+    claim("eq36.s", "(36)-(37) s", r"s = \det(U)\det(V) = (\lambda_1\lambda_2\lambda_3)^{-1}\det(A) = \text{sgn}(\det(A))",
+          f"Matrix([s, s]) = Matrix([{DET_A}/(lambda1*lambda2*lambda3), {DET_A}/abs({DET_A})])", _on("I"),
+          hypotheses=("λ3 != 0",), transcription="The chain of equalities after the first, as two components; det(U)det(V) = s is th2.eq30.s."),
     claim("eq37", "(37)", r"R = \lambda_{1}^{-1}A + det(U) \cdot U_{3} \cdot det(V) \cdot V_{3}^{T}",
           f"{mat('R')} = {A_MAT}/lambda1 + {det('U')}*{col('U', 3)}*{det('V')}*{row('V', 3)}",
           lambda: Target(derived=sp.Eq(d.Rs, d.theorem1_solution(l3=0)["R"]), scene=fr.scene("I0")),

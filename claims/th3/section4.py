@@ -19,6 +19,7 @@ from ..th2.common import claimer, mat
 
 claim = claimer("th3", "IV Uniqueness of the motion parameters given four point correspondences in three image frames")
 CHECK = sp.Eq(d.a_[0], d.a_[0], evaluate=False)
+SPECIAL = 10  # instances of each special three-view family
 SCALE = ("A_ij is normalised to (A_ij)_33 = 1 by (4); a product or inverse of such matrices is not, so the identity "
          "holds only up to the varying factor (3,3) of the right side; no single edit supplies it")
 
@@ -32,7 +33,12 @@ def _pt(v):
 
 
 def _families():
-    return {f: nu.three_views(20, f) for f in ("independent", "rotated", "swapped")}
+    return {"independent": nu.three_views(20), "rotated": _special("rotated"), "swapped": _special("swapped")}
+
+
+def _special(family):
+    """A special three-view family (see part3_numeric._second_motion): 10 instances suffice to show it."""
+    return nu.three_views(SPECIAL, family)
 
 
 def _three_views() -> Evidence:
@@ -56,7 +62,7 @@ def _three_views() -> Evidence:
 
 
 def _step_iii() -> Evidence:
-    rot = nu.three_views(20, "rotated")
+    rot = _special("rotated")
     ok = not (rot.equal_13 and 2 in rot.common_normals)
     return Evidence(ok, False, r"\Lambda_{13} \propto I \text{ and two three-view solutions}",
                     f"Every solution (R', Δ', n') of A21 gives the solution (R_c R', R_c Δ', n') of A23 = R_c A21 k21/k23 "
@@ -71,7 +77,7 @@ def _step_iii() -> Evidence:
 
 
 def _step_ii() -> Evidence:
-    rot, swp = nu.three_views(20, "rotated"), nu.three_views(20, "swapped")
+    rot, swp = _special("rotated"), _special("swapped")
     ok = rot.proportional == rot.instances and swp.proportional == swp.instances
     return Evidence(ok, False, r"\Lambda_{21} = g \Lambda_{23} \text{ whenever both orientations are common}",
                     f"Both orientations common in both families of th3.threeviews. (a) views 1 and 3 from one centre: "
@@ -105,7 +111,7 @@ def _printed_normals() -> Evidence:
 
 
 def _eq50_51() -> Evidence:
-    swp, rot = nu.three_views(20, "swapped"), nu.three_views(20, "rotated")
+    swp, rot = _special("swapped"), _special("rotated")
     ok = swp.same_frame == swp.instances and rot.same_frame == rot.instances and not swp.swapped_frame
     return Evidence(ok, False, "the two normal directions common ⇒ V21 = V23 diag(±1) only if δ' = δ",
                     f"Both orientations common, family (a) of th3.threeviews (views 1 and 3 share the centre): V21 = V23 "

@@ -37,6 +37,9 @@ VERDICTS = {
     "th2.eq30.s": "confirmed",
     "th2.eq31": "confirmed",
     "th2.eq34": "confirmed_numerically",
+    "th2.eq35": "confirmed_up_to",
+    "th2.eq36": "confirmed_up_to",
+    "th2.eq36.s": "confirmed_numerically",
     "th2.eq37": "confirmed",
     "th2.eq37.unique": "confirmed",
     "th2.eq38": "confirmed_numerically",
@@ -115,3 +118,8 @@ def test_eq68_with_primes_restored(claims):
     r = judge(claims["th2.eq68"], f)
     # primed, (68) still fails, and only on the det A < 0 family (Δ' = U^T Δ is not the frame of x'_n)
     assert r.verdict == "discrepancy" and r.counterexample["point"]["s"].startswith("-1")
+
+
+def test_eq35_eq36_hold_with_eigenvectors_as_rows(results):
+    for cid in ("th2.eq35", "th2.eq36"):
+        assert results[cid].up_to.startswith("convention: Q's rows are the eigenvectors")

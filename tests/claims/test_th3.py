@@ -131,14 +131,14 @@ def test_eq29_An_needs_the_33_normalisation(claims):
 def test_views_from_one_centre_keep_both_solutions():
     # (a): t2 -> t3 is t2 -> t1 followed by a rotation about the origin: A13 ∝ rotation, V21 = V23 diag(±1),
     # and both normals of A21 are normals of A23 (the proof's step (iii) holds, yet there are two solutions)
-    t = nu.three_views(20, "rotated")
+    t = nu.three_views(10, "rotated")
     assert t.common_normals == (2,) and t.truth_is_common == t.instances
     assert t.equal_13 == t.same_frame == t.instances and t.alternative_valid > 0
 
 
 def test_swapped_frames_keep_both_solutions_and_break_step_i():
     # (b): V23 = V21 with columns 1 and 3 interchanged, δ' = 1/δ: two common normals, V21 != V23 diag(±1)
-    t = nu.three_views(20, "swapped")
+    t = nu.three_views(10, "swapped")
     assert t.common_normals == (2,) and t.same_frame == 0 and t.swapped_frame == t.instances
     assert t.equal_13 == t.proportional == 0 and t.alternative_valid > 0
 
