@@ -22,7 +22,7 @@ from eqaudit.codegen.bindings import library, numpy_solvers
 from eqaudit.codegen.verify import FOUND
 from instances import Motions, motions
 
-TOL = 1e-9  # planar_motion's multiplicity tolerance (the header's suggested default)
+TOL = 1e-12  # planar_motion's multiplicity tolerance (the header's suggested default)
 
 
 def ours(m: Motions, lang: str, batch: bool = True, tol: float = TOL):
@@ -76,6 +76,33 @@ def accuracy(m: Motions, sols: np.ndarray, counts: np.ndarray) -> dict:
             "found": float((err < FOUND).mean())}
 
 
+def floor(m: Motions, dps: int = 30) -> tuple[np.ndarray, np.ndarray]:
+    """The exact decomposition of the float64 A (its SVD at ``dps`` digits and Theorem II's formulas
+    of :mod:`eqaudit.derivations.planar.part2`, normalised like planar_motion): solutions
+    (N, 2, 15) and counts.  Its error against the ground truth is the floor set by rounding A to
+    float64, below which no double-precision solver can go (near the Theorem I fold, where the
+    two solutions merge, it grows like eps / sqrt(gap))."""
+    import mpmath
+    import sympy as sp
+    from eqaudit.derivations.planar import part2 as d
+    args = (*d.lam, d.s, *d.U, *d.V)
+    fns = [sp.lambdify(args, [*sol["R"], *sol["delta"], *sol["normal"]], "mpmath", cse=True)
+           for sol in d.theorem2_solutions(scale=1)]
+    out = np.full((len(m.A), 2, 15), np.nan)
+    with mpmath.workdps(dps):
+        for i, A in enumerate(m.A):
+            U, S, Vt = mpmath.svd_r(mpmath.matrix(A.tolist()))
+            sgn = mpmath.sign(mpmath.det(U) * mpmath.det(Vt))
+            vals = (*[S[j] for j in range(3)], sgn, *[U[r, c] for r in range(3) for c in range(3)],
+                    *[Vt[c, r] for r in range(3) for c in range(3)])
+            for j, f in enumerate(fns):
+                o = f(*vals)
+                nv = o[12:15]
+                nn = mpmath.sqrt(sum(v * v for v in nv)) * (1 if nv[2] >= 0 else -1)
+                out[i, j] = [float(v) for v in o[:9]] + [float(v * nn) for v in o[9:12]] + [float(v / nn) for v in nv]
+    return out, np.full(len(m.A), 2)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("-n", type=int, default=20000)
@@ -94,6 +121,8 @@ def main() -> None:
     }
     solutions = {"eqaudit C batch": ours(m, "C"), "eqaudit C single call": ours(m, "C", batch=False),
                  "eqaudit NumPy batch": ours(m, "NumPy")}
+    print(f"the floor: the exact decomposition of each float64 A at 30 digits ({a.n} SVDs in mpmath) ...")
+    solutions["floor: exact decomposition of the float64 A"] = floor(m)
     if "cv2" in p:
         K = np.eye(3)
         timers["cv2.decomposeHomographyMat"] = lambda: [p["cv2"].decomposeHomographyMat(H, K) for H in m.A]
@@ -113,6 +142,8 @@ def main() -> None:
         if k in solutions:
             r.update(accuracy(m, *solutions[k]))
         rows.append(r)
+    k = "floor: exact decomposition of the float64 A"
+    rows.append({"solver": k, "ns": None, "x_svd": None, "x_poselib": None, **accuracy(m, *solutions[k])})
     print(table(rows, [("solver", "solver", ""), ("x_svd", "× svd batch", ".2f"), ("x_poselib", "× PoseLib", ".2f"),
                        ("ns", "ns/matrix", ".0f"), ("median", "err median", ".1e"), ("p99", "err p99", ".1e"),
                        ("max", "err max", ".1e"), ("solutions", "sols", ".2f"), ("valid", "valid", ".2f"),

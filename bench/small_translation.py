@@ -10,8 +10,8 @@ n is determined only to about eps / |t|); the maximum over the instances.  "both
 fraction of instances with two distinct physically valid solutions, one the truth
 (R to 1e-12) and the other a decomposition of A (R orthonormal with det 1 to 1e-12,
 |R + t n^T - A / σ_2(A)| <= 1e-12): the two solutions of Theorem II.
-eqaudit runs with each multiplicity tolerance ``--tol`` (1e-9 is the header's suggested
-default; below |t|/d ~ 1e-6 some relative singular gaps fall under 1e-9 and Theorem I's
+eqaudit runs with each multiplicity tolerance ``--tol`` (1e-12 is the header's suggested
+default, 1e-9 the old one; below |t|/d ~ 1e-6 some relative singular gaps fall under 1e-9 and Theorem I's
 single solution is used where Theorem II applies, with an error of the size of the gap).
 Writes bench/results/small_translation.json.
 """

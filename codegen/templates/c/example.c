@@ -31,7 +31,7 @@ int main(void)
         int k, m;
         for (k = 0; k < 9; ++k)
             A[k] = (R[k] + t[k / 3] * n[k % 3]) / h33;
-        A[9] = 1e-9; /* tolerance for equal singular values */
+        A[9] = 1e-12; /* tolerance for equal singular values */
         rc = eq_planar_motion(0, A, sol);
         printf("eq_planar_motion: rc = %d solutions\n", rc);
         for (m = 0; m < rc; ++m)
