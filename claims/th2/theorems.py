@@ -250,6 +250,17 @@ def _eq63_residual():
 
 
 FRAC = "w*h*delta/(1 + w*h*(1 + delta^2))"
+Q38 = "q = (lambda3/lambda1 - s)/(w^2*s)"
+XN, XNP = "Matrix([xn, yn, zn])", "Matrix([xn', yn', zn'])"
+LAM = "Matrix([[lambda1, 0, 0], [0, lambda2, 0], [0, 0, lambda3]])"
+
+
+def _frames_mixed():
+    """(65)-(66) against the model: x_n = V^T x, x'_n = V^T x' (11)-(12), x' = R x + Δ."""
+    return lambda: Target(derived=sp.Eq(d.xnp, d.V.T * d.Rs * d.V * d.xn + d.V.T * d.T), scene=fr.scene("III"),
+                          prove_on_model=False,
+                          no_repair="the printed frame matrices U^T R V and U^T Δ differ from V^T R V and V^T Δ in every "
+                                    "entry; no single edit of one symbol repairs them")
 
 CLAIMS = [
     # --- Theorem I -------------------------------------------------------------------------
@@ -304,7 +315,14 @@ CLAIMS = [
           None, _prop(_eq37_unique), hypotheses=("λ1 = λ2, λ3 = 0",)),
     claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \quad q = w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
           f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I")),
+    claim("eq39", "(39)", r"w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3 = q[\lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T] w V_3 = q w \lambda_1^{-1}A V_3 - q w (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T V_3",
+          f"(lambda3/lambda1 - s)/w*{col('U', 3)} = q*w*{A_MAT}*{col('V', 3)}/lambda1 - q*w*(lambda3/lambda1 - s)*{col('U', 3)}*{row('V', 3)}*{col('V', 3)}; {Q38}",
+          _on("I"), transcription="The last member of the chain (the middle one equals it by distribution); q is the value the "
+                                  "text determines after (40), (38)'s q = w^{-2}s^{-1}(λ3/λ1 - s)."),
     claim("eq40", "(40)", r"A V_3 = \lambda_3 U_3", f"{A_MAT}*{col('V', 3)} = lambda3*{col('U', 3)}", _on("I")),
+    claim("eq40.substituted", "(39) with (40)", r"w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3 = q w (\frac{\lambda_3}{\lambda_1} - \frac{\lambda_3}{\lambda_1} + s) U_3 = q w s U_3",
+          f"(lambda3/lambda1 - s)/w*{col('U', 3)} = q*w*s*{col('U', 3)}; {Q38}", _on("I"),
+          transcription="The chain's first and last members, with (38)'s q."),
     # --- Theorem II ------------------------------------------------------------------------
     claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^T",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
@@ -328,6 +346,12 @@ CLAIMS = [
           None, _count("II", 2, 8, "distinct singular values, k > 0")),
     claim("theorem2.condition", "Theorem II, condition", "a necessary and sufficient condition for distinct singular values is that the motion can be decomposed into rotation around an axis through the origin followed by translation along a direction different from the normal direction of the object surface at time t_2",
           None, _prop(_theorem2_condition)),
+    claim("eq42", "(42)", r"k A = k U \Lambda V^{T} = R + w \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} \delta & 0 & 1 \end{bmatrix} V^{T}",
+          f"k*{A_MAT} = {mat('R')} + w*{DELTA}*Matrix([[delta, 0, 1]])*{mat_t('V')}", _on("II", prove=False),
+          transcription="First and last members (the middle one is the SVD (8)); δ is the scene's true δ (the solution the motion belongs to)."),
+    claim("eq43", "(43)", r"R' = k \Lambda - \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} \begin{bmatrix} \delta & 0 & 1 \end{bmatrix}",
+          f"{FRAME} = k*{LAM} - {DELTAP}*Matrix([[delta, 0, 1]])", _frame_eq("II"),
+          notes="R' = U^T R V (44) and Δ' = w U^T Δ (45), the definitions printed with it."),
     claim("eq46", "(46)", r"R' = \begin{bmatrix} k\lambda_1 - \delta \cdot \Delta x' & 0 & -\Delta x' \\ -\delta \cdot \Delta y' & k\lambda_2 & -\Delta y' \\ -\delta \cdot \Delta z' & 0 & k\lambda_3 - \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1 - delta*Deltax', 0, -Deltax'], [-delta*Deltay', k*lambda2, -Deltay'], [-delta*Deltaz', 0, k*lambda3 - Deltaz']])",
           _frame_eq("II"), notes="R' = U^T R V (44), Δ' = w U^T Δ (45)."),
@@ -361,11 +385,25 @@ CLAIMS = [
     # --- Theorem III -----------------------------------------------------------------------
     claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III"),
           hypotheses=("λ1 = λ2 = λ3",)),
+    claim("eq69", "(69)", r"A = k^{-1} R", f"{A_MAT} = {mat('R')}/k", _on("III0"), hypotheses=("Δx = Δy = Δz = 0",),
+          try_latex_parser=True, notes="The sufficiency part of Theorem III: checked on pure rotations about the origin."),
+    claim("eq70", "(70)", r"A = U_A \Lambda_A V_A^T = U_{A} \begin{bmatrix} k^{-1} & & & \\ & k^{-1} & & \\ & & k^{-1} \end{bmatrix} V_{A}^{T}",
+          f"{A_MAT} = {mat('R')}*Matrix([[1/k, 0, 0], [0, 1/k, 0], [0, 0, 1/k]])*Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]])",
+          _on("III0"), hypotheses=("Δx = Δy = Δz = 0",),
+          transcription="U_A = R, V_A = I, Λ_A = k^{-1} I as the text sets them; the stray '&' of the printed diagonal matrix dropped.",
+          notes="An SVD since k > 0 (th2.k_positive discusses when k > 0 holds)."),
     claim("theorem3.condition", "Theorem III, condition", "The necessary and sufficient condition for the multiplicity for the singular values of A to be three is that the motion consist of rotation around an axis through the origin only, i.e. Δx = Δy = Δz = 0",
           None, _prop(_theorem3_condition)),
     claim("eq64", "(64)", r"x_n^{\prime 2} + y_n^{\prime 2} + z_n^{\prime 2} = k^2 \lambda_1^2 (x_n^2 + y_n^2 + z_n^2)",
           "xn'^2 + yn'^2 + zn'^2 = k^2*lambda1^2*(xn^2 + yn^2 + zn^2)", _on("III"),
           transcription="Primes printed as 'i' in the seed."),
+    claim("eq65_66", "(65)-(66)", r"\begin{bmatrix} x_n^{\"} \\ y_n^{\"} \\ z_n^{\"} \end{bmatrix} = R^{t} \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}, \quad \begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = \begin{bmatrix} x_n'' \\ y_n'' \\ z_n'' \end{bmatrix} + \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix}",
+          f"{XNP} = {FRAME}*{XN} + {DELTAP}", _frames_mixed(),
+          transcription="R^t in (65) is R' = U^T R V (23) and Δ' = U^T Δ (24), 'as defined by (23) and (24)'; x''_n eliminated: "
+                        "together (65) and (66) say x'_n = R' x_n + Δ'.",
+          notes="x_n = V^T x and x'_n = V^T x' (11), (12) give x'_n = V^T R V x_n + V^T Δ: the printed frames mix U and V, so "
+                "(65)-(66) fail whenever U != V, even for Δ = 0. The proof uses only |x''_n| = |x_n| and (67), where the "
+                "mix survives except when Δ != 0 (th2.eq67)."),
     claim("eq67", "(67)", r"x_{n}^{2} + y_{n}^{2} + z_{n}^{2} = (x_{n}^{i} - \Delta x^{i})^{2} + (y_{n}^{i} - \Delta y^{i})^{2} + (z_{n}^{i} - \Delta z^{i})^{2}",
           "xn^2 + yn^2 + zn^2 = (xn' - Deltax')^2 + (yn' - Deltay')^2 + (zn' - Deltaz')^2", _on("III"),
           transcription="Primes printed as 'i' in the seed; Δ' = U^T Δ as (66) says ('as defined by (23) and (24)').",

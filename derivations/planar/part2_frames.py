@@ -35,7 +35,7 @@ def _rot(q) -> sp.Matrix:
 
 
 def frame_motion(case: str):
-    """(R', n', Δ'_w, D, extra values, shape params) for ``case`` in {"I", "I0", "II", "III"}."""
+    """(R', n', Δ'_w, D, extra values, shape params) for ``case`` in {"I", "I0", "II", "III", "III0"}."""
     if case == "II":
         ca, sa = half_angle(tR)
         Rp = sp.Matrix([[ca, 0, sa], [0, 1, 0], [-s * sa, 0, s * ca]])
@@ -52,7 +52,9 @@ def frame_motion(case: str):
         mm = (m.T * m)[0]
         Rp = sp.eye(3) - (1 - s) * m * m.T / mm
         return Rp, m, (1 - s) * m / mm, tuple(mq), {}
-    raise ValueError(f"unknown case {case!r}; use 'I', 'I0', 'II' or 'III'")
+    if case == "III0":  # the sufficiency part of Theorem III: Δ = 0, a rotation about the origin (s = +1)
+        return sp.eye(3), sp.Matrix(mq), sp.zeros(3, 1), tuple(mq), {}
+    raise ValueError(f"unknown case {case!r}; use 'I', 'I0', 'II', 'III' or 'III0'")
 
 
 @lru_cache(maxsize=None)
@@ -127,9 +129,11 @@ def _draw(case: str):
                 p[delta] = rng.choice([1, -1]) * rational(rng, 0.3, 2.5)
             elif case == "I":
                 p[rr] = rational(rng, 0.2, 3)
-            else:
+            elif case in ("III", "III0"):
                 p.update({m: rational(rng, -1, 1) for m in mq})
                 p[mq[2]] = rational(rng, 0.5, 1.5)
+            if case == "III0":
+                p[s] = sp.Integer(1)
             if _admissible(case, p):
                 return p
     return draw
@@ -140,6 +144,7 @@ HYPOTHESES = {
     "I0": ("λ1 = λ2 > λ3 = 0 (translation along the normal at t2, the t2 plane through the origin)",),
     "II": ("λ1 > λ2 > λ3 > 0 (each gap at least 5 %)",),
     "III": ("λ1 = λ2 = λ3 (A is a multiple of an orthogonal matrix; both signs of det A drawn)",),
+    "III0": ("Δ = 0: a rotation about the origin only (λ1 = λ2 = λ3, det A > 0)",),
 }
 
 
@@ -147,8 +152,8 @@ HYPOTHESES = {
 def scene(case: str) -> Scene:
     """The scene of Theorem ``case``: motions with that multiplicity of singular values."""
     params = scene_params(case)
-    hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2",
-                              "s = det U det V drawn as +1 and -1", "F = 1")
+    signs = "s = det U det V = +1" if case == "III0" else "s = det U det V drawn as +1 and -1"
+    hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2", signs, "F = 1")
     return Scene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp)
 
 

@@ -1,7 +1,15 @@
 """Part II (seed 001): every claim's verdict pinned, and the key findings asserted."""
 from __future__ import annotations
 
+import random
+
+import sympy as sp
+
+from eqaudit.claims.th2.common import mat, mat_t
+from eqaudit.derivations.planar import part2 as d
+from eqaudit.derivations.planar import part2_frames as fr
 from eqaudit.derivations.planar import part2_numeric as nu
+from eqaudit.verdict import judge
 from pins import pinned
 
 VERDICTS = {
@@ -43,7 +51,9 @@ VERDICTS = {
     "th2.eq37": "confirmed",
     "th2.eq37.unique": "confirmed",
     "th2.eq38": "confirmed_numerically",
+    "th2.eq39": "confirmed_numerically",
     "th2.eq40": "confirmed_numerically",
+    "th2.eq40.substituted": "confirmed",
     "th2.theorem2.R": "confirmed_numerically",
     "th2.theorem2.Delta": "confirmed_numerically",
     "th2.theorem2.abc": "confirmed_numerically",
@@ -53,6 +63,8 @@ VERDICTS = {
     "th2.theorem2.sign": "confirmed",
     "th2.theorem2.count": "confirmed_numerically",
     "th2.theorem2.condition": "confirmed_numerically",
+    "th2.eq42": "confirmed_numerically",
+    "th2.eq43": "confirmed_numerically",
     "th2.eq46": "confirmed_numerically",
     "th2.eq47": "confirmed",
     "th2.eq48.k": "confirmed",
@@ -67,8 +79,11 @@ VERDICTS = {
     "th2.eq62": "confirmed",
     "th2.eq63.substituted": "discrepancy",
     "th2.theorem3.R": "discrepancy",
+    "th2.eq69": "confirmed",
+    "th2.eq70": "confirmed",
     "th2.theorem3.condition": "discrepancy",
     "th2.eq64": "confirmed_numerically",
+    "th2.eq65_66": "discrepancy",
     "th2.eq67": "discrepancy",
     "th2.eq68": "discrepancy",
 }
@@ -112,7 +127,6 @@ def test_negative_k_motions_are_missed():
 
 
 def test_eq68_with_primes_restored(claims):
-    from eqaudit.verdict import judge
     f = ("(k^2*lambda1^2 - 1)*(xn'^2 + yn'^2 + zn'^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn'"
          " - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0")
     r = judge(claims["th2.eq68"], f)
@@ -123,3 +137,17 @@ def test_eq68_with_primes_restored(claims):
 def test_eq35_eq36_hold_with_eigenvectors_as_rows(results):
     for cid in ("th2.eq35", "th2.eq36"):
         assert results[cid].up_to.startswith("convention: Q's rows are the eigenvectors")
+
+
+def test_eq65_66_holds_in_the_V_frame_and_fails_for_pure_rotations(claims):
+    f = (f"Matrix([xn', yn', zn']) = {mat_t('V')}*{mat('R')}*{mat('V')}*Matrix([xn, yn, zn])"
+         f" + {mat_t('V')}*Matrix([Deltax, Deltay, Deltaz])")
+    assert judge(claims["th2.eq65_66"], f).verdict == "confirmed"
+    # with (23)'s R' = U^T R V the frames mix even when Δ = 0 (a pure rotation, det A > 0)
+    sc, v = fr.scene("III0"), fr.frame_values("III0")
+    p = sc.draw(random.Random(3))
+    at = {k: e.xreplace(p) for k, e in v.items()}
+    U, V, R = (M.xreplace(at) for M in (d.U, d.V, d.Rs))
+    printed = U.T * R * V * d.xn.xreplace(at)
+    assert [sp.nsimplify(e) for e in d.T.xreplace(at)] == [0, 0, 0]
+    assert any(sp.simplify(a - b) != 0 for a, b in zip(printed, d.xnp.xreplace(at)))
