@@ -175,6 +175,11 @@ CLAIMS = [
           "cof2 = d1*d3*(X1*Y3 - X3*Y1)*(e1*(d3*f2 - d2*f3)*Y3 - e3*(d1*f2 - d2*f1)*Y1)", _lemma()),
     claim("lemma1.cof3", "Lemma I, cof(d3X3)", r"\cot(d_3X_3) = d_2d_1(X_2Y_1 - X_1Y_2)[e_2(d_1f_3 - d_3f_1)Y_1 - e_1(d_2f_3 - d_3f_2)Y_2]",
           "cof3 = d2*d1*(X2*Y1 - X1*Y2)*(e2*(d1*f3 - d3*f1)*Y1 - e1*(d2*f3 - d3*f2)*Y2)", _lemma()),
+    claim("eq15.z", "(15) third row", r"z_{i}' = k_{o}(a_{7}^{(o)}z_{i}X_{i} + a_{8}^{(o)}z_{i}Y_{i} + z_{i})",
+          "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)", _four(), try_latex_parser=True,
+          transcription="Checked for i = 1. (15) itself is printed with x_i on both sides (x'_i = k_0 A_0 x_i meant), and the line "
+                        "before this one prints z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with the image coordinates where x_i, y_i "
+                        "are meant; this line, after x_i = z_i X_i, y_i = z_i Y_i ('substituting (0)'), is the legible one."),
     claim("eq16", "(16)", r"a_7^{(0)}X_i + a_8^{(0)}Y_i + 1 = \frac{z_i'}{z_i}k_0", "a7*X1 + a8*Y1 + 1 = z1'/z1*k0", _four(),
           transcription="The seed prints z_i^2 for z_i' (OCR); the fraction is read as (z'_i/z_i) k_0 as typeset.",
           try_latex_parser=True),

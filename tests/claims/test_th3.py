@@ -17,6 +17,7 @@ VERDICTS = {
     "th3.lemma1.cof1": "discrepancy",
     "th3.lemma1.cof2": "discrepancy",
     "th3.lemma1.cof3": "discrepancy",
+    "th3.eq15.z": "confirmed",
     "th3.eq16": "discrepancy",
     "th3.d_positive": "discrepancy",
     "th3.lemma2.i_ii": "confirmed",
