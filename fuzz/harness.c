@@ -221,6 +221,18 @@ static void check_kernel(const target *t, const uint8_t *data, size_t size)
         if (rc > 0 && !all_finite(r, rc)) fail("NaN or inf in a root", rc);
         for (i = 1; i < rc; ++i)
             if (!(r[i - 1] < r[i])) fail("roots not strictly ascending", rc);
+        { /* the batch entry point: the same answers, bit for bit */
+            const int w = degree > 0 ? degree : 1;
+            double *c2 = malloc(2 * (size_t)(degree + 1) * sizeof(double)), *r2 = malloc(2 * (size_t)w * sizeof(double));
+            int st[2];
+            memcpy(c2, c, (size_t)(degree + 1) * sizeof(double));
+            memcpy(c2 + degree + 1, c, (size_t)(degree + 1) * sizeof(double));
+            eq_real_roots_batch(2, degree, c2, r2, st);
+            if (st[0] != rc || st[1] != rc) fail("batch status differs from the single call", rc);
+            if (rc > 0 && (memcmp(r2, r, (size_t)rc * sizeof(double)) || memcmp(r2 + w, r, (size_t)rc * sizeof(double))))
+                fail("batch roots differ from the single call", rc);
+            free(c2); free(r2);
+        }
         free(c); free(r);
     }
 }

@@ -50,10 +50,18 @@ static int eq_range_exponent(const double *x, size_t n)
  * (gamma != 0): with d = beta - alpha and r = sqrt(d^2 + 4 gamma^2), t = 2 gamma / (d + sign(d) r) is
  * the smaller root of t^2 + (d / gamma) t - 1 = 0, and c = (|d| + r) / q, s = +-2 gamma / q with
  * q = sqrt(2 r (|d| + r)), two independent divisions after two square roots; for |gamma| < 1e-8 |d|,
- * t = gamma / d and c = 1 to double precision (the neglected terms are below (gamma / d)^2). */
+ * t = gamma / d and c = 1 to double precision (the neglected terms are below (gamma / d)^2).  d and
+ * gamma are first scaled by a power of two when tiny or huge (their squares must not under- or
+ * overflow; on a rank-deficient matrix the diagonal and gamma can both tend to zero). */
 static void eq_jacobi_rotation(double alpha, double beta, double gamma, double *c, double *s, double *t)
 {
-    const double d = beta - alpha;
+    double d = beta - alpha;
+    const double m = fabs(d) > fabs(gamma) ? fabs(d) : fabs(gamma);
+    if (m > 0.0 && (m < 0x1p-400 || m > 0x1p400)) {
+        const int e = ilogb(m);
+        d = eq_scale2(d, -e);
+        gamma = eq_scale2(gamma, -e);
+    }
     if (fabs(gamma) < 1e-8 * fabs(d)) {
         *t = *s = gamma / d;
         *c = 1.0;
@@ -146,13 +154,13 @@ static int eq_svd3_finish(const double B[9], int e, double U[9], double sv[3], d
         return EQ_ERR_DEGENERATE; /* A = 0 to rounding, or singular values beyond double range */
     for (r = 0; r < 3; ++r)
         U[3 * r] = W[3 * r] / n[0];
-    if (n[1] > EQ_EPS * n[0]) { /* U2: W2 made orthogonal to U1 (Gram-Schmidt), normalised */
-        dot = U[0] * W[1] + U[3] * W[4] + U[6] * W[7];
+    dot = U[0] * W[1] + U[3] * W[4] + U[6] * W[7]; /* U2: W2 made orthogonal to U1 (Gram-Schmidt) */
+    for (r = 0; r < 3; ++r)
+        u[r] = W[3 * r + 1] - dot * U[3 * r];
+    dot = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (dot > EQ_EPS * n[0]) {
         for (r = 0; r < 3; ++r)
-            u[r] = W[3 * r + 1] - dot * U[3 * r];
-        dot = 1.0 / sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-        for (r = 0; r < 3; ++r)
-            U[3 * r + 1] = u[r] * dot;
+            U[3 * r + 1] = u[r] / dot;
     } else { /* rank 1: any unit vector orthogonal to U1 */
         const double u1[3] = {U[0], U[3], U[6]};
         eq_orthogonal(u1, u);
@@ -264,18 +272,20 @@ int eq_sym_eig(int n, const double *S, double *w, double *V)
 int eq_solve(int n, const double *A, const double *b, double *x)
 {
     double m[EQ_MAX_N * (EQ_MAX_N + 1)], big = 0.0;
-    int i, j, k, w = n + 1;
+    int i, j, k, w = n + 1, ea, eb;
     if (n < 1 || n > EQ_MAX_N)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(A, (size_t)n * (size_t)n) || !eq_finite(b, (size_t)n))
         return EQ_ERR_NONFINITE;
-    for (i = 0; i < n; ++i) {
+    ea = eq_range_exponent(A, (size_t)n * (size_t)n);
+    eb = eq_range_exponent(b, (size_t)n);
+    for (i = 0; i < n; ++i) { /* (2^-ea A) y = 2^-eb b, x = 2^(eb-ea) y: no overflow in the elimination */
         for (j = 0; j < n; ++j) {
-            m[w * i + j] = A[n * i + j];
-            if (fabs(A[n * i + j]) > big)
-                big = fabs(A[n * i + j]);
+            m[w * i + j] = ea ? eq_scale2(A[n * i + j], -ea) : A[n * i + j];
+            if (fabs(m[w * i + j]) > big)
+                big = fabs(m[w * i + j]);
         }
-        m[w * i + n] = b[i];
+        m[w * i + n] = eb ? eq_scale2(b[i], -eb) : b[i];
     }
     for (k = 0; k < n; ++k) {
         int piv = k;
@@ -302,7 +312,9 @@ int eq_solve(int n, const double *A, const double *b, double *x)
             s -= m[w * i + j] * x[j];
         x[i] = s / m[w * i + i];
     }
-    return 0;
+    for (i = 0; ea != eb && i < n; ++i)
+        x[i] = eq_scale2(x[i], eb - ea);
+    return eq_finite(x, (size_t)n) ? 0 : EQ_ERR_DEGENERATE; /* x beyond double range */
 }
 
 /* p(x) by Horner's rule (coefficients c[0..d], c[i] of x^i), p'(x) and p''(x) in dp[0], dp[1],
@@ -633,12 +645,12 @@ int eq_lzk_depth(const double *in, double *out)
                 const double sin_part = -world1_0*world1_1 + world1_2*world1_3;
                 const double cos_part = world1_0*world1_2 + world1_1*world1_3;
                 const double arm_scale = fabs(X*Xc) + fabs(X*Xp) + fabs(X*Zc) + fabs(X*Zp) + fabs(Xc*Xp) + fabs(Xc*Z) + fabs(Xc*Zp) + fabs(Xp*Z) + fabs(Xp*Zc) + fabs(Z*Zc) + fabs(Z*Zp) + fabs(Zc*Zp) + Xc*Xc + Zc*Zc;
+                const double o[9] = {Zk, Zkp, X, Y, Z, Xp, Yp, Zp, atan2(sin_part, cos_part)};
                 if (!(hypot(sin_part, cos_part) > EQ_DEGENERATE_RTOL * arm_scale))
                     return EQ_ERR_DEGENERATE;
-                out[0] = Zk; out[1] = Zkp;
-                out[2] = X; out[3] = Y; out[4] = Z;
-                out[5] = Xp; out[6] = Yp; out[7] = Zp;
-                out[8] = atan2(sin_part, cos_part);
+                if (!eq_finite(o, 9))
+                    return EQ_ERR_DEGENERATE; /* a quotient overflowed (bench/FINDINGS.md F4) */
+                memcpy(out, o, sizeof o);
             }
         }
     }

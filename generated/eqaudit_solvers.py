@@ -73,7 +73,9 @@ def real_roots(coef):
     coef = coef.reshape(-1, d + 1)
     lead = coef[..., -1]
     ok = (lead != 0.0) & numpy.isfinite(coef).all(axis=-1)
-    monic = coef[..., :-1] / numpy.where(ok, lead, 1.0)[..., None]
+    with numpy.errstate(over="ignore"):
+        monic = coef[..., :-1] / numpy.where(ok, lead, 1.0)[..., None]
+    ok &= numpy.isfinite(monic).all(axis=-1)  # else too badly scaled to normalise, like eq_real_roots
     comp = numpy.zeros(coef.shape[:-1] + (d, d))
     comp[..., 1:, :-1] = numpy.eye(d - 1)
     comp[..., :, -1] = -numpy.where(ok[..., None], monic, 0.0)

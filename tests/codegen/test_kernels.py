@@ -87,6 +87,15 @@ def test_solve_error_codes(lib):
     assert lib.solve(A, np.ones(3))[1] == ERR_DEGENERATE
     assert lib.solve(np.eye(3), np.array([1.0, np.inf, 0.0]))[1] == ERR_NONFINITE
     assert lib.solve(np.eye(10), np.ones(10))[1] == -4
+    # F4 (bench/FINDINGS.md): x = 1.3e338 is beyond double range: an error code, not -inf
+    assert lib.solve(np.array([[3.66e-106]]), np.array([-4.74e232]))[1] == ERR_DEGENERATE
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-120, 1e120, 1e300])
+def test_solve_extreme_magnitudes(lib, scale):
+    A, b = rng.normal(size=(4, 4)), rng.normal(size=4)
+    x, rc = lib.solve(scale * A, scale * b)
+    assert rc == 0 and np.abs(x - np.linalg.solve(A, b)).max() <= 1e-13 * np.linalg.cond(A) * np.abs(x).max()
 
 
 def _real_roots_mp(coef):
@@ -157,3 +166,18 @@ def test_real_roots_batch_matches_single_calls(lib):
     for c, r, s in zip(coefs, roots, st):
         r1, s1 = lib.real_roots(c)
         assert s1 == s and np.array_equal(r1, r[:max(s, 0)]) and np.isnan(r[max(s, 0):]).all()
+
+
+def test_finding_f6_rank_one_svd_and_tiny_rotations(lib):
+    """F6 (bench/FINDINGS.md, found by fuzz/run.sh): a rank-1 A made Gram-Schmidt divide by zero
+    (U2 = NaN with rc = 0), and a rotation with tiny d and gamma underflowed in sym_eig."""
+    A = np.array([[7.875, -8.25, -10.125], [0, 0, 0], [0, 0, 0]])
+    U, s, V, rc = lib.svd3(A)
+    assert rc == 0 and np.isfinite(U).all() and np.abs(U.T @ U - np.eye(3)).max() <= 1e-15
+    assert np.abs(U @ np.diag(s) @ V.T - A).max() <= 1e-14 * s[0] and s[1] <= 1e-15 * s[0]
+    S = np.zeros((9, 9))
+    S[0, :4] = S[:4, 0] = [-4.1389288626043991e-16, -2.5888042179702768e+17, 6.3919960698840521e-15,
+                           6.3224417382464071e-15]
+    w, V, rc = lib.sym_eig(S)
+    assert rc == 0 and np.isfinite(w).all() and np.isfinite(V).all()
+    assert np.abs(S @ V - V * w).max() <= 1e-13 * np.abs(w).max()

@@ -11,13 +11,14 @@ TOL_INDEX = {"planar_motion": 9, "planar_small_motion": 9, "planar_three_views":
 SOLUTION = {"planar_motion": 16, "planar_small_motion": 8}
 
 
+@pytest.mark.parametrize("decades", [3, 300])  # 300: the full double range (bench/FINDINGS.md F4)
 @pytest.mark.parametrize("s", SOLVERS, ids=lambda s: s.name)
-def test_random_inputs_give_a_status_and_finite_solutions(solve, s):
+def test_random_inputs_give_a_status_and_finite_solutions(solve, s, decades):
     rng = np.random.default_rng(6)
     args = ARGS.get(s.name, ())
     env = dict(zip(s.arg_names, args))
     n_in, n_out = eval(s.n_in, {}, env), eval(s.n_out, {}, env)
-    x = rng.normal(size=(3000, n_in)) * 10.0 ** rng.uniform(-3, 3, size=(3000, n_in))
+    x = rng.normal(size=(3000, n_in)) * 10.0 ** rng.uniform(-decades, decades, size=(3000, n_in))
     if s.name in TOL_INDEX:
         x[:, TOL_INDEX[s.name]] = 1e-9 if s.name != "planar_small_motion" else 1e-8
     x[::7, rng.integers(n_in)] = 0.0

@@ -15,12 +15,12 @@ int eq_lzk_depth(const double *in, double *out)
                 return EQ_ERR_NO_SOLUTION;
             {
                 /*@world@*/
+                const double o[9] = {Zk, Zkp, X, Y, Z, Xp, Yp, Zp, atan2(sin_part, cos_part)};
                 if (!(hypot(sin_part, cos_part) > EQ_DEGENERATE_RTOL * arm_scale))
                     return EQ_ERR_DEGENERATE;
-                out[0] = Zk; out[1] = Zkp;
-                out[2] = X; out[3] = Y; out[4] = Z;
-                out[5] = Xp; out[6] = Yp; out[7] = Zp;
-                out[8] = atan2(sin_part, cos_part);
+                if (!eq_finite(o, 9))
+                    return EQ_ERR_DEGENERATE; /* a quotient overflowed (bench/FINDINGS.md F4) */
+                memcpy(out, o, sizeof o);
             }
         }
     }
