@@ -53,7 +53,7 @@ static int eq_range_exponent(const double *x, size_t n)
  * t = gamma / d and c = 1 to double precision (the neglected terms are below (gamma / d)^2).  d and
  * gamma are first scaled by a power of two when tiny or huge (their squares must not under- or
  * overflow; on a rank-deficient matrix the diagonal and gamma can both tend to zero). */
-static void eq_jacobi_rotation(double alpha, double beta, double gamma, double *c, double *s, double *t)
+static inline void eq_jacobi_rotation(double alpha, double beta, double gamma, double *c, double *s, double *t)
 {
     double d = beta - alpha;
     const double m = fabs(d) > fabs(gamma) ? fabs(d) : fabs(gamma);
