@@ -194,7 +194,7 @@ DET_A = ("(a1*(a5 - a6*a8) - a2*(a4 - a6*a7) + a3*(a4*a8 - a5*a7))")
 
 
 def _eigen(case):
-    return lambda: Target(derived=_CHECK_ON_MODEL, scene=fr.scene(case), conventions=(Q_ROWS,))
+    return lambda: Target(derived=_CHECK_ON_MODEL, scene=fr.scene(case), conventions=(Q_ROWS,), prove_on_model=False)
 
 
 def _svd_orbit():
