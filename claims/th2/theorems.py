@@ -7,8 +7,6 @@ mpmath SVD at 50 digits).
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import mpmath as mp
 import sympy as sp
 

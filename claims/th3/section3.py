@@ -1,4 +1,4 @@
-"""Part III, Section III: four correspondences (3)-(9), Lemma I, (15)-(16), Lemma II, (21)-(30), III.2.
+"""Part III, Sections II-III: the projection (0), four correspondences (3)-(9), Lemma I, (15)-(16), Lemma II, (21)-(30), III.2.
 
 Derivations: :mod:`eqaudit.derivations.planar.part3` (the linear systems, R0),
 :mod:`eqaudit.derivations.planar.part3_scenes` (motions), :mod:`eqaudit.derivations.planar.part3_numeric`.

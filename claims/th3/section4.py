@@ -1,7 +1,9 @@
-"""Part III, Section IV: three views, (32)-(41), the uniqueness result and the statements of its proof.
+"""Part III, Section IV: three views, (32)-(41), the uniqueness result and the steps of its proof, (44)-(87).
 
 Derivations: :mod:`eqaudit.derivations.planar.part3_scenes` (one plane, motions 2 -> 1 and
-2 -> 3, every A_ij and k_ij from the model), :mod:`eqaudit.derivations.planar.part3_numeric`.
+2 -> 3, every A_ij and k_ij from the model), :mod:`eqaudit.derivations.planar.part3_numeric` (random
+three views, including the two families in which the third view does not decide),
+:mod:`eqaudit.derivations.planar.part2_frames` ((66)-(69) on Part II's Theorem II scene).
 """
 from __future__ import annotations
 
