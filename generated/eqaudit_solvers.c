@@ -337,6 +337,28 @@ static double eq_horner(int d, const double *c, double x, double dp[2], double *
     return p;
 }
 
+/* a + b = s + *e exactly (Knuth's TwoSum). */
+static double eq_two_sum(double a, double b, double *e)
+{
+    const double s = a + b, z = s - a;
+    *e = (a - (s - z)) + (b - z);
+    return s;
+}
+
+/* c + sum_k x[k] y[k] as if computed in twice the working precision, then rounded (Ogita, Rump,
+ * Oishi's Dot2: products split exactly by fma, sums by TwoSum). */
+static double eq_dot2(int n, const double *x, const double *y, double c)
+{
+    double s = c, e = 0.0, t;
+    int k;
+    for (k = 0; k < n; ++k) {
+        const double p = x[k] * y[k], pe = fma(x[k], y[k], -p);
+        s = eq_two_sum(s, p, &t);
+        e += t + pe;
+    }
+    return s + e;
+}
+
 /* p(x) to twice the working precision: the compensated Horner scheme (Graillat, Langlois,
  * Louvet 2009; TwoProduct by fma, TwoSum by Knuth), and in *err its error bound
  * eps |p| + (2 d eps)^2 sum |c_i x^i|. */
@@ -346,9 +368,10 @@ static double eq_horner_compensated(int d, const double *c, double x, double *er
     const double ax = fabs(x);
     int i;
     for (i = d - 1; i >= 0; --i) {
-        const double prod = p * x, perr = fma(p, x, -prod), sum = prod + c[i], z = sum - prod;
-        e = e * x + (perr + ((prod - (sum - z)) + (c[i] - z)));
-        p = sum;
+        const double prod = p * x, perr = fma(p, x, -prod);
+        double serr;
+        p = eq_two_sum(prod, c[i], &serr);
+        e = e * x + (perr + serr);
         mu = mu * ax + fabs(c[i]);
     }
     *err = EQ_EPS * fabs(p + e) + 4.0 * (double)(d * d) * EQ_EPS * EQ_EPS * mu;
@@ -886,6 +909,69 @@ static int eq_planar_keep(int npts, const double *pts, double *o)
     return 1;
 }
 
+/* Theorem II's formulas take square roots of singular-value gaps: their error is about
+ * eps lambda2 / sqrt(gap (lambda1 - lambda3)), gap the smaller of lambda1 - lambda2 and
+ * lambda2 - lambda3 (within a factor 3.4 on the 20,000 instances of bench/decomposition.py).
+ * Where that estimate exceeds this (near the fold of Theorem I, where the two solutions
+ * merge: about 2 % of random motions), a solution is refined by eq_planar_refine. */
+#define EQ_REFINE_ERROR 3e-14
+
+/* One Newton step on kappa A = R + t n^T (eq. (9)) with R^T R = I and |n| = 1, residuals in twice
+ * the working precision (eq_dot2), for the normalised solution o: near the fold the formulas lose
+ * about eps / sqrt(gap) and a double-precision residual no better, while this step brings the
+ * solution to the exact decomposition of the given A (to its conditioning times eps).
+ * Unknowns dR (eliminated: dR = -E - R a n^T - t dn^T + dkappa A with E = R + t n^T - kappa A),
+ * a = R^T dt, dn and dkappa: the 6 equations sym(R^T dR) = -(R^T R - I)/2 and n . dn = -(|n|^2 - 1)/2. */
+static void eq_planar_refine(const double *A, double *o)
+{
+    static const int I[6] = {0, 0, 0, 1, 1, 2}, J[6] = {0, 1, 2, 1, 2, 2};
+    double R[9], t[3], n[3], E[9], RtE[9], RtA[9], b[3], M[49], rhs[7], z[7], HA = 0.0, AA = 0.0, kappa;
+    int i, j, k, r;
+    memcpy(R, o, sizeof R);
+    memcpy(t, o + 9, sizeof t);
+    memcpy(n, o + 12, sizeof n);
+    for (i = 0; i < 9; ++i) {
+        HA += (R[i] + t[i / 3] * n[i % 3]) * A[i];
+        AA += A[i] * A[i];
+    }
+    kappa = HA / AA;
+    for (i = 0; i < 9; ++i) {
+        const double x[3] = {R[i], t[i / 3], -kappa}, y[3] = {1.0, n[i % 3], A[i]};
+        E[i] = eq_dot2(3, x, y, 0.0);
+    }
+    for (i = 0; i < 3; ++i) {
+        b[i] = R[i] * t[0] + R[3 + i] * t[1] + R[6 + i] * t[2]; /* b = R^T t */
+        for (j = 0; j < 3; ++j) {
+            RtE[3 * i + j] = R[i] * E[j] + R[3 + i] * E[3 + j] + R[6 + i] * E[6 + j];
+            RtA[3 * i + j] = R[i] * A[j] + R[3 + i] * A[3 + j] + R[6 + i] * A[6 + j];
+        }
+    }
+    memset(M, 0, sizeof M);
+    for (r = 0; r < 6; ++r) { /* row (i, j): -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A) = -O + S(R^T E) */
+        const double ci[3] = {R[I[r]], R[3 + I[r]], R[6 + I[r]]}, cj[3] = {R[J[r]], R[3 + J[r]], R[6 + J[r]]};
+        i = I[r];
+        j = J[r];
+        for (k = 0; k < 3; ++k) {
+            M[7 * r + k] = -((i == k) * n[j] + n[i] * (j == k));
+            M[7 * r + 3 + k] = -(b[i] * (j == k) + (i == k) * b[j]);
+        }
+        M[7 * r + 6] = RtA[3 * i + j] + RtA[3 * j + i];
+        rhs[r] = RtE[3 * i + j] + RtE[3 * j + i] - eq_dot2(3, ci, cj, i == j ? -1.0 : 0.0);
+    }
+    for (k = 0; k < 3; ++k)
+        M[7 * 6 + 3 + k] = 2.0 * n[k];
+    rhs[6] = -eq_dot2(3, n, n, -1.0);
+    if (eq_solve(7, M, rhs, z))
+        return; /* t = 0 to rounding: nothing to refine */
+    for (i = 0; i < 3; ++i) {
+        const double dt = R[3 * i] * z[0] + R[3 * i + 1] * z[1] + R[3 * i + 2] * z[2];
+        for (j = 0; j < 3; ++j)
+            o[3 * i + j] = R[3 * i + j] + (-E[3 * i + j] - dt * n[j] - t[i] * z[3 + j] + z[6] * A[3 * i + j]);
+        o[9 + i] = t[i] + dt;
+        o[12 + i] = n[i] + z[3 + i];
+    }
+}
+
 /* k A with k = +-1 and (k A m)_3 > 0 at the first point, if any (the pure parameters fix A only
  * up to sign; the depth at t2 has the sign of (k A m)_3). */
 static void eq_planar_signed(const double *A, int npts, const double *pts, double *Ak)
@@ -898,10 +984,13 @@ static void eq_planar_signed(const double *A, int npts, const double *pts, doubl
 
 /* The solutions from the SVD Um diag(lam) Vm^T of k A (Theorems I-III), normalised and tested
  * against the points. */
-static int eq_planar_motion_svd(const double *Um, const double *lam, const double *Vm, double tol, int npts,
-                                const double *pts, double *out)
+static int eq_planar_motion_svd(const double *Ak, const double *Um, const double *lam, const double *Vm, double tol,
+                                int npts, const double *pts, double *out)
 {
     double sol[32];
+    const double gap = lam[0] - lam[1] < lam[1] - lam[2] ? lam[0] - lam[1] : lam[1] - lam[2];
+    const double estimate = EQ_EPS * lam[1]; /* times 1 / sqrt(gap (lambda1 - lambda3)), compared squared */
+    const int refine = estimate * estimate > EQ_REFINE_ERROR * EQ_REFINE_ERROR * gap * (lam[0] - lam[2]);
     int nsol, i, kept = 0;
     {
         const double U11 = Um[0], U12 = Um[1], U13 = Um[2], U21 = Um[3], U22 = Um[4], U23 = Um[5];
@@ -1081,6 +1170,8 @@ static int eq_planar_motion_svd(const double *Um, const double *lam, const doubl
     }
     for (i = 0; i < nsol; ++i) {
         if (eq_planar_keep(npts, pts, sol + 16 * i) && eq_finite(sol + 16 * i, 16)) {
+            if (nsol == 2 && refine)
+                eq_planar_refine(Ak, sol + 16 * i);
             memcpy(out + 16 * kept, sol + 16 * i, 16 * sizeof(double));
             ++kept;
         }
@@ -1095,7 +1186,7 @@ static int eq_planar_motion_core(const double *A, double tol, int npts, const do
     int rc;
     eq_planar_signed(A, npts, pts, Ak);
     rc = eq_svd3(Ak, Um, lam, Vm);
-    return rc ? rc : eq_planar_motion_svd(Um, lam, Vm, tol, npts, pts, out);
+    return rc ? rc : eq_planar_motion_svd(Ak, Um, lam, Vm, tol, npts, pts, out);
 }
 
 /* The argument checks of eq_planar_motion: 0 or an error code. */
@@ -1135,8 +1226,8 @@ void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, i
             const size_t j = i + (size_t)l;
             const double *x = in + w * j;
             if (!status[j])
-                status[j] = rc[l] ? rc[l] : eq_planar_motion_svd(Um + 9 * l, lam + 3 * l, Vm + 9 * l, x[9], npts, x + 10,
-                                                                 out + 32 * j);
+                status[j] = rc[l] ? rc[l] : eq_planar_motion_svd(Ak + 9 * l, Um + 9 * l, lam + 3 * l, Vm + 9 * l, x[9],
+                                                                 npts, x + 10, out + 32 * j);
         }
     }
 }

@@ -94,3 +94,43 @@ def test_batch_matches_single_calls(lib, npts):
     assert list(st[[4, 9, 10]]) == [ERR_NONFINITE, ERR_ARGUMENT, ERR_DEGENERATE]
     assert (st[st > 0] >= 1).sum() == 20
     assert np.all(lib.planar_motion(rows[:, :8], -1)[1] == ERR_ARGUMENT)
+
+
+def _near_fold(count: int, seed: int = 3):
+    """Motions near Theorem I's fold (t = 0.02 (R n + u), |u| <= 0.3 sqrt(3): where the two solutions
+    of Theorem II merge): A at 50 digits from the model, the truth (R, t, n) with |n| = 1."""
+    import random
+
+    import mpmath
+
+    from eqaudit.codegen.verify import _motion_model
+    A_of, R_of = _motion_model()
+    rng, rows, truth = random.Random(seed), [], []
+    with mpmath.workdps(50):
+        while len(rows) < count:
+            q = [mpmath.mpf(rng.uniform(-1, 1)) for _ in range(4)]
+            R = R_of(*q)
+            n = [mpmath.mpf(rng.uniform(-0.4, 0.4)), mpmath.mpf(rng.uniform(-0.4, 0.4)), mpmath.mpf(1)]
+            n = [v / mpmath.sqrt(sum(x * x for x in n)) for v in n]
+            Rn = [sum(R[3 * i + j] * n[j] for j in range(3)) for i in range(3)]
+            t = [mpmath.mpf("0.02") * (Rn[i] + mpmath.mpf(rng.uniform(-0.3, 0.3))) for i in range(3)]
+            if R[8] + t[2] * n[2] < 0.3:
+                continue
+            rows.append([float(v) for v in A_of(*q, *t, *n)] + [1e-12])
+            truth.append([float(v) for v in [*R, *t, *n]])
+    return np.array(rows), np.array(truth)
+
+
+def test_near_the_fold_the_solution_is_refined_to_the_exact_decomposition(lib, npm):
+    """Theorem II's formulas lose ~eps / sqrt(gap) near the fold; eq_planar_refine (a Newton step
+    with residuals in twice the precision, C only) brings R, t, n to 1e-13, where the NumPy
+    solver (the same formulas on LAPACK's SVD, unrefined) is off by more."""
+    rows, truth = _near_fold(60)
+    sv = np.linalg.svd(rows[:, :9].reshape(-1, 3, 3), compute_uv=False)
+    assert np.median(np.minimum(sv[:, 0] - sv[:, 1], sv[:, 1] - sv[:, 2]) / (sv[:, 0] - sv[:, 2])) < 0.03
+    err = {}
+    for name, mod in (("C", lib), ("NumPy", npm)):
+        out, st = mod.planar_motion(rows, 0)
+        assert np.all(st == 2)
+        err[name] = np.abs(out.reshape(-1, 2, 16)[:, :, :15] - truth[:, None, :]).max(axis=-1).min(axis=1).max()
+    assert err["C"] < 1e-13 < err["NumPy"], err

@@ -327,6 +327,28 @@ static double eq_horner(int d, const double *c, double x, double dp[2], double *
     return p;
 }
 
+/* a + b = s + *e exactly (Knuth's TwoSum). */
+static double eq_two_sum(double a, double b, double *e)
+{
+    const double s = a + b, z = s - a;
+    *e = (a - (s - z)) + (b - z);
+    return s;
+}
+
+/* c + sum_k x[k] y[k] as if computed in twice the working precision, then rounded (Ogita, Rump,
+ * Oishi's Dot2: products split exactly by fma, sums by TwoSum). */
+static double eq_dot2(int n, const double *x, const double *y, double c)
+{
+    double s = c, e = 0.0, t;
+    int k;
+    for (k = 0; k < n; ++k) {
+        const double p = x[k] * y[k], pe = fma(x[k], y[k], -p);
+        s = eq_two_sum(s, p, &t);
+        e += t + pe;
+    }
+    return s + e;
+}
+
 /* p(x) to twice the working precision: the compensated Horner scheme (Graillat, Langlois,
  * Louvet 2009; TwoProduct by fma, TwoSum by Knuth), and in *err its error bound
  * eps |p| + (2 d eps)^2 sum |c_i x^i|. */
@@ -336,9 +358,10 @@ static double eq_horner_compensated(int d, const double *c, double x, double *er
     const double ax = fabs(x);
     int i;
     for (i = d - 1; i >= 0; --i) {
-        const double prod = p * x, perr = fma(p, x, -prod), sum = prod + c[i], z = sum - prod;
-        e = e * x + (perr + ((prod - (sum - z)) + (c[i] - z)));
-        p = sum;
+        const double prod = p * x, perr = fma(p, x, -prod);
+        double serr;
+        p = eq_two_sum(prod, c[i], &serr);
+        e = e * x + (perr + serr);
         mu = mu * ax + fabs(c[i]);
     }
     *err = EQ_EPS * fabs(p + e) + 4.0 * (double)(d * d) * EQ_EPS * EQ_EPS * mu;
