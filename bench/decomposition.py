@@ -134,7 +134,7 @@ def main() -> None:
     in_c = c_ns("motion", X, repeat=a.repeat)
     if in_c is not None:
         ns["eqaudit C batch (timed in C, no Python)"] = in_c
-        ns["  of which eq_svd3 alone (timed in C)"] = c_ns("svd", X, repeat=a.repeat)
+        ns["eq_svd3 alone, one call per matrix (timed in C)"] = c_ns("svd", X, repeat=a.repeat)
     svd, pl = ns["np.linalg.svd batch (N,3,3)"], ns.get("poselib.motion_from_homography")
     rows = []
     for k, t in ns.items():
