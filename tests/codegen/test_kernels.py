@@ -124,6 +124,19 @@ def test_real_roots_against_mpmath(lib):
         assert np.all(np.abs(got - ref) <= 16 * np.finfo(float).eps * _root_condition(coef, np.array(ref)))
 
 
+def test_real_roots_near_double_pairs_to_a_few_ulps(lib):
+    """Two roots 1e-6 apart: both found (compensated Horner decides the sign between them), and
+    every root of the float64 polynomial within 4 ulps, far below its evaluation condition."""
+    for trial in range(40):
+        r0 = rng.uniform(-3, 3)
+        others = rng.uniform(-3, 3, size=2)
+        coef = _poly(np.r_[r0, r0 + 1e-6, others], [(rng.normal(), rng.uniform(0.2, 2))]) * rng.uniform(0.1, 10)
+        got, rc = lib.real_roots(coef)
+        ref = np.array(_real_roots_mp(coef))
+        assert rc == len(ref) == 4, (coef, got, ref)
+        assert np.all(np.abs(got - ref) <= 4 * np.spacing(np.abs(ref))), (got - ref)
+
+
 def _root_condition(coef, x):
     """Absolute condition number of the simple roots x: sum |c_i x^i| / |p'(x)|."""
     powers = x[:, None] ** np.arange(len(coef))
