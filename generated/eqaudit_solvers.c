@@ -24,7 +24,7 @@ int eq_finite(const double *x, size_t n)
     return 1;
 }
 
-/* x 2^e for |e| <= 2200, in two exact steps (2^e itself may overflow or underflow). */
+/* x 2^e for |e| <= 2046, in two exact steps (2^e itself may overflow or underflow). */
 static double eq_scale2(double x, int e)
 {
     return x * ldexp(1.0, e / 2) * ldexp(1.0, e - e / 2);
