@@ -925,7 +925,7 @@ static int eq_planar_keep(int npts, const double *pts, double *o)
 static void eq_planar_refine(const double *A, double *o)
 {
     static const int I[6] = {0, 0, 0, 1, 1, 2}, J[6] = {0, 1, 2, 1, 2, 2};
-    double R[9], t[3], n[3], E[9], RtE[9], RtA[9], b[3], M[49], rhs[7], z[7], HA = 0.0, AA = 0.0, kappa;
+    double R[9], t[3], n[3], E[9], RtE[9], RtA[9], b[3], M[49], rhs[7], z[7], next[15], HA = 0.0, AA = 0.0, kappa;
     int i, j, k, r;
     memcpy(R, o, sizeof R);
     memcpy(t, o + 9, sizeof t);
@@ -966,10 +966,14 @@ static void eq_planar_refine(const double *A, double *o)
     for (i = 0; i < 3; ++i) {
         const double dt = R[3 * i] * z[0] + R[3 * i + 1] * z[1] + R[3 * i + 2] * z[2];
         for (j = 0; j < 3; ++j)
-            o[3 * i + j] = R[3 * i + j] + (-E[3 * i + j] - dt * n[j] - t[i] * z[3 + j] + z[6] * A[3 * i + j]);
-        o[9 + i] = t[i] + dt;
-        o[12 + i] = n[i] + z[3 + i];
+            next[3 * i + j] = R[3 * i + j] + (-E[3 * i + j] - dt * n[j] - t[i] * z[3 + j] + z[6] * A[3 * i + j]);
+        next[9 + i] = t[i] + dt;
+        next[12 + i] = n[i] + z[3 + i];
     }
+    for (i = 0; i < 15; ++i) /* a polish: o is kept unless every entry moves by at most 1e-6 (relative) */
+        if (!(fabs(next[i] - o[i]) <= 1e-6 * (1.0 + fabs(o[i]))))
+            return;
+    memcpy(o, next, sizeof next);
 }
 
 /* k A with k = +-1 and (k A m)_3 > 0 at the first point, if any (the pure parameters fix A only
