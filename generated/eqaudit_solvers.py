@@ -49,6 +49,33 @@ def svd3(A):
     return U, s, numpy.swapaxes(Vt, -1, -2)
 
 
+def _two_sum(a, b):
+    """a + b = s + e exactly (Knuth's TwoSum)."""
+    s = a + b
+    z = s - a
+    return s, (a - (s - z)) + (b - z)
+
+
+def _two_prod(a, b):
+    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma)."""
+    p = a * b
+    ca, cb = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1
+    a1, b1 = ca - (ca - a), cb - (cb - b)
+    a2, b2 = a - a1, b - b1
+    return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
+
+
+def dot2(x, y, c=0.0):
+    """c + sum_k x[..., k] y[..., k] as if computed in twice the precision (Dot2, like eq_dot2)."""
+    x, y = numpy.broadcast_arrays(x, y)
+    s, e = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1]), 0.0
+    for k in range(x.shape[-1]):
+        p, pe = _two_prod(x[..., k], y[..., k])
+        s, t = _two_sum(s, p)
+        e = e + (t + pe)
+    return s + e
+
+
 def solve(A, b):
     """x with A x = b over a batch; ok[i] False where the pivoted elimination finds A singular."""
     A = numpy.asarray(A, dtype=numpy.float64)
@@ -323,6 +350,45 @@ def planar_pure_lsq(inp, npts):
     return _finish(a.reshape(shape + (8,)), status.reshape(shape))
 
 
+REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 - l3)) exceeds it
+
+
+def _planar_refine(A, sol, rows):
+    """Vectorised eq_planar_refine on sol[rows] (normalised solutions, (N, 16)): one Newton step on
+    kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the precision (dot2)."""
+    idx = numpy.flatnonzero(rows)
+    if not len(idx):
+        return sol
+    A, o = A[idx], sol[idx]
+    R, t, n = o[:, :9].reshape(-1, 3, 3), o[:, 9:12], o[:, 12:15]
+    H = R + t[:, :, None] * n[:, None, :]
+    kappa = (H * A).sum(axis=(1, 2)) / (A * A).sum(axis=(1, 2))
+    x = numpy.stack(numpy.broadcast_arrays(R, t[:, :, None], -kappa[:, None, None]), axis=-1)
+    y = numpy.stack(numpy.broadcast_arrays(1.0, n[:, None, :], A), axis=-1)
+    E = dot2(x, y)                                               # R + t n^T - kappa A
+    Rc = numpy.swapaxes(R, 1, 2)                                 # Rc[:, i] is column i of R
+    O = dot2(Rc[:, :, None, :], Rc[:, None, :, :], -numpy.eye(3))  # R^T R - I
+    N = dot2(n, n, -1.0)
+    RtE, RtA = numpy.einsum("mki,mkj->mij", R, E), numpy.einsum("mki,mkj->mij", R, A)
+    b = numpy.einsum("mki,mk->mi", R, t)
+    M, rhs, I3 = numpy.zeros((len(idx), 7, 7)), numpy.zeros((len(idx), 7)), numpy.eye(3)
+    for r, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
+        M[:, r, :3] = -(I3[i][None, :] * n[:, j, None] + n[:, i, None] * I3[j][None, :])
+        M[:, r, 3:6] = -(b[:, i, None] * I3[j][None, :] + I3[i][None, :] * b[:, j, None])
+        M[:, r, 6] = RtA[:, i, j] + RtA[:, j, i]
+        rhs[:, r] = RtE[:, i, j] + RtE[:, j, i] - O[:, i, j]
+    M[:, 6, 3:6] = 2.0 * n
+    rhs[:, 6] = -N
+    z, ok = solve(M, rhs)
+    dt = numpy.einsum("mij,mj->mi", R, z[:, :3])
+    Rn = R + (-E - dt[:, :, None] * n[:, None, :] - t[:, :, None] * z[:, None, 3:6] + z[:, 6, None, None] * A)
+    nxt = numpy.concatenate([Rn.reshape(-1, 9), t + dt, n + z[:, 3:6]], axis=1)
+    ok &= (numpy.abs(nxt - o[:, :15]) <= 1e-6 * (1.0 + numpy.abs(o[:, :15]))).all(axis=1)   # a polish only
+    sol = sol.copy()
+    sol[idx[ok], :15] = nxt[ok]
+    return sol
+
+
 def _planar_keep(sol, pts):
     """Vectorised eq_planar_keep: normalise (|n| = 1, sign) and test the points; sol is (N, 16)."""
     n = sol[:, 12:15]
@@ -521,6 +587,10 @@ def planar_motion(inp, npts=0):
         second = numpy.where((case3 | case1)[:, None], numpy.nan, sol2b)
         first, keep1 = _planar_keep(first, pts)
         second, keep2 = _planar_keep(second, pts)
+        gap = numpy.minimum(l1 - l2, l2 - l3)
+        refine = ~(case3 | case1) & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
+        first = _planar_refine(A, first, refine & keep1)
+        second = _planar_refine(A, second, refine & keep2)
     keep2 &= ~(case3 | case1)
     swap = ~keep1 & keep2
     out = numpy.concatenate([numpy.where(swap[:, None], second, first), second], axis=-1)

@@ -121,16 +121,19 @@ def _near_fold(count: int, seed: int = 3):
     return np.array(rows), np.array(truth)
 
 
-def test_near_the_fold_the_solution_is_refined_to_the_exact_decomposition(lib, npm):
-    """Theorem II's formulas lose ~eps / sqrt(gap) near the fold; eq_planar_refine (a Newton step
-    with residuals in twice the precision, C only) brings R, t, n to 1e-13, where the NumPy
-    solver (the same formulas on LAPACK's SVD, unrefined) is off by more."""
+def test_near_the_fold_the_solution_is_refined_to_the_exact_decomposition(lib, npm, monkeypatch):
+    """Theorem II's formulas lose ~eps / sqrt(gap) near the fold; the refinement step (a Newton step
+    with residuals in twice the precision: eq_planar_refine, and _planar_refine in NumPy) brings
+    R, t, n to 1e-13, where the same formulas unrefined are off by more."""
     rows, truth = _near_fold(60)
     sv = np.linalg.svd(rows[:, :9].reshape(-1, 3, 3), compute_uv=False)
     assert np.median(np.minimum(sv[:, 0] - sv[:, 1], sv[:, 1] - sv[:, 2]) / (sv[:, 0] - sv[:, 2])) < 0.03
-    err = {}
-    for name, mod in (("C", lib), ("NumPy", npm)):
+
+    def worst(mod):
         out, st = mod.planar_motion(rows, 0)
         assert np.all(st == 2)
-        err[name] = np.abs(out.reshape(-1, 2, 16)[:, :, :15] - truth[:, None, :]).max(axis=-1).min(axis=1).max()
-    assert err["C"] < 1e-13 < err["NumPy"], err
+        return np.abs(out.reshape(-1, 2, 16)[:, :, :15] - truth[:, None, :]).max(axis=-1).min(axis=1).max()
+
+    refined = {"C": worst(lib), "NumPy": worst(npm)}
+    monkeypatch.setattr(npm, "REFINE_ERROR", np.inf)
+    assert max(refined.values()) < 1e-13 < worst(npm), refined

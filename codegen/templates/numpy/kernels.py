@@ -44,6 +44,33 @@ def svd3(A):
     return U, s, numpy.swapaxes(Vt, -1, -2)
 
 
+def _two_sum(a, b):
+    """a + b = s + e exactly (Knuth's TwoSum)."""
+    s = a + b
+    z = s - a
+    return s, (a - (s - z)) + (b - z)
+
+
+def _two_prod(a, b):
+    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma)."""
+    p = a * b
+    ca, cb = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1
+    a1, b1 = ca - (ca - a), cb - (cb - b)
+    a2, b2 = a - a1, b - b1
+    return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
+
+
+def dot2(x, y, c=0.0):
+    """c + sum_k x[..., k] y[..., k] as if computed in twice the precision (Dot2, like eq_dot2)."""
+    x, y = numpy.broadcast_arrays(x, y)
+    s, e = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1]), 0.0
+    for k in range(x.shape[-1]):
+        p, pe = _two_prod(x[..., k], y[..., k])
+        s, t = _two_sum(s, p)
+        e = e + (t + pe)
+    return s + e
+
+
 def solve(A, b):
     """x with A x = b over a batch; ok[i] False where the pivoted elimination finds A singular."""
     A = numpy.asarray(A, dtype=numpy.float64)
