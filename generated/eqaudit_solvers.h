@@ -137,6 +137,9 @@ void eq_planar_pure_lsq_batch(size_t n, int npts, const double *in, double *out,
  * Multiplicities: lambda_i = lambda_j when (lambda_i - lambda_j) <= tol * lambda_1
  * (tol = 1e-12 is a good default: both Theorem II solutions are kept down to |t|/d = 1e-8;
  * Theorem II's formulas lose about eps / gap digits, a larger tol trades that for an error ~ gap).
+ * Near Theorem I's fold (estimated formula error eps l2 / sqrt(gap (l1 - l3)) above 3e-14) a
+ * Theorem II solution is refined by one Newton step on k A = R + t n^T with residuals in twice
+ * the precision, to the exact decomposition of the given A.
  * Theorem III (all equal, det A > 0) gives R = U V^T, t = 0 and n = 0 (undetermined).
  * Returns the number of solutions (1 or 2); EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0,
  * tol < 0); EQ_ERR_DEGENERATE (A = 0, or all singular values equal with det A < 0: a
