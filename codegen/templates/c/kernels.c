@@ -77,40 +77,45 @@ static void eq_orthogonal(const double u[3], double out[3])
     out[0] /= n; out[1] /= n; out[2] /= n;
 }
 
+/* One Jacobi rotation of lane l in the plane (p, q) (k the third index); returns 1 if it rotated. */
+static inline int eq_gram_rotate(double g[3][3][EQ_LANES], double V[9][EQ_LANES], int l, int p, int q, int k)
+{
+    const double gpq = g[p][q][l];
+    double c, s, t, xp, xq;
+    int r;
+    if (gpq * gpq <= EQ_EPS * EQ_EPS * fabs(g[p][p][l] * g[q][q][l]))
+        return 0;
+    eq_jacobi_rotation(g[p][p][l], g[q][q][l], gpq, &c, &s, &t);
+    g[p][p][l] -= t * gpq;
+    g[q][q][l] += t * gpq;
+    g[p][q][l] = g[q][p][l] = 0.0;
+    xp = g[k][p][l];
+    xq = g[k][q][l];
+    g[k][p][l] = g[p][k][l] = c * xp - s * xq;
+    g[k][q][l] = g[q][k][l] = s * xp + c * xq;
+    for (r = 0; r < 3; ++r) {
+        const double vp = V[3 * r + p][l], vq = V[3 * r + q][l];
+        V[3 * r + p][l] = c * vp - s * vq;
+        V[3 * r + q][l] = s * vp + c * vq;
+    }
+    return 1;
+}
+
 /* Cyclic Jacobi on the Gram matrices G = B^T B of `lanes` (<= EQ_LANES) 3x3 matrices at once,
  * g[i][j][l] and V[i][l] (row-major 3x3, starts as I) for lane l: on return each G is diagonal to
  * rounding, G = V^T B^T B V.  The lanes are independent, so their rotations (latency-bound chains
  * of square roots and divisions) overlap in the pipeline; a lane stops rotating once converged. */
 static void eq_gram_jacobi(int lanes, double g[3][3][EQ_LANES], double V[9][EQ_LANES])
 {
-    int sweep, p, q, r, l;
+    int sweep, l;
     for (sweep = 0; sweep < EQ_JACOBI_MAX_SWEEPS; ++sweep) {
         int rotated = 0;
-        for (p = 0; p < 2; ++p) {
-            for (q = p + 1; q < 3; ++q) {
-                const int k = 3 - p - q;
-                for (l = 0; l < lanes; ++l) {
-                    const double gpq = g[p][q][l];
-                    double c, s, t, xp, xq;
-                    if (gpq * gpq <= EQ_EPS * EQ_EPS * fabs(g[p][p][l] * g[q][q][l]))
-                        continue;
-                    rotated = 1;
-                    eq_jacobi_rotation(g[p][p][l], g[q][q][l], gpq, &c, &s, &t);
-                    g[p][p][l] -= t * gpq;
-                    g[q][q][l] += t * gpq;
-                    g[p][q][l] = g[q][p][l] = 0.0;
-                    xp = g[k][p][l];
-                    xq = g[k][q][l];
-                    g[k][p][l] = g[p][k][l] = c * xp - s * xq;
-                    g[k][q][l] = g[q][k][l] = s * xp + c * xq;
-                    for (r = 0; r < 3; ++r) {
-                        const double vp = V[3 * r + p][l], vq = V[3 * r + q][l];
-                        V[3 * r + p][l] = c * vp - s * vq;
-                        V[3 * r + q][l] = s * vp + c * vq;
-                    }
-                }
-            }
-        }
+        for (l = 0; l < lanes; ++l)
+            rotated |= eq_gram_rotate(g, V, l, 0, 1, 2);
+        for (l = 0; l < lanes; ++l)
+            rotated |= eq_gram_rotate(g, V, l, 0, 2, 1);
+        for (l = 0; l < lanes; ++l)
+            rotated |= eq_gram_rotate(g, V, l, 1, 2, 0);
         if (!rotated)
             break;
     }
