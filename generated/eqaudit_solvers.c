@@ -74,15 +74,21 @@ static inline void eq_jacobi_rotation(double alpha, double beta, double gamma, d
     }
 }
 
+/* out = a x b. */
+static void eq_cross(const double a[3], const double b[3], double out[3])
+{
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 /* A unit vector orthogonal to the unit vector u. */
 static void eq_orthogonal(const double u[3], double out[3])
 {
     int k = fabs(u[0]) <= fabs(u[1]) ? (fabs(u[0]) <= fabs(u[2]) ? 0 : 2) : (fabs(u[1]) <= fabs(u[2]) ? 1 : 2);
     double e[3] = {0.0, 0.0, 0.0}, n;
     e[k] = 1.0;
-    out[0] = u[1] * e[2] - u[2] * e[1];
-    out[1] = u[2] * e[0] - u[0] * e[2];
-    out[2] = u[0] * e[1] - u[1] * e[0];
+    eq_cross(u, e, out);
     n = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
     out[0] /= n; out[1] /= n; out[2] /= n;
 }
@@ -135,7 +141,7 @@ static void eq_gram_jacobi(int lanes, double g[3][3][EQ_LANES], double V[9][EQ_L
  * columns sv_j U_j. */
 static int eq_svd3_finish(const double B[9], int e, double U[9], double sv[3], double V[9])
 {
-    double W[9], n[3], u[3], dot;
+    double W[9], n[3];
     int i, j, r;
     for (r = 0; r < 3; ++r)
         for (j = 0; j < 3; ++j)
@@ -159,25 +165,25 @@ static int eq_svd3_finish(const double B[9], int e, double U[9], double sv[3], d
         return EQ_ERR_DEGENERATE; /* A = 0 to rounding, or singular values beyond double range */
     for (r = 0; r < 3; ++r)
         U[3 * r] = W[3 * r] / n[0];
-    dot = U[0] * W[1] + U[3] * W[4] + U[6] * W[7]; /* U2: W2 made orthogonal to U1 (Gram-Schmidt) */
-    for (r = 0; r < 3; ++r)
-        u[r] = W[3 * r + 1] - dot * U[3 * r];
-    dot = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    if (dot > EQ_EPS * n[0]) {
-        for (r = 0; r < 3; ++r)
-            U[3 * r + 1] = u[r] / dot;
-    } else { /* rank 1: any unit vector orthogonal to U1 */
-        const double u1[3] = {U[0], U[3], U[6]};
-        eq_orthogonal(u1, u);
-        U[1] = u[0]; U[4] = u[1]; U[7] = u[2];
+    {
+        const double u1[3] = {U[0], U[3], U[6]}, proj = u1[0] * W[1] + u1[1] * W[4] + u1[2] * W[7];
+        double u2[3], u3[3], norm, side;
+        for (r = 0; r < 3; ++r) /* U2: W2 made orthogonal to U1 (Gram-Schmidt) */
+            u2[r] = W[3 * r + 1] - proj * u1[r];
+        norm = sqrt(u2[0] * u2[0] + u2[1] * u2[1] + u2[2] * u2[2]);
+        if (norm > EQ_EPS * n[0]) {
+            for (r = 0; r < 3; ++r)
+                u2[r] /= norm;
+        } else { /* rank 1: any unit vector orthogonal to U1 */
+            eq_orthogonal(u1, u2);
+        }
+        eq_cross(u1, u2, u3); /* U3 = +-U1 x U2, on the side of W3 (orthonormal even when sv3 << sv1) */
+        side = u3[0] * W[2] + u3[1] * W[5] + u3[2] * W[8] < 0.0 ? -1.0 : 1.0;
+        for (r = 0; r < 3; ++r) {
+            U[3 * r + 1] = u2[r];
+            U[3 * r + 2] = side * u3[r];
+        }
     }
-    /* U3 = +-U1 x U2, on the side of W3 (orthonormal to rounding even when sv3 << sv1) */
-    u[0] = U[3] * U[7] - U[6] * U[4];
-    u[1] = U[6] * U[1] - U[0] * U[7];
-    u[2] = U[0] * U[4] - U[3] * U[1];
-    dot = u[0] * W[2] + u[1] * W[5] + u[2] * W[8] < 0.0 ? -1.0 : 1.0;
-    for (r = 0; r < 3; ++r)
-        U[3 * r + 2] = dot * u[r];
     return 0;
 }
 
