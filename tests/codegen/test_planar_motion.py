@@ -1,10 +1,13 @@
 """Solver 5 (Part II, Theorems I-III) against 50-digit forward-model motions, and its error codes."""
 from __future__ import annotations
 
+import random
+
+import mpmath
 import numpy as np
 import pytest
 
-from eqaudit.codegen.verify import errors, planar_motion_cases
+from eqaudit.codegen.verify import _motion_model, errors, planar_motion_cases
 
 ERR_NONFINITE, ERR_DEGENERATE, ERR_NO_SOLUTION, ERR_ARGUMENT = -1, -2, -3, -4
 
@@ -99,11 +102,6 @@ def test_batch_matches_single_calls(lib, npts):
 def _near_fold(count: int, seed: int = 3):
     """Motions near Theorem I's fold (t = 0.02 (R n + u), |u| <= 0.3 sqrt(3): where the two solutions
     of Theorem II merge): A at 50 digits from the model, the truth (R, t, n) with |n| = 1."""
-    import random
-
-    import mpmath
-
-    from eqaudit.codegen.verify import _motion_model
     A_of, R_of = _motion_model()
     rng, rows, truth = random.Random(seed), [], []
     with mpmath.workdps(50):
