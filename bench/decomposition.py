@@ -78,13 +78,13 @@ def accuracy(m: Motions, sols: np.ndarray, counts: np.ndarray) -> dict:
 
 def floor(m: Motions, dps: int = 30) -> tuple[np.ndarray, np.ndarray]:
     """The exact decomposition of the float64 A (its SVD at ``dps`` digits and Theorem II's formulas
-    of :mod:`eqaudit.derivations.planar.part2`, normalised like planar_motion): solutions
+    of :mod:`eqaudit.derivations.th2.theorems`, normalised like planar_motion): solutions
     (N, 2, 15) and counts.  Its error against the ground truth is the floor set by rounding A to
     float64, below which no double-precision solver can go (near the Theorem I fold, where the
     two solutions merge, it grows like eps / sqrt(gap))."""
     import mpmath
     import sympy as sp
-    from eqaudit.derivations.planar import part2 as d
+    from eqaudit.derivations.th2 import theorems as d
     args = (*d.lam, d.s, *d.U, *d.V)
     fns = [sp.lambdify(args, [*sol["R"], *sol["delta"], *sol["normal"]], "mpmath", cse=True)
            for sol in d.theorem2_solutions(scale=1)]

@@ -3,7 +3,7 @@
 A random rigid motion (R of a random quaternion), a plane n . x = 1 at t1 (unit normal,
 n_3 >= 0.6 so the optical axis meets it in front of the camera) and a translation t = Δ/d;
 the matrix A = H / H_33 with H = R + t n^T comes from
-:func:`eqaudit.derivations.planar.model.homography` evaluated at 50 digits
+:func:`eqaudit.models.planar.homography` evaluated at 50 digits
 (:func:`eqaudit.codegen.verify._motion_model`), never from a solver's formulas.  An instance
 is physically valid: the point of the plane on the optical axis is in front of the camera at
 t1 and t2 (depth >= 0.2), and k = H_33 > 0 (so that a solver given only A may assume k > 0).

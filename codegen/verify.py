@@ -85,7 +85,7 @@ def _camera_draw(rng: random.Random, f) -> dict:
 def _pixel_of(xu, yu, cam) -> tuple:
     """Forward model at 50 digits: undistorted -> distorted (inverting camera.undistort) -> pixel."""
     from eqaudit.derivations.lzk import sensor as s
-    from eqaudit.derivations.models import camera
+    from eqaudit.models import camera
     xv, yv = sp.symbols("xv yv", real=True)
     und = _mp((xv, yv, s.k1, s.k2), tuple(camera.undistort(xv, yv, s.k1, s.k2)))
     pix = _mp((xv, yv, s.sx, s.dxp, s.dy, s.cx, s.cy), tuple(camera.pixel(xv, yv, s.sx, s.dxp, s.dy, s.cx, s.cy)))
@@ -135,13 +135,13 @@ def planar_motion_cases(n: int, seed: str = "verify", case: str = "II") -> Cases
     """Part II: motions with the singular-value multiplicity of Theorem ``case`` and one image
     point in front of the camera at t1 and t2 (passed to the solver, npts = 1); A from the model.
 
-    "II" is the general motion scene of :mod:`~eqaudit.derivations.planar.part2`; "I" and "III"
-    are drawn through their SVD frames (:mod:`~eqaudit.derivations.planar.part2_frames`).  For
+    "II" is the general motion scene of :mod:`~eqaudit.derivations.th2.theorems`; "I" and "III"
+    are drawn through their SVD frames (:mod:`~eqaudit.derivations.th2.frames`).  For
     Theorem III the truth is R with t = 0 and n = 0 (undetermined), and only det A > 0 (s = +1).
     """
-    from eqaudit.derivations.planar import part2 as d
-    from eqaudit.derivations.planar import part2_frames
-    from eqaudit.derivations.planar.model import X, Y
+    from eqaudit.derivations.th2 import theorems as d
+    from eqaudit.derivations.th2 import frames as part2_frames
+    from eqaudit.models.planar import X, Y
     scene = d.MOTION if case == "II" else part2_frames.scene(case)
     rows, truth = [], []
     for p in scene.points(n, DPS, seed):
@@ -154,24 +154,24 @@ def planar_motion_cases(n: int, seed: str = "verify", case: str = "II") -> Cases
 
 
 def _part1_cases(scene, n, seed, unknowns, extra=()) -> Cases:
-    from eqaudit.derivations.planar import part1 as d
+    from eqaudit.derivations.th1 import elimination as d
     pts = scene_values(scene, n, seed, (*d.A, d.F, *unknowns))
     rows = [[p[a] for a in d.A] + [p[d.F], *extra] for p in pts]
     return Cases(_mp_array(rows), _mp_array([[p[u] for u in unknowns] for p in pts]))
 
 
 def planar_small_motion_cases(n: int, seed: str = "verify") -> Cases:
-    """Part I: the rigid first-order scene of :mod:`~eqaudit.derivations.planar.part1_scenes`."""
-    from eqaudit.derivations.planar import part1 as d
-    from eqaudit.derivations.planar import part1_scenes
+    """Part I: the rigid first-order scene of :mod:`~eqaudit.derivations.th1.scenes`."""
+    from eqaudit.derivations.th1 import elimination as d
+    from eqaudit.derivations.th1 import scenes as part1_scenes
     c = _part1_cases(part1_scenes.rigid(), n, seed, (d.dxpp, d.dypp, d.app, d.bpp, d.cbar, *d.phi), (1e-8,))
     return Cases(c.inputs, c.truth, per_solution=8)
 
 
 def planar_translation_cases(n: int, seed: str = "verify") -> Cases:
-    """Part I: the pure-translation scene of :mod:`~eqaudit.derivations.planar.part1_scenes`."""
-    from eqaudit.derivations.planar import part1 as d
-    from eqaudit.derivations.planar import part1_scenes
+    """Part I: the pure-translation scene of :mod:`~eqaudit.derivations.th1.scenes`."""
+    from eqaudit.derivations.th1 import elimination as d
+    from eqaudit.derivations.th1 import scenes as part1_scenes
     return _part1_cases(part1_scenes.translation(), n, seed, (d.dxpp, d.dypp, d.app, d.bpp, d.cbar))
 
 
@@ -179,8 +179,8 @@ def planar_points_cases(n: int, seed: str = "verify", npts: int = 4) -> Cases:
     """Part III: ``npts`` points of the plane seen at t1 and t2 (in front both times) for each
     motion of the Part II motion scene; image points from the model's image map at 50 digits,
     the truth is the scene's a1..a8 (read off the model, :func:`model.pure_parameters`)."""
-    from eqaudit.derivations.planar import part2 as d
-    from eqaudit.derivations.planar.model import X, Y
+    from eqaudit.derivations.th2 import theorems as d
+    from eqaudit.models.planar import X, Y
     S = d.MOTION
     f = _mp(tuple(S.params), (S.values[d.z], S.values[d.zp], S.values[d.Xp], S.values[d.Yp], *(S.values[a] for a in d.a_)))
     rng = random.Random(f"points/{seed}")
@@ -206,8 +206,8 @@ def planar_points_cases(n: int, seed: str = "verify", npts: int = 4) -> Cases:
 def _motion_model():
     """(A of a quaternion, t and n; R of a quaternion) as mpmath functions: A = H / H_33 with
     H = R + t n^T from :func:`model.homography` (Part II (9), (10))."""
-    from eqaudit.derivations.models.rigid import quaternion_rotation
-    from eqaudit.derivations.planar import model
+    from eqaudit.models.rigid import quaternion_rotation
+    from eqaudit.models import planar as model
     q, t, n = sp.symbols("q0:4", real=True), sp.symbols("t0:3", real=True), sp.symbols("n0:3", real=True)
     r = sp.symbols("r0:9", real=True)
     H = _mp((*r, *t, *n), tuple(model.homography(sp.Matrix(3, 3, r), sp.Matrix(t), sp.Matrix(n))))
@@ -318,8 +318,8 @@ def collinear_sweep(scales, n: int = 200, seed: str = "sweep") -> list[dict]:
     """planar_pure4 as the third point approaches the line through the first two (in view 1;
     the plane's points stay coplanar, so the images stay consistent): point 3 is moved to
     (1 - s) p1 + s p2 + ε e with e ⊥ (p2 - p1), its t2 image from the model."""
-    from eqaudit.derivations.planar import part2 as d
-    from eqaudit.derivations.planar.model import X, Y
+    from eqaudit.derivations.th2 import theorems as d
+    from eqaudit.models.planar import X, Y
     from .bindings import library, numpy_solvers
     S = d.MOTION
     f = _mp(tuple(S.params), (S.values[d.Xp], S.values[d.Yp]))
@@ -453,7 +453,7 @@ def _valid_three_views(x, o):
 
 @lru_cache(maxsize=None)
 def _eq12():
-    from eqaudit.derivations.planar import part1 as d
+    from eqaudit.derivations.th1 import elimination as d
     return sp.lambdify((*d.A, d.F, d.dxpp, d.dypp, d.app, d.bpp, d.cbar, *d.phi), d.pure_parameters_scaled())
 
 

@@ -11,7 +11,7 @@ import sympy as sp
 from eqaudit import Convention, Evidence, PropertyTarget, Target
 from eqaudit.derivations.lzk import section2 as d
 from eqaudit.derivations.lzk import sensor as s
-from eqaudit.derivations.models.camera import pixel, radial_factor
+from eqaudit.models.camera import pixel, radial_factor
 from eqaudit.numeric import evaluate
 
 from .common import claim

@@ -1,12 +1,12 @@
 """Part I, Section III: the root count of (14) and the numerical example after (17).
 
-Derivations: :mod:`eqaudit.derivations.planar.part1_roots` (root statistics, the swap
-symmetry) and :mod:`eqaudit.derivations.planar.part1_example` (both reproductions).
+Derivations: :mod:`eqaudit.derivations.th1.roots` (root statistics, the swap
+symmetry) and :mod:`eqaudit.derivations.th1.example` (both reproductions).
 """
 from __future__ import annotations
 
 from eqaudit import Claim, PropertyTarget
-from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_roots as rt
+from eqaudit.derivations.th1 import elimination as p, example as ex, roots as rt
 from eqaudit.formula import Namespace, parse
 from .section3 import D_PLAIN
 

@@ -1,11 +1,11 @@
 """Part I, Section II "The basic motion equations": eqs. (2)-(7).
 
-Derivations: :mod:`eqaudit.derivations.planar.part1_checks`.
+Derivations: :mod:`eqaudit.derivations.th1.checks`.
 """
 from __future__ import annotations
 
 from eqaudit import Claim, PropertyTarget
-from eqaudit.derivations.planar import part1_checks as chk
+from eqaudit.derivations.th1 import checks as chk
 
 CLAIMS = [
     Claim(id="th1.eq7", source="001_0e42c9827a20e409.txt (Part I)", label="(7)", section="II. The basic motion equations",

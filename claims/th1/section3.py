@@ -1,14 +1,15 @@
 """Part I, Section III "Motion of planar patches": eqs. (9)-(18).
 
-Derivations: :mod:`eqaudit.derivations.planar.part1` (elimination, back-substitution,
-pure translation) on the scenes of :mod:`eqaudit.derivations.planar.part1_scenes`.
+Derivations: :mod:`eqaudit.derivations.th1.elimination` (elimination, back-substitution,
+pure translation) on the scenes of :mod:`eqaudit.derivations.th1.scenes`.
 """
 from __future__ import annotations
 
 import sympy as sp
 
 from eqaudit import Claim, PolynomialTarget, PropertyTarget, Target
-from eqaudit.derivations.planar import model, part1 as p, part1_checks as chk, part1_scenes as sc
+from eqaudit.models import planar as model
+from eqaudit.derivations.th1 import elimination as p, checks as chk, scenes as sc
 
 SOURCE = "001_0e42c9827a20e409.txt (Part I)"
 SECTION = "III. Motion of planar patches"

@@ -1,6 +1,6 @@
 """Part I, Section IV "Determining the 8 pure parameters": eqs. (19)-(25).
 
-Derivations: :mod:`eqaudit.derivations.planar.part1_lie`.
+Derivations: :mod:`eqaudit.derivations.th1.lie`.
 """
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Claim, PropertyTarget, Scene, Target, rational
-from eqaudit.derivations.planar import part1 as p, part1_lie as lie
-from eqaudit.derivations.planar.model import X, Y
+from eqaudit.derivations.th1 import elimination as p, lie
+from eqaudit.models.planar import X, Y
 from eqaudit.formula import Namespace, parse
 
 SOURCE = "001_0e42c9827a20e409.txt (Part I)"

@@ -1,11 +1,11 @@
 """Part I, Section V "Discussions": the three results it lists (and the abstract's root count).
 
-Derivations: :mod:`eqaudit.derivations.planar.part1_summary`, :mod:`eqaudit.derivations.planar.part1_roots`.
+Derivations: :mod:`eqaudit.derivations.th1.summary`, :mod:`eqaudit.derivations.th1.roots`.
 """
 from __future__ import annotations
 
 from eqaudit import Claim, PropertyTarget
-from eqaudit.derivations.planar import part1_roots as rt, part1_summary as sm
+from eqaudit.derivations.th1 import roots as rt, summary as sm
 
 SOURCE = "001_0e42c9827a20e409.txt (Part I)"
 SECTION = "V. Discussions"

@@ -1,15 +1,15 @@
 """Part II, Sections II-III up to the key equation: (1), (5), (6), (9), (10), (13), (14), (16).
 
-Derivations: :mod:`eqaudit.derivations.planar.part2` (the model and A),
-:mod:`eqaudit.derivations.planar.part2_frames` (motions drawn in their SVD frame).
+Derivations: :mod:`eqaudit.derivations.th2.theorems` (the model and A),
+:mod:`eqaudit.derivations.th2.frames` (motions drawn in their SVD frame).
 """
 from __future__ import annotations
 
 import sympy as sp
 
 from eqaudit import Target
-from eqaudit.derivations.planar import part2 as d
-from eqaudit.derivations.planar import part2_frames as fr
+from eqaudit.derivations.th2 import theorems as d
+from eqaudit.derivations.th2 import frames as fr
 
 from .common import ABC_ROW, A_MAT, A_MAT_T, DELTA, claimer, mat, mat_t
 

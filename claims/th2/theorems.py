@@ -1,8 +1,8 @@
 """Part II, Theorems I-III with the equations their proofs state, (17)-(70).
 
-Derivations: :mod:`eqaudit.derivations.planar.part2` (the solutions, derived from the
-circular-section condition), :mod:`eqaudit.derivations.planar.part2_frames` (scenes with
-the SVD in closed form), :mod:`eqaudit.derivations.planar.part2_numeric` (random motions,
+Derivations: :mod:`eqaudit.derivations.th2.theorems` (the solutions, derived from the
+circular-section condition), :mod:`eqaudit.derivations.th2.frames` (scenes with
+the SVD in closed form), :mod:`eqaudit.derivations.th2.numeric` (random motions,
 mpmath SVD at 50 digits).
 """
 from __future__ import annotations
@@ -11,10 +11,10 @@ import mpmath as mp
 import sympy as sp
 
 from eqaudit import Convention, Evidence, PropertyTarget, Target
-from eqaudit.derivations.models.rigid import quaternion_rotation
-from eqaudit.derivations.planar import part2 as d
-from eqaudit.derivations.planar import part2_frames as fr
-from eqaudit.derivations.planar import part2_numeric as nu
+from eqaudit.models.rigid import quaternion_rotation
+from eqaudit.derivations.th2 import theorems as d
+from eqaudit.derivations.th2 import frames as fr
+from eqaudit.derivations.th2 import numeric as nu
 
 from .common import ABC, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
 

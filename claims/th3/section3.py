@@ -1,19 +1,19 @@
 """Part III, Sections II-III: the projection (0), four correspondences (3)-(9), Lemma I, (15)-(16), Lemma II, (21)-(30), III.2.
 
-Derivations: :mod:`eqaudit.derivations.planar.part3` (the linear systems, R0),
-:mod:`eqaudit.derivations.planar.part3_scenes` (motions), :mod:`eqaudit.derivations.planar.part3_numeric`.
+Derivations: :mod:`eqaudit.derivations.th3.systems` (the linear systems, R0),
+:mod:`eqaudit.derivations.th3.scenes` (motions), :mod:`eqaudit.derivations.th3.numeric`.
 """
 from __future__ import annotations
 
 import sympy as sp
 
 from eqaudit import Evidence, PropertyTarget, Target
-from eqaudit.derivations.models.rigid import quaternion_rotation
-from eqaudit.derivations.planar import model
-from eqaudit.derivations.planar import part2 as p2
-from eqaudit.derivations.planar import part3 as d
-from eqaudit.derivations.planar import part3_numeric as nu
-from eqaudit.derivations.planar import part3_scenes as sc
+from eqaudit.models.rigid import quaternion_rotation
+from eqaudit.models import planar as model
+from eqaudit.derivations.th2 import theorems as p2
+from eqaudit.derivations.th3 import systems as d
+from eqaudit.derivations.th3 import numeric as nu
+from eqaudit.derivations.th3 import scenes as sc
 
 from ..th2.common import A_MAT, claimer, mat, mat_t
 

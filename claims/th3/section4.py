@@ -1,21 +1,21 @@
 """Part III, Section IV: three views, (32)-(41), the uniqueness result and the steps of its proof, (44)-(87).
 
-Derivations: :mod:`eqaudit.derivations.planar.part3_scenes` (one plane, motions 2 -> 1 and
-2 -> 3, every A_ij and k_ij from the model), :mod:`eqaudit.derivations.planar.part3_numeric` (random
+Derivations: :mod:`eqaudit.derivations.th3.scenes` (one plane, motions 2 -> 1 and
+2 -> 3, every A_ij and k_ij from the model), :mod:`eqaudit.derivations.th3.numeric` (random
 three views, including the two families in which the third view does not decide),
-:mod:`eqaudit.derivations.planar.part2_frames` ((66)-(69) on Part II's Theorem II scene).
+:mod:`eqaudit.derivations.th2.frames` ((66)-(69) on Part II's Theorem II scene).
 """
 from __future__ import annotations
 
 import sympy as sp
 
 from eqaudit import Evidence, PropertyTarget, Target
-from eqaudit.derivations.models.rigid import quaternion_rotation
-from eqaudit.derivations.planar import part2 as p2
-from eqaudit.derivations.planar import part2_frames as fr
-from eqaudit.derivations.planar import part3 as d
-from eqaudit.derivations.planar import part3_numeric as nu
-from eqaudit.derivations.planar import part3_scenes as sc
+from eqaudit.models.rigid import quaternion_rotation
+from eqaudit.derivations.th2 import theorems as p2
+from eqaudit.derivations.th2 import frames as fr
+from eqaudit.derivations.th3 import systems as d
+from eqaudit.derivations.th3 import numeric as nu
+from eqaudit.derivations.th3 import scenes as sc
 
 from ..th2.common import claimer, mat
 

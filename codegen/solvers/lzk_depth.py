@@ -14,7 +14,7 @@ import sympy as sp
 
 from eqaudit.derivations.lzk import section2 as d
 from eqaudit.derivations.lzk import sensor
-from eqaudit.derivations.models import camera
+from eqaudit.models import camera
 
 from ..printing import magnitude, step
 from ..spec import Solver
@@ -42,8 +42,8 @@ def _view(i: int) -> list:
     ray = sp.solve([px - xu_s, py - yu_s], [e1, e2], dict=True)[0]
     e = ("e1", "e2") if i == 1 else ("e1p", "e2p")
     return [step("eqaudit.derivations.lzk.sensor.inverse_pixel", (f"xv{i}", f"yv{i}"), (xv, yv), pix),
-            step("eqaudit.derivations.models.camera.undistort", (f"xu{i}", f"yu{i}"), (xu, yu), und),
-            step("eqaudit.derivations.models.camera.project (solved for E)", e, (ray[e1], ray[e2]),
+            step("eqaudit.models.camera.undistort", (f"xu{i}", f"yu{i}"), (xu, yu), und),
+            step("eqaudit.models.camera.project (solved for E)", e, (ray[e1], ray[e2]),
                  {xu_s: f"xu{i}", yu_s: f"yu{i}", d.f: "f"})]
 
 
@@ -80,7 +80,7 @@ SOLVER = Solver(
     name="lzk_depth",
     title="Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1)",
     sources=("eqaudit.derivations.lzk.section2", "eqaudit.derivations.lzk.sensor",
-             "eqaudit.derivations.models.camera"),
+             "eqaudit.models.camera"),
     doc="""\
 in  = {xb1, yb1, xb2, yb2,  sx, dxp, dy, cx, cy, k1, k2, f,  r1..r9, Tx, Ty, Tz,  Xc, Zc}
       (26 values): the pixel coordinates of one surface point in images 1 and 2; Tsai's

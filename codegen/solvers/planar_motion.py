@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit.derivations.planar import part2 as d
+from eqaudit.derivations.th2 import theorems as d
 
 from ..printing import step
 from ..spec import Solver
 
-P2 = "eqaudit.derivations.planar.part2"
+P2 = "eqaudit.derivations.th2.theorems"
 NAMES = {**{d.U[i, j]: f"U{i + 1}{j + 1}" for i in range(3) for j in range(3)},
          **{d.V[i, j]: f"V{i + 1}{j + 1}" for i in range(3) for j in range(3)},
          d.lam[0]: "l1", d.lam[1]: "l2", d.lam[2]: "l3", d.s: "s"}
@@ -49,7 +49,7 @@ def blocks():
 SOLVER = Solver(
     name="planar_motion",
     title="Planar patch: motion and plane from the pure parameters (Tsai, Huang, Zhu, Part II, Theorems I-III)",
-    sources=("eqaudit.derivations.planar.part2",),
+    sources=("eqaudit.derivations.th2.theorems",),
     doc="""\
 in  = {A11, A12, ..., A33 (row-major A of eq. (7), any non-zero scale), tol, then npts
       image points X_1, Y_1, ..., X_npts, Y_npts at t1 (F = 1; npts may be 0)}.

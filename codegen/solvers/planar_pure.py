@@ -1,7 +1,7 @@
 """Solver 3: the eight pure parameters from point correspondences (Tsai & Huang, Part III, Section III).
 
 Both solvers use the two linear equations per correspondence of Part III (5)-(6)
-(:func:`eqaudit.derivations.planar.part3.four_point_system`, via :mod:`.planar_rows`): four correspondences give the 8x8 system of
+(:func:`eqaudit.derivations.th3.systems.four_point_system`, via :mod:`.planar_rows`): four correspondences give the 8x8 system of
 Part III (solved by pivoted elimination); N >= 4 are solved in the least-squares sense
 after Hartley's normalisation of each image (centroid to the origin, mean distance √2),
 as the eigenvector of the smallest eigenvalue of the 9x9 normal matrix (Jacobi).
@@ -22,7 +22,7 @@ def blocks():
 FOUR = Solver(
     name="planar_pure4",
     title="Planar patch: the eight pure parameters from four correspondences (Tsai & Huang, Part III)",
-    sources=("eqaudit.derivations.planar.part3",),
+    sources=("eqaudit.derivations.th3.systems",),
     doc="""\
 in  = {X_1, Y_1, X'_1, Y'_1, ..., X_4, Y_4, X'_4, Y'_4}: four image points at t1 and t2 (F = 1).
 out = {a1, ..., a8}: the pure parameters, X' = (a1 X + a2 Y + a3)/(a7 X + a8 Y + 1),
@@ -34,7 +34,7 @@ EQ_PIVOT_RTOL (three of the points collinear in an image, Part III's hypothesis)
 LSQ = Solver(
     name="planar_pure_lsq",
     title="Planar patch: the pure parameters from N >= 4 correspondences by normalised least squares",
-    sources=("eqaudit.derivations.planar.part3",),
+    sources=("eqaudit.derivations.th3.systems",),
     doc="""\
 in  = npts x {X, Y, X', Y'} (npts >= 4), as for eq_planar_pure4.
 out = {a1, ..., a8}: the h = (a1..a8, 1) minimising the algebraic error of the 2 npts

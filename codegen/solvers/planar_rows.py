@@ -1,5 +1,5 @@
 """The two equations one correspondence gives for the eight pure parameters (Part III (5)-(6)),
-from :func:`eqaudit.derivations.planar.part3.four_point_system`, made homogeneous in
+from :func:`eqaudit.derivations.th3.systems.four_point_system`, made homogeneous in
 h = (a1, ..., a8, 1): rows r with r . h = 0 (so that least squares can normalise freely).
 """
 from __future__ import annotations
@@ -8,9 +8,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from eqaudit.derivations.planar import part3
+from eqaudit.derivations.th3 import systems as part3
 
-SOURCE = "eqaudit.derivations.planar.part3.four_point_system"
+SOURCE = "eqaudit.derivations.th3.systems.four_point_system"
 X, Y, Xp, Yp = part3.Xs[1], part3.Ys[1], part3.Xps[1], part3.Yps[1]
 NAMES = {X: "X", Y: "Y", Xp: "Xp", Yp: "Yp"}
 

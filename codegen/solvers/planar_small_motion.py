@@ -7,12 +7,12 @@ patch stays in front of the camera (1 + c̄ > 0).
 """
 from __future__ import annotations
 
-from eqaudit.derivations.planar import part1 as d
+from eqaudit.derivations.th1 import elimination as d
 
 from ..printing import nonzero_denominators, step
 from ..spec import Solver
 
-P1 = "eqaudit.derivations.planar.part1"
+P1 = "eqaudit.derivations.th1.elimination"
 NAMES = {**{a: f"a{i + 1}" for i, a in enumerate(d.A)}, d.F: "F"}
 UNKNOWNS = {d.dxpp: "dxpp", d.dypp: "dypp", d.app: "app", d.bpp: "bpp", d.cbar: "cbar",
             d.phi[0]: "phi1", d.phi[1]: "phi2", d.phi[2]: "phi3"}
@@ -36,7 +36,7 @@ def blocks():
 SOLVER = Solver(
     name="planar_small_motion",
     title="Planar patch, small rotation: all solutions from the sextic (Tsai & Huang, Part I, eqs. (12)-(17))",
-    sources=("eqaudit.derivations.planar.part1",),
+    sources=("eqaudit.derivations.th1.elimination",),
     doc="""\
 in  = {a1, ..., a8, F, tol}: the eight pure parameters (Part I eq. (9)), the focal length,
       and the relative tolerance for accepting a root (1e-8 is a good default).

@@ -3,14 +3,14 @@
 Part III's argument, as an algorithm: the motions t2 -> t1 (A21 = A12^-1, eq. (36)) and
 t2 -> t3 (A23) see the same plane at t2; each has at most two solutions (Part II), and
 the theorem says exactly one pair agrees on the plane's normal.  The reverse motion's
-matrix is :func:`eqaudit.derivations.planar.part3.invert`; each decomposition is
+matrix is :func:`eqaudit.derivations.th3.systems.invert`; each decomposition is
 :func:`.planar_motion`'s.
 """
 from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit.derivations.planar import part3
+from eqaudit.derivations.th3 import systems as part3
 
 from ..printing import nonzero_denominators, step
 from ..spec import Solver
@@ -21,7 +21,7 @@ A12 = sp.Matrix(3, 3, sp.symbols("A1:10", real=True))
 def blocks():
     inv = part3.invert(A12)
     names = {s: str(s) for s in A12}
-    return {"inverse": [step("eqaudit.derivations.planar.part3.invert (A21 = A12^-1, Part III eq. (36))",
+    return {"inverse": [step("eqaudit.derivations.th3.systems.invert (A21 = A12^-1, Part III eq. (36))",
                              ("ok",) + tuple(f"B{i + 1}" for i in range(9)),
                              (nonzero_denominators(list(inv)), *inv), names)]}
 
@@ -29,7 +29,7 @@ def blocks():
 SOLVER = Solver(
     name="planar_three_views",
     title="Planar patch: the unique motion from three views (Tsai & Huang, Part III, Section IV)",
-    sources=("eqaudit.derivations.planar.part2", "eqaudit.derivations.planar.part3"),
+    sources=("eqaudit.derivations.th2.theorems", "eqaudit.derivations.th3.systems"),
     doc="""\
 in  = {A12 (9, row-major, the pure parameters t1 -> t2), A23 (9, t2 -> t3), tol, then npts
       image points X_1, Y_1, ..., in view 2 (npts may be 0)}.

@@ -1,11 +1,11 @@
 """Solver 6: pure translation in closed form (Tsai & Huang, Part I, the case of eq. (18)).
 
-From :func:`eqaudit.derivations.planar.part1.pure_translation` (φ = 0; derived by a lex
+From :func:`eqaudit.derivations.th1.elimination.pure_translation` (φ = 0; derived by a lex
 Groebner basis of the eight equations (12)); degenerate where one of its denominators vanishes.
 """
 from __future__ import annotations
 
-from eqaudit.derivations.planar import part1 as d
+from eqaudit.derivations.th1 import elimination as d
 
 from ..printing import nonzero_denominators, step
 from ..spec import Solver
@@ -17,14 +17,14 @@ OUT = {d.dxpp: "dxpp", d.dypp: "dypp", d.app: "app", d.bpp: "bpp", d.cbar: "cbar
 def blocks():
     sol = d.pure_translation()
     exprs = [sol[k] for k in OUT]
-    return {"translation": [step("eqaudit.derivations.planar.part1.pure_translation", ("ok", *OUT.values()),
+    return {"translation": [step("eqaudit.derivations.th1.elimination.pure_translation", ("ok", *OUT.values()),
                                  (nonzero_denominators(exprs), *exprs), NAMES)]}
 
 
 SOLVER = Solver(
     name="planar_translation",
     title="Planar patch, pure translation in closed form (Tsai & Huang, Part I, eq. (18) corrected)",
-    sources=("eqaudit.derivations.planar.part1",),
+    sources=("eqaudit.derivations.th1.elimination",),
     doc="""\
 in  = {a1, ..., a8, F}: the eight pure parameters (Part I eq. (9)) and the focal length.
 out = {dxpp, dypp, app, bpp, cbar}: the unknowns of eq. (13) for phi = 0: the translation

@@ -15,8 +15,8 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from ..models.camera import project
-from ..models.rigid import half_angle, quaternion_rotation, rodrigues
+from eqaudit.models.camera import project
+from eqaudit.models.rigid import half_angle, quaternion_rotation, rodrigues
 
 r = symbols(" ".join(f"r_{i}" for i in range(1, 10)))
 Tx, Ty, Tz, Xc, Zc, f, theta = symbols(r"T_x T_y T_z X_c Z_c f \theta")

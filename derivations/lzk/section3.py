@@ -14,7 +14,7 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from ..models.rigid import half_angle
+from eqaudit.models.rigid import half_angle
 
 a1, a2, a3, b1, b2, b3, c1, c2, c3 = symbols("a_1 a_2 a_3 b_1 b_2 b_3 c_1 c_2 c_3")
 z1, z2, theta, x = symbols(r"z_1 z_2 \theta x")

@@ -6,7 +6,7 @@ import random
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from ..models.camera import pixel, pixel_to_distorted, radial_factor, undistort
+from eqaudit.models.camera import pixel, pixel_to_distorted, radial_factor, undistort
 
 xb, yb, xv, yv, xu, yu = symbols("x_b y_b x_v y_v x_u y_u")
 sx, dxp, dy, cx, cy, k1, k2 = symbols("s_x d'_x d_y c_x c_y k_1 k_2")

@@ -7,7 +7,7 @@ import sympy as sp
 import numpy as np
 
 from eqaudit.claims.th1.section4 import printed_24
-from eqaudit.derivations.planar import part1 as p, part1_example as ex, part1_lie as lie, part1_roots as rt
+from eqaudit.derivations.th1 import elimination as p, example as ex, lie, roots as rt
 from pins import pinned
 
 VERDICTS = {
@@ -186,7 +186,7 @@ def test_counterexamples_carry_differing_values(results):
 
 
 def test_first_order_error_grows_as_theta_squared():
-    from eqaudit.derivations.planar import part1_checks as chk
+    from eqaudit.derivations.th1 import checks as chk
     errs = dict(chk.first_order_errors((1, 10)))
     assert errs[1] < 5e-4 < errs[10]                  # below the example's rounding at 1°, above it at 10°
     assert 50 < errs[10] / errs[1] < 150              # ≈ (10/1)² = 100
@@ -214,7 +214,7 @@ def test_exact_rotation_does_not_explain_the_printed_a4():
 
 
 def test_first_order_sextic_is_biased_on_exactly_rotated_data():
-    from eqaudit.derivations.planar import part1_checks as chk
+    from eqaudit.derivations.th1 import checks as chk
     bias = dict(chk.first_order_bias((1, 5)))
     assert 1e-4 < bias[1] < 1e-2 < bias[5]
 
@@ -223,7 +223,7 @@ def test_api_exact_on_rational_instances():
     """sextic() vanishes exactly at the true and the swapped Δx''; back_substitution() returns the true motion."""
     import random
     from eqaudit import rational
-    from eqaudit.derivations.planar.model import F, pa, pb, pc
+    from eqaudit.models.planar import F, pa, pb, pc
     rng = random.Random(3)
     var, d = p.sextic()
     back = p.back_substitution()

@@ -6,9 +6,9 @@ import random
 import sympy as sp
 
 from eqaudit.claims.th2.common import mat, mat_t
-from eqaudit.derivations.planar import part2 as d
-from eqaudit.derivations.planar import part2_frames as fr
-from eqaudit.derivations.planar import part2_numeric as nu
+from eqaudit.derivations.th2 import theorems as d
+from eqaudit.derivations.th2 import frames as fr
+from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.verdict import judge
 from pins import pinned
 

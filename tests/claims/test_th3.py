@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit.derivations.planar import part3 as d
-from eqaudit.derivations.planar import part3_numeric as nu
+from eqaudit.derivations.th3 import systems as d
+from eqaudit.derivations.th3 import numeric as nu
 from eqaudit.verdict import judge
 from pins import pinned
 

@@ -27,7 +27,7 @@ def test_small_motion_truth_among_the_solutions(solve, small):
 
 def test_small_motion_solutions_satisfy_the_model(solve, small, npm):
     """Every returned solution, not only the true one, reproduces a1..a8 through (12)."""
-    from eqaudit.derivations.planar import part1 as d
+    from eqaudit.derivations.th1 import elimination as d
     import sympy as sp
     f = sp.lambdify((*d.A, d.F, d.dxpp, d.dypp, d.app, d.bpp, d.cbar, *d.phi), d.pure_parameters_scaled())
     out, st = solve("planar_small_motion", small.inputs[:100])

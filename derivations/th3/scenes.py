@@ -1,6 +1,6 @@
 """Scenes for Part III: four correspondences, the camera rotation R0, three views.
 
-All from the model of :mod:`.part2`: a rational rotation (quaternion), a plane
+All from the model of :mod:`eqaudit.derivations.th2.theorems`: a rational rotation (quaternion), a plane
 n . x = 1 and a translation; image points are back-projected onto the plane, moved, and
 projected again (F = 1, Part III (0)).
 """
@@ -12,10 +12,10 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from . import model
-from . import part2 as p2
-from . import part3 as d
-from .model import pa, pb, pc
+from eqaudit.models import planar as model
+from eqaudit.derivations.th2 import theorems as p2
+from eqaudit.derivations.th3 import systems as d
+from eqaudit.models.planar import pa, pb, pc
 
 q = symbols("q_1 q_2 q_3")
 tv = symbols("t_1 t_2 t_3")

@@ -6,7 +6,7 @@ camera at t1 and t2), A = (R + Δ n^T)/k is formed, its SVD is computed with
 allow is tested: a candidate is *consistent* when its R is a rotation and
 R + Δ n^T = A/λ_m (λ_m the singular value the theorem takes for 1/k); the truth is
 *found* when a consistent candidate has the true R, the true normal direction and the
-true Δ n^T (the scale-free product).  The SymPy solutions of :mod:`.part2` are
+true Δ n^T (the scale-free product).  The SymPy solutions of :mod:`eqaudit.derivations.th2.theorems` are
 evaluated at the same SVD and must be exactly the consistent candidates.
 """
 from __future__ import annotations
@@ -19,7 +19,7 @@ import mpmath as mp
 import sympy as sp
 
 from eqaudit.numeric import evaluate
-from . import part2 as d
+from eqaudit.derivations.th2 import theorems as d
 
 DPS = 50
 TOL = mp.mpf(10) ** -35
@@ -181,7 +181,7 @@ def printed_candidates(case: str, lam, U, V, s):
 
 
 def derived_solutions(case: str, lam, U, V, s, normal=None):
-    """The SymPy solutions of :mod:`.part2` evaluated at this SVD (w = 1).
+    """The SymPy solutions of :mod:`eqaudit.derivations.th2.theorems` evaluated at this SVD (w = 1).
 
     Theorem III's family is evaluated at the plane normal ``normal`` (world frame).
     """

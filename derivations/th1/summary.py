@@ -1,6 +1,6 @@
 """Part I, Section V: the summary statements that can be checked.
 
-1) the pure parameters are unique for a given mapping; 2) see :mod:`.part1_roots`;
+1) the pure parameters are unique for a given mapping; 2) see :mod:`eqaudit.derivations.th1.roots`;
 3) the pure parameters follow from linear equations (from (25), or from point pairs and (10)).
 """
 from __future__ import annotations
@@ -11,8 +11,8 @@ import sympy as sp
 
 from eqaudit import Evidence, symbols
 from eqaudit.scene import rational, seed_of
-from . import part1 as p, part1_lie as lie
-from .model import X, Y
+from eqaudit.derivations.th1 import elimination as p, lie
+from eqaudit.models.planar import X, Y
 
 A2 = symbols("a'_1 a'_2 a'_3 a'_4 a'_5 a'_6 a'_7 a'_8")
 

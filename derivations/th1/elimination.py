@@ -1,6 +1,6 @@
 """Part I (Tsai & Huang): pure parameters, the sextic in Δx'', back-substitution, pure translation.
 
-Everything is derived from :mod:`.model` (plane, central projection, motion
+Everything is derived from :mod:`eqaudit.models.planar` (plane, central projection, motion
 ``x' = M x + Δ``); the printed formulas of Part I are only compared with the results
 in ``claims/th1``.  Heavy eliminations are cached.
 
@@ -16,9 +16,9 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import symbols
-from ..models.rigid import rodrigues
-from . import model
-from .model import F
+from eqaudit.models.rigid import rodrigues
+from eqaudit.models import planar as model
+from eqaudit.models.planar import F
 
 A = symbols("a_1 a_2 a_3 a_4 a_5 a_6 a_7 a_8")
 a1, a2, a3, a4, a5, a6, a7, a8 = A

@@ -1,7 +1,7 @@
 """Part III on random instances at 50 digits: Lemma II, the construction of III.2, three views.
 
-Motions are drawn as in :mod:`.part2_numeric`; the two-view solutions are the derived
-Theorem II solutions of :mod:`.part2` evaluated at the mpmath SVD.  Three views come in
+Motions are drawn as in :mod:`eqaudit.derivations.th2.numeric`; the two-view solutions are the derived
+Theorem II solutions of :mod:`eqaudit.derivations.th2.theorems` evaluated at the mpmath SVD.  Three views come in
 three families (:func:`_second_motion`): independent motions t2 -> t1 and t2 -> t3, and two
 special families in which both normals are common (the third view does not decide).
 """
@@ -13,7 +13,7 @@ from functools import lru_cache
 
 import mpmath as mp
 
-from . import part2_numeric as nu
+from eqaudit.derivations.th2 import numeric as nu
 
 DPS = nu.DPS
 TOL = nu.TOL

@@ -3,7 +3,7 @@
 Section III.1: the eight pure parameters from four correspondences (0)-(6), the
 reduced system of Lemma I (one point at the image origin, (9)-(13)), Lemma II, the
 positivity (15)-(16), and the camera rotation R0 of (21)-(30).  Section IV: the pure
-parameters between three views, (32)-(41).  Everything is derived from :mod:`.part2`'s
+parameters between three views, (32)-(41).  Everything is derived from :mod:`eqaudit.derivations.th2.theorems`'s
 model (x' = (R + Δ n^T) x on the plane, A = H/H_33, k = H_33).
 """
 from __future__ import annotations
@@ -14,8 +14,8 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from ..models.rigid import quaternion_rotation
-from . import part2 as p2
+from eqaudit.models.rigid import quaternion_rotation
+from eqaudit.derivations.th2 import theorems as p2
 
 a_ = p2.a_
 Xs = symbols("X_0 X_1 X_2 X_3 X_4")

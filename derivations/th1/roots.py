@@ -1,8 +1,8 @@
 """How many real roots the sextic (14) has, and which solutions they give (Part I, Section III).
 
-Numerically: the derived sextic of :func:`part1.sextic` is solved for random admissible
+Numerically: the derived sextic of :func:`eqaudit.derivations.th1.elimination.sextic` is solved for random admissible
 instances of the first-order rigid model; each real root is back-substituted with
-:func:`part1.back_substitution_chain` and tested for physical validity.
+:func:`eqaudit.derivations.th1.elimination.back_substitution_chain` and tested for physical validity.
 
 Structurally: the system (12) is ``k A = I + R + t nᵀ`` with ``A`` the matrix of pure
 parameters, ``k = 1 + c̄``, ``R`` skew, ``t = (Δx'', Δy'', 1)``, ``n = (a'', b'', c̄)``.
@@ -19,8 +19,8 @@ import numpy as np
 import sympy as sp
 
 from eqaudit import Evidence
-from . import part1 as p
-from .model import F, pa, pb, pc
+from eqaudit.derivations.th1 import elimination as p
+from eqaudit.models.planar import F, pa, pb, pc
 
 WINDOW = 0.5       # image window |X|, |Y| <= WINDOW * F in which the patch is seen
 MAX_ROTATION = 0.5  # |φ| (rad) up to which a first-order rotation is taken as a small motion

@@ -10,8 +10,8 @@ import sympy as sp
 
 from eqaudit import Evidence
 from eqaudit.scene import rational, seed_of
-from . import part1 as p
-from .model import F, pa, pb, pc, rotation_generator
+from eqaudit.derivations.th1 import elimination as p
+from eqaudit.models.planar import F, pa, pb, pc, rotation_generator
 
 ANGLES_DEG = (1, 5, 10, 20, 45)
 
@@ -36,7 +36,7 @@ def first_order_errors(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
 def first_order_bias(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
     """(θ in degrees, |Δx'' recovered − Δx'' true|) when the sextic of the first-order model is solved with
     the exact rotation's pure parameters (example geometry, axis (2, 3, 6)/7, true Δx'' = 0.9)."""
-    from . import part1_roots as roots
+    from eqaudit.derivations.th1 import roots
     geo = _example_geometry()
     f = sp.lambdify(p.theta, [e.xreplace(geo) for e in p.pure_parameters_exact()], "numpy")
     out = []

@@ -14,8 +14,8 @@ import numpy as np
 import sympy as sp
 
 from eqaudit import Evidence
-from . import part1 as p, part1_roots as roots
-from .model import F, pa, pb, pc
+from eqaudit.derivations.th1 import elimination as p, roots
+from eqaudit.models.planar import F, pa, pb, pc
 
 FOCAL = 1.0
 PRINTED_A = (0.976, 0.058, 0.059, 0.027, 0.976, 0.059, 0.047, 0.047)

@@ -1,7 +1,7 @@
 """Random admissible scenes of Part I's model (general affine, rigid small-angle, pure translation).
 
 Each scene draws exact rationals for the free parameters (motion, plane, focal length,
-an image point) and maps them through the model of :mod:`.model` to a value for every
+an image point) and maps them through the model of :mod:`eqaudit.models.planar` to a value for every
 symbol a Part I claim may use.
 """
 from __future__ import annotations
@@ -12,8 +12,9 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from . import model, part1 as p
-from .model import F, X, Y, pa, pb, pc
+from eqaudit.models import planar as model
+from eqaudit.derivations.th1 import elimination as p
+from eqaudit.models.planar import F, X, Y, pa, pb, pc
 
 z, Xp, Yp = symbols("z X' Y'")
 D = symbols("d_0 d_1 d_2 d_3 d_4 d_5 d_6")

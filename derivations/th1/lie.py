@@ -17,8 +17,8 @@ import sympy as sp
 
 from eqaudit import Evidence, symbols
 from eqaudit.scene import rational, seed_of
-from . import part1 as p
-from .model import X, Y
+from eqaudit.derivations.th1 import elimination as p
+from eqaudit.models.planar import X, Y
 
 IDENTITY = (1, 0, 0, 0, 1, 0, 0, 0)
 XI = symbols(r"\xi_1 \xi_2 \xi_3 \xi_4 \xi_5 \xi_6 \xi_7 \xi_8")

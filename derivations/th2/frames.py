@@ -18,10 +18,10 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from ..models.rigid import half_angle, quaternion_rotation
-from . import model
-from .model import pa, pb, pc, X, Y
-from .part2 import (Rs, T, U, V, Xp, Yp, a_, alpha, beta, delta, delta_n, k, lam, s, w, x, xn, xnp, xp,
+from eqaudit.models.rigid import half_angle, quaternion_rotation
+from eqaudit.models import planar as model
+from eqaudit.models.planar import pa, pb, pc, X, Y
+from eqaudit.derivations.th2.theorems import (Rs, T, U, V, Xp, Yp, a_, alpha, beta, delta, delta_n, k, lam, s, w, x, xn, xnp, xp,
                     y, yp, z, zp)
 
 uq = symbols("u_1 u_2 u_3")

@@ -1,6 +1,6 @@
 """Part II (Tsai, Huang, Zhu, "... II: Singular Value Decomposition"), from the model.
 
-Everything here starts from :mod:`.model`: a point ``x`` of the plane ``n . x = 1``
+Everything here starts from :mod:`eqaudit.models.planar`: a point ``x`` of the plane ``n . x = 1``
 (``n = (a, b, c)``) moves rigidly, ``x' = R x + Δ``.  On the plane ``Δ = Δ (n . x)``, so
 ``x' = H x`` with ``H = R + Δ n^T`` (Part II (10)); the image map is the homography
 ``H`` read in image coordinates, and the pure parameters are ``A = H / H_33``,
@@ -26,9 +26,9 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
-from ..models.rigid import half_angle, rodrigues
-from . import model
-from .model import pa, pb, pc, X, Y
+from eqaudit.models.rigid import half_angle, rodrigues
+from eqaudit.models import planar as model
+from eqaudit.models.planar import pa, pb, pc, X, Y
 
 n1, n2, n3, theta, k = symbols(r"n_1 n_2 n_3 \theta k")
 dx, dy, dz = symbols(r"\Delta_x \Delta_y \Delta_z")

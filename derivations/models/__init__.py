@@ -1,1 +1,0 @@
-"""Models shared by the papers: rotations and rigid motion, the camera."""
