@@ -159,6 +159,9 @@ def build_parser() -> argparse.ArgumentParser:
     sh.add_argument("--module", dest="modules", action="append", default=[])
     sh.set_defaults(func=_show)
     _add_codegen(sub)
+    from . import coverage, extract, scaffold
+    for tool in (scaffold, extract, coverage):
+        tool.add_parser(sub)
     return p
 
 

@@ -31,8 +31,9 @@ def load_module(path: str) -> list[Claim]:
     spec = importlib.util.spec_from_file_location(f"eqaudit_user_{p.stem}", p)
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module
+    from . import guards
     try:
-        spec.loader.exec_module(module)
+        guards.importable(p, spec.loader.exec_module, module)
     except SyntaxError as exc:
         raise RegistryError(f"{path}:{exc.lineno}: syntax error: {exc.msg}") from None
     except Exception as exc:
@@ -40,7 +41,7 @@ def load_module(path: str) -> list[Claim]:
     claims = getattr(module, "CLAIMS", None)
     if not isinstance(claims, (list, tuple)) or not all(isinstance(c, Claim) for c in claims):
         raise RegistryError(f"{path}: the module must define CLAIMS, a list of eqaudit.Claim")
-    return list(claims)
+    return guards.check(list(claims), path)
 
 
 def check_unique(claims: list[Claim]) -> None:
