@@ -1,9 +1,10 @@
 """Claims (what a paper prints) and targets (what a first-principles derivation says).
 
-A :class:`Claim` keeps the statement exactly as printed (LaTeX verbatim), its
-transcription into eqaudit's plain syntax, its hypotheses as printed, and a lazy
-link to the derivation it is compared with.  The verdict is computed by
-:mod:`eqaudit.verdict`; nothing here decides it.
+A :class:`Claim` keeps the statement exactly as printed (LaTeX verbatim, from the seed
+lines it names), its transcription into eqaudit's plain syntax, its hypotheses as printed,
+and a lazy link to the derivation it is compared with.  A :class:`Finding` is one root
+cause behind one or more discrepancies.  The verdict is computed by :mod:`eqaudit.verdict`;
+nothing here decides it.
 """
 from __future__ import annotations
 
@@ -14,6 +15,46 @@ import sympy as sp
 
 from .formula import Namespace
 from .scene import Scene
+
+
+CAUSES = ("misprint", "transcription", "error", "hidden_assumption", "inherited")
+"""Why a claim is a discrepancy: a single edit repairs the printed text (``misprint``); the seed's
+text is garbled and a reconstruction holds (``transcription``); the argument or statement is wrong
+(``error``); it holds only under a condition the paper does not state (``hidden_assumption``);
+it follows correctly from an earlier wrong claim (``inherited``)."""
+
+UP_TO = ("", "sign", "scale")
+"""What a derived quantity may be defined up to: nothing, its sign, a non-zero factor."""
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One root cause, however many claims it touches.
+
+    ``id`` is stable (``lzk.b3-index``); ``summary`` says what is wrong in one sentence;
+    ``cause`` is one of :data:`CAUSES`; ``assumption`` names the unstated condition of a
+    ``hidden_assumption``.  Claims point at it with ``Claim(finding=...)``.
+    """
+
+    id: str
+    summary: str
+    cause: str
+    assumption: str = ""
+
+    def __post_init__(self):
+        if self.cause not in CAUSES:
+            raise ValueError(f"finding {self.id}: cause must be one of {', '.join(CAUSES)}, not {self.cause!r}")
+        if self.cause == "hidden_assumption" and not self.assumption:
+            raise ValueError(f"finding {self.id}: a hidden_assumption must name the assumption")
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading of garbled seed text: a name, its transcription, and why the text allows it."""
+
+    name: str
+    formula: str
+    note: str = ""
 
 
 @dataclass(frozen=True)
@@ -30,19 +71,27 @@ class Target:
 
     ``derived`` is an ``Eq`` (or a list of them) the derivation produced from the model;
     ``definitions`` are the paper's abbreviations (e.g. ``k' = a_2/a'_2``), expanded
-    before the symbolic comparison; ``relation`` is ``"equal"`` or ``"proportional"``
-    (a quantity only defined up to a non-zero factor, such as a condition ``X != 0``).
+    before the symbolic comparison; ``defined_up_to`` (one of :data:`UP_TO`) is what the
+    quantity itself is only defined up to: ``"scale"`` for a homogeneous matrix, a
+    condition ``X != 0`` or an equation ``= 0``, ``"sign"`` for a quantity whose sign the
+    paper leaves open.  Anything else that differs by a factor or a sign is a discrepancy.
+    ``conventions`` are alternative conventions the paper leaves open (a sign that
+    contradicts another equation of the same paper is not one).
     """
 
     derived: sp.Basic | list
     scene: Scene
     definitions: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
-    relation: str = "equal"
+    defined_up_to: str = ""
     conventions: tuple[Convention, ...] = ()
     prove_on_model: bool = True
     note: str = ""
     extra_symbols: tuple[sp.Symbol, ...] = ()
     no_repair: str = ""  # when set: why a single-edit repair search is pointless here (it is skipped)
+
+    def __post_init__(self):
+        if self.defined_up_to not in UP_TO:
+            raise ValueError(f"defined_up_to must be one of {UP_TO}, not {self.defined_up_to!r}")
 
     @property
     def namespace(self) -> Namespace:
@@ -74,13 +123,20 @@ class PolynomialTarget:
 
 @dataclass(frozen=True)
 class Evidence:
-    """The outcome of checking a property claim."""
+    """The outcome of checking a property claim.
+
+    ``counterexample`` (when the property fails) is a dict with ``"point"`` (the model's
+    parameters) and what the check found there; ``assumptions`` lists the paper's standing
+    assumptions up to this claim that every drawn instance (the counterexample included)
+    satisfies.
+    """
 
     holds: bool
     proved: bool
     derived: str  # LaTeX or text of what the model gives
     details: str
     counterexample: dict | None = None
+    assumptions: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, eq=False)
@@ -102,9 +158,15 @@ class Claim:
     """One published statement.
 
     ``id`` is stable (``lzk.eq18``); ``label`` is exactly as printed (``"(18)"``);
-    ``latex`` is the printed formula verbatim; ``formula`` its transcription in the
-    plain syntax (see :mod:`eqaudit.formula`); ``transcription`` says where the plain
-    text was garbled and what was reconstructed, and from what.
+    ``latex`` is the printed formula verbatim, copied from the seed's ``seed_lines``
+    (first, last; 1-based, inclusive); ``formula`` its transcription in the plain syntax
+    (see :mod:`eqaudit.formula`), judged as printed; ``transcription`` declares every
+    difference between printed and transcribed text (what was garbled, what was
+    reconstructed, from what); ``readings`` are the other readings of garbled text, each
+    judged too; ``composed`` says how the auditor composed a claim from several places.
+    ``finding`` is the root cause (a :class:`Finding`, shared by every claim it touches) of
+    a discrepancy; ``inherited_from`` the id of the earlier wrong claim it correctly
+    follows from (its finding is then that claim's).
     """
 
     id: str
@@ -118,3 +180,8 @@ class Claim:
     transcription: str = ""
     notes: str = ""
     try_latex_parser: bool = True
+    seed_lines: tuple[int, int] | None = None
+    readings: tuple[Reading, ...] = ()
+    composed: str = ""
+    finding: Finding | None = None
+    inherited_from: str = ""

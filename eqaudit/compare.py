@@ -85,6 +85,27 @@ def numeric(statement: Statement, target: Target, points: list[dict], digits: in
     return Comparison(None, None, first_bad, vals)
 
 
+def distance(comp: Comparison, digits: int) -> float:
+    """How far the published values are from the model's: 0 when they agree.
+
+    The whole part counts the (point, scalar entry) pairs that disagree (an undefined point
+    counts as every entry); the fraction is their mean relative error (capped at 1).  The repair
+    search ranks partial repairs by it (an edit that fixes one entry, or one of two typos).
+    """
+    width = max((len(v) for v in comp.values if not isinstance(v, str)), default=1)
+    bad, rel = 0, []
+    for v in comp.values:
+        if isinstance(v, str):
+            bad += width
+            rel.append(1.0)
+            continue
+        for m, p in v:
+            if not close(m, p, digits):
+                bad += 1
+                rel.append(min(1.0, float(abs(p - m) / max(abs(m), abs(p)))))
+    return bad + 0.999 * sum(rel) / len(rel) if bad else 0.0
+
+
 def _trig_as_symbols(expr: sp.Expr) -> tuple[sp.Expr, list[sp.Expr]]:
     """Replace cos(u), sin(u) by symbols; return the relations cos² + sin² − 1 they satisfy."""
     rels, repl = [], {}

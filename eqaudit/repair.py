@@ -1,14 +1,18 @@
 """The smallest-edit repair search: single edits a typesetter or transcriber makes.
 
-Every candidate is one edit of one node of the published statement: a symbol replaced
-by another of its family (same letter; other index or primes), the sign of one term
-flipped, one exponent changed by ±1, one term or factor dropped, one factor (a symbol
-of the statement, or 2) multiplied in or divided out.  Candidates are screened at a few
-points at low precision and the survivors re-checked at every point at full precision.
+Every candidate is one edit of the published statement: a symbol replaced by another of
+its family (same letter; other index or primes), two symbols of a family swapped everywhere
+(an index transposition), the sign of one term or of a whole side flipped, one exponent
+changed by ±1 or negated, one term or factor dropped, one factor (a symbol of the statement,
+2, or a constant the comparison found) multiplied in or divided out, one matrix transposed.
+Candidates are screened at a few points at low precision and the survivors re-checked at
+every point at full precision.  When no single edit works, pairs of edits are tried within
+a time budget, starting from the single edits that fix the most entries.
 """
 from __future__ import annotations
 
 import re
+import time
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
@@ -62,7 +66,8 @@ def _replace(expr: sp.Basic, path: Path, new: sp.Basic) -> sp.Basic:
     return expr.func(*args)
 
 
-def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol]) -> Iterator[tuple[str, tuple, sp.Basic]]:
+def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol],
+                factors: tuple = ()) -> Iterator[tuple[str, tuple, sp.Basic]]:
     """(template, objects, replacement) for every single edit of one node."""
     if node.is_Symbol:
         for t in pool:
@@ -75,6 +80,10 @@ def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol]) 
             e = node.exp + d
             if e != 0:
                 yield f"change the exponent of {{}} from {node.exp} to {e}", (node.base,), node.base ** e
+    if node.is_Pow and node.exp.is_Rational and node.exp not in (1, -1):
+        yield f"change the exponent of {{}} from {node.exp} to {-node.exp}", (node.base,), node.base ** (-node.exp)
+    if isinstance(node, sp.MatrixBase) and node.is_square and node != node.T:
+        yield "transpose {}", (node,), sp.ImmutableMatrix(node.T)
     if node.is_Add:
         for i, a in enumerate(node.args):
             rest = node.args[:i] + node.args[i + 1:]
@@ -93,12 +102,43 @@ def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol]) 
                 yield "multiply {} by {}", (node, s), node * s
                 yield "divide {} by {}", (node, s), node / s
             if parent is None or isinstance(parent, sp.Eq):
+                for c in factors:
+                    yield "multiply {} by {}", (node, c), node * c
+            if parent is None or isinstance(parent, sp.Eq):
                 yield "flip the sign of {}", (node,), -node
 
 
-def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
+def _entry(expr: sp.Basic, path: Path) -> str:
+    """Where ``path`` points inside ``expr``: the matrix entry it passes through, if any."""
+    node = expr
+    for depth, i in enumerate(path):
+        if isinstance(node, sp.MatrixBase):
+            r, c = divmod(i, node.cols)
+            return f" in entry ({r + 1}, {c + 1})" if node.cols > 1 else f" in entry {r + 1}"
+        node = node.args[i]
+    return ""
+
+
+def _swaps(statement: Statement, pool: list[sp.Symbol]) -> Iterator[tuple[str, tuple, Statement]]:
+    """Two symbols of one family exchanged everywhere (e.g. r_{ij} and r_{ji}), both in the statement."""
+    present = set().union(*(e.free_symbols for e in statement.equations()))
+    defined = {d.lhs for d in statement.definitions}
+    pool = [s for s in pool if s not in defined]
+    for i, a in enumerate(pool):
+        for b in pool[i + 1:]:
+            if family(a) == family(b) and a in present and b in present:
+                eqs = [e.xreplace({a: b, b: a}) for e in statement.equations()]
+                yield "swap {} and {} everywhere", (a, b), Statement(eqs[0], tuple(eqs[1:]))
+
+
+def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ()) -> Iterator[Edit]:
     """Every single edit of every equation of ``statement`` (duplicates removed)."""
     seen = {tuple(statement.equations())}  # structural equality of SymPy trees (hashable), cheaper than srepr
+    for template, objects, st in _swaps(statement, pool):
+        key = tuple(st.equations())
+        if key not in seen:
+            seen.add(key)
+            yield Edit(template, objects, "", st)
     for k, eq in enumerate(statement.equations()):
         sides = [("rhs", eq.rhs)] + ([] if (eq.lhs.is_Symbol and k > 0) else [("lhs", eq.lhs)])
         for side, expr in sides:
@@ -106,7 +146,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
             for path, node in _nodes(expr):
                 parent = parents.get(path[:-1]) if path else eq
                 parents[path] = node
-                for template, objects, new in _node_edits(node, parent, pool):
+                for template, objects, new in _node_edits(node, parent, pool, factors):
                     try:
                         edited = _replace(expr, path, new)
                     except (TypeError, ValueError):
@@ -117,25 +157,52 @@ def candidates(statement: Statement, pool: list[sp.Symbol]) -> Iterator[Edit]:
                     if key in seen:
                         continue
                     seen.add(key)
-                    where = "" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)"
+                    where = _entry(expr, path) + ("" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)")
                     yield Edit(template, objects, where, st)
 
 
-def search(statement: Statement, pool: list[sp.Symbol], agrees: Callable[[Statement, int], bool],
-           limit: int = 20000) -> tuple[list[Edit], int]:
+SINGLE_LIMIT = 20000   # single edits tried at most
+PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pair search starts from
+PAIR_BUDGET = 0.5      # seconds the pair search may take per statement
+
+
+def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Statement, int], float],
+           factors: tuple = (), limit: int = SINGLE_LIMIT, pair_budget: float = PAIR_BUDGET) -> tuple[list[Edit], int, str]:
     """Edits whose statement agrees with the derivation.
 
-    ``agrees(statement, n)`` checks a candidate: with ``n > 0`` a cheap screen at ``n``
-    points, with ``n = 0`` the decisive check at every point at full precision.
-    Returns the confirmed edits and the number of candidates tried.
+    ``mismatch(statement, n)`` is how far the statement is from the derivation (0 = agrees):
+    with ``n > 0`` a cheap screen at ``n`` points, with ``n = 0`` the decisive check at every
+    point at full precision.  Returns the confirmed edits, the number of single edits tried, and a
+    sentence on the pair search (empty when it did not run).
     """
-    found, tried = [], 0
-    for edit in candidates(statement, pool):
+    found, partial, tried = [], [], 0
+    base = mismatch(statement, 3)
+    for edit in candidates(statement, pool, factors):
         tried += 1
         if tried > limit:
             break
-        if not agrees(edit.statement, 3):
-            continue
-        if agrees(edit.statement, 0):
-            found.append(edit)
-    return found, tried
+        m = mismatch(edit.statement, 3)
+        if m == 0:
+            if mismatch(edit.statement, 0) == 0:
+                found.append(edit)
+        elif m < base:
+            partial.append((m, tried, edit))
+    if found or pair_budget <= 0 or not partial:
+        return found, tried, ""
+    partial.sort(key=lambda x: (x[0], x[1]))
+    deadline, pairs, complete = time.perf_counter() + pair_budget, 0, True
+    for _, _, first in partial[:PAIR_SEEDS]:
+        for second in candidates(first.statement, pool, factors):
+            if time.perf_counter() > deadline:
+                complete = False
+                break
+            pairs += 1
+            if mismatch(second.statement, 3) == 0 and mismatch(second.statement, 0) == 0:
+                both = f"{first.description}, and {second.description}".replace("{", "{{").replace("}", "}}")
+                found.append(Edit(both, (), "", second.statement))
+        if not complete:
+            break
+    seeds = min(len(partial), PAIR_SEEDS)
+    scope = (f"{pairs} pairs of edits from the {seeds} single edits that come closest"
+             + ("" if complete else f" (stopped at the {pair_budget:g} s budget)"))
+    return found, tried, (f" Pairs: {len(found)} of {scope} repair it." if found else f" No pair among {scope} repairs it either.")

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
 
-VERDICTS = ("confirmed", "confirmed_numerically", "confirmed_up_to", "discrepancy", "unverifiable")
+VERDICTS = ("confirmed", "confirmed_numerically", "confirmed_up_to", "discrepancy", "unverifiable", "error")
 
 
 @dataclass
@@ -13,8 +13,13 @@ class Result:
     ``verdict`` is one of :data:`VERDICTS`: ``confirmed`` (symbolic proof and agreement at
     every random admissible point), ``confirmed_numerically`` (agreement at every point, no
     symbolic proof found), ``confirmed_up_to`` (``up_to`` says which sign, scale or
-    convention), ``discrepancy`` (``counterexample`` holds both values; ``repairs`` the single
-edits that fix it, out of ``repairs_tried`` candidates), ``unverifiable``.
+    convention the target declares), ``discrepancy`` (``counterexample`` holds both values, the
+    model's parameters under ``"point"``, the claim's own symbols under ``"symbols"`` and the
+    standing assumptions under ``"assumptions"``; ``repairs`` the edits that fix it, out of
+    ``repairs_tried`` candidates; ``cause`` one of :data:`eqaudit.claim.CAUSES`; ``finding``
+    the root cause's id), ``unverifiable``, or ``error`` (the claim could not be read:
+    ``summary`` says why).  ``readings`` holds the verdict under each other reading of
+    garbled text; ``seed_lines`` the lines of the seed file the printed text comes from.
     """
 
     id: str
@@ -37,6 +42,11 @@ edits that fix it, out of ``repairs_tried`` candidates), ``unverifiable``.
     transcription: str = ""
     latex_parser: str = ""
     notes: list[str] = field(default_factory=list)
+    cause: str = ""
+    finding: str = ""
+    inherited_from: str = ""
+    seed_lines: list[int] = field(default_factory=list)
+    readings: list[dict] = field(default_factory=list)
 
     def to_json(self) -> dict:
         return asdict(self)

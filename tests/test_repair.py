@@ -34,17 +34,65 @@ def test_planted_typo_is_found(claim_id, formula, repair):
     assert any(e.startswith(repair) for e in r.repairs), r.repairs
 
 
-def test_a_missing_constant_factor_is_a_scale_not_a_discrepancy():
-    r = judge(find(CLAIMS, "lzk.theorem2.1"),
-              formula="Zk = (-(a1*b1 + a3*b3) + k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))")
-    assert r.verdict == "confirmed_up_to" and r.up_to == "scale (published = 1/2 × derived)"
+ZK = "(-(a1*b1 + a3*b3) + k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))"
 
 
-def test_two_typos_are_not_repaired_by_one_edit():
+@pytest.mark.parametrize("formula, factor, repair", [
+    (f"Zk = 3*{ZK}", "3/2", "multiply"),
+    (f"Zk = -2*{ZK}", None, "flip the sign of"),
+    (f"Zk = {ZK}", "1/2", "multiply"),
+])
+def test_a_depth_off_by_a_factor_or_a_sign_is_a_discrepancy(formula, factor, repair):
+    """Z_k is a depth, not a homogeneous quantity: 3/2 of it, or its negative, is simply wrong."""
+    r = judge(find(CLAIMS, "lzk.theorem2.1"), formula=formula)
+    assert r.verdict == "discrepancy" and r.up_to is None
+    assert ("the opposite sign" if factor is None else f"{factor} times the derived value") in r.summary
+    assert any(e.startswith(repair) for e in r.repairs), r.repairs
+    fixed = judge(find(CLAIMS, "lzk.theorem2.1"), formula=f"Zk = 2*{ZK}")
+    assert fixed.verdict == "confirmed"
+
+
+def test_strict_check_fails_on_a_scale_error():
+    assert main(["check", "lzk.theorem2.1", f"Zk = 3*{ZK}", "--strict"]) == 1
+
+
+def test_a_condition_is_defined_up_to_scale():
+    """hyp1 is a condition X != 0: 3 X != 0 is the same condition (declared ``defined_up_to="scale"``)."""
+    claim = find(CLAIMS, "lzk.theorem2.1.hyp1")
+    target = claim.target()
+    assert target.defined_up_to == "scale"
+    printed = judge(claim)
+    lhs = claim.formula.split("!=")[0] if "!=" in claim.formula else claim.formula.split("=")[0]
+    r = judge(claim, formula=f"3*({lhs}) = 0")
+    assert r.verdict in ("confirmed", "confirmed_up_to") and printed.verdict in ("confirmed", "confirmed_up_to")
+
+
+def test_two_typos_in_two_entries_are_repaired_by_a_pair_of_edits():
+    r = judge(find(CLAIMS, "lzk.def.a"),
+              formula="Matrix([a1, a2, a3]) = Matrix([r1*e1 + r4*e2 + r8, r2*e1 + r5*e2 + r8, r3*e1 + r6*e1 + r9])")
+    assert r.verdict == "discrepancy" and "None of" in r.summary and "Pairs:" in r.summary
+    assert "replace $r_{8}$ by $r_{7}$ in entry 1, and replace $e_{1}$ by $e_{2}$ in entry 3" in r.repairs, r.repairs
+
+
+def test_when_no_pair_repairs_it_the_summary_says_what_was_searched():
     r = judge(find(CLAIMS, "lzk.theorem2.1"),
               formula="Zk = 2*(-(a1*b1 - a3*b3) + k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^3) - k'^2*(a1'^2 + a3'^2))")
     assert r.verdict == "discrepancy" and r.repairs == []
-    assert "None of" in r.summary
+    assert "None of" in r.summary and ("No pair among" in r.summary or "Pairs:" in r.summary)
+
+
+@pytest.mark.parametrize("claim_id, formula, repair", [
+    # an index transposition: a1 and a3 exchanged everywhere (both occur in the formula)
+    ("lzk.theorem2.1", "Zk = 2*(-(a3*b1 + a1*b3) + k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^2) - k'^2*(a1'^2 + a3'^2))",
+     "swap $a_{1}$ and $a_{3}$ everywhere"),
+    # an exponent's sign
+    ("lzk.theorem2.1", "Zk = 2*(-(a1*b1 + a3*b3) + k'*(a1'*b1 + a3'*b3))/((a1^2 + a3^(-2)) - k'^2*(a1'^2 + a3'^2))",
+     "change the exponent of $a_{3}$ from -2 to 2"),
+])
+def test_new_edit_kinds_are_found(claim_id, formula, repair):
+    r = judge(find(CLAIMS, claim_id), formula=formula)
+    assert r.verdict == "discrepancy"
+    assert any(e.startswith(repair) for e in r.repairs), r.repairs
 
 
 def test_every_reported_repair_really_repairs(capsys):

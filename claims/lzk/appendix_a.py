@@ -109,7 +109,7 @@ CLAIMS = [
     claim("hyp3.used", "Appendix A, third condition", SECTION,
           r"\text{In accordance with the third condition in the theorem: } a_1^2 + a_3^2 - k'^2(a_1'^2 + a_3'^2) \neq 0.",
           "a1^2 + a3^2 - k'^2*(a1'^2 + a3'^2)",
-          lambda: Target(derived=d.depth_divisors()["leading"], scene=d.SCENE, relation="proportional"),
+          lambda: Target(derived=d.depth_divisors()["leading"], scene=d.SCENE, defined_up_to="scale"),
           notes="The condition as the proof uses it (the theorem's list calls it the third condition; its printed form there is garbled, "
                 "see lzk.theorem2.1.hyp4).", try_latex_parser=False),
     claim("zk.form1", "Appendix A, Z_k (first form)", SECTION,

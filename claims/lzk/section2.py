@@ -51,7 +51,7 @@ def _inverse_extrinsics(C):
 
 
 def _hyp(name):
-    return lambda: Target(derived=d.depth_divisors()[name], scene=d.SCENE, relation="proportional")
+    return lambda: Target(derived=d.depth_divisors()[name], scene=d.SCENE, defined_up_to="scale")
 
 
 def _zprime_unused() -> Evidence:

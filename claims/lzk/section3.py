@@ -7,7 +7,7 @@ from __future__ import annotations
 import sympy as sp
 
 from eqaudit import PolynomialTarget, PropertyTarget, Target
-from eqaudit.cardano import audit_root_formula
+from eqaudit.judges.root_formula import audit_root_formula
 from eqaudit.derivations.lzk import section3 as d
 
 from .common import claim
@@ -58,7 +58,7 @@ def _polynomial():
 
 
 def _leading():
-    return Target(derived=sp.Poly(d.angle_polynomial(), d.x).LC(), scene=d.SCENE, relation="proportional")
+    return Target(derived=sp.Poly(d.angle_polynomial(), d.x).LC(), scene=d.SCENE, defined_up_to="scale")
 
 
 CLAIMS = [

@@ -391,7 +391,7 @@ CLAIMS = [
           "Deltaz' = w*h/(1 + w*h*(1 + delta^2))*lambda3/lambda2", _necessity()),
     claim("eq63.substituted", "(63) substituted", r"\frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2} = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{-s\lambda_3}{\lambda_2}",
           f"{FRAC}*lambda3/lambda2 = {FRAC}*(-s*lambda3)/lambda2",
-          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), relation="proportional"),
+          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale"),
           notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------
     claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III"),

@@ -9,11 +9,11 @@ from __future__ import annotations
 import mpmath
 import sympy as sp
 
-from . import compare
-from .claim import Evidence
-from .formula import RealCbrt
-from .numeric import close, evaluate
-from .scene import Scene
+from .. import compare
+from ..claim import Evidence
+from ..formula import RealCbrt
+from ..numeric import close, evaluate
+from ..scene import Scene
 
 
 F, G, H = sp.symbols("f g h")

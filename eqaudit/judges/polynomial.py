@@ -1,6 +1,7 @@
 """Audit a published polynomial against one derived by elimination.
 
-Coefficient by coefficient, then up to a common factor; the derived polynomial is
+Coefficient by coefficient, then up to a common factor (an equation ``= 0`` is only defined
+up to a non-zero factor, so that is ``confirmed_up_to`` scale); the derived polynomial is
 factored, each factor is tested at the model's true root (the physical one vanishes
 there), and the simplest equivalent form is stated.
 """
@@ -9,12 +10,14 @@ from __future__ import annotations
 import mpmath
 import sympy as sp
 
-from . import compare
-from .claim import Claim, PolynomialTarget, Target
-from .numeric import NotReal, close, evaluate
-from .result import Result
-from .statement import Statement
-from .verdict import _base, fmt, find_repairs, latex_parser_status, published_statement
+from .. import compare
+from ..claim import Claim, PolynomialTarget, Target
+from ..numeric import NotReal, close, evaluate
+from ..outcome import base_result as _base, fmt, point_text
+from ..published import latex_parser_status, published_statement
+from ..result import Result
+from ..statement import Statement
+from .equation import find_repairs
 
 
 def factor_report(target: PolynomialTarget) -> tuple[list[str], sp.Expr | None]:
@@ -123,11 +126,13 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
             with mpmath.workdps(compare.DPS):
                 p = points[0]
                 try:
-                    cex = {"point": {s.name: fmt(p[s], 20) for s in target.scene.params},
+                    cex = {**point_text(p, target.scene.params, a.free_symbols | ref.free_symbols),
                            "coefficient": label, "model": fmt(evaluate(ref, p)), "published": fmt(evaluate(a, p))}
+                    if target.scene.hypotheses:
+                        cex["assumptions"] = list(target.scene.hypotheses)
                 except (NotReal, ZeroDivisionError):
                     cex = None
-        edits, n = find_repairs(st, sub, points)
+        edits, n, _ = find_repairs(st, sub, points)
         tried += n
         repairs += [f"{label}: {e.description}" for e in edits]
         notes.append(f"{label}: published ${sp.latex(a)}$, derived ${sp.latex(sp.factor(ref))}$.")

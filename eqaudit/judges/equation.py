@@ -1,0 +1,150 @@
+"""Judge an equation claim against a derived equation or quantity.
+
+Agreement at :data:`~eqaudit.compare.POINTS` random admissible points at
+:data:`~eqaudit.compare.DPS` digits plus a symbolic proof gives ``confirmed``, agreement
+alone ``confirmed_numerically``.  A constant factor or a sign is ``confirmed_up_to`` only
+where the target declares its quantity defined up to it (``Target.defined_up_to``), and a
+convention only where the target lists it; any other difference is a ``discrepancy`` with
+its counterexample and the repair search (which then includes the factor that was found).
+"""
+from __future__ import annotations
+
+import mpmath
+import sympy as sp
+
+from .. import compare, repair
+from ..claim import Claim, Target
+from ..numeric import FLOAT, close
+from ..outcome import base_result, fmt, nice, point_text
+from ..published import latex_parser_status, published_statement
+from ..result import Result
+from ..statement import Statement
+
+
+def derived_latex(target: Target) -> str:
+    d = target.derived if isinstance(target.derived, list) else [target.derived]
+    return r",\quad ".join(Statement(x).latex() if isinstance(x, sp.Eq) else sp.latex(x) for x in d)
+
+
+def counterexample(statement: Statement, target: Target, comp: compare.Comparison, points: list[dict]) -> dict:
+    """The first point where both sides are defined and differ (else the first undefined one)."""
+    undefined = [i for i, v in enumerate(comp.values) if isinstance(v, str)]
+    differ = [i for i, v in enumerate(comp.values) if not isinstance(v, str)
+              and not all(close(m, p, compare.DIGITS) for m, p in v)]
+    i = differ[0] if differ else undefined[0]
+    p, v = points[i], comp.values[i]
+    used = set().union(*(e.free_symbols for e in statement.equations()))
+    out = point_text(p, target.scene.params, used)
+    if target.scene.hypotheses:
+        out["assumptions"] = list(target.scene.hypotheses)
+    if undefined:
+        out["note"] = f"the published formula is not defined at {len(undefined)} of {len(points)} points ({comp.values[undefined[0]]})"
+    if not isinstance(v, str):
+        worst = max(v, key=lambda mp: abs(mp[0] - mp[1]))
+        out.update(model=fmt(worst[0]), published=fmt(worst[1]))
+    return out
+
+
+def _allowed(target: Target, relation: str) -> bool:
+    """Whether a ``sign`` or ``scale`` relation is within what the target's quantity is defined up to."""
+    return target.defined_up_to == "scale" or (target.defined_up_to == "sign" and relation == "sign")
+
+
+def _difference(comp: compare.Comparison) -> str:
+    return "the opposite sign" if comp.relation == "sign" else f"{nice(comp.factor)} times the derived value"
+
+
+def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> Result:
+    """Audit ``claim`` (or, with ``formula``, a user's candidate for the same target)."""
+    ns = target.namespace
+    statement = published_statement(claim, ns, formula)
+    points = target.scene.points(compare.POINTS, compare.DPS)
+    derived_tex = derived_latex(target)
+    parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
+    with mpmath.workdps(compare.DPS):
+        comp = compare.numeric(statement, target, points)
+    common = dict(points=len(points), digits=compare.DIGITS, latex_parser=parser)
+    pub_tex = statement.latex()
+    if comp.relation == "equal":
+        proof = compare.symbolic(statement, target)
+        if proof:
+            return base_result(claim, "confirmed", pub_tex, derived_tex,
+                               f"Agrees with the derivation: symbolic proof and {len(points)} random admissible points at {compare.DPS} digits.",
+                               proof=proof, **common)
+        return base_result(claim, "confirmed_numerically", pub_tex, derived_tex,
+                           f"Agrees at {len(points)} random admissible points at {compare.DPS} digits; no symbolic proof was found.",
+                           **common)
+    if comp.relation in ("sign", "scale") and _allowed(target, comp.relation):
+        up_to = "sign" if comp.relation == "sign" else f"scale (published = {nice(comp.factor)} × derived)"
+        proof = compare.symbolic(statement, target, comp.relation, comp.factor)
+        verdict = "confirmed_up_to" if proof else "confirmed_numerically"
+        how = "symbolic proof and " if proof else ""
+        return base_result(claim, verdict, pub_tex, derived_tex,
+                           f"Agrees with the derivation up to {up_to}, which the quantity is only defined up to: "
+                           f"{how}{len(points)} random admissible points at {compare.DPS} digits.",
+                           up_to=up_to, proof=proof, **common)
+    for conv in target.conventions:
+        alt = Statement(conv.rewrite(statement.main), statement.definitions)
+        with mpmath.workdps(compare.DPS):
+            c2 = compare.numeric(alt, target, points)
+        if c2.relation == "equal":
+            proof = compare.symbolic(alt, target)
+            return base_result(claim, "confirmed_up_to" if proof else "confirmed_numerically", pub_tex, derived_tex,
+                               f"Agrees with the derivation under the convention: {conv.name}.",
+                               up_to=f"convention: {conv.name}", proof=proof, **common)
+    cex = counterexample(statement, target, comp, points)
+    found = ""
+    if comp.relation in ("sign", "scale"):
+        found = f" The published value is {_difference(comp)} at every point."
+    tried = 0
+    if target.no_repair:
+        repairs, fix = [], f" Repair search not run: {target.no_repair}."
+    else:
+        with mpmath.workdps(compare.DPS):
+            factors = [1 / comp.factor] if comp.relation == "scale" else []
+        edits, tried, extra = find_repairs(statement, target, points, factors)
+        repairs = [e.description for e in edits]
+        if extra or not repairs:
+            fix = f" None of {tried} single edits repairs it." + extra
+        else:
+            fix = f" Single-edit repair: {repairs[0]}." if len(repairs) == 1 else f" {len(repairs)} single edits repair it."
+    return base_result(claim, "discrepancy", pub_tex, derived_tex, "Disagrees with the derivation." + found + fix,
+                       repairs=repairs, repairs_tried=tried, counterexample=cex, **common)
+
+
+def find_repairs(statement: Statement, target: Target, points: list[dict], factors=()):
+    """Edits of ``statement`` that make it agree with ``target`` (see :mod:`eqaudit.repair`).
+
+    Candidates are screened in floating point at three points (9 digits), then confirmed
+    at every point at full precision; a relation the target allows (its ``defined_up_to``)
+    counts as agreement.  ``factors`` are constants to try as overall factors (the inverse
+    of a factor the comparison found).  Returns (edits, single edits tried, a sentence on
+    the pair search when it ran).
+    """
+    pool = statement.main.free_symbols | set().union(*(d.free_symbols for d in statement.definitions))
+    families = {repair.family(p) for p in pool}
+    derived = target.derived if isinstance(target.derived, list) else [target.derived]
+    used = set().union(*(d.free_symbols for d in derived)) & set(target.namespace.symbols)  # e.g. a factor the parser cancelled
+    pool = sorted(pool | used | {s for s in target.namespace.symbols if repair.family(s) in families},
+                  key=lambda s: s.name)
+    screen = [{k: float(v) for k, v in p.items()} for p in points[:3]]
+    cache_float, cache_mp = {}, {}
+
+    def mismatch(st: Statement, n: int) -> float:
+        """:func:`eqaudit.compare.distance` at the first ``n`` screening points (every point when 0)."""
+        if n:
+            c = compare.numeric(st, target, screen[:n], 9, FLOAT, cache_float)
+        else:
+            c = compare.numeric(st, target, points, compare.DIGITS, cache=cache_mp)
+        if c.relation == "equal" or (c.relation in ("sign", "scale") and _allowed(target, c.relation)):
+            return 0
+        return compare.distance(c, 9 if n else compare.DIGITS)
+
+    with mpmath.workdps(compare.DPS):
+        return repair.search(statement, pool, mismatch, [nice_constant(f) for f in factors])
+
+
+def nice_constant(v):
+    """A factor found numerically as an exact small fraction when it is one, else as a Float."""
+    text = nice(v)
+    return sp.Rational(text) if "/" in text or text.lstrip("-").isdigit() else sp.Float(mpmath.nstr(v, 30), 30)
