@@ -2,38 +2,71 @@
 
 Claims are independent, so the misses are judged by a pool of forked workers (each
 result is deterministic, so the order of work never shows in the report).  Results
-come back in claim order, as they are ready, for the progress output.
+come back in claim order, as they are ready, for the progress output.  A claim whose
+transcription cannot be read is a result too (verdict ``error``).  :func:`time_limit`
+bounds the wall-clock time of one ``eqaudit check``.
 """
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
+import signal
 import time
 from typing import Iterator
 
 from .cache import ResultCache
 from .claim import Claim
 from .formula import FormulaError
+from .outcome import base_result
 from .result import Result
 from .verdict import judge
 
 _CLAIMS: list[Claim] = []  # set before the workers fork; read by _judge_one
 
 
-def _judge_one(index: int) -> tuple[int, Result | str, float]:
+def unreadable(claim: Claim, exc: FormulaError) -> Result:
+    """The ``error`` result of a claim whose transcription cannot be read (it stays in the report and counts)."""
+    where = f" (column {exc.position + 1})" if exc.position is not None else ""
+    return base_result(claim, "error", claim.formula or "", "", f"Cannot read the formula: {str(exc).splitlines()[0]}{where}.")
+
+
+def _judge_one(index: int) -> tuple[int, Result, float]:
     t = time.perf_counter()
     try:
         return index, judge(_CLAIMS[index]), time.perf_counter() - t
     except FormulaError as exc:
-        return index, f"cannot read its formula: {exc}", time.perf_counter() - t
+        return index, unreadable(_CLAIMS[index], exc), time.perf_counter() - t
+
+
+class BudgetExceeded(BaseException):
+    """The wall-clock budget ran out (a BaseException, so that no ``except Exception`` in a library swallows it)."""
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float):
+    """Raise :class:`BudgetExceeded` in the main thread once ``seconds`` of wall-clock time have passed.
+
+    The alarm repeats every 0.1 s after it first fires, in case a library catches it anyway.
+    """
+    def expire(signum, frame):
+        raise BudgetExceeded(seconds)
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds, 0.1)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 def default_jobs() -> int:
     return max(1, min(len(os.sched_getaffinity(0)), 8))
 
 
-def audit(claims: list[Claim], cache: ResultCache | None, jobs: int) -> Iterator[tuple[int, Result | str, float, bool]]:
-    """(index, result or error message, seconds, from cache) for every claim, in order."""
+def audit(claims: list[Claim], cache: ResultCache | None, jobs: int) -> Iterator[tuple[int, Result, float, bool]]:
+    """(index, result, seconds, from cache) for every claim, in order (an unreadable claim: verdict ``error``)."""
     global _CLAIMS
     cached = {i: cache.get(c.id) for i, c in enumerate(claims)} if cache else {}
     todo = [i for i in range(len(claims)) if cached.get(i) is None]
@@ -50,7 +83,7 @@ def audit(claims: list[Claim], cache: ResultCache | None, jobs: int) -> Iterator
                 continue
             index, result, seconds = next(fresh)
             assert index == i
-            if cache and isinstance(result, Result):
+            if cache:
                 cache.put(result)
             yield i, result, seconds, False
     finally:
