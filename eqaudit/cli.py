@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 USAGE, INTERNAL = 2, 3
+DEFAULT_BUDGET = 120.0  # seconds of wall-clock time for one ``eqaudit check``
 
 
 class _Parser(argparse.ArgumentParser):
@@ -31,8 +32,23 @@ def _claims(modules: list[str]):
     return claims
 
 
+def _writable_folder(out: str) -> Path:
+    """The report folder, created and probed for writing (raises OSError when it cannot be written)."""
+    import tempfile
+    folder = Path(out)
+    folder.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryFile(dir=folder):
+        pass
+    return folder
+
+
 def _audit(args) -> int:
     from .report import counts, write
+    try:
+        out = _writable_folder(args.out)
+    except OSError as exc:  # before the audit: a read-only folder, a file, a folder under a file
+        print(f"eqaudit: --out {args.out}: cannot write the report there: {exc.strerror or exc}", file=sys.stderr)
+        return USAGE
     claims = _claims(args.modules)
     if args.jobs is None:
         from .run import default_jobs
@@ -46,28 +62,22 @@ def _audit(args) -> int:
     from .run import audit
     cache = None if args.no_cache else ResultCache(source_hash(args.modules))
     t0 = time.perf_counter()
-    results, errors, hits = [], 0, 0
+    results, hits = [], 0
     width = len(str(len(claims)))
     for i, r, seconds, from_cache in audit(claims, cache, args.jobs):
         head = f"[{i + 1:>{width}}/{len(claims)}] {claims[i].id}"
-        if isinstance(r, str):
-            errors += 1
-            print(f"{head}: {r}", file=sys.stderr)
-            continue
         hits += from_cache
         results.append(r)
         if not args.quiet:
             print(f"{head:<{width * 2 + 38}} {r.verdict:<22} " + ("cached" if from_cache else f"{seconds:5.2f} s"),
                   file=sys.stderr, flush=True)
-    md, js = write(results, Path(args.out))
+    md, js = write(results, out)
     print(_summary_table(results))
     cnt = counts(results)
     print("\n" + ", ".join(f"{n} {v}" for v, n in cnt.items() if n) +
           f" — {len(results)} claims in {time.perf_counter() - t0:.1f} s" + (f" ({hits} from the cache)" if hits else ""))
     print(f"report: {md}  {js}")
-    if errors:
-        return USAGE
-    return 1 if (args.strict and cnt["discrepancy"]) else 0
+    return 1 if (args.strict and (cnt["discrepancy"] or cnt["error"])) else 0
 
 
 def _summary_table(results) -> str:
@@ -80,6 +90,21 @@ def _summary_table(results) -> str:
 
 
 def _check(args) -> int:
+    from .run import BudgetExceeded, time_limit
+    try:
+        with time_limit(args.budget):
+            return _check_formula(args)
+    except BudgetExceeded:
+        print(f"eqaudit: the check exceeded its wall-clock budget of {args.budget:g} s (limit 'budget'; "
+              "raise it with --budget SECONDS)", file=sys.stderr)
+        return USAGE
+    except (MemoryError, OverflowError) as exc:  # e.g. exp(exp(exp(exp(x)))): a value beyond any memory
+        print(f"eqaudit: the formula's values are too large to compute at the model's points "
+              f"({type(exc).__name__}; limit 'memory')", file=sys.stderr)
+        return USAGE
+
+
+def _check_formula(args) -> int:
     from .claim import PropertyTarget
     from .registry import find
     from .verdict import judge
@@ -92,6 +117,8 @@ def _check(args) -> int:
                   file=sys.stderr)
             return USAGE
         claim = find(claims, target.check_target)
+    from .formula import has_equation, parse
+    parse(args.formula, claim.target().namespace, bare=not has_equation(claim.formula or ""))
     r = judge(claim, formula=args.formula)
     print(f"{claim.id} {claim.label}: {r.verdict}" + (f" ({r.up_to})" if r.up_to else ""))
     print(r.summary)
@@ -132,6 +159,26 @@ def _show(args) -> int:
     return 0
 
 
+def _at_least_one(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {n}")
+    return n
+
+
+def _positive_seconds(text: str) -> float:
+    try:
+        s = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
+    if not 0 < s < 1e6:
+        raise argparse.ArgumentTypeError(f"must be more than 0 and less than 1e6 seconds, not {text}")
+    return s
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="eqaudit", description="Audit published formulas against first-principles derivations.")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -142,7 +189,7 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--strict", action="store_true", help="exit 1 if any discrepancy is found")
     a.add_argument("-q", "--quiet", action="store_true", help="no per-claim progress lines")
     a.add_argument("--no-cache", action="store_true", help="recompute every claim (ignore and do not write the cache)")
-    a.add_argument("-j", "--jobs", type=int, default=None, metavar="N",
+    a.add_argument("-j", "--jobs", type=_at_least_one, default=None, metavar="N",
                    help="worker processes (default: the number of cores, at most 8)")
     a.set_defaults(func=_audit)
     c = sub.add_parser("check", help="audit your own formula against a claim's derivation")
@@ -150,6 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("formula", help="formula in eqaudit's plain syntax (see README), e.g. 'x = ...'")
     c.add_argument("--module", dest="modules", action="append", default=[], help="claim module to load")
     c.add_argument("--strict", action="store_true", help="exit 1 on a discrepancy")
+    c.add_argument("--budget", type=_positive_seconds, default=DEFAULT_BUDGET, metavar="SECONDS",
+                   help=f"wall-clock limit of the check (default: {DEFAULT_BUDGET:g}); exceeding it is a usage error")
     c.set_defaults(func=_check)
     ls = sub.add_parser("list", help="list the claim ids")
     ls.add_argument("modules", nargs="*")
