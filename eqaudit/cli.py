@@ -80,13 +80,53 @@ def _audit(args) -> int:
     return 1 if (args.strict and (cnt["discrepancy"] or cnt["error"])) else 0
 
 
-def _summary_table(results) -> str:
-    w = max((len(r.id) for r in results), default=10)
-    lines = [f"{'claim':<{w}}  {'label':<16}  {'verdict':<22}  summary"]
-    for r in results:
-        s = r.summary if len(r.summary) <= 90 else r.summary[:87] + "..."
-        lines.append(f"{r.id:<{w}}  {r.equation[:16]:<16}  {r.verdict:<22}  {s}")
-    return "\n".join(lines)
+WIDTH = 100  # the terminal tables fit this many columns
+
+
+def _table(rows: list[tuple[str, ...]], caps: tuple[int, ...]) -> list[str]:
+    """Rows as aligned columns two spaces apart within :data:`WIDTH`: a cell longer than its column's
+    cap is cut with an ellipsis, the last column gets what is left and wraps under itself."""
+    widths = [min(max(len(r[i]) for r in rows), cap) for i, cap in enumerate(caps)]
+    last = max(20, WIDTH - sum(widths) - 2 * len(widths))
+    indent = " " * (sum(widths) + 2 * len(widths))
+
+    def cut(text, w):
+        return text if len(text) <= w else text[:w - 1] + "…"
+
+    out = []
+    for r in rows:
+        head = "".join(cut(c, w).ljust(w) + "  " for c, w in zip(r, widths))
+        tail = _wrap(r[-1], last)
+        out.append((head + tail[0]).rstrip())
+        out += [indent + t for t in tail[1:]]
+    return out
+
+
+def _summary_table(results, findings=()) -> str:
+    """The findings (by cause, each with its claims), then every claim: id, label, verdict, summary,
+    in Unicode (r₈, not ``$r_{8}$``)."""
+    from .unicodemath import latex_to_unicode, text_to_unicode
+    from .webpage import CAUSE_LABEL
+    lines = []
+    if findings:
+        by_cause = {}
+        for f in findings:
+            by_cause[f["cause"]] = by_cause.get(f["cause"], 0) + 1
+        lines.append(f"{len(findings)} findings: " + ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in by_cause.items()))
+        rows = [(f["id"], CAUSE_LABEL.get(f["cause"], f["cause"]), text_to_unicode(f["summary"])) for f in findings]
+        for f, line in zip(findings, _table(rows, (28, 18))):
+            lines.append(line)
+            lines += [("    claims: " + chunk) for chunk in _wrap(", ".join(f["claims"]), WIDTH - 12)]
+        lines.append("")
+    rows = [("claim", "label", "verdict", "summary")]
+    rows += [(r.id, latex_to_unicode(r.equation), r.verdict + (f" ({r.up_to})" if r.up_to else ""),
+              text_to_unicode(r.summary)) for r in results]
+    return "\n".join(lines + _table(rows, (28, 18, 22)))
+
+
+def _wrap(text: str, width: int) -> list[str]:
+    import textwrap
+    return textwrap.wrap(text, width, break_on_hyphens=False) or [""]
 
 
 def _check(args) -> int:
@@ -136,8 +176,8 @@ def _check_formula(args) -> int:
 
 
 def _list(args) -> int:
-    for c in _claims(args.modules):
-        print(f"{c.id:<36} {c.label:<18} {c.section}")
+    rows = [("claim", "label", "section")] + [(c.id, c.label, c.section) for c in _claims(args.modules)]
+    print("\n".join(_table(rows, (36, 30))))
     return 0
 
 
@@ -181,6 +221,7 @@ def _positive_seconds(text: str) -> float:
 
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="eqaudit", description="Audit published formulas against first-principles derivations.")
+    p.add_argument("--version", action="version", version=f"eqaudit {_version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     a = sub.add_parser("audit", help="run every claim and write report/audit.md and report/audit.json")
     a.add_argument("modules", nargs="*", help="claim modules to audit instead of the built-in papers")
@@ -212,6 +253,14 @@ def build_parser() -> argparse.ArgumentParser:
     for tool in (scaffold, extract, coverage):
         tool.add_parser(sub)
     return p
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("eqaudit")
+    except PackageNotFoundError:
+        return "unknown (not installed)"
 
 
 def _add_codegen(sub) -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import difflib
 import importlib
 import importlib.util
+import os
 import sys
 from pathlib import Path
 
@@ -57,10 +58,16 @@ def find(claims: list[Claim], claim_id: str) -> Claim:
     by_id = {c.id: c for c in claims}
     if claim_id in by_id:
         return by_id[claim_id]
-    near = difflib.get_close_matches(claim_id, list(by_id), n=5, cutoff=0.5)
-    prefix = [i for i in by_id if i.startswith(claim_id)][:5]
-    hint = near or prefix
+    ids = list(by_id)
+    spelled = difflib.get_close_matches(claim_id, ids, n=5, cutoff=0.6)
+    common = max((len(os.path.commonprefix([claim_id, i])) for i in ids), default=0)
+    prefixed = [i for i in ids if common and i.startswith(claim_id[:common])][:5]
     msg = f"unknown claim id: {claim_id}"
-    if hint:
-        msg += "; nearest: " + ", ".join(hint)
+    if prefixed:
+        msg += "; by prefix: " + ", ".join(prefixed)
+    if spelled:
+        msg += "; by spelling: " + ", ".join(spelled)
+    if not (prefixed or spelled):
+        papers = dict.fromkeys(i.split(".", 1)[0] + "." for i in ids)
+        msg += "; claim ids start with " + ", ".join(papers) + " (eqaudit list shows them all)"
     raise RegistryError(msg)

@@ -1,18 +1,23 @@
-"""Report writers: ``audit.md`` (side by side, for people) and ``audit.json`` (for tools).
+"""Report writers: ``index.html`` (the web page, :mod:`eqaudit.webpage`), ``audit.md`` (for
+GitHub) and ``audit.json`` (for tools).
 
-Both are pure functions of the results: no timings, dates or versions, so the same
-inputs give the same bytes.
+All are pure functions of the results: no timings, dates or versions, so the same inputs give
+the same bytes.  In audit.md prose is never inside math, math uses GitHub's ``$`…`$`` and
+```` ```math ```` forms, and every formula is a display block.
 """
 from __future__ import annotations
 
 import json
+import re
 from collections import Counter
 from pathlib import Path
 
+from .mathml import is_prose
 from .result import VERDICTS, Result
 
 BADGE = {"confirmed": "✅ confirmed", "confirmed_numerically": "🔢 confirmed numerically",
-         "confirmed_up_to": "≈ confirmed up to", "discrepancy": "❌ discrepancy", "unverifiable": "❔ unverifiable"}
+         "confirmed_up_to": "≈ confirmed up to", "discrepancy": "❌ discrepancy", "unverifiable": "❔ unverifiable",
+         "error": "⚠️ cannot be read"}
 
 
 def counts(results: list[Result]) -> dict[str, int]:
@@ -29,15 +34,38 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
-def to_markdown(results: list[Result]) -> str:
+def md_text(text: str) -> str:
+    """Prose with inline ``$…$`` math in GitHub's ``$`…`$`` form (backticks keep ``_``, ``*`` literal)."""
+    return re.sub(r"\$([^$]+)\$", lambda m: f"$`{m.group(1).strip()}`$", text)
+
+
+def md_formula(latex: str) -> list[str]:
+    """A formula as a GitHub ```` ```math ```` display block; prose as a quotation, never as math."""
+    if is_prose(latex):
+        return ["> " + md_text(latex).replace("\n", " ")]
+    return ["```math", latex.strip(), "```"]
+
+
+def to_markdown(results: list[Result], findings: list[dict] = ()) -> str:
+    from .webpage import CAUSE_LABEL
     out = ["# eqaudit report", ""]
     c = counts(results)
-    out.append(f"{len(results)} claims: " + ", ".join(f"{n} {v.replace('_', ' ')}" for v, n in c.items() if n) + ".")
-    out += ["", "| claim | printed as | verdict | summary |", "|---|---|---|---|"]
+    causes = Counter(f["cause"] for f in findings)
+    out.append(f"**{len(findings)} finding(s)**" + (": " if causes else ".") +
+               ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in causes.items()) + ("." if causes else ""))
+    out.append("")
+    out.append(f"**{len(results)} claims**: " + ", ".join(f"{n} {v.replace('_', ' ')}" for v, n in c.items() if n) + ".")
+    if findings:
+        out += ["", "## Findings", ""]
+        for f in findings:
+            links = ", ".join(f"[`{cid}`](#{_anchor(cid)})" for cid in f["claims"])
+            out.append(f"- **{f['id']}** ({CAUSE_LABEL.get(f['cause'], f['cause'])}): {md_text(f['summary'])} "
+                       f"Claims: {links}")
+    out += ["", "## Claims", "", "| claim | printed as | verdict | summary |", "|---|---|---|---|"]
     for r in results:
-        out.append(f"| [`{r.id}`](#{_anchor(r.id)}) | {_cell(r.equation)} | {BADGE[r.verdict]} | {_cell(r.summary)} |")
-    sources = sorted({r.source for r in results})
-    for src in sources:
+        out.append(f"| [`{r.id}`](#{_anchor(r.id)}) | {_cell(r.equation)} | {BADGE[r.verdict]} | "
+                   f"{_cell(md_text(r.summary))} |")
+    for src in sorted({r.source for r in results}):
         out += ["", f"## {src}"]
         section = None
         for r in (r for r in results if r.source == src):
@@ -54,42 +82,67 @@ def _anchor(claim_id: str) -> str:
 
 def _claim_md(r: Result) -> list[str]:
     out = ["", f'<a id="{_anchor(r.id)}"></a>', f"#### `{r.id}` {r.equation} — {BADGE[r.verdict]}" +
-           (f" {r.up_to}" if r.up_to else ""), "", r.summary, ""]
-    out += ["| | |", "|---|---|"]
-    if r.printed:
-        out.append(f"| printed (verbatim) | `{_cell(r.printed)}` |")
-    if r.published and r.published != r.printed:
-        out.append(f"| published (as transcribed) | ${_cell(r.published)}$ |")
-    if r.derived:
-        out.append(f"| derived | ${_cell(r.derived)}$ |")
+           (f" {r.up_to}" if r.up_to else ""), "", md_text(r.summary)]
+    for title, latex in (("printed", r.printed), ("published (as transcribed)", r.published if r.published != r.printed else ""),
+                         ("derived", r.derived)):
+        if latex:
+            out += ["", f"**{title}**", ""] + md_formula(latex)
+    cx = r.counterexample
+    if cx:
+        out += ["", "**counterexample**", ""]
+        if cx.get("symbols"):
+            out += ["| symbol | value |", "|---|---|"]
+            out += [f"| $`{k}`$ | {v} |" for k, v in cx["symbols"].items()]
+            out.append("")
+        if cx.get("point"):
+            out.append("model parameters: " + ", ".join(f"$`{k}`$ = {v}" for k, v in cx["point"].items()))
+        if cx.get("assumptions"):
+            a = cx["assumptions"]
+            out.append("")
+            out.append("satisfies: " + "; ".join(md_text(str(x)) for x in (a if isinstance(a, list) else [a])))
+    rows = []
     if r.hypotheses:
-        out.append(f"| hypotheses | {_cell('; '.join(r.hypotheses))} |")
+        rows.append(("hypotheses", "; ".join(r.hypotheses)))
     if r.proof:
-        out.append(f"| symbolic proof | {_cell(r.proof)} |")
+        rows.append(("symbolic proof", r.proof))
     if r.points:
-        out.append(f"| numeric check | {r.points} random admissible points, {r.digits} digits agree required |")
+        rows.append(("numeric check", f"{r.points} random admissible points, {r.digits} digits agree required"))
     if r.latex_parser:
-        out.append(f"| SymPy LaTeX parser | {_cell(r.latex_parser)} |")
+        rows.append(("SymPy LaTeX parser", r.latex_parser))
     if r.transcription:
-        out.append(f"| transcription | {_cell(r.transcription)} |")
-    if r.counterexample:
-        cx = r.counterexample
-        pt = ", ".join(f"{k} = {v}" for k, v in cx.get("point", {}).items())
-        out.append(f"| counterexample | at {pt} |")
-        for k in ("coefficient", "model", "published", "note"):
-            if k in cx:
-                out.append(f"| {k} value | {cx[k]} |" if k in ("model", "published") else f"| {k} | {_cell(str(cx[k]))} |")
+        rows.append(("transcription", r.transcription))
+    if r.inherited_from:
+        rows.append(("inherited from", f"[`{r.inherited_from}`](#{_anchor(r.inherited_from)})"))
+    if cx:
+        rows += [(f"{k} value" if k in ("model", "published") else k, str(cx[k]))
+                 for k in ("coefficient", "model", "published", "note") if k in cx]
     if r.repairs_tried:
         none = f"none of {r.repairs_tried} single edits repairs it"
-        out.append(f"| repairs | {_cell('; '.join(r.repairs)) if r.repairs else none} |")
-    for n in r.notes:
-        out.append(f"| note | {_cell(n)} |")
+        rows.append(("repairs", "; ".join(r.repairs) if r.repairs else none))
+    rows += [("reading " + x.get("name", ""), f"{x.get('verdict', '')}: {x.get('summary', '')}") for x in r.readings]
+    rows += [("note", n) for n in r.notes]
+    if rows:
+        out += ["", "| | |", "|---|---|"] + [f"| {k} | {_cell(md_text(v))} |" for k, v in rows]
     return out
 
 
-def write(results: list[Result], folder: Path) -> tuple[Path, Path]:
+def write(results: list[Result], folder: Path, findings: list[dict] = (), memo: bool = True) -> tuple[Path, Path]:
     folder.mkdir(parents=True, exist_ok=True)
     md, js = folder / "audit.md", folder / "audit.json"
-    md.write_text(to_markdown(results), encoding="utf-8")
+    md.write_text(to_markdown(results, findings), encoding="utf-8")
     js.write_text(to_json(results), encoding="utf-8")
+    write_html(results, folder, findings, memo)
     return md, js
+
+
+def write_html(results: list[Result], folder: Path, findings: list[dict] = (), memo: bool = True) -> Path:
+    """``folder/index.html``; with ``memo`` the MathML conversions are kept next to the result cache."""
+    from .cache import ResultCache
+    from .mathml import Converter
+    from .webpage import to_html
+    conv = Converter(ResultCache(Converter.memo_name()).folder / "memo.json" if memo else None)
+    page = folder / "index.html"
+    from .run import default_jobs
+    page.write_text(to_html(results, list(findings), conv, default_jobs()), encoding="utf-8")
+    conv.save()
+    return page
