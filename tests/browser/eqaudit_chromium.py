@@ -1,7 +1,7 @@
 """A headless Chromium driven over the DevTools protocol through a pipe (``--remote-debugging-pipe``).
 
 Standard library only: the browser reads NUL-terminated JSON commands on fd 3 and writes replies
-and events on fd 4.  Used by the browser tests and by ``tests/browser/screenshots.py``.
+and events on fd 4.  Used by the browser tests and by ``tests/browser/make_screenshots.py``.
 """
 from __future__ import annotations
 
@@ -136,3 +136,9 @@ class Browser:
 
     def __exit__(self, *exc):
         self.close()
+
+
+def shoot(browser: Browser, folder: Path) -> list[Path]:
+    """The README's two PNGs of the report ``browser`` shows: the b3 card and the findings list."""
+    return [browser.screenshot(folder / "b3-card.png", "#lzk\\.def\\.b3"),
+            browser.screenshot(folder / "findings.png", "#findings", max_height=1100)]
