@@ -71,7 +71,7 @@ def _audit(args) -> int:
         if not args.quiet:
             print(f"{head:<{width * 2 + 38}} {r.verdict:<22} " + ("cached" if from_cache else f"{seconds:5.2f} s"),
                   file=sys.stderr, flush=True)
-    md, js = write(results, out)
+    md, js = write(results, out, memo=not args.no_cache)
     print(_summary_table(results))
     cnt = counts(results)
     print("\n" + ", ".join(f"{n} {v}" for v, n in cnt.items() if n) +

@@ -29,33 +29,40 @@ _PROSE = re.compile(r"(?<![A-Za-z])[A-Za-z]{2,}\)?[ ,]+\(?[A-Za-z]{2,}(?![A-Za-z
 _INLINE = re.compile(r"\$([^$]+)\$")
 
 
+def is_symbol(name: str) -> bool:
+    """Whether ``name`` (a counterexample's coordinate) is a symbol's name rather than words."""
+    return bool(re.fullmatch(r"[A-Za-z\\][\w{}'\\^]*", name))
+
+
 def is_prose(text: str) -> bool:
     """Whether ``text`` is an English sentence (with at most inline ``$…$`` math), not a formula."""
     return bool(_PROSE.search(_COMMAND.sub(" ", _INLINE.sub(" ", text))))
 
 
 class Converter:
-    """latex2mathml with an on-disk memo: LaTeX -> serialised MathML ("" when it does not convert)."""
+    """latex2mathml with an on-disk memo in ``folder``: ``formulas.json`` (LaTeX -> [serialised
+    MathML, width], ["", 0] when it does not convert) and ``fragments.json`` (rendered HTML by a
+    hash of what it renders).  The formulas are read only when a fragment has to be rendered."""
 
-    def __init__(self, memo_file: Path | None = None):
-        self.memo_file = memo_file
-        self.memo: dict[str, list] = {}
-        self.fragments: dict[str, str] = {}  # rendered HTML by a hash of what it renders
+    def __init__(self, folder: Path | None = None):
+        self.folder = folder
+        self._memo: dict[str, list] | None = None if folder is not None else {}
+        self.fragments: dict[str, str] = _load(folder / "fragments.json") if folder is not None else {}
         self.used: set[str] = set()
-        self.dirty = False
-        if memo_file is not None:
-            try:
-                doc = json.loads(memo_file.read_text(encoding="utf-8"))
-                self.memo, self.fragments = doc["formulas"], doc["fragments"]
-            except (OSError, ValueError, KeyError, TypeError):
-                self.memo, self.fragments = {}, {}
+        self.dirty = set()
+
+    @property
+    def memo(self) -> dict[str, list]:
+        if self._memo is None:
+            self._memo = _load(self.folder / "formulas.json")
+        return self._memo
 
     def fragment(self, key: str, render) -> str:
         """``render()``, memoised under ``key`` (a hash of everything the fragment shows)."""
         self.used.add(key)
         if key not in self.fragments:
             self.fragments[key] = render()
-            self.dirty = True
+            self.dirty.add("fragments")
         return self.fragments[key]
 
     @staticmethod
@@ -79,7 +86,7 @@ class Converter:
                     if el.text:
                         el.text = html.unescape(el.text)
             self.memo[latex] = ["", 0] if root is None else [to_html(root), width(root)]
-            self.dirty = True
+            self.dirty.add("formulas")
         return self.memo[latex]
 
     def converts(self, latex: str) -> bool:
@@ -110,22 +117,35 @@ class Converter:
                 parts = pool.map(_convert_many, [todo[i::jobs] for i in range(jobs)])
             for part in parts:
                 self.memo.update(part)
-            self.dirty = True
+            self.dirty.add("formulas")
         for x in todo:
             self._entry(x)
 
     def save(self) -> None:
-        if self.memo_file is None or not (self.dirty or set(self.fragments) - self.used):
+        """Write what changed (fragments not used by this page are dropped)."""
+        if self.folder is None:
             return
-        try:
-            self.memo_file.parent.mkdir(parents=True, exist_ok=True)
-            tmp = self.memo_file.with_suffix(".tmp")
-            fragments = {k: v for k, v in self.fragments.items() if k in self.used}
-            tmp.write_text(json.dumps({"formulas": self.memo, "fragments": fragments}, ensure_ascii=False),
-                           encoding="utf-8")
-            tmp.replace(self.memo_file)
-        except OSError:  # a read-only cache folder costs time on the next run, nothing else
-            pass
+        if set(self.fragments) - self.used:
+            self.fragments = {k: v for k, v in self.fragments.items() if k in self.used}
+            self.dirty.add("fragments")
+        for name in sorted(self.dirty):
+            data = self.fragments if name == "fragments" else self.memo
+            try:
+                self.folder.mkdir(parents=True, exist_ok=True)
+                tmp = self.folder / f"{name}.tmp"
+                tmp.write_text(json.dumps(data, ensure_ascii=False), encoding="utf-8")
+                tmp.replace(self.folder / f"{name}.json")
+            except OSError:  # a read-only cache folder costs time on the next run, nothing else
+                pass
+        self.dirty.clear()
+
+
+def _load(path: Path) -> dict:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return data if isinstance(data, dict) else {}
 
 
 def _convert_many(latexes: list[str]) -> dict[str, list]:

@@ -12,7 +12,7 @@ import re
 from collections import Counter
 from pathlib import Path
 
-from .mathml import is_prose
+from .mathml import is_prose, is_symbol
 from .result import VERDICTS, Result
 
 BADGE = {"confirmed": "✅ confirmed", "confirmed_numerically": "🔢 confirmed numerically",
@@ -34,9 +34,23 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
-def md_text(text: str) -> str:
-    """Prose with inline ``$…$`` math in GitHub's ``$`…`$`` form (backticks keep ``_``, ``*`` literal)."""
-    return re.sub(r"\$([^$]+)\$", lambda m: f"$`{m.group(1).strip()}`$", text)
+INLINE_MAX = 80  # a longer formula in prose becomes a display block (in a table cell: a pointer to one)
+
+
+def md_text(text: str, cell: bool = False) -> str:
+    """Prose with inline ``$…$`` math in GitHub's ``$`…`$`` form (backticks keep ``_``, ``*`` literal);
+    a formula longer than :data:`INLINE_MAX` as a display block, or in a table ``cell`` as a pointer."""
+    def math(m):
+        latex = m.group(1).strip()
+        if len(latex) <= INLINE_MAX and "\\\\" not in latex:
+            return f"$`{latex}`$"
+        return "(the formula in the claim's section)" if cell else f"\n\n```math\n{latex}\n```\n\n"
+    return re.sub(r"\$([^$]+)\$", math, text)
+
+
+def _md_symbol(name: str) -> str:
+    """A counterexample's coordinate: math when it is a symbol's name, else plain words."""
+    return f"$`{name}`$" if is_symbol(name) else name
 
 
 def md_formula(latex: str) -> list[str]:
@@ -59,12 +73,12 @@ def to_markdown(results: list[Result], findings: list[dict] = ()) -> str:
         out += ["", "## Findings", ""]
         for f in findings:
             links = ", ".join(f"[`{cid}`](#{_anchor(cid)})" for cid in f["claims"])
-            out.append(f"- **{f['id']}** ({CAUSE_LABEL.get(f['cause'], f['cause'])}): {md_text(f['summary'])} "
+            out.append(f"- **{f['id']}** ({CAUSE_LABEL.get(f['cause'], f['cause'])}): {md_text(f['summary'], cell=True)} "
                        f"Claims: {links}")
     out += ["", "## Claims", "", "| claim | printed as | verdict | summary |", "|---|---|---|---|"]
     for r in results:
         out.append(f"| [`{r.id}`](#{_anchor(r.id)}) | {_cell(r.equation)} | {BADGE[r.verdict]} | "
-                   f"{_cell(md_text(r.summary))} |")
+                   f"{_cell(md_text(r.summary, cell=True))} |")
     for src in sorted({r.source for r in results}):
         out += ["", f"## {src}"]
         section = None
@@ -92,10 +106,10 @@ def _claim_md(r: Result) -> list[str]:
         out += ["", "**counterexample**", ""]
         if cx.get("symbols"):
             out += ["| symbol | value |", "|---|---|"]
-            out += [f"| $`{k}`$ | {v} |" for k, v in cx["symbols"].items()]
+            out += [f"| {_md_symbol(k)} | {_cell(str(v))} |" for k, v in cx["symbols"].items()]
             out.append("")
         if cx.get("point"):
-            out.append("model parameters: " + ", ".join(f"$`{k}`$ = {v}" for k, v in cx["point"].items()))
+            out.append("model parameters: " + ", ".join(f"{_md_symbol(k)} = {v}" for k, v in cx["point"].items()))
         if cx.get("assumptions"):
             a = cx["assumptions"]
             out.append("")
@@ -122,7 +136,7 @@ def _claim_md(r: Result) -> list[str]:
     rows += [("reading " + x.get("name", ""), f"{x.get('verdict', '')}: {x.get('summary', '')}") for x in r.readings]
     rows += [("note", n) for n in r.notes]
     if rows:
-        out += ["", "| | |", "|---|---|"] + [f"| {k} | {_cell(md_text(v))} |" for k, v in rows]
+        out += ["", "| | |", "|---|---|"] + [f"| {k} | {_cell(md_text(v, cell=True))} |" for k, v in rows]
     return out
 
 
@@ -140,7 +154,7 @@ def write_html(results: list[Result], folder: Path, findings: list[dict] = (), m
     from .cache import ResultCache
     from .mathml import Converter
     from .webpage import to_html
-    conv = Converter(ResultCache(Converter.memo_name()).folder / "memo.json" if memo else None)
+    conv = Converter(ResultCache(Converter.memo_name()).folder if memo else None)
     page = folder / "index.html"
     from .run import default_jobs
     page.write_text(to_html(results, list(findings), conv, default_jobs()), encoding="utf-8")

@@ -153,6 +153,13 @@ class _Page:
         out.append("</article>")
         return "\n".join(out)
 
+    def symbol(self, name: str) -> str:
+        """A counterexample's coordinate: inline math when it is a symbol's name, else plain words."""
+        if not mathml.is_symbol(name):
+            return _e(name)
+        m = re.fullmatch(r"([A-Za-z]+?)(\d+)('*)", name)  # plain names (r8, a1') get their index as a subscript
+        return self.inline("$" + (f"{m.group(1)}{m.group(3)}_{{{m.group(2)}}}" if m else name) + "$")
+
     def counterexample(self, cx: dict) -> str:
         out = ['<div class="cx"><h5>counterexample</h5>']
         symbols, point = cx.get("symbols") or {}, cx.get("point") or {}
@@ -164,7 +171,7 @@ class _Page:
             cls = "cx-symbols" if title == "claim" else "cx-model"
             head = "the claim's symbols" if title == "claim" else "model parameters"
             out.append(f'<table class="{cls}"><caption>{head}</caption>' + "".join(
-                f"<tr><th>{self.inline('$' + _symbol(k) + '$')}</th><td>{_e(v)}</td></tr>" for k, v in values.items()) +
+                f"<tr><th>{self.symbol(k)}</th><td>{_e(v)}</td></tr>" for k, v in values.items()) +
                 "</table>")
         vals = [(k, cx[k]) for k in ("model", "published", "coefficient", "note") if k in cx]
         if vals:
@@ -237,12 +244,6 @@ def _edit(text: str) -> tuple[str, str | None] | None:
     return None
 
 
-def _symbol(name: str) -> str:
-    """A symbol's name as LaTeX: plain names (``r8``, ``a1'``) get their index as a subscript."""
-    m = re.fullmatch(r"([A-Za-z]+?)(\d+)('*)", name)
-    return f"{m.group(1)}{m.group(3)}_{{{m.group(2)}}}" if m else name
-
-
 def _group(latex: str) -> str:
     body = latex[2:] if latex.startswith("- ") else latex
     return latex if not re.search(r"[+-]", body) else f"\\left({latex}\\right)"
@@ -263,6 +264,10 @@ def _seeds(results: list[Result]) -> dict[str, list[str]]:
     return out
 
 
+def _hash(data) -> str:
+    return hashlib.sha256(json.dumps(data, ensure_ascii=False, sort_keys=True).encode()).hexdigest()
+
+
 def _quote(r: Result, seeds: dict[str, list[str]]) -> list[tuple[int, str]]:
     """The seed lines ``r.seed_lines`` names, as (line number, text)."""
     lines = seeds.get(r.source)
@@ -281,8 +286,7 @@ def to_html(results: list[Result], findings: list[dict], conv: Converter, jobs: 
     """The page (``jobs`` processes convert the formulas the memo does not hold yet)."""
     page = _Page(conv)
     seeds = _seeds(results)
-    keys = {r.id: hashlib.sha256(json.dumps([r.to_json(), _quote(r, seeds)], ensure_ascii=False).encode()).hexdigest()
-            for r in results}
+    keys = {r.id: _hash([repr(r), _quote(r, seeds)]) for r in results}  # repr: every field, cheaply
     conv.prefetch([x for r in results if keys[r.id] not in conv.fragments
                    for x in (r.printed, r.derived, r.published if r.verdict in _MARKED else "")
                    if not mathml.is_prose(x)], jobs)
@@ -302,7 +306,10 @@ def to_html(results: list[Result], findings: list[dict], conv: Converter, jobs: 
             f'<p class="counts"><b>{len(findings)} finding(s)</b>' + (f": {head}" if head else "") + "</p>"
             f'<p class="counts"><b>{len(results)} claims</b>: {vhead}</p>{filters}</header>',
             '<main><section id="findings"><h2>Findings</h2>']
-    body += [page.finding(f, by_id) for f in findings] or ['<p class="none">No discrepancy, so no finding.</p>']
+    body += [conv.fragment(_hash([f, [by_id[c].equation for c in f.get("claims", []) if c in by_id]]),
+                           lambda: page.finding(f, by_id)) for f in findings]
+    if not findings:
+        body.append('<p class="none">No discrepancy, so no finding.</p>')
     body.append('</section><section id="claims"><h2>Claims</h2>')
     current = None
     for r in results:

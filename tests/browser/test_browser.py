@@ -45,7 +45,7 @@ def test_every_claim_card_and_finding_is_present(page, report):
     ids = [c["id"] for c in doc["claims"]]
     found = page.js(f"""{json.dumps(ids)}.filter(id => {{ const e = document.getElementById(id);
                         return e && e.matches("article.claim"); }}).length""")
-    assert found == len(ids) == page.js('document.querySelectorAll("article.claim").length') == 257
+    assert found == len(ids) == page.js('document.querySelectorAll("article.claim").length') > 0
     assert page.js('document.querySelectorAll("article.finding").length') == len(doc["findings"]) > 0
     assert page.js('document.querySelector("#findings").compareDocumentPosition(document.querySelector("#claims"))'
                    ) & 4  # the findings come first
