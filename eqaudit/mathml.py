@@ -19,6 +19,7 @@ from pathlib import Path
 from latex2mathml import converter as _l2m
 
 XMLNS = "http://www.w3.org/1998/Math/MathML"
+RENDERER = ("mathml.py", "webpage.py", "unicodemath.py")  # the sources the memoised HTML depends on
 MARK = "eq-diff"
 _SEQUENCES = {"math", "mrow", "mtd", "mstyle", "mtable", "mtr", "mpadded", "mphantom"}
 _TOKENS = {"mi", "mn", "mo", "mtext", "ms", "mspace"}
@@ -67,9 +68,12 @@ class Converter:
 
     @staticmethod
     def memo_name() -> str:
-        """Name of the memo folder: changes with latex2mathml's version and this module's source."""
+        """Name of the memo folder: changes with latex2mathml's version and the renderer's sources."""
         from importlib.metadata import version
-        h = hashlib.sha256(Path(__file__).read_bytes() + version("latex2mathml").encode()).hexdigest()[:16]
+        h = hashlib.sha256(version("latex2mathml").encode())
+        for name in RENDERER:
+            h.update(Path(__file__).with_name(name).read_bytes())
+        h = h.hexdigest()[:16]
         return f"mathml-{h}"
 
     def _entry(self, latex: str) -> list:

@@ -161,27 +161,24 @@ class _Page:
         return self.inline("$" + (f"{m.group(1)}{m.group(3)}_{{{m.group(2)}}}" if m else name) + "$")
 
     def counterexample(self, cx: dict) -> str:
+        """The claim's symbols and both values as tables, the model's parameters and the standing
+        assumptions the point satisfies below them."""
         out = ['<div class="cx"><h5>counterexample</h5>']
-        symbols, point = cx.get("symbols") or {}, cx.get("point") or {}
-        rows = [("claim", symbols)] if symbols else []
-        rows.append(("model parameters", point))
-        for title, values in rows:
-            if not values:
-                continue
-            cls = "cx-symbols" if title == "claim" else "cx-model"
-            head = "the claim's symbols" if title == "claim" else "model parameters"
-            out.append(f'<table class="{cls}"><caption>{head}</caption>' + "".join(
-                f"<tr><th>{self.symbol(k)}</th><td>{_e(v)}</td></tr>" for k, v in values.items()) +
-                "</table>")
-        vals = [(k, cx[k]) for k in ("model", "published", "coefficient", "note") if k in cx]
+        if cx.get("symbols"):
+            out.append('<table class="cx-symbols"><caption>the claim\'s symbols</caption>' + "".join(
+                f"<tr><th>{self.symbol(k)}</th><td>{_e(v)}</td></tr>" for k, v in cx["symbols"].items()) + "</table>")
+        names = {"model": "derived value", "published": "published value"}
+        vals = [(names.get(k, k), cx[k]) for k in ("model", "published", "coefficient", "note") if k in cx]
         if vals:
             out.append('<table class="cx-values">' + "".join(
-                f"<tr><th>{_e('derived value' if k == 'model' else 'published value' if k == 'published' else k)}"
-                f"</th><td>{self.inline(str(v))}</td></tr>" for k, v in vals) + "</table>")
+                f"<tr><th>{_e(k)}</th><td>{self.inline(str(v))}</td></tr>" for k, v in vals) + "</table>")
+        if cx.get("point"):
+            out.append('<p class="cx-model">model parameters: ' + ", ".join(
+                f'<span>{self.symbol(k)} = {_e(v)}</span>' for k, v in cx["point"].items()) + "</p>")
         if cx.get("assumptions"):
             a = cx["assumptions"]
-            items = a if isinstance(a, list) else [a]
-            out.append('<p class="assumptions">satisfies: ' + "; ".join(self.inline(str(x)) for x in items) + "</p>")
+            out.append('<p class="assumptions">satisfies: ' +
+                       "; ".join(self.inline(str(x)) for x in (a if isinstance(a, list) else [a])) + "</p>")
         return "".join(out) + "</div>"
 
     def facts(self, r: Result) -> str:
