@@ -168,8 +168,8 @@ def power(base, exp):
             size = abs(float(exp)) if exp.is_finite else math.inf
         if size > MAX_EXPONENT:
             raise _Limit(f"an exponent beyond ±{MAX_EXPONENT} (limit 'exponent'): {exp}")
-        if isinstance(base, sp.Rational) and isinstance(exp, sp.Integer):
-            if max(_digits(base.p), _digits(base.q)) * abs(int(exp)) > MAX_DIGITS:
+        if isinstance(base, sp.Rational) and isinstance(exp, sp.Integer) and base != 0:
+            if abs(int(exp)) * max(math.log10(abs(base.p)), math.log10(base.q)) + 1 > MAX_DIGITS:
                 raise _Limit(f"a number with more than {MAX_DIGITS} digits (limit 'digits')")
     return base ** exp
 
@@ -255,7 +255,9 @@ class _Reader:
         except (RecursionError, MemoryError):  # Python's parser gives up on very deep nesting
             raise FormulaError(f"formula too large: nested more than {MAX_DEPTH} levels deep (limit 'depth')") from None
         except SyntaxError as exc:
-            col = (exc.offset or 1) - 1
+            if not exc.offset:  # Python's mark for input that ends too early
+                raise self.fail("syntax error: the expression is incomplete", len(src.rstrip())) from None
+            col = exc.offset - 1
             if exc.msg.endswith("was never closed"):
                 raise self.fail(f"syntax error: {exc.msg}", col) from None
             raise self.fail("syntax error", min(col, len(src.rstrip()))) from None
@@ -265,7 +267,7 @@ class _Reader:
             count += 1
             if depth > MAX_DEPTH:
                 raise self.fail(f"formula too large: nested more than {MAX_DEPTH} levels deep (limit 'depth')", node)
-            stack += [(c, depth + 1) for c in ast.iter_child_nodes(node)]
+            stack += [(c, depth + 1) for c in ast.iter_child_nodes(node) if isinstance(c, ast.expr)]
         self.nodes[0] += count
         if self.nodes[0] > MAX_NODES:
             raise FormulaError(f"formula too large: more than {MAX_NODES} syntax nodes (limit 'nodes')")
@@ -347,7 +349,7 @@ class _Reader:
                 raise self.fail("only the listed functions can be called (see README)", node)
             raise self.fail(f"'{_pretty(fname)}' is not a function of the plain syntax "
                             f"({', '.join(sorted(FUNCTIONS))}, Matrix)", node)
-        if node.keywords:
+        if node.keywords:  # only ** can get here: a keyword's '=' splits the statement first
             raise self.fail(f"{fname}() takes no keyword arguments", node.keywords[0].value)
         if fname == "Matrix":
             return self.matrix(node)
