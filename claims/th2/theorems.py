@@ -1,22 +1,24 @@
-"""Part II, Theorems I-III with the equations their proofs state, (17)-(70).
+"""Part II, Theorems I-III with the equations and statements their proofs make, (17)-(70).
 
 Derivations: :mod:`eqaudit.derivations.th2.theorems` (the solutions, derived from the
-circular-section condition), :mod:`eqaudit.derivations.th2.frames` (scenes with
-the SVD in closed form), :mod:`eqaudit.derivations.th2.numeric` (random motions,
-mpmath SVD at 50 digits).
+circular-section condition), :mod:`eqaudit.derivations.th2.facts` (those solutions in each
+claim's symbols), :mod:`eqaudit.derivations.th2.frames` (scenes with the SVD in closed form),
+:mod:`eqaudit.derivations.th2.numeric` (random motions, mpmath SVD at 50 digits).
 """
 from __future__ import annotations
 
 import mpmath as mp
 import sympy as sp
 
-from eqaudit import Convention, Evidence, PropertyTarget, Target
+from eqaudit import Convention, Evidence, PropertyTarget, Reading, Target
 from eqaudit.models.rigid import quaternion_rotation
 from eqaudit.derivations.th2 import theorems as d
 from eqaudit.derivations.th2 import frames as fr
+from eqaudit.derivations.th2 import facts as fa
 from eqaudit.derivations.th2 import numeric as nu
 
 from .common import ABC, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
+from .findings import EQ54_SIGN, EQ63_LAMBDA, EQ68_PRIMES, FRAMES_MIXED, K_POSITIVE, SAME_FACE
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
 FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"
@@ -25,20 +27,23 @@ AL = "al = (lambda1 + s*lambda3*dd^2)/(lambda2*(1 + dd^2))"
 BE = "be = -dd/abs(dd)*sqrt(1 - al^2)"
 PM = ("The printed ± signs are read as the solution the scene's motion belongs to: δ takes the sign of "
       "the true δ, and β = -sgn(δ)(1-α²)^{1/2} as the theorem's parenthesis states.")
+IN_FRONT = ("the object in front of the camera: the points used have z > 0 and z' > 0", "F = 1 (as the paper sets it)")
 
 
-def _on(case, derived=None, prove=True):
-    """A target on Theorem ``case``'s scene; the published statement is checked on the model."""
-    return lambda: Target(derived=derived() if derived else _CHECK_ON_MODEL, scene=fr.scene(case), prove_on_model=prove)
+def _on(case, derived, prove=True, **kw):
+    """A target on Theorem ``case``'s scene: the published statement is checked on the model,
+    and ``derived()`` (facts of :mod:`eqaudit.derivations.th2.facts`) is the correct statement shown with it."""
+    return lambda: Target(derived=derived(), scene=fr.scene(case), prove_on_model=prove, **kw)
 
 
-def _signed(case):
+def _signed(case, derived):
     """Statements with the printed ± read through |δ| and square roots: numeric check only."""
-    return _on(case, prove=False)
+    return _on(case, derived, prove=False)
 
 
-# no closed form to compare with in the claim's symbols: the published equation is checked on the model
-_CHECK_ON_MODEL = sp.Eq(d.s, d.s, evaluate=False)
+def _frame_eq(case, derived):
+    """U^T R V against a printed frame matrix: numeric only (the substituted product is too large to cancel quickly)."""
+    return _on(case, derived, prove=False)
 
 
 def _world(case, key, sol):
@@ -53,10 +58,16 @@ def _t1():
     return d.theorem1_solution()
 
 
-def _frame_eq(case):
-    """U^T R V against a printed frame matrix: numeric only (the substituted product is too large to cancel quickly)."""
-    return lambda: Target(derived=_CHECK_ON_MODEL, scene=fr.scene(case), prove_on_model=False)
+def _t1f(*keys):
+    return lambda: fa.theorem1(*keys)
 
+
+def _t2f(*keys):
+    return lambda: fa.theorem2(*keys)
+
+
+def _svd(*keys):
+    return lambda: fa.svd_identities(*keys)
 
 # --- property checks -------------------------------------------------------------------
 
@@ -109,7 +120,9 @@ def _theorem1_condition() -> Evidence:
                f"R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1 (every point (x, y, 1) goes to (x, -y, 1), in front "
                f"of the camera at t1 and t2, k = 1): translation along the normal at t2, yet λ^2 = {sv}.")
     return Evidence(holds and necessary, necessary, "λ1 = λ2 != λ3  ⇔  Δ = q R(a, b, c) with q != 0 and q|n|^2 != -2",
-                    details, {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"}})
+                    details, {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"},
+                              "symbols": {"q": "2", "n.R^T Delta": "-2", "k": "1"}},
+                    assumptions=IN_FRONT)
 
 
 def _k_positive() -> Evidence:
@@ -132,7 +145,9 @@ def _k_positive() -> Evidence:
                f"printed Theorem II returns {'/'.join(map(str, tl.consistent_counts))} consistent solution(s) and the "
                f"true motion is among them in {tl.truth_found}/{tl.instances}.")
     return Evidence(not (in_front and kk < 0), False, "k > 0 only if the patch's point on the optical axis is in front at t1 and t2",
-                    details, {"point": {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "Delta": "0", "plane": "z = 1", "k": str(kk)}})
+                    details, {"point": {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "Delta": "0", "plane": "z = 1", "k": str(kk)},
+                               "symbols": {"k": str(kk)}},
+                    assumptions=IN_FRONT)
 
 
 def _beta_sign() -> Evidence:
@@ -177,12 +192,15 @@ def _theorem3_condition() -> Evidence:
     return Evidence(False, suff, "λ1 = λ2 = λ3 ⇔ Δ = 0, or Δ = -2 R n/|n|^2 (det A < 0)",
                     f"Sufficiency proved (Δ = 0: (R + 0)^T (R + 0) = I, {suff}). Necessity fails: R = diag(1,-1,-1), "
                     f"Δ = (0, 0, 2), plane z = 1 moves every point (x, y, 1) to (x, -y, 1) (in front at t1 and t2, k = 1) "
-                    f"with λ^2 = {sv} and Δ != 0. The proof's step from (68) equates coefficients 'for all x'_n', but (68) "
+                    f"with λ^2 = {sv} and Δ != 0; there the t2 plane is (Rn)·x' = 1 + n·R^TΔ = -1, so the camera sees the patch "
+                    f"from behind (det A < 0). The proof's step from (68) equates coefficients 'for all x'_n', but (68) "
                     f"only holds on the plane, where k λ1 = 1 leaves 2 Δ'·x'_n = |Δ'|^2, a plane, not a contradiction. "
                     f"On {tl.instances} random motions Δ = -2 R n/|n|^2 (det A < 0) the printed R = A/λ1 is never a "
                     f"rotation ({tl.truth_found} found); the derived family R = U(I - 2 m m^T)V^T contains the truth in "
                     f"{tl.derived_agree}/{tl.instances}.",
-                    {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"}})
+                    {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"},
+                     "symbols": {"Deltax": "0", "Deltay": "0", "Deltaz": "2", "det A": "-1"}},
+                    assumptions=IN_FRONT)
 
 
 # (35)-(36) write A A^T = Q^T diag Q: Q's rows are the eigenvectors, the transpose of the column convention of U in (8)
@@ -191,8 +209,9 @@ Q_ROWS = Convention("Q's rows are the eigenvectors (Q = U^T, the transpose of (8
 DET_A = ("(a1*(a5 - a6*a8) - a2*(a4 - a6*a7) + a3*(a4*a8 - a5*a7))")
 
 
-def _eigen(case):
-    return lambda: Target(derived=_CHECK_ON_MODEL, scene=fr.scene(case), conventions=(Q_ROWS,), prove_on_model=False)
+def _eigen(case, derived):
+    """(35)-(36) under the convention ``Q_ROWS``; the symbolic step compares with the SVD identity ``derived``."""
+    return lambda: Target(derived=derived(), scene=fr.scene(case), conventions=(Q_ROWS,), prove_on_model=False)
 
 
 def _svd_orbit():
@@ -234,12 +253,129 @@ def _eq37_unique() -> Evidence:
                     f"together). So R = λ1^{{-1}}A + s U_3 V_3^T of (37) does not depend on the SVD chosen, as the text argues.")
 
 
+def _rank_at_least_two() -> Evidence:
+    """λ2 > 0 (so λ1 = λ2 != 0): R + Δ n^T = R (I + u n^T), u = R^T Δ, and I + u n^T has the eigenvalue 1 twice."""
+    u = sp.Matrix(sp.symbols("u1:4", real=True))
+    ev = (sp.eye(3) + u * d.N.T).eigenvals()
+    ok = ev.get(sp.Integer(1), 0) >= 2
+    return Evidence(ok, ok, r"\operatorname{rank}(R + \Delta n^T) \ge 2 \Rightarrow \lambda_1 \ge \lambda_2 > 0",
+                    f"R + Δ(a, b, c) = R (I + u n^T) with u = R^TΔ; the eigenvalues of I + u n^T are {ev} (symbolic), so "
+                    f"its rank is at least 2 and at most one singular value of A vanishes: λ1 = λ2 = 0 is impossible, as the "
+                    f"text says (the ellipsoid (18) never degenerates into two parallel planes).")
+
+
+def _nonzero_k_lambda_w() -> Evidence:
+    """(26)'s factors: k λ1 w != 0 on every motion of Theorem I's scene."""
+    sc = fr.scene("I")
+    pts = sc.points(24, nu.DPS)
+    low = min(min(abs(p[d.k]), abs(p[d.lam[0]]), abs(p[d.w])) for p in pts)
+    Rp, _ = fa.theorem1_frame()
+    cols = all(Rp[:, j].norm() != 0 for j in (0, 1))
+    ok = low > 0 and cols
+    return Evidence(ok, False, r"k \ne 0,\ \lambda_1 \ne 0,\ w \ne 0",
+                    f"On {len(pts)} motions of Theorem I's scene the smallest of |k|, λ1, |w| is {mp.nstr(low, 5)}; R' has "
+                    f"unit first and second columns (k λ1 = 1 in the frame solution), so k λ1 = 0 would contradict its "
+                    f"orthonormality, and w = 0 would make (a, b, c) = w V_3 vanish, contradicting (3).",
+                    assumptions=fr.scene("I").hypotheses)
+
+
+def _p_rank_two() -> Evidence:
+    """P = A A^T - λ3^2 I has rank 2 on Theorem I's scene (exact rational points)."""
+    sc = fr.scene("I")
+    A = sp.Matrix(3, 3, list(d.a_) + [1])
+    ranks = []
+    for p in sc.exact_points(6):
+        at = {s_: sc.values[s_].xreplace(p) for s_ in list(d.a_) + [d.lam[2]]}
+        Ap = A.xreplace(at)
+        ranks.append((Ap * Ap.T - at[d.lam[2]]**2 * sp.eye(3)).rank())
+    ok = set(ranks) == {2}
+    return Evidence(ok, ok, r"\operatorname{rank} P = 2",
+                    f"P = A A^T - λ3^2 I computed exactly at {len(ranks)} rational motions of Theorem I's scene: ranks "
+                    f"{ranks} (λ1^2 - λ3^2 != 0 on the diagonal, as the text says).", assumptions=sc.hypotheses)
+
+
+def _longest_axis() -> Evidence:
+    """The ellipsoid (18) with λ1 > λ2 > λ3: semi-axes sqrt(d)/(k λ_i), the longest along z_n."""
+    l1, l2, l3 = sp.symbols("l1:4", positive=True)
+    dd_, kk = sp.symbols("d k", positive=True)
+    axes = [sp.sqrt(dd_) / (kk * li) for li in (l1, l2, l3)]
+    gap = sp.simplify((axes[2] - axes[1]).subs({l2: l3 + sp.Symbol("e", positive=True)}))
+    ok = gap.is_positive is True
+    return Evidence(ok, ok, r"\text{semi-axes } \sqrt{d}/(k\lambda_i)\text{: the longest along } z_n",
+                    f"(18), k^2(λ1^2 x_n^2 + λ2^2 y_n^2 + λ3^2 z_n^2) = d, has semi-axes √d/(kλ_i); with λ2 = λ3 + e, e > 0, "
+                    f"the z_n semi-axis minus the y_n one is {gap} > 0.")
+
+
+def _surface_anywhere() -> Evidence:
+    """Theorem III: for every plane normal m (V frame) the frame solution with D = I is a motion."""
+    m = sp.Matrix(sp.symbols("m_1 m_2 m_3", real=True))
+    ok = []
+    for sign in (1, -1):
+        sol = d.theorem3_solution(Um=sp.eye(3), Vm=sp.eye(3), sign=sign, m=m, scale=1)
+        R = sol["R"]
+        ok.append(all(sp.cancel(e) == 0 for e in R.T * R - sp.eye(3)) and sp.cancel(R.det() - sign) == 0
+                  and all(sp.cancel(e) == 0 for e in R + sol["delta"] * sol["normal"].T - sp.eye(3)))
+    good = all(ok)
+    return Evidence(good, good, r"D = I = R' + \Delta' m^T \text{ has an orthogonal solution } R' \text{ for every } m",
+                    f"With λ1 = λ2 = λ3 (D = kΛ = I) the frame solution R' = I - (1 - s) m m^T/|m|^2, Δ' = (1 - s) m/|m|^2 is "
+                    f"orthogonal with det R' = s and R' + Δ' m^T = I for every plane normal m, symbolically for s = +1 and "
+                    f"s = -1: {ok}. So A fixes no plane: the object surface can be anywhere (for s = +1 with R = λ1^{{-1}}A "
+                    f"for every plane; for s = -1 each plane has its own R, th2.theorem3.R).")
+
+
+def _coefficients_step() -> Evidence:
+    """(68) holds on every point of the patch of the exact motion of :func:`_exact_reflection_motion`, yet Δ' != 0."""
+    R, t, n, H = _exact_reflection_motion()
+    X_, Y_ = sp.symbols("X Y", real=True)
+    x = sp.Matrix([X_, Y_, 1])                 # the points of the plane z = 1
+    xp = R * x + t
+    Um, Vm = sp.diag(1, -1, 1), sp.eye(3)     # an SVD of A = H = diag(1, -1, 1): Λ = I, s = det U det V = -1
+    lam1, kk = 1, H[2, 2]
+    xn_, xnp_, dp = Vm.T * x, Vm.T * xp, Um.T * t
+    r68 = sp.expand((kk**2 * lam1**2 - 1) * (xnp_.T * xnp_)[0] - (2 * (dp.T * xnp_)[0] - (dp.T * dp)[0]) * kk**2 * lam1**2)
+    r67 = sp.expand((xn_.T * xn_)[0] - ((xnp_ - dp).T * (xnp_ - dp))[0])
+    svd_ok = Um * Vm.T == H / kk
+    holds = not (r68 == 0 and r67 == 0 and dp != sp.zeros(3, 1))
+    return Evidence(holds, True, r"(68) \text{ on the plane only: } 2\Delta'\cdot x'_n = |\Delta'|^2 \text{ with } \Delta' \ne 0",
+                    f"R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1 (k = 1, A = diag(1, -1, 1) = U V^T with U = "
+                    f"diag(1, -1, 1), V = I, s = -1, SVD {svd_ok}): every point (X, Y, 1) of the patch is in front at t1 "
+                    f"and t2 and satisfies (67) (residual {r67}) and (68) with primes (residual {r68}), yet Δ' = U^TΔ = "
+                    f"{list(dp)} != 0. (68) holds only for x'_n on the plane z'_n = 1, not 'for all x'_n', so equating "
+                    f"coefficients is not allowed; the conclusion Δ' = 0 fails exactly on the det A < 0 motions.",
+                    {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "U": "diag(1,-1,1)", "V": "I"},
+                     "symbols": {"k": "1", "lambda1": "1", "Deltax'": "0", "Deltay'": "0", "Deltaz'": "2"}},
+                    assumptions=IN_FRONT + ("λ1 = λ2 = λ3 (Theorem III)",))
+
+
+def _equal_axes() -> Evidence:
+    """(17) has three unit coefficients (a sphere); (18) with λ1 = λ2 has two equal semi-axes √d/(kλ1)."""
+    v = fr.scene("I").values
+    equal = sp.cancel(v[d.lam[0]] - v[d.lam[1]]) == 0
+    lhs = fa.norms().lhs
+    sphere = all(sp.diff(lhs, q, 2) == 2 for q in d.xnp)
+    ok = equal and sphere
+    return Evidence(ok, ok, r"|x'_n|^2 = d \text{ (sphere)},\ k^2(\lambda_1^2(x_n^2 + y_n^2) + \lambda_3^2 z_n^2) = d",
+                    f"(17)'s quadratic form is the identity (a sphere of radius √d, d = |x'_n|^2 > 0: {sphere}); on Theorem "
+                    f"I's scene λ1 - λ2 cancels to 0 in the model's parameters ({equal}), so (18)'s semi-axes along x_n and "
+                    f"y_n, √d/(kλ1) and √d/(kλ2), are equal.", assumptions=fr.scene("I").hypotheses)
+
+
 def _prop(check):
     return lambda: PropertyTarget(check=check)
 
 
-def _necessity(derived=None):
-    return lambda: Target(derived=derived() if derived else _CHECK_ON_MODEL, scene=fr.necessity_scene())
+def _necessity(derived):
+    return lambda: Target(derived=derived(), scene=fr.necessity_scene())
+
+
+def _necessity_solved():
+    v = fr.necessity_values()
+    return [sp.Eq(d.delta_n[i], v[d.delta_n[i]]) for i in (0, 2)]
+
+
+def _readoff():
+    v = fr.readoff_values()
+    return lambda: Target(derived=[sp.Eq(d.beta, v[d.beta]), sp.Eq(d.lam[2], v[d.lam[2]])], scene=fr.readoff_scene())
 
 
 def _eq63_residual():
@@ -247,10 +383,70 @@ def _eq63_residual():
     return sp.factor(-v[d.delta_n[0]] - d.s * d.delta * v[d.delta_n[2]])
 
 
+def _t1_normal():
+    return d.theorem1_solution()["normal"]
+
+
+def _eq20():
+    return [sp.Eq(d.Rs + d.T * _t1_normal().T, d.k * d.U * fa.LAM * d.V.T)]
+
+
+def _eq21():
+    return [sp.Eq(d.U.T * d.Rs * d.V + d.U.T * d.T * _t1_normal().T * d.V, d.k * fa.LAM)]
+
+
+def _eq28():
+    Rp, _ = fa.theorem1_frame()
+    return [sp.Eq(d.k * d.lam[2] - d.w * d.delta_n[2], Rp[2, 2])]
+
+
+def _eq36():
+    """(36)'s P with Theorem I's λ2 = λ1."""
+    return [e.xreplace({d.lam[1]: d.lam[0]}) for e in fa.svd_identities("P")]
+
+
+def _eq38():
+    return [sp.Eq(d.T, fa.theorem1_q() * d.Rs * d.N)]
+
+
+def _eq39():
+    return fa.theorem1("Delta") + _eq38()
+
+
+def _eq42():
+    return [sp.Eq(d.k * fa.A_SYM, d.Rs + d.T * fa.theorem2("abc")[0].rhs.T)]
+
+
+def _pure_rotation():
+    """(9) with Δ = 0: k A = R."""
+    return [sp.Eq(d.k * fa.A_SYM, d.Rs)]
+
+
+def _eq64():
+    return [fa.norms().xreplace({d.lam[1]: d.lam[0], d.lam[2]: d.lam[0]})]
+
+
+def _eq67():
+    """|x''_n| = |x_n| and (66) with the frame of (11)-(12): Δ' = V^T Δ."""
+    dv = d.V.T * d.T
+    return [sp.Eq((d.xn.T * d.xn)[0], ((d.xnp - dv).T * (d.xnp - dv))[0])]
+
+
+def _step68():
+    """(68) from (64) and (67) by eliminating |x_n|^2: |x'_n|^2 - c^2 |x'_n - Δ'|^2 = 0, c = k λ1."""
+    c2 = (d.k * d.lam[0])**2
+    e64 = (d.xnp.T * d.xnp)[0] - c2 * (d.xn.T * d.xn)[0]
+    e67 = (d.xn.T * d.xn)[0] - ((d.xnp - d.delta_n).T * (d.xnp - d.delta_n))[0]
+    derived = sp.Eq(sp.collect(sp.expand(-(e64 + c2 * e67)), c2), 0)
+    return Target(derived=derived, scene=fr.step68_scene(), defined_up_to="scale")
+
+
 FRAC = "w*h*delta/(1 + w*h*(1 + delta^2))"
 Q38 = "q = (lambda3/lambda1 - s)/(w^2*s)"
 XN, XNP = "Matrix([xn, yn, zn])", "Matrix([xn', yn', zn'])"
 LAM = "Matrix([[lambda1, 0, 0], [0, lambda2, 0], [0, 0, lambda3]])"
+EQ68_PRIMED = ("(k^2*lambda1^2 - 1)*(xn'^2 + yn'^2 + zn'^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn'"
+               " - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0")
 
 
 def _frames_mixed():
@@ -260,170 +456,223 @@ def _frames_mixed():
                           no_repair="the printed frame matrices U^T R V and U^T Δ differ from V^T R V and V^T Δ in every "
                                     "entry; no single edit of one symbol repairs them")
 
+
 CLAIMS = [
     # --- Theorem I -------------------------------------------------------------------------
     claim("theorem1.R", "Theorem I, R", r"R = \lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T",
           f"{mat('R')} = {A_MAT}/lambda1 - (lambda3/lambda1 - s)*{col('U', 3)}*{row('V', 3)}", _world("I", "R", _t1),
-          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), notes="Also (33)."),
+          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), notes="Also (33).", seed_lines=(612, 618)),
     claim("theorem1.Delta", "Theorem I, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3",
-          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), notes="Also (32)."),
+          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), notes="Also (32).",
+          seed_lines=(616, 616)),
     claim("theorem1.abc", "Theorem I, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w V_3",
-          f"{ABC} = w*{col('V', 3)}", _world("I", "normal", _t1), notes="Also (19)."),
+          f"{ABC} = w*{col('V', 3)}", _world("I", "normal", _t1), notes="Also (19).", seed_lines=(616, 616)),
     claim("theorem1.count", "Theorem I, uniqueness", "the solution for the motion and geometrical parameters is unique aside from a common scale factor for the translation parameters",
-          None, _count("I", 1, 2, "Δ = q R n, the repeated singular value on either side of the third")),
+          None, _count("I", 1, 2, "Δ = q R n, the repeated singular value on either side of the third"), seed_lines=(612, 612)),
     claim("theorem1.condition", "Theorem I, condition", "a necessary and sufficient condition for the multiplicity of the singular values of A to be 2 is that the motion can be realized by rotating the object around the origin and then translating it along the normal direction of the object surface",
-          None, _prop(_theorem1_condition)),
-    claim("eq17_18", "(17)-(18)", r"d = x_n^{12} + y_n^{12} + z_n^{12}, \quad d = k^{2}(\lambda_{1}^{2}x_{n}^{2} + \lambda_{2}^{2}y_{n}^{2} + \lambda_{3}^{2}z_{n}^{2})",
-          "xn'^2 + yn'^2 + zn'^2 = k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2)", _on("I"),
-          transcription="The seed prints x_n^{12} for x_n'^2. Both sides equal the same d on a circle of the patch, so the pair is "
-                        "checked as one identity for every point: the sphere value at t2 equals the ellipsoid value at t1 "
-                        "(the two sides of (16)), on Theorem I's scene."),
+          None, _prop(_theorem1_condition), seed_lines=(628, 628), finding=SAME_FACE),
+    claim("eq17_18", "(17)-(18)", r"d = x_n^{12} + y_n^{12} + z_n^{12}, d = k^{2}(\lambda_{1}^{2}x_{n}^{2} + \lambda_{2}^{2}y_{n}^{2} + \lambda_{3}^{2}z_{n}^{2})",
+          "xn'^2 + yn'^2 + zn'^2 = k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2)", _on("I", lambda: [fa.norms()]),
+          transcription="The seed prints x_n^{12} for x_n'^2.", seed_lines=(632, 640),
+          composed="(17) and (18) equate the same d: the sphere value at t2 equals the ellipsoid value at t1 for every "
+                   "point, the two sides of (16), on Theorem I's scene."),
+    claim("sphere_ellipsoid", "(17)-(18) axes", r"Clearly, (17) defines a sphere in the (x_n', y_n', z_n') space, while (18) defines an ellipsoid in the (x_n, y_n, z_n) space. … Since \lambda_1 = \lambda_2, two of the three principal axes of the ellipsoid are equally long.",
+          None, _prop(_equal_axes), seed_lines=(642, 642)),
+    claim("lambda_nonzero", "Theorem I, λ1 != 0", r"Note that \lambda_1 (and \lambda_2) can never be zero since were this to be true, the ellipsoid defined by (18) would have degenerated into two parallel planes",
+          None, _prop(_rank_at_least_two), seed_lines=(653, 653)),
     claim("eq20", "(20)", r"R + \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} 0 & 0 & w \end{bmatrix} \cdot V^{T} = k U \Lambda V^{T}",
-          f"{mat('R')} + {DELTA}*Matrix([[0, 0, w]])*{mat_t('V')} = k*{mat('U')}*{LAM}*{mat_t('V')}", _frame_eq("I")),
+          f"{mat('R')} + {DELTA}*Matrix([[0, 0, w]])*{mat_t('V')} = k*{mat('U')}*{LAM}*{mat_t('V')}", _frame_eq("I", _eq20),
+          seed_lines=(669, 672)),
     claim("eq21", "(21)", r"\mathbf{U}^{\mathrm{T}}\mathbf{R} \ \mathbf{V} + \mathbf{U}^{\mathrm{T}} \left[ \begin{array}{ccc} \Delta \mathbf{x} \\ \Delta \mathbf{y} \\ \Delta \mathbf{z} \end{array} \right] \left[ \begin{array}{ccc} \mathbf{0} & \mathbf{0} & \mathbf{w} \end{array} \right] \ \mathbf{V}^{\mathrm{T}}\mathbf{V} = \mathbf{k}\Lambda",
-          f"{FRAME} + {mat_t('U')}*{DELTA}*Matrix([[0, 0, w]])*{mat_t('V')}*{mat('V')} = k*{LAM}", _frame_eq("I")),
+          f"{FRAME} + {mat_t('U')}*{DELTA}*Matrix([[0, 0, w]])*{mat_t('V')}*{mat('V')} = k*{LAM}", _frame_eq("I", _eq21),
+          seed_lines=(674, 676)),
     claim("eq22", "(22)", r"R' + \begin{bmatrix} \Delta_{\mathbf{x}'} \\ \Delta_{\mathbf{y}'} \\ \Delta_{\mathbf{z}'} \end{bmatrix} \begin{bmatrix} 0 & 0 & w \end{bmatrix} = k \begin{bmatrix} \lambda_1 \\ \lambda_2 \\ \lambda_3 \end{bmatrix}",
-          f"{FRAME} + {DELTAP}*Matrix([[0, 0, w]]) = k*{LAM}", _frame_eq("I"),
+          f"{FRAME} + {DELTAP}*Matrix([[0, 0, w]]) = k*{LAM}", _frame_eq("I", _t1f("Rp", "dp", "k")),
           transcription="The column (λ1, λ2, λ3) on the right is diag(λ1, λ2, λ3) = Λ, as in (21).",
-          notes="R' = U^T R V (23), Δ' = U^T Δ (24), the definitions printed with it."),
+          notes="R' = U^T R V (23), Δ' = U^T Δ (24), the definitions printed with it.", seed_lines=(680, 688)),
     claim("eq25", "(25)", r"R' = \begin{bmatrix} k\lambda_1 & 0 & -w \cdot \Delta x' \\ 0 & k\lambda_1 & -w \cdot \Delta y' \\ 0 & 0 & k\lambda_3 - w \cdot \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1, 0, -w*Deltax'], [0, k*lambda1, -w*Deltay'], [0, 0, k*lambda3 - w*Deltaz']])",
-          _frame_eq("I"), notes="R' = U^T R V (23), Δ' = U^T Δ (24)."),
-    claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0", _on("I"), try_latex_parser=True),
-    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I"),
-          transcription="'+1 or -1' transcribed as (k λ1)^2 = 1."),
-    claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1", _on("I"),
-          transcription="'+1 or -1' transcribed as a square equal to 1."),
+          _frame_eq("I", _t1f("Rp", "dp")), notes="R' = U^T R V (23), Δ' = U^T Δ (24).", seed_lines=(690, 693)),
+    claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0", _on("I", _t1f("dp")),
+          try_latex_parser=True, seed_lines=(697, 699)),
+    claim("nonzero", "(26) factors", r"\lambda_1 and k cannot be zero since were \lambda_1 or k to be zero, the 1st and 2nd columns of (25) would be zero, which contradicts the fact that R' is orthonormal. Obviously, w cannot vanish either, otherwise, a, b and c would vanish, which contradicts (3).",
+          None, _prop(_nonzero_k_lambda_w), seed_lines=(701, 701)),
+    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I", _t1f("k")),
+          transcription="'+1 or -1' transcribed as (k λ1)^2 = 1.", seed_lines=(703, 705)),
+    claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1", _on("I", _eq28),
+          transcription="'+1 or -1' transcribed as a square equal to 1.", seed_lines=(707, 707)),
     claim("eq29", "(29)", r"z' = k(a_7x + a_8y + z)", "z' = k*(a7*x + a8*y + z)",
           lambda: Target(derived=sp.Eq(d.zp, (d.homography() * sp.Matrix([d.x, d.y, d.z]))[2]), scene=d.MOTION),
-          try_latex_parser=True),
-    claim("k_positive", "(29) k > 0", "We show that k has to be positive: ... For x = 0 and y = 0, z' = kz. Since the object must be in front of the camera, z and z' are both positive, which implies that k is positive.",
-          None, _prop(_k_positive)),
-    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I"), try_latex_parser=True),
-    claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & \\ & 1 & \\ & & s \end{bmatrix}",
-          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _frame_eq("I")),
-    claim("eq30.s", "(30) s", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("I")),
-    claim("eq31", "(31)", r"\Delta z' = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w", _on("I")),
-    claim("eq34", "(34)", r"A A^T U_3 = \lambda_3^2 U_3", f"{A_MAT}*{A_MAT_T}*{col('U', 3)} = lambda3^2*{col('U', 3)}", _on("I")),
+          try_latex_parser=True, seed_lines=(711, 714)),
+    claim("k_positive", "(29) k > 0", "We show that k has to be positive: … For x = 0 and y = 0, z' = kz. Since the object must be in front of the camera, z and z' are both positive, which implies that k is positive.",
+          None, _prop(_k_positive), seed_lines=(709, 716), finding=K_POSITIVE),
+    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I", _t1f("k")), try_latex_parser=True,
+          seed_lines=(718, 720)),
+    claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & & \\ & 1 & & \\ & & s \end{bmatrix}",
+          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _frame_eq("I", _t1f("Rp")),
+          transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727)),
+    claim("eq30.s", "(30) s", r"s = det(U)det(V)", f"s = {det('U')}*{det('V')}", _on("I", _svd("s")), seed_lines=(729, 729)),
+    claim("eq31", "(31)", r"\Delta z^{\dagger} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w",
+          _on("I", _t1f("dp")), transcription="The seed's z^{\\dagger} is read as z' (Δz' of (24)).", seed_lines=(729, 731)),
+    claim("eq34", "(34)", r"A A^T U_3 = \lambda_3^2 U_3", f"{A_MAT}*{A_MAT_T}*{col('U', 3)} = lambda3^2*{col('U', 3)}",
+          _on("I", _svd("AAt")), seed_lines=(747, 749)),
     claim("eq35", "(35)", r"A A^{T} = Q^{T} \begin{bmatrix} \lambda_{1}^{2} \\ \lambda_{2}^{2} \\ \lambda_{3}^{2} \end{bmatrix} Q",
           f"{A_MAT}*{A_MAT_T} = {mat_t('U')}*Matrix([[lambda1^2, 0, 0], [0, lambda2^2, 0], [0, 0, lambda3^2]])*{mat('U')}",
-          _eigen("I"), transcription="The column of λ_i^2 is the diagonal matrix diag(λ1², λ2², λ3²) (as the next display shows). "
-                                   "'Q any orthonormal eigenvector matrix' is transcribed with (8)'s convention, eigenvectors as "
-                                   "columns: Q = U."),
+          _eigen("I", _svd("AAt")), transcription="The column of λ_i^2 is the diagonal matrix diag(λ1², λ2², λ3²) (as the next display shows). "
+                                               "'Q any orthonormal eigenvector matrix' is transcribed with (8)'s convention, eigenvectors as "
+                                               "columns: Q = U.", seed_lines=(751, 754)),
     claim("eq36", "(36)", r"P \stackrel{\triangle}{=} AA^{T} - \lambda_{3}^{2}I = Q^{T} \begin{bmatrix} \lambda_{1}^{2} - \lambda_{3}^{2} & & \\ & \lambda_{1}^{2} - \lambda_{3}^{2} & & \\ & & 0 \end{bmatrix} Q",
           f"{A_MAT}*{A_MAT_T} - lambda3^2*Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]) = {mat_t('U')}*Matrix([[lambda1^2 - lambda3^2, 0, 0], [0, lambda1^2 - lambda3^2, 0], [0, 0, 0]])*{mat('U')}",
-          _eigen("I"), transcription="The stray '&' in the second row of the printed diagonal matrix is dropped; Q = U as in th2.eq35."),
+          _eigen("I", _eq36), transcription="The stray '&' in the second row of the printed diagonal matrix is dropped; Q = U as in th2.eq35.",
+          seed_lines=(764, 767)),
+    claim("p_rank", "(36) rank P", r"P has rank 2 since \lambda_1^2 - \lambda_3^2 on the diagonal of the diagonal matrix in … is nonzero.",
+          None, _prop(_p_rank_two), seed_lines=(769, 771)),
     claim("eq36.s", "(36)-(37) s", r"s = \det(U)\det(V) = (\lambda_1\lambda_2\lambda_3)^{-1}\det(A) = \text{sgn}(\det(A))",
-          f"Matrix([s, s]) = Matrix([{DET_A}/(lambda1*lambda2*lambda3), {DET_A}/abs({DET_A})])", _on("I"),
-          hypotheses=("λ3 != 0",), transcription="The chain of equalities after the first, as two components; det(U)det(V) = s is th2.eq30.s."),
-    claim("eq37", "(37)", r"R = \lambda_{1}^{-1}A + det(U) \cdot U_{3} \cdot det(V) \cdot V_{3}^{T}",
+          f"Matrix([s, s]) = Matrix([{DET_A}/(lambda1*lambda2*lambda3), {DET_A}/abs({DET_A})])", _on("I", _svd("det", "s")),
+          hypotheses=("λ3 != 0",), transcription="The chain of equalities after the first, as two components; det(U)det(V) = s is th2.eq30.s.",
+          seed_lines=(777, 777)),
+    claim("eq37", "(37)", r"R = \lambda_{1}^{-1}A + s U_{3}V_{3}^{T}, = \lambda_{1}^{-1}A + det(U) \cdot U_{3} \cdot det(V) \cdot V_{3}^{T}",
           f"{mat('R')} = {A_MAT}/lambda1 + {det('U')}*{col('U', 3)}*{det('V')}*{row('V', 3)}",
           lambda: Target(derived=sp.Eq(d.Rs, d.theorem1_solution(l3=0)["R"]), scene=fr.scene("I0")),
-          hypotheses=("λ1 = λ2, λ3 = 0",),
-          notes="The line before, R = λ1^{-1}A + s U3 V3^T, is (33) at λ3 = 0 (th2.theorem1.R); checked on motions "
-                "with the t2 plane through the origin (A singular), drawn in their SVD frame."),
-    claim("eq37.unique", "(37) uniqueness", "If U_3 changes its sign, det(U) will also ... when V_1 and V_2 are interchanged, U_1 and U_2 will also. Therefore, when det(V) changes sign, det(U) will also. Thus for the case when λ_3 = 0, the product [Δx Δy Δz]^T [a b c] as well as R in (33) are unique.",
-          None, _prop(_eq37_unique), hypotheses=("λ1 = λ2, λ3 = 0",)),
-    claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \quad q = w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
-          f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I")),
-    claim("eq39", "(39)", r"w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3 = q[\lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T] w V_3 = q w \lambda_1^{-1}A V_3 - q w (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T V_3",
+          hypotheses=("λ1 = λ2, λ3 = 0",), seed_lines=(795, 800),
+          composed="The chain's last member; the first, R = λ1^{-1}A + s U3 V3^T, is (33) at λ3 = 0 (th2.theorem1.R).",
+          notes="Checked on motions with the t2 plane through the origin (A singular), drawn in their SVD frame."),
+    claim("eq37.unique", "(37) uniqueness", r"If U_3 changes its sign, \det(U) will also. … when V_1 and V_2 are interchanged, U_1 and U_2 will also. Therefore, when det(V) changes sign, det(U) will also. Thus for the case when \lambda_3 = 0, the product … as well as R in (33) are unique.",
+          None, _prop(_eq37_unique), hypotheses=("λ1 = λ2, λ3 = 0",), seed_lines=(802, 814)),
+    claim("eq37.AV", "(37) A V_i", r"It is obvious from (8) that, (\lambda_1^{-1}A) \quad V_1 = U_1, (\lambda_1^{-1}A) \quad V_2 = U_2",
+          f"Matrix([{A_MAT}*{col('V', 1)}/lambda1, {A_MAT}*{col('V', 2)}/lambda1]) = Matrix([{col('U', 1)}, {col('U', 2)}])",
+          _on("I", _svd("AV")), transcription="The two displays stacked as one column of six entries.", seed_lines=(804, 808)),
+    claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \text{if we take } q \text{ as } w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
+          f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I", _eq38), seed_lines=(822, 847),
+          composed="(38) with the q the text determines after (40)."),
+    claim("eq39", "(39)", r"w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3 = q[\lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T] w V_3, = q w \lambda_1^{-1}A V_3 - q w (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T V_3",
           f"(lambda3/lambda1 - s)/w*{col('U', 3)} = q*w*{A_MAT}*{col('V', 3)}/lambda1 - q*w*(lambda3/lambda1 - s)*{col('U', 3)}*{row('V', 3)}*{col('V', 3)}; {Q38}",
-          _on("I"), transcription="The last member of the chain (the middle one equals it by distribution); q is the value the "
-                                  "text determines after (40), (38)'s q = w^{-2}s^{-1}(λ3/λ1 - s)."),
-    claim("eq40", "(40)", r"A V_3 = \lambda_3 U_3", f"{A_MAT}*{col('V', 3)} = lambda3*{col('U', 3)}", _on("I")),
+          _on("I", _eq39), seed_lines=(827, 832),
+          composed="The first and last members of the chain (the middle one equals the last by distribution); q is the value "
+                   "the text determines after (40), (38)'s q = w^{-2}s^{-1}(λ3/λ1 - s)."),
+    claim("eq40", "(40)", r"A V_{3} = \lambda_{1} U_{1} V_{1}^{T} V_{3} + \lambda_{2} U_{2} V_{2}^{T} V_{3} + \lambda_{3} U_{3} V_{3}^{T} V_{3}, = 0 + 0 + \lambda_{3} U_{3}",
+          f"{A_MAT}*{col('V', 3)} = lambda3*{col('U', 3)}", _on("I", _svd("AV")), seed_lines=(836, 841),
+          composed="The chain's first and last members, A V_3 = λ3 U_3 (also line 787)."),
     claim("eq40.substituted", "(39) with (40)", r"w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3 = q w (\frac{\lambda_3}{\lambda_1} - \frac{\lambda_3}{\lambda_1} + s) U_3 = q w s U_3",
-          f"(lambda3/lambda1 - s)/w*{col('U', 3)} = q*w*s*{col('U', 3)}; {Q38}", _on("I"),
-          transcription="The chain's first and last members, with (38)'s q."),
+          f"(lambda3/lambda1 - s)/w*{col('U', 3)} = q*w*s*{col('U', 3)}; {Q38}", _on("I", _eq39),
+          transcription="The chain's first and last members, with (38)'s q.", seed_lines=(843, 847)),
     # --- Theorem II ------------------------------------------------------------------------
-    claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^T",
+    claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^{T}",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
-          _signed("II"), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57)."),
+          _signed("II", _t2f("R")), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
     claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
-          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II"),
-          transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56)."),
+          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II", _t2f("Delta")),
+          transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56).", seed_lines=(857, 868)),
     claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
-          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II"), transcription=PM, notes="Also (41)."),
+          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II", _t2f("abc")), transcription=PM, notes="Also (41).",
+          seed_lines=(859, 862)),
     claim("theorem2.delta", "Theorem II, δ", r"\delta = \pm \left(\frac{\lambda_1^2 - \lambda_2^2}{\lambda_2^2 - \lambda_3^2}\right)^{\frac{1}{2}}",
           "delta^2 = (lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2)",
           lambda: Target(derived=sp.Eq(d.delta**2, d.circular_section_delta()), scene=fr.scene("II")),
-          transcription="± transcribed as the square."),
+          transcription="± transcribed as the square.", seed_lines=(862, 862)),
     claim("theorem2.alpha", "Theorem II, α", r"\alpha = \frac{\lambda_1 + s\lambda_3 \delta^2}{\lambda_2 (1 + \delta^2)}",
           "alpha = (lambda1 + s*lambda3*delta^2)/(lambda2*(1 + delta^2))",
-          lambda: Target(derived=sp.Eq(d.alpha, d.theorem2_frame()[0][0, 0]), scene=fr.scene("II")), try_latex_parser=True),
-    claim("theorem2.beta", "Theorem II, β", r"\beta = \pm \sqrt{1 - \alpha^2}", "beta^2 = 1 - alpha^2", _on("II"),
-          transcription="± transcribed as the square."),
-    claim("theorem2.sign", "Theorem II, sgn β", r"\operatorname{sgn}(\beta) = -\operatorname{sgn}(\delta)", None, _prop(_beta_sign)),
+          lambda: Target(derived=sp.Eq(d.alpha, d.theorem2_frame()[0][0, 0]), scene=fr.scene("II")), try_latex_parser=True,
+          seed_lines=(864, 864)),
+    claim("theorem2.beta", "Theorem II, β", r"\beta = \pm \sqrt{1 - \alpha^2}", "beta^2 = 1 - alpha^2", _on("II", _t2f("alpha", "beta")),
+          transcription="± transcribed as the square.", seed_lines=(866, 866)),
+    claim("theorem2.sign", "Theorem II, sgn β", r"sgn(\beta) = -sgn(\delta)", None, _prop(_beta_sign), seed_lines=(870, 870)),
     claim("theorem2.count", "Theorem II, two solutions", "there are exactly two solutions for the motion and geometrical parameters aside from a scale factor for the translation and geometrical parameters",
-          None, _count("II", 2, 8, "distinct singular values, k > 0")),
+          None, _count("II", 2, 8, "distinct singular values, k > 0"), seed_lines=(853, 853)),
     claim("theorem2.condition", "Theorem II, condition", "a necessary and sufficient condition for distinct singular values is that the motion can be decomposed into rotation around an axis through the origin followed by translation along a direction different from the normal direction of the object surface at time t_2",
-          None, _prop(_theorem2_condition)),
+          None, _prop(_theorem2_condition), seed_lines=(872, 872)),
+    claim("longest_axis", "Theorem II, axes", r"Since \lambda_1 > \lambda_2 > \lambda_3, the longest principal axis is aligned with z_n axis",
+          None, _prop(_longest_axis), seed_lines=(876, 876)),
     claim("eq42", "(42)", r"k A = k U \Lambda V^{T} = R + w \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} \delta & 0 & 1 \end{bmatrix} V^{T}",
-          f"k*{A_MAT} = {mat('R')} + w*{DELTA}*Matrix([[delta, 0, 1]])*{mat_t('V')}", _on("II", prove=False),
-          transcription="First and last members (the middle one is the SVD (8)); δ is the scene's true δ (the solution the motion belongs to)."),
+          f"k*{A_MAT} = {mat('R')} + w*{DELTA}*Matrix([[delta, 0, 1]])*{mat_t('V')}", _on("II", _eq42, prove=False),
+          transcription="First and last members (the middle one is the SVD (8)); δ is the scene's true δ (the solution the motion belongs to).",
+          seed_lines=(894, 897)),
     claim("eq43", "(43)", r"R' = k \Lambda - \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} \begin{bmatrix} \delta & 0 & 1 \end{bmatrix}",
-          f"{FRAME} = k*{LAM} - {DELTAP}*Matrix([[delta, 0, 1]])", _frame_eq("II"),
-          notes="R' = U^T R V (44) and Δ' = w U^T Δ (45), the definitions printed with it."),
+          f"{FRAME} = k*{LAM} - {DELTAP}*Matrix([[delta, 0, 1]])", _frame_eq("II", _t2f("Rp", "dp", "k")),
+          notes="R' = U^T R V (44) and Δ' = w U^T Δ (45), the definitions printed with it.", seed_lines=(905, 912)),
     claim("eq46", "(46)", r"R' = \begin{bmatrix} k\lambda_1 - \delta \cdot \Delta x' & 0 & -\Delta x' \\ -\delta \cdot \Delta y' & k\lambda_2 & -\Delta y' \\ -\delta \cdot \Delta z' & 0 & k\lambda_3 - \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1 - delta*Deltax', 0, -Deltax'], [-delta*Deltay', k*lambda2, -Deltay'], [-delta*Deltaz', 0, k*lambda3 - Deltaz']])",
-          _frame_eq("II"), notes="R' = U^T R V (44), Δ' = w U^T Δ (45)."),
-    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0", _on("II")),
-    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2",
-          _on("II")),
+          _frame_eq("II", _t2f("Rp", "dp", "k")), notes="R' = U^T R V (44), Δ' = w U^T Δ (45).", seed_lines=(914, 917)),
+    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0", _on("II", _t2f("dp")), seed_lines=(921, 925)),
+    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2", _on("II", _t2f("k")), seed_lines=(932, 932)),
     claim("eq49", "(49)", r"R' = \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix}",
-          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _frame_eq("II")),
+          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _frame_eq("II", _t2f("Rp")),
+          seed_lines=(932, 935)),
     claim("eq50", "(50)", r"\alpha = \frac{\lambda_1}{\lambda_2} - \delta \cdot \Delta x' = s(k\lambda_3 - \Delta z')",
-          "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II")),
+          "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II", _t2f("alpha", "beta")),
+          transcription="The chain of equalities as two components.", seed_lines=(939, 940)),
     claim("eq51", "(51)", r"\beta = -\Delta x' = s \delta \cdot \Delta z' = \pm \sqrt{1 - \alpha^2}",
-          "Matrix([beta, beta, beta^2]) = Matrix([-Deltax', s*delta*Deltaz', 1 - alpha^2])", _on("II"),
-          transcription="The chain of equalities as three components; ± as the square."),
-    claim("eq52", "(52)", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("II")),
-    claim("eq53", "(53)", r"\alpha - \frac{\lambda_1}{\lambda_2} = \beta \cdot \delta", "alpha - lambda1/lambda2 = beta*delta", _on("II"),
-          try_latex_parser=True),
-    claim("eq54", "(54)", r"\delta(\alpha + s \frac{\lambda_3}{\lambda_2}) = \beta", "delta*(alpha + s*lambda3/lambda2) = beta", _on("II"),
-          try_latex_parser=True,
+          "Matrix([beta, beta, beta^2]) = Matrix([-Deltax', s*delta*Deltaz', 1 - alpha^2])", _on("II", _t2f("alpha", "beta")),
+          transcription="The chain of equalities as three components; ± as the square.", seed_lines=(942, 943)),
+    claim("eq52", "(52)", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("II", _svd("s")), seed_lines=(945, 945)),
+    claim("eq53", "(53)", r"\alpha - \frac{\lambda_1}{\lambda_2} = \beta \cdot \delta", "alpha - lambda1/lambda2 = beta*delta",
+          _on("II", _t2f("alpha", "beta")), try_latex_parser=True, seed_lines=(959, 961)),
+    claim("eq54", "(54)", r"\delta(\alpha + s \frac{\lambda_3}{\lambda_2}) = \beta", "delta*(alpha + s*lambda3/lambda2) = beta",
+          _on("II", lambda: [fa.eq54_correct()] + fa.theorem2("alpha", "beta")), try_latex_parser=True, seed_lines=(963, 963),
+          finding=EQ54_SIGN,
           notes="With the printed (54), (53) and (54) would give α = (λ1 + sλ3δ²)/(λ2(1 - δ²)), not the printed α; the second form of (50) with the second form of (51) gives δ(sλ3/λ2 - α) = β, which does give it."),
     claim("eq55", "(55)", r"\begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} = \begin{bmatrix} -\beta \\ 0 \\ \frac{\lambda_3}{\lambda_2} - s\alpha \end{bmatrix}",
-          f"{DELTAP} = Matrix([-beta, 0, lambda3/lambda2 - s*alpha])", _on("II")),
+          f"{DELTAP} = Matrix([-beta, 0, lambda3/lambda2 - s*alpha])", _on("II", _t2f("dp", "alpha", "beta")), seed_lines=(973, 976)),
+    claim("eq59", "(59)", r"-\beta = w h (\alpha \cdot \delta + \beta)", "-beta = w*h*(alpha*delta + beta)", _readoff(),
+          seed_lines=(1008, 1013),
+          notes="Read off the display before it (the first row). (58) with (41)'s w gives w²h there; the display drops (41)'s w, "
+                "which renames the arbitrary h and changes nothing."),
+    claim("eq60", "(60)", r"\frac{\lambda_3}{\lambda_2} - s\alpha = w h (-s\beta \cdot \delta + s\alpha)",
+          "lambda3/lambda2 - s*alpha = w*h*(-s*beta*delta + s*alpha)", _readoff(), seed_lines=(1008, 1018),
+          notes="Read off the display before (59) (the third row)."),
     claim("eq61", "(61)", r"\Delta x' = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_1}{\lambda_2}",
-          f"Deltax' = {FRAC}*lambda1/lambda2", _necessity(),
+          f"Deltax' = {FRAC}*lambda1/lambda2", _necessity(_necessity_solved), seed_lines=(1020, 1023),
           notes="Checked on the proof's hypothetical (58): Δx', Δz' solved from (59), (60) with (50), (51) substituted."),
     claim("eq62", "(62)", r"\Delta z' = \frac{\text{wh}}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2}",
-          "Deltaz' = w*h/(1 + w*h*(1 + delta^2))*lambda3/lambda2", _necessity()),
+          "Deltaz' = w*h/(1 + w*h*(1 + delta^2))*lambda3/lambda2", _necessity(_necessity_solved), seed_lines=(1025, 1028)),
     claim("eq63.substituted", "(63) substituted", r"\frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2} = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{-s\lambda_3}{\lambda_2}",
           f"{FRAC}*lambda3/lambda2 = {FRAC}*(-s*lambda3)/lambda2",
-          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale"),
+          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale"), seed_lines=(1034, 1036),
+          finding=EQ63_LAMBDA,
           notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------
-    claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III"),
-          hypotheses=("λ1 = λ2 = λ3",)),
-    claim("eq69", "(69)", r"A = k^{-1} R", f"{A_MAT} = {mat('R')}/k", _on("III0"), hypotheses=("Δx = Δy = Δz = 0",),
-          try_latex_parser=True, notes="The sufficiency part of Theorem III: checked on pure rotations about the origin."),
-    claim("eq70", "(70)", r"A = U_A \Lambda_A V_A^T = U_{A} \begin{bmatrix} k^{-1} & & & \\ & k^{-1} & & \\ & & k^{-1} \end{bmatrix} V_{A}^{T}",
+    claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III", lambda: [fa.theorem3_R()]),
+          hypotheses=("λ1 = λ2 = λ3",), seed_lines=(1042, 1042), inherited_from="th2.theorem3.condition",
+          notes="Fails only where det A < 0 (s = -1): there Δ = -2 R n/|n|^2 != 0 and R = λ1^{-1}A (I - 2 n n^T/|n|^2), and "
+                "the camera sees the patch from behind at t2 (the plane is (Rn)·x' = 1 + n·R^TΔ = -1). For det A > 0 "
+                "R = λ1^{-1}A holds at every point."),
+    claim("theorem3.anywhere", "Theorem III, any plane", "The object surface can be anywhere.", None, _prop(_surface_anywhere),
+          seed_lines=(1042, 1042)),
+    claim("eq69", "(69)", r"A = k^{-1} R", f"{A_MAT} = {mat('R')}/k", _on("III0", _pure_rotation), hypotheses=("Δx = Δy = Δz = 0",),
+          try_latex_parser=True, notes="The sufficiency part of Theorem III: checked on pure rotations about the origin.",
+          seed_lines=(1105, 1107)),
+    claim("eq70", "(70)", r"A = U_A \Lambda_A V_A^T, = U_{A} \begin{bmatrix} k^{-1} & & & \\ & k^{-1} & & \\ & & k^{-1} \end{bmatrix} V_{A}^{T}",
           f"{A_MAT} = {mat('R')}*Matrix([[1/k, 0, 0], [0, 1/k, 0], [0, 0, 1/k]])*Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]])",
-          _on("III0"), hypotheses=("Δx = Δy = Δz = 0",),
+          _on("III0", _pure_rotation), hypotheses=("Δx = Δy = Δz = 0",), seed_lines=(1109, 1114),
           transcription="U_A = R, V_A = I, Λ_A = k^{-1} I as the text sets them; the stray '&' of the printed diagonal matrix dropped.",
           notes="An SVD since k > 0 (th2.k_positive discusses when k > 0 holds)."),
-    claim("theorem3.condition", "Theorem III, condition", "The necessary and sufficient condition for the multiplicity for the singular values of A to be three is that the motion consist of rotation around an axis through the origin only, i.e. Δx = Δy = Δz = 0",
-          None, _prop(_theorem3_condition)),
-    claim("eq64", "(64)", r"x_n^{\prime 2} + y_n^{\prime 2} + z_n^{\prime 2} = k^2 \lambda_1^2 (x_n^2 + y_n^2 + z_n^2)",
-          "xn'^2 + yn'^2 + zn'^2 = k^2*lambda1^2*(xn^2 + yn^2 + zn^2)", _on("III"),
-          transcription="Primes printed as 'i' in the seed."),
-    claim("eq65_66", "(65)-(66)", r"\begin{bmatrix} x_n^{\"} \\ y_n^{\"} \\ z_n^{\"} \end{bmatrix} = R^{t} \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}, \quad \begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = \begin{bmatrix} x_n'' \\ y_n'' \\ z_n'' \end{bmatrix} + \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix}",
-          f"{XNP} = {FRAME}*{XN} + {DELTAP}", _frames_mixed(),
+    claim("theorem3.condition", "Theorem III, condition", r"The necessary and sufficient condition for the multiplicity for the singular values of A to be three … is that the motion consist of rotation around an axis through the origin only, i.e. \Delta x = \Delta y = \Delta z = 0",
+          None, _prop(_theorem3_condition), seed_lines=(1042, 1042), finding=SAME_FACE),
+    claim("eq64", "(64)", r"x_n^{i^2} + y_n^{i^2} + z_n^{i^2} = k^2 \lambda_1^2 (x_n^2 + y_n^2 + z_n^2)",
+          "xn'^2 + yn'^2 + zn'^2 = k^2*lambda1^2*(xn^2 + yn^2 + zn^2)", _on("III", _eq64),
+          transcription="Primes printed as 'i' in the seed (x_n^{i^2} for x_n'^2).", seed_lines=(1046, 1049)),
+    claim("eq65_66", "(65)-(66)", r'''\begin{bmatrix} x_n^{"} \\ y_n^{"} \\ z_n^{"} \end{bmatrix} = R^{t} \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}, \begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = \begin{bmatrix} x_n'' \\ y_n'' \\ z_n'' \end{bmatrix} + \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix}''',
+          f"{XNP} = {FRAME}*{XN} + {DELTAP}", _frames_mixed(), seed_lines=(1051, 1063), finding=FRAMES_MIXED,
           transcription="R^t in (65) is R' = U^T R V (23) and Δ' = U^T Δ (24), 'as defined by (23) and (24)'; x''_n eliminated: "
                         "together (65) and (66) say x'_n = R' x_n + Δ'.",
           notes="x_n = V^T x and x'_n = V^T x' (11), (12) give x'_n = V^T R V x_n + V^T Δ: the printed frames mix U and V, so "
                 "(65)-(66) fail whenever U != V, even for Δ = 0. The proof uses only |x''_n| = |x_n| and (67), where the "
-                "mix survives except when Δ != 0 (th2.eq67)."),
+                "mix survives when Δ != 0 (th2.eq67)."),
     claim("eq67", "(67)", r"x_{n}^{2} + y_{n}^{2} + z_{n}^{2} = (x_{n}^{i} - \Delta x^{i})^{2} + (y_{n}^{i} - \Delta y^{i})^{2} + (z_{n}^{i} - \Delta z^{i})^{2}",
-          "xn^2 + yn^2 + zn^2 = (xn' - Deltax')^2 + (yn' - Deltay')^2 + (zn' - Deltaz')^2", _on("III"),
+          "xn^2 + yn^2 + zn^2 = (xn' - Deltax')^2 + (yn' - Deltay')^2 + (zn' - Deltaz')^2", _on("III", _eq67), seed_lines=(1069, 1072),
+          inherited_from="th2.eq65_66",
           transcription="Primes printed as 'i' in the seed; Δ' = U^T Δ as (66) says ('as defined by (23) and (24)').",
-          notes="x'_n = V^T x' by (12), so (67) needs Δ' = V^T Δ; with (24)'s U^T Δ it fails whenever Δ != 0, i.e. on the det A < 0 family of th2.theorem3.condition."),
-    claim("eq68", "(68)", r"(k^{2}\lambda_{1}^{2}-1)x_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)y_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)z_{n}^{2} - [2\Delta x' \cdot x_{n}' + 2\Delta y' \cdot y_{n}' + 2\Delta z' \cdot z_{n}' - \Delta x^{2} - \Delta y'^{2} - \Delta z'^{2}] k^{2}\lambda_{1}^{2} = 0",
+          notes="x'_n = V^T x' by (12), so (67) needs Δ' = V^T Δ; with (24)'s U^T Δ it fails whenever Δ != 0, which on "
+                "Theorem III's scene means det A < 0 (th2.theorem3.condition)."),
+    claim("eq68", "(68)", r"(k^{2}\lambda_{1}^{2}-1)x_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)y_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)z_{n}^{2} - [2\Delta x' \cdot x_{n}' + 2\Delta y' \cdot y_{n}'], + 2\Delta z' \cdot z_{n}' - \Delta x^{2} - \Delta y'^{2} - \Delta z'^{2}] k^{2}\lambda_{1}^{2} = 0",
           "(k^2*lambda1^2 - 1)*(xn^2 + yn^2 + zn^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn' - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0",
-          _on("III"),
-          transcription="As printed the first group is unprimed; the text ('true for all x'_n') and (64), (67) give it primed: "
-                        "(k²λ1²-1)|x'_n|² - k²λ1²(2Δ'·x'_n - |Δ'|²) = 0. 'Δx^2' read as Δx'^2.",
-          notes="The repair the search finds (drop the bracket) is degenerate: k λ1 = 1 on every motion of Theorem III's "
-                "scene. With the primes restored (68) still fails on the det A < 0 family, for the frame reason of th2.eq67."),
+          _step68, seed_lines=(1074, 1080), finding=EQ68_PRIMES,
+          readings=(Reading("primes restored", EQ68_PRIMED,
+                            "the first group primed, (k²λ1² - 1)|x'_n|², as (64) and (67) give it and the text's 'true for all x'_n' needs"),),
+          transcription="Judged as printed, unprimed first group (the seed's primes are garbled throughout this proof; the "
+                        "reading 'primes restored' is judged too). The ']' at the printed line break is layout; 'Δx^2' read as Δx'^2.",
+          notes="Checked as the step from (64) and (67): on points where both hold with k λ1 != 1 (on Theorem III's own "
+                "scene k λ1 = 1 always, which would let 'drop the bracket' pass as a repair)."),
+    claim("eq68.coefficients", "(68) coefficients", r"Since (68) is true for all x_n^i, y_n^i and z_n^i, by equating the coefficients of all powers of x_n^{\dagger}, y_n^{\dagger} and z_n^{\dagger} to zero, we have, \Delta x^{\dagger} = \Delta y^{\dagger} = \Delta z^{\dagger} = 0",
+          None, _prop(_coefficients_step), seed_lines=(1082, 1086), finding=SAME_FACE),
 ]

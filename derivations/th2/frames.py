@@ -199,3 +199,65 @@ def necessity_scene() -> Scene:
     vals = necessity_values()
     return Scene("th2.necessity", tuple(k_ for k_ in vals if vals[k_] == k_), vals, _necessity_draw,
                  hypotheses=("(58): Δ = h R (a, b, c) assumed, with λ1 > λ2 > λ3 > 0 and (50), (51) substituted",))
+
+
+# --- Theorem III's proof, the step from (64) and (67) to (68) ---------------------------
+
+q68 = symbols("p_1 p_2 p_3 r_1 r_2 r_3")
+
+
+@lru_cache(maxsize=None)
+def step68_scene() -> Scene:
+    """Points where (64) and (67) both hold but k λ1 != 1: the algebra of the step to (68).
+
+    x_n is free, x'_n = k λ1 Q1 x_n (so |x'_n| = k λ1 |x_n|, (64) with λ1 = λ2 = λ3) and
+    Δ' = x'_n - Q2 x_n (so |x'_n - Δ'| = |x_n|, (67)), Q1, Q2 rational rotations.  On
+    Theorem III's own scene k λ1 = 1 always, which hides any error in the k λ1 terms.
+    """
+    Q1, Q2 = _rot(q68[:3]), _rot(q68[3:])
+    c = k * lam[0]
+    xp_ = c * Q1 * xn
+    vals = {p: p for p in tuple(xn) + (k, lam[0]) + q68}
+    vals.update({xnp[i]: xp_[i] for i in range(3)})
+    dprime = xp_ - Q2 * xn
+    vals.update({delta_n[i]: dprime[i] for i in range(3)})
+
+    def draw(rng: random.Random) -> dict:
+        while True:
+            p = {q: rational(rng, -1, 1) for q in tuple(xn) + q68}
+            p.update({k: rational(rng, 0.3, 2), lam[0]: rational(rng, 0.3, 2)})
+            if abs(p[k] * p[lam[0]] - 1) > sp.Rational(1, 20) and any(p[q] != 0 for q in xn):
+                return p
+
+    return Scene("th2.step68", tuple(vals)[:11], vals, draw,
+                 hypotheses=("(64): |x'_n| = k λ1 |x_n|", "(67): |x'_n - Δ'| = |x_n|", "k λ1 != 1 (not forced by the algebra of the step)"))
+
+
+@lru_cache(maxsize=None)
+def readoff_values() -> dict:
+    """β and λ3 solved from the display before (59): (-β, 0, λ3/λ2 - sα) = w h R'(δ, 0, 1), R' of (49).
+
+    α, δ, s, w, h, λ2 are free; the two non-trivial rows fix β and λ3, so the display holds.
+    """
+    Rp = sp.Matrix([[alpha, 0, beta], [0, 1, 0], [-s * beta, 0, s * alpha]])
+    rhs = w * h * Rp * sp.Matrix([delta, 0, 1])
+    sol = sp.solve([sp.Eq(-beta, rhs[0]), sp.Eq(lam[2] / lam[1] - s * alpha, rhs[2])], [beta, lam[2]], dict=True)[0]
+    vals = {v: v for v in (alpha, delta, s, w, h, lam[1])}
+    vals.update({beta: sp.factor(sol[beta]), lam[2]: sp.factor(sol[lam[2]])})
+    return vals
+
+
+def _readoff_draw(rng: random.Random) -> dict:
+    while True:
+        p = {alpha: rational(rng, -1, 1), delta: rational(rng, 0.2, 2), s: rng.choice([sp.Integer(1), sp.Integer(-1)]),
+             w: rational(rng, 0.5, 2), h: rational(rng, -2, 2), lam[1]: rational(rng, 0.5, 2)}
+        if abs(1 + p[w] * p[h]) > sp.Rational(1, 20):
+            return p
+
+
+@lru_cache(maxsize=None)
+def readoff_scene() -> Scene:
+    """Points where the display before (59) holds (the proof's hypothetical (58) in the SVD frame)."""
+    vals = readoff_values()
+    return Scene("th2.display58", tuple(k_ for k_ in vals if vals[k_] == k_), vals, _readoff_draw,
+                 hypotheses=("(58) in the frame: (-β, 0, λ3/λ2 - sα) = w h R'(δ, 0, 1) with R' of (49)",))

@@ -1,0 +1,44 @@
+"""The root causes behind Part II's discrepancies, one :class:`~eqaudit.claim.Finding` each."""
+from __future__ import annotations
+
+from eqaudit import Finding
+
+A6_SIGN = Finding(
+    "th2.a6-sign", "(6) prints +n1 sinθ in a6's numerator; the (2,3) entry of R in (5) has -n1 sinθ.", "misprint")
+
+SAME_FACE = Finding(
+    "th2.same-face",
+    "Theorems I and III (and the proof step from (68)) miss the motions with Δ = -2 R n/|n|^2 (det A < 0): three equal "
+    "singular values with Δ != 0 and R = λ1^{-1} A (I - 2 n n^T/|n|^2), not λ1^{-1} A; there the camera sees the patch "
+    "from behind at t2.",
+    "hidden_assumption",
+    assumption="the camera sees the same face of the patch at t1 and t2, i.e. det(R + Δ n^T) = 1 + n·R^TΔ > 0 "
+               "(det A > 0 when k > 0)")
+
+K_POSITIVE = Finding(
+    "th2.k-positive",
+    "The proof of k > 0 reads z' = k z at x = y = 0, which needs the patch's point on the optical axis to be in front "
+    "of the camera at t1 and t2; with four points in front but that point behind, k < 0 and Theorems I-II miss the "
+    "true motion.",
+    "hidden_assumption",
+    assumption="the point of the patch on the optical axis (x = y = 0) is in front of the camera at t1 and t2")
+
+EQ54_SIGN = Finding(
+    "th2.eq54-sign", "(54) prints δ(α + sλ3/λ2) = β; (50) and (51) give δ(sλ3/λ2 - α) = β, which (with (53)) "
+    "gives the printed α.", "misprint")
+
+EQ63_LAMBDA = Finding(
+    "th2.eq63-lambda", "The left side of (63) substituted has λ3/λ2 where (61) gives λ1/λ2 (the text's conclusion "
+    "λ1 = -sλ3 needs λ1).", "misprint")
+
+FRAMES_MIXED = Finding(
+    "th2.frames-mixed",
+    "(65)-(66) take R' = U^T R V and Δ' = U^T Δ of (23)-(24) as the motion in the (x_n, y_n, z_n) space, but "
+    "x_n = V^T x (11)-(12) makes it V^T R V and V^T Δ; (67), which follows from them, fails whenever Δ != 0.",
+    "error")
+
+EQ68_PRIMES = Finding(
+    "th2.eq68-primes",
+    "(68)'s first group is printed unprimed, (k²λ1² - 1)(x_n² + y_n² + z_n²); (64) and (67) give it primed, "
+    "(k²λ1² - 1)(x'_n² + y'_n² + z'_n²) (the seed garbles primes throughout this proof).",
+    "transcription")
