@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit import Evidence, PropertyTarget, Target
+from eqaudit import Evidence, PropertyTarget, Reading, Target
+from eqaudit.compare import is_zero
 from eqaudit.models.rigid import quaternion_rotation
 from eqaudit.models import planar as model
 from eqaudit.derivations.th2 import theorems as p2
@@ -15,30 +16,80 @@ from eqaudit.derivations.th3 import systems as d
 from eqaudit.derivations.th3 import numeric as nu
 from eqaudit.derivations.th3 import scenes as sc
 
+from eqaudit.derivations.th3 import forms
+
 from ..th2.common import A_MAT, claimer, mat, mat_t
+from . import findings as F
 
 claim = claimer("th3", "III.1 Algebraic proof for the uniqueness of the eight pure parameters")
 SEC2 = "II The eight pure parameters and the A matrix"
 SEC32 = "III.2 Geometrical proof for the uniqueness of the point correspondences"
-CHECK = sp.Eq(d.a_[0], d.a_[0], evaluate=False)  # the published equation is checked on the model
+VARYING = ("the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the "
+           "printed matrices can supply it")
 
 
-def _four(derived=None):
-    return lambda: Target(derived=derived() if derived else CHECK, scene=sc.four_scene())
+def _four(derived):
+    return lambda: Target(derived=derived(), scene=sc.four_scene())
 
 
-def _camera(derived=None, prove=True, no_repair=""):
-    return lambda: Target(derived=derived() if derived else CHECK, scene=sc.camera_scene(), prove_on_model=prove,
-                          no_repair=no_repair)
+def _camera(derived, prove=True, no_repair=""):
+    return lambda: Target(derived=derived(), scene=sc.camera_scene(), prove_on_model=prove, no_repair=no_repair)
 
 
-def _lemma(derived=None):
-    return lambda: Target(derived=derived() if derived else CHECK, scene=d.lemma_scene())
+def _lemma(derived):
+    return lambda: Target(derived=derived(), scene=d.lemma_scene())
 
 
 def _system():
     M, rhs, unknowns = d.four_point_system()
     return sp.Eq(M * sp.Matrix(unknowns), rhs)
+
+
+def _moved_point():
+    """(15) = Part II (10) on the camera scene's point: x' = k A x."""
+    x, xp = sp.Matrix([p2.x, p2.y, p2.z]), sp.Matrix([p2.xp, p2.yp, p2.zp])
+    return sp.Eq(xp, p2.k * d.A0 * x)
+
+
+def _xn(primed: bool) -> sp.Matrix:
+    return sp.Matrix(list(p2.xnp) if primed else list(p2.xn))
+
+
+def _r0() -> sp.Matrix:
+    return sc.r0
+
+
+def _rotated_pure():
+    """(27): the new configuration's pure parameters, x'_n = k_n A_n x_n (A_n = H_n/(H_n)_33, k_n = (H_n)_33)."""
+    return sp.Eq(_xn(True), sc.kn * sp.Matrix(3, 3, [*sc.An, 1]) * _xn(False))
+
+
+def _rotated_step():
+    """(28) with x = R_0 x_n, x' = R_0 x'_n substituted."""
+    return sp.Eq(_r0() * _xn(True), p2.k * d.A0 * _r0() * _xn(False))
+
+
+def _rotated_model():
+    """(29): (28) multiplied by R_0^T (R_0 orthonormal)."""
+    return sp.Eq(_xn(True), p2.k * _r0().T * d.A0 * _r0() * _xn(False))
+
+
+def _lemma1_conclusion() -> Evidence:
+    """Lemma I's conclusion: det D is zero iff a d_i, det A_0, or one of the collinearity factors is."""
+    rhs = forms.lemma1_det().rhs
+    factors = {f for f, _ in sp.factor_list(rhs)[1]}
+    X, Y = d.Xs, d.Ys
+    expected = {*d.d_, d.detA0, d.detH}
+    pairs = [X[1] * Y[2] - X[2] * Y[1], X[2] * Y[3] - X[3] * Y[2], X[3] * Y[1] - X[1] * Y[3]]
+    found_pairs = [f for f in factors - expected if any(sp.expand(f - p) == 0 or sp.expand(f + p) == 0 for p in pairs)]
+    detH_ok = sp.expand(d.H_matrix().det() - sp.expand(-(pairs[0] + pairs[1] + pairs[2]))) == 0 or \
+        sp.expand(d.H_matrix().det() - sp.expand(pairs[0] + pairs[1] + pairs[2])) == 0
+    ok = expected <= factors and len(found_pairs) == 3 and len(factors) == 8 and detH_ok
+    return Evidence(ok, ok, r"\det D = 0 \iff d_i = 0 \lor \det A_0 = 0 \lor \det H = 0 \lor X_iY_j - X_jY_i = 0",
+                    f"Proved symbolically: det D (from the reconstructed D) factors into d_1, d_2, d_3, det A_0, det H and "
+                    f"the three X_iY_j - X_jY_i ({len(factors)} factors); det H = ±(sum of the three), zero iff points 1, 2, 3 "
+                    f"are collinear, and X_iY_j - X_jY_i = 0 iff point 0 (the origin) and points i, j are. With d_i > 0 "
+                    f"(th3.d_positive), D is singular iff A_0 is or three of the four points are collinear.")
 
 
 def _printed_M() -> str:
@@ -77,19 +128,28 @@ def _lemma2_ii_iii() -> Evidence:
 
 
 def _d_positive() -> Evidence:
-    R = sp.Matrix([[sp.Rational(-3, 5), 0, sp.Rational(4, 5)], [0, 1, 0], [sp.Rational(-4, 5), 0, sp.Rational(-3, 5)]])
-    n = sp.Matrix([0, 0, 1])
-    A, k = d.pure(p2.homography(R, sp.zeros(3, 1), n))
-    pts = [(-1, 0), (-sp.Rational(3, 2), sp.Rational(1, 2)), (-2, -sp.Rational(1, 2)), (-sp.Rational(5, 4), -1)]
-    ds = [A[2, 0] * X + A[2, 1] * Y + 1 for X, Y in pts]
-    depths = [(R * sp.Matrix([X, Y, 1]))[2] for X, Y in pts]
-    holds = all(v > 0 for v in ds)
-    return Evidence(holds, True, "d_i = z'_i/(k_0 z_i): positive iff k_0 > 0",
-                    f"(16) gives d_i = z'_i/(k_0 z_i) (th3.eq16), so d_i > 0 needs k_0 > 0; the text's '[2] shows k_0 < 0 "
-                    f"means the points move behind the camera' is false: plane z = 1, R about the y axis (cos = -3/5, "
-                    f"sin = 4/5), Δ = 0, points {pts} have depths 1 at t1 and {depths} > 0 at t2, k_0 = {k}, and "
-                    f"d_i = {ds} < 0. Lemma I needs only d_i != 0, which does hold (z'_i != 0).",
-                    {"point": {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "plane": "z = 1", "k0": str(k), "d": str(ds)}})
+    """(16) d_i > 0 under Part III's set-up: point 0 on the optical axis is an object point, all in front.
+
+    On the model (four_scene): d_i k_0 z_i = z'_i (symbolically), d_0 = 1 (X_0 = Y_0 = 0), so
+    k_0 = z'_0/z_0 and d_i = z'_i z_0/(z'_0 z_i) > 0; checked at the scene's admissible points too.
+    """
+    S = sc.four_scene()
+    zs, zps = sc.zs, sc.zps
+    dens = [(d.A0 * sp.Matrix([X, Y, 1]))[2] for X, Y in zip(d.Xs, d.Ys)]
+    ident = all(is_zero(S.substitute(dens[i] * sc.k0 * zs[i] - zps[i])) for i in range(4))
+    k0_ok = is_zero(S.substitute(sc.k0 - zps[0] / zs[0]))
+    pts = S.exact_points(20)
+    pos = sum(S.values[sc.k0].xreplace(p) > 0 and all(S.substitute(dens[i]).xreplace(p) > 0 for i in (1, 2, 3))
+              for p in pts)
+    ok = ident and k0_ok and pos == len(pts)
+    return Evidence(ok, ident and k0_ok, r"d_i = \frac{z'_i}{k_0 z_i} = \frac{z'_i z_0}{z'_0 z_i} > 0",
+                    f"Proved on the model: d_i k_0 z_i = z'_i for i = 0..3 ({'holds' if ident else 'fails'}); with point 0 "
+                    f"at the image origin d_0 = 1, so k_0 = z'_0/z_0 ({'holds' if k0_ok else 'fails'}) > 0 and "
+                    f"d_i = z'_i z_0/(z'_0 z_i) > 0 as every depth is positive (points in front). d_i > 0 and k_0 > 0 at "
+                    f"{pos}/{len(pts)} admissible points. The text's '[2] shows k_0 < 0 ... back of the camera' is right "
+                    f"here because k_0 is the depth ratio of point 0: a motion with k_0 < 0 and points 1-3 in front "
+                    f"(e.g. R about the y axis with cos = -3/5, plane z = 1) moves point 0 behind the camera.",
+                    assumptions=S.hypotheses)
 
 
 def _iii2(key, what):
@@ -146,86 +206,177 @@ def _an_unique() -> Evidence:
                     f"the choice of R0, as stated (with (30) read up to its (3,3) normalisation, th3.eq30).")
 
 
+def _four_points() -> Evidence:
+    """Part III's first result: four correspondences, no three collinear before and after, fix a_1..a_8.
+
+    At exact rational motions of the four-point scene: det M != 0 for the system (5)-(6) and its
+    solution is the model's A; with point 3 moved onto the line of points 1 and 2 (at t1) det M = 0.
+    """
+    S = sc.four_scene()
+    M, rhs, unknowns = d.four_point_system()
+    pts = S.exact_points(12)
+    regular = unique = singular = 0
+    for p in pts:
+        val = {s_: S.values[s_].xreplace(p) for s_ in list(d.Xs[1:]) + list(d.Ys[1:]) + list(d.Xps[1:]) + list(d.Yps[1:])}
+        Mp = M.xreplace(val)
+        if Mp.det() != 0:
+            regular += 1
+            unique += list(Mp.LUsolve(rhs.xreplace(val))) == [S.values[a].xreplace(p) for a in unknowns]
+        moved = dict(p)
+        moved[d.Xs[3]] = (p[d.Xs[1]] + p[d.Xs[2]]) / 2
+        moved[d.Ys[3]] = (p[d.Ys[1]] + p[d.Ys[2]]) / 2
+        val = {s_: S.values[s_].xreplace(moved) for s_ in val}
+        singular += M.xreplace(val).det() == 0
+    n = len(pts)
+    ok = regular == unique == singular == n
+    return Evidence(ok, False, "det M != 0 and M a = b gives the model's a_1..a_8 when no three points are collinear",
+                    f"Exact rational motions of the four-point scene (no three of the drawn points collinear): the 8 x 8 "
+                    f"matrix M of (5)-(6) is nonsingular in {regular}/{n} and its solution is the model's pure parameters "
+                    f"in {unique}/{n}; with point 3 moved to the midpoint of points 1, 2 (three collinear) M is singular in "
+                    f"{singular}/{n}, as Lemma I says.", assumptions=S.hypotheses)
+
+
+def _svd_step():
+    """(18) from the model: U^T x' = k_0 Λ V^T x for x' = k_0 U Λ V^T x."""
+    x = sc.P18["x"]
+    return lambda: Target(derived=sp.Eq(sc.P18["x''"], sc.k0 * sp.diag(*sc.lam21) * sc.Vs.T * x), scene=sc.svd_scene())
+
+
+def _line_plane():
+    """(31): with X = aY + b and (x, y, z) = z (X, Y, 1): x = a y + b z (substituting y = Y z)."""
+    S = sc.line_scene()
+    x = sp.expand(S.values[sc.xl]).xreplace({sc.Yl * sc.zl: sc.yl})
+    return lambda: Target(derived=sp.Eq(sc.xl, x), scene=S)
+
+
 AN = "Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]])"
 XN, XNP = "Matrix([xn, yn, zn])", "Matrix([xn', yn', zn'])"
 J1 = "(X0*X1 + Y0*Y1 + 1)"
 J2 = "(X0'*X1' + Y0'*Y1' + 1)"
 
 CLAIMS = [
-    claim("eq0", "(0)", r"X = \frac{x}{z} \qquad Y = \frac{y}{z} \qquad X' = \frac{x'}{z'} \qquad Y' = \frac{y'}{z'}",
-          "Matrix([X, Y, X', Y']) = Matrix([x/z, y/z, x'/z', y'/z'])", _projection(), section=SEC2,
+    claim("eq0", "(0)", r"X = \frac{x}{z} \qquad Y = \frac{y}{z}, X' = \frac{x'}{z'} \qquad Y' = \frac{y'}{z'}",
+          "Matrix([X, Y, X', Y']) = Matrix([x/z, y/z, x'/z', y'/z'])", _projection(), section=SEC2, seed_lines=(1236, 1242),
           notes="The focal length normalised to one; checked on Part II's motion scene (the same model)."),
-    claim("eq3", "(3)", r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1} \qquad Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_9 Y + 1}",
-          "Matrix([X1', Y1']) = Matrix([(a1*X1 + a2*Y1 + a3)/(a7*X1 + a8*Y1 + 1), (a4*X1 + a5*Y1 + a6)/(a7*X1 + a8*Y1 + 1)])",
-          _four(), section=SEC2, transcription="The printed a_9 in the second denominator is a misprint for a_8 (there is no a_9; (5)-(7) use a_8).",
+    claim("eq3", "(3)", r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1}, Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_9 Y + 1}",
+          "Matrix([X1', Y1']) = Matrix([(a1*X1 + a2*Y1 + a3)/(a7*X1 + a8*Y1 + 1), (a4*X1 + a5*Y1 + a6)/(a7*X1 + a9*Y1 + 1)])",
+          _four(lambda: forms.image_map(1)), section=SEC2, seed_lines=(1258, 1263), finding=F.A9,
+          transcription="Checked for point 1 (X_1, Y_1) -> (X'_1, Y'_1). a_9 is read as the ninth entry of A, 1 by (4).",
           notes="(4), kA = R + Δ(a b c), is th2.eq9."),
-    claim("eq5", "(5)-(6)", r"M \begin{bmatrix} a_1 \\ \vdots \\ a_8 \end{bmatrix} = \begin{bmatrix} X_1' \\ Y_1' \\ \vdots \\ Y_4' \end{bmatrix}, \quad M = \begin{bmatrix} X_1 & Y_1 & 1 & 0 & 0 & 0 & -X_1X_1' & -Y_1X_1' \\ \dots \end{bmatrix}",
+    claim("eq5", "(5)-(6)", r"From (3), we have … M … (5) … where … M",
           f"{_printed_M()}*Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([X1', Y1', X2', Y2', X3', Y3', X4', Y4'])",
-          _four(_system), transcription="(6) printed as a table; row 2i-1 for X'_i, row 2i for Y'_i."),
-    claim("eq9", "(9)", r"X_0' = a_3 = a_3^{(0)}, \quad Y_0' = a_6 = a_6^{(0)}", "Matrix([X0', Y0']) = Matrix([a3, a6])", _four()),
+          _four(_system), seed_lines=(1283, 1299),
+          transcription="(5) and (6) are lost in the seed (only 'M' survives). Reconstructed from what the text says they "
+                        "are, the linear system (3) gives for a_1..a_8 with each denominator cleared: row 2i-1 for X'_i, row 2i for Y'_i."),
+    claim("eq9", "(9)", r"X_0' = a_3 = a_3^{(0)}, Y_0' = a_6 = a_6^{(0)}", "Matrix([X0', Y0']) = Matrix([a3, a6])",
+          _four(forms.origin_image), seed_lines=(1323, 1328),
+          transcription="a_i and a_i^(0) are the same model values (the reference parameters solve (5))."),
     claim("lemma1", "Lemma I", r"\det(D) = d_1 d_2 d_3 \det(Ao) \det(H) (X_1 Y_2 - X_2 Y_1) (X_2 Y_3 - X_3 Y_2) (X_3 Y_1 - X_1 Y_3)",
-          "detD = d1*d2*d3*detA0*detH*(X1*Y2 - X2*Y1)*(X2*Y3 - X3*Y2)*(X3*Y1 - X1*Y3)", _lemma(),
+          "detD = d1*d2*d3*detA0*detH*(X1*Y2 - X2*Y1)*(X2*Y3 - X3*Y2)*(X3*Y1 - X1*Y3)", _lemma(forms.lemma1_det),
+          seed_lines=(1348, 1359),
           transcription="(11) and (13) are lost in the seed. Reconstructed: H = [J1 J2 J3], J_i = (X_i, Y_i, 1)^T (so that "
                         "d_i = a7 X_i + a8 Y_i + 1 'from (10)'), and D from (12) multiplied by d_i, with the column order and "
-                        "signs of the printed cofactor of the (1,1) entry (unknowns a1, a2, a4, a5, -a7, -a8)."),
-    claim("lemma1.cof1", "Lemma I, cof(d1X1)", r"\cot(d_1X_1) = d_2d_3(X_2Y_3 - X_3Y_2)[e_2(d_3f_1 - d_1f_3)Y_3 - e_3(d_2f_1 - d_1f_2)Y_2]",
-          "cof1 = d2*d3*(X2*Y3 - X3*Y2)*(e2*(d3*f1 - d1*f3)*Y3 - e3*(d2*f1 - d1*f2)*Y2)", _lemma(),
-          transcription="'cot' is OCR for cof (the cofactor)."),
+                        "signs of the printed cofactor of the (1,1) entry (unknowns a1, a2, a4, a5, -a7, -a8); its (1,1) minor "
+                        "is the 5 x 5 matrix printed in the proof."),
+    claim("lemma1.cof1", "Lemma I, cof(d1X1)", r"\cos(d_1X_1) = d_2d_3(X_2Y_3 - X_3Y_2)[e_2(d_3f_1 - d_1f_3)Y_3 - e_3(d_2f_1 - d_1f_2)Y_2]",
+          "cof1 = d2*d3*(X2*Y3 - X3*Y2)*(e2*(d3*f1 - d1*f3)*Y3 - e3*(d2*f1 - d1*f2)*Y2)", _lemma(lambda: forms.cofactor(1)),
+          seed_lines=(1361, 1367), finding=F.COFACTORS,
+          transcription="'cos' (and 'cot' in the next two) is OCR for cof: the cofactor of the entry d_1 X_1, i.e. the "
+                        "determinant of the printed 5 x 5 minor."),
     claim("lemma1.cof2", "Lemma I, cof(d2X2)", r"\cot(d_2X_2) = d_1d_3(X_1Y_3 - X_3Y_1)[e_1(d_3f_2 - d_2f_3)Y_3 - e_3(d_1f_2 - d_2f_1)Y_1]",
-          "cof2 = d1*d3*(X1*Y3 - X3*Y1)*(e1*(d3*f2 - d2*f3)*Y3 - e3*(d1*f2 - d2*f1)*Y1)", _lemma()),
+          "cof2 = d1*d3*(X1*Y3 - X3*Y1)*(e1*(d3*f2 - d2*f3)*Y3 - e3*(d1*f2 - d2*f1)*Y1)", _lemma(lambda: forms.cofactor(2)),
+          seed_lines=(1367, 1369), finding=F.COFACTORS, transcription="'cot' is OCR for cof (the cofactor of d_2 X_2)."),
     claim("lemma1.cof3", "Lemma I, cof(d3X3)", r"\cot(d_3X_3) = d_2d_1(X_2Y_1 - X_1Y_2)[e_2(d_1f_3 - d_3f_1)Y_1 - e_1(d_2f_3 - d_3f_2)Y_2]",
-          "cof3 = d2*d1*(X2*Y1 - X1*Y2)*(e2*(d1*f3 - d3*f1)*Y1 - e1*(d2*f3 - d3*f2)*Y2)", _lemma()),
+          "cof3 = d2*d1*(X2*Y1 - X1*Y2)*(e2*(d1*f3 - d3*f1)*Y1 - e1*(d2*f3 - d3*f2)*Y2)", _lemma(lambda: forms.cofactor(3)),
+          seed_lines=(1370, 1371), finding=F.COFACTORS, transcription="'cot' is OCR for cof (the cofactor of d_3 X_3)."),
+    claim("eq15", "(15)", r"\begin{bmatrix} x_{i} \\ y_{i} \\ z_{i} \end{bmatrix} = k_{o}A_{o} \begin{bmatrix} x_{i} \\ y_{i} \\ z_{i} \end{bmatrix}",
+          "Matrix([x, y, z]) = k*Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]])*Matrix([x, y, z])",
+          _camera(_moved_point), seed_lines=(1395, 1398), finding=F.PRIMES,
+          readings=(Reading("primes restored", f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])",
+                            "x'_i = k_0 A_0 x_i, Part II (10), as 'From (15), z'_i = ...' uses it"),),
+          transcription="Checked for one point; k_o, A_o are the camera scene's k, A. As printed the left side lost its primes."),
     claim("eq15.z", "(15) third row", r"z_{i}' = k_{o}(a_{7}^{(o)}z_{i}X_{i} + a_{8}^{(o)}z_{i}Y_{i} + z_{i})",
-          "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)", _four(), try_latex_parser=True,
-          transcription="Checked for i = 1. (15) itself is printed with x_i on both sides (x'_i = k_0 A_0 x_i meant), and the line "
-                        "before this one prints z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with the image coordinates where x_i, y_i "
-                        "are meant; this line, after x_i = z_i X_i, y_i = z_i Y_i ('substituting (0)'), is the legible one."),
-    claim("eq16", "(16)", r"a_7^{(0)}X_i + a_8^{(0)}Y_i + 1 = \frac{z_i'}{z_i}k_0", "a7*X1 + a8*Y1 + 1 = z1'/z1*k0", _four(),
-          transcription="The seed prints z_i^2 for z_i' (OCR); the fraction is read as (z'_i/z_i) k_0 as typeset.",
-          try_latex_parser=True),
-    claim("d_positive", "(16) d_i > 0", r"d_i > 0 \text{ for } i = 1, 2, 3", None, lambda: PropertyTarget(check=_d_positive)),
-    claim("lemma2.i_ii", "Lemma II (i)⇔(ii)", "A is singular iff the object surface passes through the origin at t_2", None,
-          lambda: PropertyTarget(check=_lemma2_i_ii)),
-    claim("lemma2.ii_iii", "Lemma II (ii)⇔(iii)", "the object surface passes through the origin at t_2 iff all the image points after motion are colinear",
-          None, lambda: PropertyTarget(check=_lemma2_ii_iii)),
+          "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)", _four(forms.depth), try_latex_parser=True, seed_lines=(1404, 1406),
+          transcription="Checked for i = 1. The line before this one prints z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with the image "
+                        "coordinates where x_i, y_i are meant (th3.eq15.first); this line is after x_i = z_i X_i, y_i = z_i Y_i."),
+    claim("eq15.first", "(15) third row, first line", r"z_{i}' = k_{o}(a_{7}^{(o)}X_{i} + a_{8}^{(o)}Y_{i} + z_{i})",
+          "z1' = k0*(a7*X1 + a8*Y1 + z1)", _four(forms.depth), try_latex_parser=True, seed_lines=(1400, 1402),
+          finding=F.XY_CASE, transcription="Checked for i = 1, as printed (image coordinates X_i, Y_i)."),
+    claim("eq16", "(16)", r"a_7^{(0)}X_i + a_8^{(0)}Y_i + 1 = \frac{z_i^2}{z_i}k_0", "a7*X1 + a8*Y1 + 1 = z1'/(z1*k0)",
+          _four(forms.denominator), seed_lines=(1408, 1411), try_latex_parser=False,
+          readings=(Reading("k_0 as a factor", "a7*X1 + a8*Y1 + 1 = z1'/z1*k0",
+                            "the k_0 set after the fraction read as multiplying it"),),
+          transcription="z_i^2 is OCR for z'_i. The k_0 set after the fraction is read as the rest of its denominator, "
+                        "z'_i/(z_i k_0): the line after (16) shows the same displacement (it prints z'_i/z_i with 'k_0 > 0' "
+                        "beside it), and only this reading follows from the line before; the other reading is judged too."),
+    claim("d_positive", "(16) d_i > 0", r"Since the object points must be in front of the camera … [2] shows that k_0 < 0 corresponds to the case that the object points move to the back of the camera … d_{i} > 0 … for i = 1, 2, 3",
+          None, lambda: PropertyTarget(check=_d_positive), seed_lines=(1413, 1426),
+          transcription="'z_1' > 1 and z_1 > 1' (in front of the image plane at F = 1) is taken as z_i, z'_i > 0 for every point."),
+    claim("lemma1.conclusion", "Lemma I, conclusion", r"We have proved that D in (12) is nonsingular if, and only if, A_0 is nonsingular and no three points among the four are colinear",
+          None, lambda: PropertyTarget(check=_lemma1_conclusion), seed_lines=(1428, 1428)),
+    claim("lemma2.i_ii", "Lemma II (i)⇔(ii)", r"(i) A is sungular … (ii) The object surface passes through the origin at t_2", None,
+          lambda: PropertyTarget(check=_lemma2_i_ii), seed_lines=(1430, 1435)),
+    claim("lemma2.ii_iii", "Lemma II (ii)⇔(iii)", r"(ii) The object surface passes through the origin at t_2 … (iii) All the image points after motion (at t_2) are colinear",
+          None, lambda: PropertyTarget(check=_lemma2_ii_iii), seed_lines=(1432, 1436)),
+    claim("eq18", "(18)", r"\begin{bmatrix} x'' \\ y'' \\ z'' \end{bmatrix} = k_0 \begin{bmatrix} \lambda_1 \\ \lambda_2 \\ \lambda_3 \end{bmatrix} v^T \begin{bmatrix} x \\ y \\ z \end{bmatrix}, = k_{o} \begin{bmatrix} \lambda_{1} & v_{1}^{T} J \\ \lambda_{2} & v_{2}^{T} J \\ \lambda_{3} & v_{3}^{T} J \end{bmatrix}",
+          "Matrix([x'', y'', z'']) = k0*Matrix([lambda1*(v11*x + v21*y + v31*z), lambda2*(v12*x + v22*y + v32*z), lambda3*(v13*x + v23*y + v33*z)])",
+          _svd_step(), seed_lines=(1452, 1472),
+          transcription="diag(λ1, λ2, λ3) is printed as a column and each row λ_j V_j^T J as two cells (layout); J = (x, y, z)^T "
+                        "and (x'', y'', z'') = U^T (x', y', z') by (19), whose third rows are lost."),
     claim("eq21", "(21) R_o3", r"R_{o3} = \frac{1}{\sqrt{x_0^2 + y_0^2 + 1}} \begin{bmatrix} x_0 \\ y_0 \\ 1 \end{bmatrix}",
-          "Matrix([r13, r23, r33]) = Matrix([X0, Y0, 1])/sqrt(X0^2 + Y0^2 + 1)", _camera(),
-          transcription="x_0, y_0 in the printed fraction are the image coordinates X_0, Y_0 (as the line before it shows)."),
-    claim("eq22", "(22)", r"R_o = \begin{bmatrix} R_{o1} & R_{o2} & \begin{matrix} sX_o \\ sY_o \\ s \end{matrix} \end{bmatrix}, \quad s = (X_0^2 + Y_0^2 + 1)^{\frac{1}{2}}",
-          "Matrix([r13, r23, r33]) = Matrix([s*X0, s*Y0, s]); s = (X0^2 + Y0^2 + 1)^(1/2)", _camera(),
-          notes="The unit column needs s = (X0² + Y0² + 1)^(-1/2)."),
-    claim("eq23", "(23)", r"X_{ni} = \frac{R_{01}^{T} J'}{s[X_{0}Y_{0}1] J'}", f"Xni = (r11*X1 + r21*Y1 + r31)/(s*{J1})", _camera(),
-          transcription="i = 1; J' = (X_i, Y_i, 1)^T; s is R03's normalising factor (see th3.eq22)."),
-    claim("eq24", "(24)", r"Y_{ni} = \frac{R_{o2}^{T} J'}{s[X_{o}Y_{o}1] J'}", f"Yni = (r12*X1 + r22*Y1 + r32)/(s*{J1})", _camera()),
-    claim("eq25", "(25)", r"X_{ni}' = \frac{R_{ol}^{T} J''}{s[X_{o}'Y_{o}'l] J''}", f"Xni' = (r11*X1' + r21*Y1' + r31)/(s*{J2})", _camera(),
-          transcription="J'' is printed (X_i, Y_i, 1) but must be (X'_i, Y'_i, 1) (primes lost); 'l' is 1.",
-          notes="The camera rotation is the same R0 at t2, so the denominator must be R03^T J'' = s[X0 Y0 1]J'' (unprimed X0, Y0)."),
-    claim("eq26", "(26)", r"Y_{ni}' = \frac{R_{o2}^T J''}{s[X_o'Y_o'1] J''}", f"Yni' = (r12*X1' + r22*Y1' + r32)/(s*{J2})", _camera()),
+          "Matrix([r13, r23, r33]) = Matrix([X0, Y0, 1])/sqrt(X0^2 + Y0^2 + 1)", _camera(forms.unit_ray), seed_lines=(1541, 1548),
+          transcription="x_0, y_0 in the printed fraction are the image coordinates X_0, Y_0: the line before it prints the "
+                        "ray (x_0/z_0, y_0/z_0, 1) = (X_0, Y_0, 1) (the seed's case is unreliable, as in '(x_0, y_0)' for the image point)."),
+    claim("eq22", "(22)", r"R_{o} = \begin{bmatrix} sX_{o} \\ R_{o1} & R_{o2} & sY_{o} \\ s & s \end{bmatrix}, s = (X_0^2 + Y_0^2 + 1)^{\frac{1}{2}}",
+          "Matrix([r13, r23, r33]) = Matrix([s*X0, s*Y0, s]); s = (X0^2 + Y0^2 + 1)^(1/2)", _camera(forms.unit_column),
+          seed_lines=(1550, 1556), finding=F.S_EXPONENT,
+          transcription="The matrix layout is broken: the third column is (sX_0, sY_0, s), the first two R_o1, R_o2."),
+    claim("eq23", "(23)", r"X_{ni} = \frac{x_{ni}}{z_{ni}} = \frac{R_{01}^{T} J}{s[X_{0}Y_{0}^{1}] J}, \frac{R_{01}^{T} J'}{s[X_{0}Y_{0}^{1}] J'}",
+          f"Xni = (r11*X1 + r21*Y1 + r31)/(s*{J1})", _camera(lambda: forms.rotated_image(0, False)), seed_lines=(1566, 1575),
+          transcription="i = 1; J' = (X_i, Y_i, 1)^T (printed (x_i/z_i, y_i/z_i, 1)); Y_0^1 is the row [X_0 Y_0 1]; R_01 is "
+                        "R_o1; s is R03's normalising factor (see th3.eq22)."),
+    claim("eq24", "(24)", r"Y_{ni} = \frac{R_{o2}^{T} J'}{s[X_{o}Y_{o}1] J'}", f"Yni = (r12*X1 + r22*Y1 + r32)/(s*{J1})",
+          _camera(lambda: forms.rotated_image(1, False)), seed_lines=(1577, 1580)),
+    claim("eq25", "(25)", r"X_{ni}' = \frac{R_{ol}^{T} J''}{s[X_{o}'Y_{o}'l] J''}", f"Xni' = (r11*X1' + r21*Y1' + r31)/(s*{J2})",
+          _camera(lambda: forms.rotated_image(0, True)), seed_lines=(1582, 1592), finding=F.X0_PRIMED,
+          transcription="J'' is printed (X_i, Y_i, 1) but is (X'_i, Y'_i, 1) (the seed loses primes throughout; (25)-(26) "
+                        "transform the t2 image); 'l' is 1 and R_ol is R_o1."),
+    claim("eq26", "(26)", r"Y_{ni}' = \frac{R_{o2}^T J''}{s[X_o'Y_o'1] J''}", f"Yni' = (r12*X1' + r22*Y1' + r32)/(s*{J2})",
+          _camera(lambda: forms.rotated_image(1, True)), seed_lines=(1587, 1592), finding=F.X0_PRIMED,
+          transcription="J'' = (X'_i, Y'_i, 1)^T, as for (25)."),
     claim("eq27", "(27)", r"\begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k_n A_n \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
-          f"{XNP} = kn*{AN}*{XN}", _camera(prove=False),
+          f"{XNP} = kn*{AN}*{XN}", _camera(_rotated_pure, prove=False), seed_lines=(1596, 1599),
           notes="x_n = R0^T x, x'_n = R0^T x'; A_n, k_n are the pure parameters of the new configuration: A_n = H_n/(H_n)_33, "
                 "k_n = (H_n)_33 for H_n = R0^T H R0."),
     claim("eq28", "(28)", r"\begin{bmatrix} x' \\ y' \\ z' \end{bmatrix} = k A \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
-          f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])", _camera(), notes="Part II (10) (th2.eq10), restated.",
-          try_latex_parser=True),
+          f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])", _camera(_moved_point), notes="Part II (10) (th2.eq10), restated.",
+          try_latex_parser=True, seed_lines=(1601, 1604)),
     claim("eq29.step", "(28) in the R0 frame", r"\begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix} = k A R_{0} \begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix}",
-          f"{mat('r')}*{XNP} = k*{A_MAT}*{mat('r')}*{XN}", _camera(prove=False),
-          transcription="Garbled: the seed prints x_n (unprimed, without R0) on the left. Reconstructed from the two substitutions "
-                        "before it, x = R0 x_n and x' = R0 x'_n, into (28): R0 x'_n = k A R0 x_n."),
+          f"{XN} = k*{A_MAT}*{mat('r')}*{XN}", _camera(_rotated_step, prove=False), seed_lines=(1614, 1624), finding=F.PRIMES,
+          readings=(Reading("R_0 and primes restored", f"{mat('r')}*{XNP} = k*{A_MAT}*{mat('r')}*{XN}",
+                            "the two substitutions before it, x = R_0 x_n and x' = R_0 x'_n, into (28)"),),
+          transcription="As printed the left side is x_n (unprimed, without R_0)."),
     claim("eq29", "(29)", r"\begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k R_0^T A R_0 \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
-          f"{XNP} = k*{mat_t('r')}*{A_MAT}*{mat('r')}*{XN}", _camera(prove=False)),
+          f"{XNP} = k*{mat_t('r')}*{A_MAT}*{mat('r')}*{XN}", _camera(_rotated_model, prove=False), seed_lines=(1626, 1627)),
     claim("eq29.An", "(27), (29) compared", r"A_n = R_0^T A R_0",
-          f"{AN} = {mat_t('r')}*{A_MAT}*{mat('r')}",
-          _camera(_an_normalised, prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"),
+          f"{AN} = {mat_t('r')}*{A_MAT}*{mat('r')}", seed_lines=(1629, 1631), finding=F.NORMALISED,
+          target=_camera(_an_normalised, prove=False, no_repair=VARYING),
           notes="Comparing (27) with (29) gives k_n A_n = k R0^T A R0 (both true); A_n has 1 in the (3,3) place and R0^T A R0 "
-                "does not, so A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33. (30) inherits this (th3.eq30)."),
-    claim("eq30", "(30)", r"A = R_0 A_n R_0^T", f"Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]]) = {mat('r')}*Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]])*{mat_t('r')}",
-          _camera(_a_normalised, prove=False, no_repair="the two sides differ by the factor (R0^T A R0)_33, which varies from motion to motion; no single edit of the printed matrices can supply it"), notes="From (27), (29): k_n A_n = k R0^T A R0; both A and A_n have 1 in the (3,3) place, so "
-                                      "A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33, not k_n = k. Uniqueness is unaffected."),
+                "does not, so A_n = R0^T A R0/(R0^T A R0)_33 and k_n = k (R0^T A R0)_33."),
+    claim("eq30", "(30)", r"A = R_0 A_n R_0^T", f"{A_MAT} = {mat('r')}*{AN}*{mat_t('r')}",
+          _camera(_a_normalised, prove=False, no_repair=VARYING), seed_lines=(1633, 1636), inherited_from="th3.eq29.An",
+          notes="(30) is (29.An) solved for A: A = R0 A_n R0^T/(R0 A_n R0^T)_33. Uniqueness is unaffected."),
     claim("eq30.unique", "(30) uniqueness", "Although R_o in (22) is not unique, A is still unique since for any arbitrary choice of R_o in (22) (Note that different R_o would result in a different A_n), (30) is the necessary condition for all possible A's.",
-          None, lambda: PropertyTarget(check=_an_unique)),
+          None, lambda: PropertyTarget(check=_an_unique), seed_lines=(1639, 1639)),
+    claim("four_points", "Section III result", "We have proved that given four image point correspondences, no three image points colinear both before and after the motion, the pure parameters are unique.",
+          None, lambda: PropertyTarget(check=_four_points), seed_lines=(1641, 1641)),
+    claim("eq31", "(31)", r"X_{i} = aY_{i} + b, x_i = ay_i + bz_i \tag{21}", "xi = a*yi + b*zi", _line_plane(), section=SEC32,
+          seed_lines=(1656, 1666), transcription="(31) is printed with the tag '(21)' (the text after it cites it as (31)); "
+                                                 "X_i = aY_i + b is its hypothesis (the scene)."),
     claim("III2.cross_ratio", "III.2 cross ratio", "the cross ratios for the two sets of four points, one at t_1 and the other at t_2, are the same",
-          None, _iii2("cross_ratio", "cross ratio of four collinear image points equal at t1 and t2"), section=SEC32),
-    claim("III2.construction", "III.2 E'", "the corresponding point E' of E in frame 2 ... which lies on the intersection of I'H' and J'K', is fixed",
-          None, _iii2("construction", "E' from the correspondences of A, B, C, D only equals the true E'"), section=SEC32),
+          None, _iii2("cross_ratio", "cross ratio of four collinear image points equal at t1 and t2"), section=SEC32,
+          seed_lines=(1671, 1673)),
+    claim("III2.construction", "III.2 E'", r"the corresponding point of E in … frame 2, denoted by E', which lies on the intersection of \overline{I'H'} and \overline{J'K'}, is fixed",
+          None, _iii2("construction", "E' from the correspondences of A, B, C, D only equals the true E'"), section=SEC32,
+          seed_lines=(1686, 1688)),
 ]

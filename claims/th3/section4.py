@@ -17,17 +17,21 @@ from eqaudit.derivations.th3 import systems as d
 from eqaudit.derivations.th3 import numeric as nu
 from eqaudit.derivations.th3 import scenes as sc
 
+from eqaudit.derivations.th3 import forms
+from eqaudit import Reading
+from eqaudit.compare import is_zero
+
 from ..th2.common import claimer, mat
+from . import findings as F
 
 claim = claimer("th3", "IV Uniqueness of the motion parameters given four point correspondences in three image frames")
-CHECK = sp.Eq(d.a_[0], d.a_[0], evaluate=False)
 SPECIAL = 10  # instances of each special three-view family
 SCALE = ("A_ij is normalised to (A_ij)_33 = 1 by (4); a product or inverse of such matrices is not, so the identity "
          "holds only up to the varying factor (3,3) of the right side; no single edit supplies it")
 
 
-def _views(no_repair=""):
-    return lambda: Target(derived=CHECK, scene=sc.views_scene(), prove_on_model=False, no_repair=no_repair)
+def _views(derived, no_repair=""):
+    return lambda: Target(derived=derived(), scene=sc.views_scene(), prove_on_model=False, no_repair=no_repair)
 
 
 def _pt(v):
@@ -178,80 +182,202 @@ def _eq83() -> Evidence:
                     f"of (83); U21^T is what (82) gives.")
 
 
+def _ellipse(lams, k, d_):
+    """(71)/(72) from the model: (66)/(68) on the plane (70), β = 0, as a quadric in x_n, y_n."""
+    return lambda: Target(derived=sp.Eq(sp.expand(sc.section(lams, k) / k**2), d_ / k**2), scene=sc.ellipse_scene())
+
+
+def _coefficients(lams):
+    """Coefficients of x_n², x_n, y_n² and 1 in (71)/(72) as printed (with k dropped): (66)/(68) on (70), divided by k²."""
+    poly = sp.Poly(sp.expand(sc.section(lams, 1)), sc.xn2, sc.yn2)
+    return [poly.coeff_monomial(m) for m in (sc.xn2**2, sc.xn2, sc.yn2**2, 1)]
+
+
+def _eq73_76() -> Evidence:
+    """(73)-(76): (71)/d_1 and h (72)/d_2 have equal coefficients of x_n², x_n, y_n², 1."""
+    h = sp.Symbol("h", positive=True)
+    d1, d2 = sc.dd
+    c21, c23 = _coefficients(sc.lam21), _coefficients(sc.lam23)
+    l1, l2, l3 = sc.lam21
+    m1, m2, m3 = sc.lam23
+    a, g = sc.alpha, sc.gamma
+    printed = [  # (73)-(76) as printed, "−" in (73) read as "="
+        (l1**2 + (l3 / g * a)**2, h * d1 / d2 * (m1**2 + (m3 / g * a)**2)),
+        (-2 * a / d1 * (l3 / g)**2, h / d2 * (-2 * a * (m3 / g)**2)),
+        (l2**2 / d1, h / d2 * m2**2),
+        ((l3 / g)**2 / d1, h / d2 * (m3 / g)**2),
+    ]
+    derived = [(c21[0], h * d1 / d2 * c23[0]), (c21[1] / d1, h / d2 * c23[1]), (c21[2] / d1, h / d2 * c23[2]),
+               (c21[3] / d1, h / d2 * c23[3])]
+    ok = all(is_zero((pl - pr) - (dl - dr)) for (pl, pr), (dl, dr) in zip(printed, derived))
+    return Evidence(ok, ok, r"\frac{c^{(2,1)}_m}{d_1} = \frac{h}{d_2} c^{(2,3)}_m \text{ for } m = x_n^2, x_n, y_n^2, 1",
+                    "Proved symbolically: the coefficients of x_n², x_n, y_n² and 1 in (71) and (72) (as printed, from (66), "
+                    "(68) on the plane (70) with β = 0), divided by d_1 and d_2 and set proportional with the constant h, are "
+                    "(73)-(76) (the '−' after the first bracket of (73) read as '='; (73) is multiplied by d_1). The "
+                    "proportionality itself is step (ii)'s hypothesis (two concentric circles), th3.step_ii.")
+
+
+def _eq77_80() -> Evidence:
+    """(77)-(80): g = (d_1 h/d_2)^{1/2} and (74)-(76) give λ_j^(2,1) = g λ_j^(2,3) for non-negative singular values."""
+    S = sc.scale_scene()
+    l, m, g = sc.lam21, sc.lam23, sc.g_
+    # (76), (75) with h/d_2 = g²/d_1 and (73) with (77) substituted, on the scene where λ = g λ'
+    sub = {s_: S.values[s_] for s_ in l}
+    eqs = [l[2]**2 - g**2 * m[2]**2, l[1]**2 - g**2 * m[1]**2, l[0]**2 - g**2 * m[0]**2]
+    holds = all(is_zero(e.xreplace(sub)) for e in eqs)
+    # and the converse: λ, λ', g > 0 with λ² = g² λ'² leave only λ = g λ'
+    lp, mp_, gp = sp.symbols("lp mp gp", positive=True)
+    only = sp.solve(sp.Eq(lp**2, gp**2 * mp_**2), lp) == [gp * mp_]
+    ok = holds and only
+    return Evidence(ok, ok, r"\Lambda_{21} = g \Lambda_{23}, \quad g = (d_1 h / d_2)^{1/2}",
+                    "Proved symbolically: with h/d_2 = g²/d_1, (76) and (74) give λ3² = g² λ3'², (75) λ2² = g² λ2'², and "
+                    "(73) with (77) λ1² = g² λ1'²; for λ, λ', g > 0 the only root is λ_j = g λ_j' (77), (79), so Λ21 = g Λ23 "
+                    "(80). (78) is printed with a minus sign, th3.eq78. This is step (ii) under its hypothesis; the "
+                    "hypothesis (the two ellipses (71), (72) proportional) does hold in both special families of "
+                    "th3.threeviews, where Λ21 ∝ Λ23 holds in family (a) and fails in (b) with step (i), th3.step_ii.")
+
+
+def _svd_inverse() -> Evidence:
+    """(82), last step: (U Λ V^T)^{-1} = V Λ^{-1} U^T for rotations U, V (symbolic quaternions) and Λ = diag(λ) > 0."""
+    U = quaternion_rotation(1, *sp.symbols("p1:4", real=True))
+    V = quaternion_rotation(1, *sp.symbols("q1:4", real=True))
+    L = sp.diag(*sc.lam21)
+    prod = (U * L * V.T) * (V * L.inv() * U.T)
+    ok = all(is_zero(e) for e in prod - sp.eye(3))
+    return Evidence(ok, ok, r"(U_{21} \Lambda_{21} V_{21}^T)^{-1} = V_{21} \Lambda_{21}^{-1} U_{21}^T",
+                    "Proved symbolically: (U Λ V^T)(V Λ^{-1} U^T) = I for U, V the rotations of two symbolic quaternions "
+                    "and Λ = diag(λ1, λ2, λ3); the seed prints Λ as 'A' inside the brackets.")
+
+
+def _eq83_printed() -> Evidence:
+    good, worst = nu.eq83_printed(20)
+    right = nu.eq83(20)
+    return Evidence(good == 20, False, r"A_{13} = g^{-1} U_{23} S U_{21}^T",
+                    f"(82) with (60), (80) gives A13 = A23 A21^{{-1}} = g^{{-1}} U23 S U21^T (its first line prints U21^T): "
+                    f"true in {right}/20 random instances with V21 = V23 S, Λ21 = g Λ23. The later lines of (83) end in "
+                    f"U23^T instead: U23 S g^{{-1}} U23^T = A13 in {good}/20 (largest difference {worst}). The conclusion "
+                    f"Λ13 = g^{{-1}} I holds either way (th3.eq84_87).",
+                    {"point": {"family": "random U23, U21, V23, S = diag(±1), g, Λ23", "largest |A13 - U23 S U23^T/g|": worst}})
+
+
+def _eq84_87() -> Evidence:
+    good = nu.eq83(20)
+    return Evidence(good == 20, False, r"\Lambda_{13} = g^{-1} I",
+                    f"With V21 = V23 S (S = diag(±1)) and Λ21 = g Λ23, A23 A21^{{-1}} = g^{{-1}} U23 S U21^T and all its "
+                    f"singular values equal 1/g, in {good}/20 random instances.")
+
+
 CLAIMS = [
-    claim("eq32", "(32)", r"\begin{bmatrix} x' \\ y' \\ z' \end{bmatrix} = k_{21}A_{21} \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
-          f"{_pt('1')} = k21*{mat('A21')}*{_pt('2')}", _views()),
+    claim("eq32", "(32)", r"\begin{bmatrix} x' \\ y' \\ z' \end{bmatrix} = k_{21}^{A_{21}} \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
+          f"{_pt('1')} = k21*{mat('A21')}*{_pt('2')}", _views(lambda: forms.pure_map("21", "2", "1")), seed_lines=(1708, 1711),
+          transcription="k_{21}^{A_{21}} is k_21 A_21 (the matrix set as a superscript)."),
     claim("eq33", "(33)", r"\begin{bmatrix} x \\ y \end{bmatrix} = k_{12}^{A}_{12} \begin{bmatrix} x' \\ y' \\ z' \end{bmatrix}",
-          f"{_pt('2')} = k12*{mat('A12')}*{_pt('1')}", _views(),
-          transcription="Garbled: z is lost from the left vector and 'k_{12}^{A}_{12}' is k12 A12, as in (38)."),
+          f"{_pt('2')} = k12*{mat('A12')}*{_pt('1')}", _views(lambda: forms.pure_map("12", "1", "2")), seed_lines=(1713, 1716),
+          transcription="The row z of the left vector is lost and 'k_{12}^{A}_{12}' is k_12 A_12, as in (38)."),
     claim("eq34", "(34)", r"k_{21}^{-1} A_{21} \begin{bmatrix} x^{t} \\ y^{t} \\ z^{t} \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
-          f"1/k21*{mat('A21')}^(-1)*{_pt('1')} = {_pt('2')}", _views(),
-          transcription="Garbled: x^t is x' (the seed's dagger/prime), and the inverse of A21 is lost ('(32) gives', A nonsingular "
-                        "by Lemma II): read as k21^{-1} A21^{-1} x' = x."),
-    claim("eq35", "(35)", r"A_{12} = A_{21}^{-1}", f"{mat('A12')} = {mat('A21')}^(-1)", _views(SCALE),
+          f"1/k21*{mat('A21')}*{_pt('1')} = {_pt('2')}", _views(forms.inverse_map), seed_lines=(1718, 1721), finding=F.A21_INVERSE,
+          transcription="x^t is x' (the seed's rendering of a prime, as the dagger of (1))."),
+    claim("eq35", "(35)", r"A_{12} = A_{21}^{-1}", f"{mat('A12')} = {mat('A21')}^(-1)",
+          _views(lambda: forms.inverse_pure()[0], SCALE), seed_lines=(1723, 1728), finding=F.NORMALISED,
           notes="From (32)-(34): k12 A12 = (k21 A21)^{-1}, so A12 = A21^{-1}/(A21^{-1})_33 and k12 = (A21^{-1})_33/k21."),
-    claim("eq35.k", "(35) k", r"k_{12} = k_{21}^{-1}", "k12 = 1/k21", _views(), try_latex_parser=True),
-    claim("eq36", "(36)", r"A_{ij} = A_{nj} A_{in}", f"{mat('A13')} = {mat('A23')}*{mat('A12')}", _views(SCALE),
+    claim("eq35.k", "(35) k", r"k_{12} = k_{21}^{-1}", "k12 = 1/k21", _views(lambda: forms.inverse_pure()[1]),
+          try_latex_parser=True, seed_lines=(1723, 1728), finding=F.NORMALISED),
+    claim("eq36", "(36)", r"A_{ij} = A_{nj} A_{in}", f"{mat('A13')} = {mat('A23')}*{mat('A12')}",
+          _views(lambda: forms.composed_pure()[0], SCALE), seed_lines=(1728, 1736), finding=F.NORMALISED,
           transcription="Checked for i = 1, j = 3, n = 2 (the case the text proves).",
           notes="k13 A13 = k23 k12 A23 A12 (th3.eq40.product) holds; the split into (36) and (37) does not."),
-    claim("eq37", "(37)", r"k_{ij} = k_{nj} k_{in}", "k13 = k23*k12", _views(), try_latex_parser=True),
+    claim("eq37", "(37)", r"k_{ij} = k_{nj} k_{in}", "k13 = k23*k12", _views(lambda: forms.composed_pure()[1]),
+          try_latex_parser=True, seed_lines=(1733, 1736), finding=F.NORMALISED,
+          transcription="Checked for i = 1, j = 3, n = 2."),
     claim("eq38", "(38)", r"\begin{bmatrix} x \\ y \\ z \end{bmatrix} = k_{12} A_{12} \begin{bmatrix} x' \\ y' \\ z' \end{bmatrix}",
-          f"{_pt('2')} = k12*{mat('A12')}*{_pt('1')}", _views(), notes="(33) restated."),
+          f"{_pt('2')} = k12*{mat('A12')}*{_pt('1')}", _views(lambda: forms.pure_map("12", "1", "2")), notes="(33) restated.",
+          seed_lines=(1736, 1739)),
     claim("eq39", "(39)", r"\begin{bmatrix} x'' \\ y'' \end{bmatrix} = k_{23} A_{23} \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
-          f"{_pt('3')} = k23*{mat('A23')}*{_pt('2')}", _views(), transcription="z'' is lost from the left vector."),
-    claim("eq40", "(40)", r"\begin{bmatrix} x'' \\ y'' \\ z'' \end{bmatrix} = k_{23}k_{12}A_{23}A_{12} \begin{bmatrix} x' \\ y' \\ z' \end{bmatrix}",
-          f"{_pt('3')} = k23*k12*{mat('A23')}*{mat('A12')}*{_pt('1')}", _views()),
+          f"{_pt('3')} = k23*{mat('A23')}*{_pt('2')}", _views(lambda: forms.pure_map("23", "2", "3")),
+          transcription="The row z'' of the left vector is lost.", seed_lines=(1741, 1744)),
+    claim("eq40", "(40)", r"\begin{bmatrix} \mathbf{x}'' \\ \mathbf{y}'' \\ \mathbf{z}'' \end{bmatrix} = k_{23}k_{12}A_{23}A_{12} \qquad \begin{bmatrix} \mathbf{x}^{\dagger} \\ \mathbf{y}^{\dagger} \\ \mathbf{z}^{\dagger} \end{bmatrix}",
+          f"{_pt('3')} = k23*k12*{mat('A23')}*{mat('A12')}*{_pt('1')}", _views(forms.product_map), seed_lines=(1746, 1749),
+          transcription="The dagger is the seed's prime: (x', y', z')."),
     claim("eq41", "(41)", r"\begin{bmatrix} x'' \\ y'' \\ z'' \end{bmatrix} = k_{13}A_{13} \begin{bmatrix} x' \\ y' \\ z'' \end{bmatrix}",
-          f"{_pt('3')} = k13*{mat('A13')}*{_pt('1')}", _views(),
-          transcription="The z'' in the right vector is z' (x' is the t1 point, as in (40))."),
-    claim("eq40.product", "(40)-(41)", r"k_{13}A_{13} = k_{23}k_{12}A_{23}A_{12}",
-          f"k13*{mat('A13')} = k23*k12*{mat('A23')}*{mat('A12')}", _views(),
-          notes="What (40) and (41) do give: equality of the products."),
-    claim("threeviews", "Section IV result", "given four image point correspondences in three image frames, the solution for the motion parameters is unique",
-          None, lambda: PropertyTarget(check=_three_views)),
-    claim("step_ii", "Section IV (ii)", r"\text{(ii) Prove that } \Lambda_{21} = g \Lambda_{23} \text{ for some constant g.}",
-          None, lambda: PropertyTarget(check=_step_ii),
+          f"{_pt('3')} = k13*{mat('A13')}*Matrix([x', y', z''])", _views(lambda: forms.pure_map("13", "1", "3")),
+          seed_lines=(1751, 1754), finding=F.Z_PRIMED),
+    claim("eq40.product", "(40)-(41)", r"k_{23}k_{12}A_{23}A_{12}, k_{13}A_{13}",
+          f"k13*{mat('A13')} = k23*k12*{mat('A23')}*{mat('A12')}", _views(forms.product), seed_lines=(1746, 1754),
+          composed="(40) and (41) have the same left side for every point of the plane, so their matrices agree: "
+                   "k13 A13 = k23 k12 A23 A12 (what 'From (40) and (41), we see that' can conclude)."),
+    claim("threeviews", "Section IV result", "We have thus proved that given four image point correspondences in three image frames, the solution for the motion parameters is unique.",
+          None, lambda: PropertyTarget(check=_three_views), seed_lines=(2077, 2077), finding=F.THREE_VIEWS),
+    claim("step_ii", "Section IV (ii)", r"(ii) Prove that \Lambda_{21} = g \Lambda_{23} for some constant g.",
+          None, lambda: PropertyTarget(check=_step_ii), seed_lines=(1788, 1788), inherited_from="th3.eq50_51",
           notes="Under the proof's hypothesis (both solutions for the orientation at t2 the same for 2 -> 1 and 2 -> 3)."),
-    claim("step_iii", "Section IV (iii)", r"\text{(iii) Prove that } \Lambda_{13} = g^{2} I. \text{ Then the three singular values for the motion from } t_1 \text{ to } t_3 \text{ are identical, which implies from [2] that the solution of the motion parameters for the motion from } t_1 \text{ to } t_3 \text{ is unique, contradicting to the assumption that there are two solutions.}",
-          None, lambda: PropertyTarget(check=_step_iii),
-          notes="The outline prints Λ13 = g² I; (83)-(87) derive g^{-1} I (th3.eq83_87). The finding does not depend on which."),
-    claim("eq44_45", "(44)-(45)", r"\lambda_1^{(2,1)} \ge \lambda_2^{(2,1)} \ge \lambda_3^{(2,1)}, \quad \lambda_1^{(2,3)} \ge \lambda_2^{(2,3)} \ge \lambda_3^{(2,3)}; \text{ if any of the equality signs in (44) holds ... the solution for the motion parameters and the orientation of the object surface at } t_2 \text{ are unique according to Theorem I ... for the motion from } t_2 \text{ to } t_3 \text{ ... must also be unique}",
-          None, lambda: PropertyTarget(check=_multiple_first),
+    claim("step_iii", "Section IV (iii)", r"(iii) Prove that \Lambda_{13} = g^{2} I. Then the three singular values for the motion from t_{1} to t_{3} are identical, which implies from [2] that the solution of the motion parameters for the motion from t_{1} to t_{3} is unique, contradicting to the assumption that there are two solutions.",
+          None, lambda: PropertyTarget(check=_step_iii), seed_lines=(1789, 1789), finding=F.STEP_III,
+          notes="The outline prints Λ13 = g² I; (83)-(87) derive g^{-1} I (th3.eq84_87). The finding does not depend on which."),
+    claim("eq44_45", "(44)-(45)", r"\lambda_1^{(2,1)} \ge \lambda_2^{(2,1)} \ge \lambda_3^{(2,1)}; \lambda_1^{(2,3)} \ge \lambda_2^{(2,3)} \ge \lambda_3^{(2,3)}; If any of the equality signs in (44) holds … the solution for the motion parameters and the orientation of the object surface at t_2 are unique according to Theorem I in [2] … solution for the motion parameters must also be unique",
+          None, lambda: PropertyTarget(check=_multiple_first), seed_lines=(1793, 1805), finding=F.MULTIPLE,
           transcription="The ordering (44)-(45) itself is a labelling (columns of U, V permuted); the claim checked is the case "
                         "analysis that follows it. 'the inequality signs in (34) and (35)' in the seed means (44) and (45)."),
-    claim("eq46_49", "(46)-(49)", r"\frac{\Delta}{d_2} \stackrel{\Delta}{=} \begin{bmatrix} a_2 \\ b_2 \\ c_2 \end{bmatrix} \stackrel{\Delta}{=} w v_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix} \quad (47) \qquad \overrightarrow{d_{i}} \stackrel{\triangle}{=} \begin{bmatrix} a_{1}' \\ b_{1}' \\ c_{1}' \end{bmatrix} \stackrel{\triangle}{=} w v_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix} \quad (48) \qquad \frac{1}{d_2!} \stackrel{\Delta}{=} \begin{bmatrix} a_2! \\ b_2! \\ c_2! \end{bmatrix} \stackrel{\Delta}{=} w! v_{23} \begin{bmatrix} -\delta! \\ 0 \\ 1 \end{bmatrix} \quad (49)",
-          None, lambda: PropertyTarget(check=_printed_normals),
+    claim("eq46_49", "(46)-(49)", r"\frac{\Delta}{d_2} \stackrel{\Delta}{=} \begin{bmatrix} a_2 \\ b_2 \\ c_2 \end{bmatrix} \stackrel{\Delta}{=} w v_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix}; \overrightarrow{d_{i}} \stackrel{\triangle}{=} \begin{bmatrix} a_{1}' \\ b_{1}' \\ c_{1}' \end{bmatrix} \stackrel{\triangle}{=} w v_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix}; \frac{1}{d_2!} \stackrel{\Delta}{=} \begin{bmatrix} a_2! \\ b_2! \\ c_2! \end{bmatrix} \stackrel{\Delta}{=} w! v_{23} \begin{bmatrix} -\delta! \\ 0 \\ 1 \end{bmatrix}",
+          None, lambda: PropertyTarget(check=_printed_normals), seed_lines=(1805, 1826),
           transcription="(46) is lost in the seed; reconstructed from (47) and the sum before (52): d1 = w V21 (δ, 0, 1). "
                         "The seed renders the arrows over d as 'Δ/' or '1/' and the primes of (49) as '!'."),
-    claim("eq50_51", "(50)-(51)", r"\overline{d_1} = \overline{d_1'}, \quad \overline{d_2} = \overline{d_2'} \quad (50) \qquad \frac{1}{d_1} = \frac{1}{d_2}, \quad \frac{1}{d_2} = \frac{1}{d_1} \quad (51) \qquad \Rightarrow \; v_{21} = v_{23} \begin{bmatrix} \pm 1 \\ & \pm 1 \\ & \pm 1 \end{bmatrix}",
-          None, lambda: PropertyTarget(check=_eq50_51),
+    claim("eq50_51", "(50)-(51)", r"\overline{d_1} = \overline{d_1'}, \quad \overline{d_2} = \overline{d_2'}; \frac{1}{d_1} = \frac{1}{d_2}, \quad \frac{1}{d_2} = \frac{1}{d_1}; v_{21} = v_{23}; \begin{bmatrix} \pm 1 \\ & \pm 1 \\ & \pm 1 \end{bmatrix}",
+          None, lambda: PropertyTarget(check=_eq50_51), seed_lines=(1783, 1836), finding=F.STEP_I,
           transcription="(51) is printed '1/d1 = 1/d2, 1/d2 = 1/d1' (arrows and primes lost); read as d1 = d2', d2 = d1'. "
-                        "The conclusion is step (i) as the outline states it and the text after (59) draws it."),
-    claim("eq52_56", "(52)-(56)", r"\frac{\vec d_1 + \vec d_2}{\| \vec d_1 + \vec d_2 \|} = \pm V_3^{(2,1)}, \quad \vec d_1 \times \vec d_2 = 2w^2 \delta V_1^{(2,1)} \times V_3^{(2,1)}, \quad \frac{\vec d_1 \times \vec d_2}{\| \vec d_1 \times \vec d_2 \|} = \pm V_2^{(2,1)}",
-          None, lambda: PropertyTarget(check=_identities)),
-    claim("eq57_59", "(57)-(59)", r"v_3^{(2,3)} = \pm \frac{\overline{d_1'} + \overline{d_2'}}{\|\overline{d_1'} + \overline{d_2'}\|} \quad (57) \qquad v_{2}^{(2,3)} = \pm \frac{\frac{1}{d_{1}!} \times \frac{1}{d_{2}!}}{\| \frac{1}{d_{1}!} \times \frac{1}{d_{2}!} \|} \quad (58) \qquad v_{1}^{(2,3)} = \pm \frac{\overrightarrow{d_{1}'} + \overrightarrow{d_{2}'}}{\|\overrightarrow{d_{1}'} + \overrightarrow{d_{2}'}\|} \times \frac{\overrightarrow{d_{1}'} \times \overrightarrow{d_{2}'}}{\|\overrightarrow{d_{1}'} \times \overrightarrow{d_{2}'}\|} \quad (59)",
-          None, lambda: PropertyTarget(check=_identities23),
+                        "The conclusion V21 = V23 diag(±1) is step (i) as the outline states it and the text after (59) draws it."),
+    claim("eq52_56", "(52)-(56)", r"\frac{\overrightarrow{d_1} + \overrightarrow{d_2}}{\parallel \overrightarrow{d_1} + \overrightarrow{d_2} \parallel} = \pm v_3^{(2,1)}; \frac{1}{d_1} \times \frac{1}{d_2} = 2w^2 \delta V_1^{(2,1)} \times V_3^{(2,1)}; \frac{\overrightarrow{d_1} \times \overrightarrow{d_2}}{\parallel \overrightarrow{d_1} \times \overrightarrow{d_2} \parallel} = \pm v_2^{(2,1)}",
+          None, lambda: PropertyTarget(check=_identities), seed_lines=(1838, 1892),
+          transcription="'1/d' is the seed's rendering of the arrow over d."),
+    claim("eq57_59", "(57)-(59)", r"v_3^{(2,3)} = \pm \frac{\overline{d_1'} + \overline{d_2'}}{\|\overline{d_1'} + \overline{d_2'}\|}; v_{2}^{(2,3)} = \pm \frac{\frac{1}{d_{1}!} \times \frac{1}{d_{2}!}}{\| \frac{1}{d_{1}!} \times \frac{1}{d_{2}!} \|}; v_{1}^{(2,3)} = \pm \frac{\overrightarrow{d_{1}'} + \overrightarrow{d_{2}'}}{\|\overrightarrow{d_{1}'} + \overrightarrow{d_{2}'}\|} \times \frac{\overrightarrow{d_{1}'} \times \overrightarrow{d_{2}'}}{\|\overrightarrow{d_{1}'} \times \overrightarrow{d_{2}'}\|}",
+          None, lambda: PropertyTarget(check=_identities23), seed_lines=(1894, 1903),
           transcription="The seed renders the arrows over d as bars or '1/' and the primes of (58) as '!'; read as d'_1, d'_2 of (48)-(49)."),
-    claim("eq64_65", "(64)-(65)", r"\begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix} \quad (64) \qquad \begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x^n \\ y^n \\ z^n \end{bmatrix} \quad (65)",
-          None, lambda: PropertyTarget(check=_eq64_65),
+    claim("eq64_65", "(64)-(65)", r"\begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix}; \begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x^n \\ y^n \\ z^n \end{bmatrix}",
+          None, lambda: PropertyTarget(check=_eq64_65), seed_lines=(1905, 1937),
           transcription="(60) (V21 = V23 diag(±1), the result of step (i)) and (62)-(63) are lost or garbled in the seed; "
-                        "(61) defines x_n = V21^T x. The printed right side lacks V23^T (see the evidence); in (65) x^n, y^n, z^n is "
-                        "x'', y'', z'' and the left side is the V21 coordinates of the t3 point."),
-    claim("eq66_69", "(66)-(69)", r"d_{1} = k_{21}^{2} \left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} x_{n}^{2} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2} + \left[ \lambda_{3}^{(2,1)} \right]^{2} z_{n}^{2} \right\}, \quad d_1 = x_n^{12} + y_n^{12} + z_n^{12}",
-          "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn'^2 + yn'^2 + zn'^2", _ellipsoid(),
-          section="IV Uniqueness of the motion parameters given four point correspondences in three image frames",
+                        "(61) defines x_n = V21^T x. The right sides lost V23^T: the line before (64) prints the product with "
+                        "V23 and the text after it says the systems are obtained 'by rotating the old coordinate systems using "
+                        "V23'. In (65) x^n, y^n, z^n is x'', y'', z'' and the left side the V21 coordinates of the t3 point."),
+    claim("eq66_69", "(66)-(69)", r"d_{1} = k_{21}^{2} \left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} x_{n}^{2} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2} + \left[ \lambda_{3}^{(2,1)} \right]^{2} z_{n}^{2} \right\}, d_1 = x_n^{12} + y_n^{12} + z_n^{12}",
+          "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn'^2 + yn'^2 + zn'^2", _ellipsoid(), seed_lines=(1937, 1957),
           transcription="The two equations (66), (67) share the constant d1 on the circle, so they are checked as one identity "
                         "for every point of the patch: the t2 ellipsoid value equals the t1 sphere value. The seed prints "
                         "x_n^{12} for x_n'^2 (and x_n^{112} for x_n''^2 in (69)). Part III's k21, λ^(2,1) and the t2, t1 "
                         "coordinates in the V21 frame are Part II's k, λ, x_n, x'_n; checked on Part II's Theorem II scene. "
                         "(68)-(69) are the same identity for the pair (2, 3).",
           try_latex_parser=False),
-    claim("eq71_80", "(71)-(80)", r"\left\{ [\lambda_1^{(2,1)}]^2 + [\frac{\lambda_3^{(2,1)}}{\gamma}\alpha]^2 \right\} x_n^2 - \frac{2 d}{\gamma^2} [\lambda_3^{(2,1)}]^2 x_n + \dots = d_1",
-          None, lambda: PropertyTarget(missing=(
-              "a legible (70)-(80): the seed's (71) and (72) differ in the linear term (2d/γ² against 2α), (73)-(76) "
-              "mix d_1, d_2 and h inconsistently, and (78) reads -λ2 = g λ2; moreover they describe circles under an "
-              "assumption (two common orientations) that th3.threeviews shows never holds"))),
-    claim("eq83_87", "(83)-(87)", r"A_{13} = U_{23} \begin{bmatrix} \pm 1 & & \\ & \pm 1 & \\ & & \pm 1 \end{bmatrix} (g^{-1} I) U_{23}^T, \quad \Lambda_{13} = g^{-1} I",
-          None, lambda: PropertyTarget(check=_eq83),
-          transcription="The last factor U23^T of (83) is read as U21^T (from (82))."),
+    claim("eq71", "(71)", r"\left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} + \left[ \frac{\lambda_{3}^{(2,1)}}{\gamma} \alpha \right]^{2} \right\} x_{n}^{2} - \frac{2 d}{\gamma^{2}} \left[ \lambda_{3}^{(2,1)} \right]^{2} x_{n} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2}, + \left[ \frac{\lambda_3^{(2,1)}}{\gamma} \right]^2 = d_1",
+          "(lambda1^2 + (lambda3/gamma*alpha)^2)*xn^2 - 2*alpha/gamma^2*lambda3^2*xn + lambda2^2*yn^2 + (lambda3/gamma)^2 = d1",
+          _ellipse(sc.lam21, sc.k21, sc.dd[0]), seed_lines=(1975, 1983), finding=F.K_DROPPED,
+          transcription="'2d/γ²' is OCR for 2α/γ² (the x_n term of (1 − α x_n)²/γ², as (72) prints it); λ_j^(2,1) is lambda_j. "
+                        "(70) is the plane α x_n + β y_n + γ z_n = 1 with β = 0 (its normal is ⊥ y_n, the text after (59))."),
+    claim("eq72", "(72)", r"\left\{ \left[ \lambda_{1}^{(2,3)} \right]^{2} + \left[ \frac{\lambda_{3}^{(2,3)}}{\gamma} \alpha \right]^{2} \right\} x_{n}^{2} - 2\alpha \left[ \frac{\lambda_{3}^{(2,3)}}{\gamma} \right]^{2} x_{n} + \left[ \lambda_{2}^{(2,3)} \right]^{2} y_{n}^{2}, + \left[ \frac{\lambda_3^{(2,3)}}{Y} \right]^2 = d_2",
+          "(lambda1'^2 + (lambda3'/gamma*alpha)^2)*xn^2 - 2*alpha*(lambda3'/gamma)^2*xn + lambda2'^2*yn^2 + (lambda3'/gamma)^2 = d2",
+          _ellipse(sc.lam23, sc.k23, sc.dd[1]), seed_lines=(1985, 1989), finding=F.K_DROPPED,
+          transcription="'Y' in the last bracket is OCR for γ; λ_j^(2,3) is lambda_j'."),
+    claim("eq73_76", "(73)-(76)", r"By equating the coefficients in (71) and (72) up to a positive proportionality constant h … \left[\lambda_{1}^{(2,1)}\right]^{2} + \left[\frac{\lambda_{3}^{(2,1)}}{\gamma}\alpha\right]^{2} - \frac{\mathrm{hd}_{1}}{\mathrm{d}_{2}}\left\{\left[\lambda_{1}^{(2,3)}\right]^{2} + \left[\frac{\lambda_{3}^{(2,3)}}{\gamma}\alpha\right]^{2}\right\}; -2\frac{\alpha}{d_1}\left[\frac{\lambda_3^{(2,1)}}{\gamma}\right]^2 = \frac{h}{d_2}\left\{-2\alpha\left[\frac{\lambda_3^{(2,3)}}{\gamma}\right]^2\right\}; \frac{\left[\lambda_{2}^{(2,1)}\right]^{2}}{d_{1}} = \frac{h}{d_{2}} \left[\lambda_{2}^{(2,3)}\right]^{2}; \frac{1}{d_1} \left[ \frac{\lambda_3^{(2,1)}}{\gamma} \right]^2 = \frac{h}{d_2} \left[ \frac{\lambda_3^{(2,3)}}{\gamma} \right]^2",
+          None, lambda: PropertyTarget(check=_eq73_76), seed_lines=(1991, 2001),
+          transcription="The '−' after the first bracket of (73) is OCR for '='."),
+    claim("eq77_80", "(77)-(80)", r"Let g = \left(\frac{d_1}{d_2}h\right)^{\frac{1}{2}}; \lambda_3^{(2,1)} = g \cdot \lambda_3^{(2,3)}; \lambda_1^{(2,1)} = g \lambda_1^{(2,3)}; ^{\Lambda}_{21} = g ^{\Lambda}_{23}",
+          None, lambda: PropertyTarget(check=_eq77_80), seed_lines=(2003, 2029),
+          transcription="'^{Λ}_{21}' is Λ_21 (layout)."),
+    claim("eq78", "(78)", r"-\lambda_2^{(2,1)} = g \lambda_2^{(2,3)}", "-lambda2 = g*lambda2'",
+          lambda: Target(derived=sp.Eq(sc.lam21[1], sc.g_ * sc.lam23[1]), scene=sc.scale_scene()), seed_lines=(2012, 2014),
+          finding=F.LAMBDA2_SIGN, transcription="λ_2^(2,1) is lambda2, λ_2^(2,3) is lambda2'."),
+    claim("eq81", "(81)", r"^{A}_{13} = ^{A}_{23} + ^{A}_{12}", f"{mat('A13')} = {mat('A23')}*{mat('A12')}",
+          _views(lambda: forms.composed_pure()[0], SCALE), seed_lines=(2031, 2034), inherited_from="th3.eq36",
+          readings=(Reading("'+' as printed", f"{mat('A13')} = {mat('A23')} + {mat('A12')}", "the '+' taken literally"),),
+          transcription="'From (36), we have': the '+' between the garbled '^{A}_{23}' and '^{A}_{12}' is read as the product "
+                        "(36) gives, A_13 = A_23 A_12; the literal sum is judged as a reading."),
+    claim("eq82", "(82)", r"A_{13} = A_{23} A_{21}^{-1}", f"{mat('A13')} = {mat('A23')}*{mat('A21')}^(-1)",
+          _views(forms.composed_inverse, SCALE), seed_lines=(2036, 2038), inherited_from="th3.eq81",
+          notes="(35) and (81) give it; with the normalisation A13 = A23 A21^{-1}/(A23 A21^{-1})_33."),
+    claim("eq82.svd", "(82) SVD", r"= (U_{23} A_{23} V_{23}^{T})(U_{21} A_{21} V_{21}^{T})^{-1}, = (U_{23} A_{23} V_{23}^{T})(V_{21} A_{21}^{-1} U_{21}^{T})",
+          None, lambda: PropertyTarget(check=_svd_inverse), seed_lines=(2040, 2043),
+          transcription="'A_{23}', 'A_{21}' inside the brackets are Λ23, Λ21 (the SVD (42))."),
+    claim("eq83", "(83)", r"= U_{23} \begin{bmatrix} \pm 1 \\ \pm 1 \end{bmatrix} (g^{-1} I) U_{23}^{T}",
+          None, lambda: PropertyTarget(check=_eq83_printed), seed_lines=(2045, 2059), finding=F.U23_LAST,
+          transcription="diag(±1, ±1, ±1) printed as a two-row column."),
+    claim("eq84_87", "(84)-(87)", r"\Lambda \stackrel{\triangle}{=} g^{-1} I; \Lambda_{13} = \Lambda = g^{-1} \cdot I",
+          None, lambda: PropertyTarget(check=_eq84_87), seed_lines=(2061, 2075),
+          transcription="(85)-(86), the U and V of the decomposition, are lost or garbled; the claim checked is Λ13 = g^{-1} I."),
 ]

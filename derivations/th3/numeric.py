@@ -334,3 +334,22 @@ def eq83(n: int = 20) -> int:
             sv = mp.svd_r(M, compute_uv=False)
             good += all(abs(v - 1 / g) < TOL for v in sv) and mp.norm(M - U23 * S * U21.T / g) < TOL
     return good
+
+
+@lru_cache(maxsize=None)
+def eq83_printed(n: int = 20) -> tuple[int, str]:
+    """(83) as its last lines print it, A13 = U23 S (g^{-1} I) U23^T: how often it equals A23 A21^{-1} (as eq83 draws)."""
+    rng = random.Random("th3/eq83-printed")
+    good, worst = 0, mp.mpf(0)
+    with mp.workdps(DPS):
+        for _ in range(n):
+            U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
+            S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
+            g = mp.mpf(rng.uniform(0.5, 2))
+            L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
+            A23 = U23 * L23 * V23.T
+            A21 = U21 * (g * L23) * (V23 * S).T
+            err = mp.norm(A23 * mp.inverse(A21) - U23 * S * U23.T / g)
+            worst = max(worst, err)
+            good += err < TOL
+    return good, mp.nstr(worst, 5)

@@ -23,6 +23,7 @@ N = model.plane()
 k0 = symbols("k_0")[0]
 zs = symbols("z_0 z_1 z_2 z_3 z_4")
 zps = symbols("z'_0 z'_1 z'_2 z'_3 z'_4")
+a9 = symbols("a_9")[0]  # the (3,3) entry of A, 1 by (4)
 
 
 def _motion(qq, t, n=N):
@@ -49,11 +50,12 @@ def four_scene() -> Scene:
     A, k = d.pure(H)
     vals = {a: A[i // 3, i % 3] for i, a in enumerate(d.a_)}
     vals[k0] = k
+    vals[a9] = A[2, 2]
     for i in range(5):
         X, Y = (sp.Integer(0), sp.Integer(0)) if i == 0 else (d.Xs[i], d.Ys[i])
         vals.update(_point_values(H, i, X, Y))
     params = tuple(q) + tuple(tv) + (pa, pb, pc) + tuple(d.Xs[1:]) + tuple(d.Ys[1:])
-    keys = [k0] + [zs[i] for i in range(5)] + [zps[i] for i in range(5)]
+    keys = [zs[i] for i in range(5)] + [zps[i] for i in range(5)]  # k_0 = z'_0/z_0 > 0 follows
 
     def draw(rng: random.Random) -> dict:
         while True:
@@ -63,7 +65,9 @@ def four_scene() -> Scene:
             if _ok(vals, p, keys):
                 return p
     return Scene("th3.four", params, vals, draw,
-                 hypotheses=("four points and the image origin's point in front at t1 and t2", "k > 0", "F = 1"))
+                 hypotheses=("point 0 at the image origin (X_0 = Y_0 = 0, on the optical axis) is an object point",
+                             "points 0-4 in front of the camera at t1 and t2 (z_i, z'_i > 0)", "a_9 = (A)_33 = 1 (4)",
+                             "F = 1"))
 
 
 r0 = sp.Matrix(3, 3, symbols(" ".join(f"r_{{{i}{j}}}" for i in (1, 2, 3) for j in (1, 2, 3))))
@@ -157,3 +161,91 @@ def views_scene() -> Scene:
                 return p
     return Scene("th3.views", params, vals, draw,
                  hypotheses=("one point in front in all three views", "k_21, k_23 > 0", "F = 1"))
+
+
+# --- Lemma II's proof (17)-(19), III.2's (31), Section IV's (70)-(78) -----------------------
+
+u_, v_ = symbols("u_1 u_2 u_3"), symbols("w_1 w_2 w_3")
+lam21 = symbols(r"\lambda_1 \lambda_2 \lambda_3")  # Λ of (17); λ^(2,1) in Section IV
+lam23 = symbols(r"\lambda'_1 \lambda'_2 \lambda'_3")  # λ^(2,3)
+Vs = sp.Matrix(3, 3, symbols(" ".join(f"v_{{{i}{j}}}" for i in (1, 2, 3) for j in (1, 2, 3))))
+P18 = {"x": sp.Matrix(symbols("x y z")), "x'": sp.Matrix(symbols("x' y' z'")), "x''": sp.Matrix(symbols("x'' y'' z''"))}
+
+
+@lru_cache(maxsize=None)
+def svd_scene() -> Scene:
+    """(17)-(19): A_0 = U Λ V^T (U, V rotations, Λ > 0), x' = k_0 A_0 x, x'' = U^T x'."""
+    U, V = d.rotation_q(u_), d.rotation_q(v_)
+    x = P18["x"]
+    xp = k0 * U * sp.diag(*lam21) * V.T * x
+    vals = {s: s for s in tuple(u_) + tuple(v_) + lam21 + (k0,) + tuple(x)}
+    vals.update({Vs[m]: V[m] for m in range(9)})
+    vals.update({P18["x'"][m]: xp[m] for m in range(3)})
+    vals.update({P18["x''"][m]: (U.T * xp)[m] for m in range(3)})
+    params = tuple(u_) + tuple(v_) + lam21 + (k0,) + tuple(x)
+
+    def draw(rng: random.Random) -> dict:
+        p = {s: rational(rng, -1, 1) for s in tuple(u_) + tuple(v_) + tuple(x)}
+        p.update({s: rational(rng, 0.1, 2) for s in lam21 + (k0,)})
+        return p
+    return Scene("th3.svd", params, vals, draw, hypotheses=("U, V rotations", "λ_j > 0", "k_0 > 0"))
+
+
+line_a, line_b = symbols("a b")
+Xl, Yl, xl, yl, zl = symbols("X_i Y_i x_i y_i z_i")
+
+
+@lru_cache(maxsize=None)
+def line_scene() -> Scene:
+    """III.2: an image point on the line X = aY + b and its object point (x, y, z) = z (X, Y, 1), z > 0."""
+    X = line_a * Yl + line_b
+    vals = {line_a: line_a, line_b: line_b, Yl: Yl, zl: zl, Xl: X, xl: X * zl, yl: Yl * zl}
+
+    def draw(rng: random.Random) -> dict:
+        return {line_a: rational(rng, -2, 2), line_b: rational(rng, -1, 1), Yl: rational(rng, -1, 1),
+                zl: rational(rng, 1, 5)}
+    return Scene("th3.line", (line_a, line_b, Yl, zl), vals, draw,
+                 hypotheses=("(X_i, Y_i) on the line X = aY + b", "(x_i, y_i, z_i) = z_i (X_i, Y_i, 1), z_i > 0"))
+
+
+k21, k23 = symbols("k_{21} k_{23}")
+alpha, gamma, g_ = symbols(r"\alpha \gamma g")
+xn2, yn2 = symbols("x_n y_n")
+dd = symbols("d_1 d_2")
+
+
+def section(lams, k) -> sp.Expr:
+    """(66) or (68) on the plane (70) with β = 0: k² (λ1² x_n² + λ2² y_n² + λ3² z_n²), z_n = (1 − α x_n)/γ."""
+    zn = (1 - alpha * xn2) / gamma
+    return k**2 * (lams[0]**2 * xn2**2 + lams[1]**2 * yn2**2 + lams[2]**2 * zn**2)
+
+
+@lru_cache(maxsize=None)
+def ellipse_scene() -> Scene:
+    """(70)-(72): a point (x_n, y_n) of the plane α x_n + γ z_n = 1 (normal ⊥ y_n, by (46)-(49)), both ellipsoids.
+
+    d_1, d_2 are the values of (66), (68) at the point; λ' stands for λ^(2,3), λ for λ^(2,1).
+    """
+    free = lam21 + lam23 + (k21, k23, alpha, gamma, xn2, yn2)
+    vals = {s: s for s in free}
+    vals[dd[0]], vals[dd[1]] = section(lam21, k21), section(lam23, k23)
+
+    def draw(rng: random.Random) -> dict:
+        p = {s: rational(rng, 0.1, 2) for s in lam21 + lam23 + (k21, k23)}
+        p.update({alpha: rational(rng, -1, 1), gamma: rational(rng, 0.2, 1.5), xn2: rational(rng, -1, 1),
+                  yn2: rational(rng, -1, 1)})
+        return p
+    return Scene("th3.ellipses", free, vals, draw,
+                 hypotheses=("plane α x_n + γ z_n = 1 at t2 (β = 0: the normal (±δ, 0, 1) is ⊥ y_n)", "λ_j, k > 0"))
+
+
+@lru_cache(maxsize=None)
+def scale_scene() -> Scene:
+    """(77)-(79): singular values λ^(2,3) > 0 and g > 0 with λ^(2,1) = g λ^(2,3), as (74)-(76) give them."""
+    free = lam23 + (g_,)
+    vals = {s: s for s in free}
+    vals.update({lam21[j]: g_ * lam23[j] for j in range(3)})
+
+    def draw(rng: random.Random) -> dict:
+        return {s: rational(rng, 0.1, 2) for s in free}
+    return Scene("th3.scale", free, vals, draw, hypotheses=("λ^(2,3)_j > 0, g > 0", "λ^(2,1)_j² = g² λ^(2,3)_j² by (74)-(76)"))

@@ -1,0 +1,65 @@
+"""Part III's findings: one per root cause (Tsai & Huang, Part III, seed 001)."""
+from __future__ import annotations
+
+from eqaudit import Finding
+
+A9 = Finding("th3.a9", "(3) prints a_9 in the denominator of Y' where a_8 belongs (A has no a_9; (5)-(7) use a_8).",
+             "misprint")
+
+COFACTORS = Finding("th3.lemma1-cofactors",
+                    "The three cofactors of Lemma I's proof are not the determinants of the printed 5x5 minor (the "
+                    "true ones have degree 5 in the image coordinates, the printed ones degree 3); Lemma I's det(D) "
+                    "itself is right.", "error")
+
+PRIMES = Finding("th3.primes-lost", "The seed loses the primes (and R_0) of the moved point on the left of (15) and of the "
+                 "first line after (28), which then read x = k A x and x_n = k A R_0 x_n; with x'_i, R_0 x'_n restored "
+                 "both hold.", "transcription")
+
+XY_CASE = Finding("th3.eq15-image-coordinates", "The first line after (15) prints z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with the "
+                  "image coordinates X_i, Y_i where the object coordinates x_i = z_i X_i, y_i = z_i Y_i belong (the next line "
+                  "has them).", "misprint")
+
+S_EXPONENT = Finding("th3.eq22-exponent", "(22) defines s = (X_0² + Y_0² + 1)^{1/2}; the unit column R03 = s(X_0, Y_0, 1) "
+                     "needs the exponent −1/2 (as (21) has it).", "misprint")
+
+X0_PRIMED = Finding("th3.eq25-26-primes", "(25)-(26) print the denominator s[X'_0 Y'_0 1]J''; the camera rotation R_0 "
+                    "is the same at t_2, so it is s[X_0 Y_0 1]J'' (unprimed), as in (23)-(24).", "misprint")
+
+NORMALISED = Finding("th3.a33-normalisation",
+                     "The pure-parameter matrices are normalised to (A)_33 = 1 by (4), but (29)-(30) and (35)-(37) equate "
+                     "them with products and inverses that are not: A_n = R_0^T A R_0, A_12 = A_21^{-1}, k_12 = k_21^{-1}, "
+                     "A_13 = A_23 A_12 and k_13 = k_23 k_12 hold only up to the varying (3,3) factor (the products "
+                     "k A are right); the uniqueness conclusions are unaffected.", "error")
+
+A21_INVERSE = Finding("th3.eq34-inverse", "(34) prints k_21^{-1} A_21 x' = x; inverting (32) gives k_21^{-1} A_21^{-1} x' = x.",
+                      "misprint")
+
+Z_PRIMED = Finding("th3.eq41-z", "(41) prints the t1 point as (x', y', z''); it is (x', y', z').", "misprint")
+
+THREE_VIEWS = Finding("th3.three-views",
+                      "Section IV's result (four correspondences in three views give a unique motion) is false: when "
+                      "views 1 and 3 share the centre, or when V23 is V21 with columns 1 and 3 interchanged and "
+                      "δ' = 1/δ, both plane orientations are common to the two motions and two solutions remain.",
+                      "error")
+
+STEP_I = Finding("th3.step-i", "Step (i) of Section IV's proof (both orientations common ⇒ V21 = V23 diag(±1)) misses the "
+                 "case V23 = V21 P13 with δ' = 1/δ (w, w' fix the normals only up to independent scales); step (ii), "
+                 "Λ21 = g Λ23, which rests on it, fails there too.", "error")
+
+STEP_III = Finding("th3.step-iii", "Step (iii)'s contradiction is not one: Λ13 ∝ I makes the motion t1 -> t3 a pure "
+                   "rotation (Part II's Theorem III), which says nothing about the plane, so two solutions for t2 -> t1 "
+                   "and t2 -> t3 remain possible.", "error")
+
+MULTIPLE = Finding("th3.multiple-singular-values", "After (44)-(45): 'if any equality sign holds the solution is unique "
+                   "by Theorem I' holds for λ1 = λ2 != λ3 only; with λ1 = λ2 = λ3 (Theorem III, Δ21 = 0) every plane "
+                   "fits the motion t2 -> t1 and both solutions of t2 -> t3 remain.", "error")
+
+K_DROPPED = Finding("th3.eq71-72-k", "(71)-(72) substitute (70) into (66), (68) but drop the factors k_21², k_23² of "
+                    "(66), (68) (the right sides are d_1/k_21², d_2/k_23²); (73)-(80) only change g by k_23/k_21, so "
+                    "Λ21 ∝ Λ23 still follows.", "misprint")
+
+LAMBDA2_SIGN = Finding("th3.eq78-sign", "(78) prints −λ_2^(2,1) = g λ_2^(2,3); (75) with g > 0 and non-negative singular "
+                       "values gives λ_2^(2,1) = g λ_2^(2,3).", "misprint")
+
+U23_LAST = Finding("th3.eq83-U21", "(83)'s first line ends in U_21^T, as (82) gives; the following lines end in U_23^T, which "
+                   "is wrong unless U_21 = U_23 (the conclusion Λ13 = g^{-1} I is unaffected).", "misprint")
