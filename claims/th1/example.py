@@ -8,9 +8,10 @@ from __future__ import annotations
 from eqaudit import Claim, PropertyTarget
 from eqaudit.derivations.th1 import elimination as p, example as ex, roots as rt
 from eqaudit.formula import Namespace, parse
+from .findings import F_EX_A4, F_EX_SOL2, F_EX_TABLE
 from .section3 import D_PLAIN
 
-SOURCE = "001_0e42c9827a20e409.txt (Part I)"
+SOURCE = "001_0e42c9827a20e409.txt"
 SECTION = "III. Motion of planar patches"
 
 
@@ -25,25 +26,30 @@ def _claim(key, label, latex, check, **kw):
                  target=lambda: PropertyTarget(check=check), try_latex_parser=False, **kw)
 
 
+A_TABLE = r"a_1 = .976; a_2 = .058; a_3 = .059; a_4 = .027; a_5 = .976; a_6 = .059; a_7 = .047; a_8 = .047"
+
 CLAIMS = [
     _claim("sec3.two_real_roots", "after (17)",
            "For all the numerical examples we have tried, only two real roots are found for Eq. (14).",
-           rt.two_real_roots_check,
+           rt.two_real_roots_check, seed_lines=(256, 256),
            hypotheses=("first-order rigid model (12); random admissible motions and planes",)),
-    _claim("example.pure_parameters", "example, a_i",
-           r"a_1 = .976 \; a_2 = .058 \; a_3 = .059 \; a_4 = .027 \; a_5 = .976 \; a_6 = .059 \; a_7 = .047 \; a_8 = .047",
-           ex.pure_parameters_check,
+    _claim("example.pure_parameters", "example, a_i", A_TABLE, ex.pure_parameters_check, seed_lines=(258, 261),
+           finding=F_EX_A4,
            notes="Checked against Solution 1 pushed forward through (12); F = 1 is inferred (not printed)."),
+    _claim("example.table", "example, input", "One such numerical example follows:; " + A_TABLE, ex.table_check,
+           seed_lines=(256, 261), finding=F_EX_TABLE,
+           notes="The printed table as the example's input: its real roots against Solutions 1 and 2."),
     _claim("example.solution1", "example, Solution 1",
-           r"\Delta x = .9 \; \Delta y = .9 \; \Delta z = 1 \; \theta = 1^{\circ} \; n_{1} = \cos 90^{\circ} \; "
-           r"n_{2} = \cos 90^{\circ} \; n_{3} = \cos 0^{\circ} \; a/A = \cos 60^{\circ} \; b/A = \cos 60^{\circ} \; "
-           r"c/A = \cos 45^{\circ} \; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/10",
-           lambda: ex.solution1_check(printed_coefficients())),
+           r"\Delta x = .9; \Delta y = .9; \Delta z = 1; \theta = 1^{\circ}; n_{1} = \cos 90^{\circ}; "
+           r"n_{2} = \cos 90^{\circ}; n_{3} = \cos 0^{\circ}; a/A = \cos 60^{\circ}; b/A = \cos 60^{\circ}; "
+           r"c/A = \cos 45^{\circ}; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/10",
+           lambda: ex.solution1_check(printed_coefficients()), seed_lines=(263, 268),
+           transcription="The seed prints 'Solution 1 - Δx = .9' across two lines; '1 -' is the solution's number."),
     _claim("example.solution2", "example, Solution 2",
-           r"\Delta x = .707 \; \Delta y = .707 \; \Delta z = 1 \; \theta = 1.59^{\circ} \; n_{1} = \cos 58.4^{\circ} \; "
-           r"n_{2} = \cos 121.6^{\circ} \; n_{3} = \cos 47 \; a/A = \cos 56.2^{\circ} \; b/A = \cos 56.2^{\circ} \; "
-           r"c/A = \cos 51.8^{\circ} \; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/8.74",
-           ex.solution2_check,
+           r"\Delta x = .707; \Delta y = .707; \Delta z = 1; \theta = 1.59^{\circ}; n_{1} = \cos 58.4^{\circ}; "
+           r"n_{2} = \cos 121.6^{\circ}; n_{3} = \cos 47; a/A = \cos 56.2^{\circ}; b/A = \cos 56.2^{\circ}; "
+           r"c/A = \cos 51.8^{\circ}; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/8.74",
+           ex.solution2_check, seed_lines=(270, 273), finding=F_EX_SOL2,
            transcription="The seed prints n_3 = cos 47 without a degree sign; read as 47° (a lost decimal, e.g. "
                          "47.9°, would change the n3 finding)."),
 ]

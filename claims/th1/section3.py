@@ -10,8 +10,9 @@ import sympy as sp
 from eqaudit import Claim, PolynomialTarget, PropertyTarget, Target
 from eqaudit.models import planar as model
 from eqaudit.derivations.th1 import elimination as p, checks as chk, scenes as sc
+from .findings import F_A8, F_D4, F_EQ18, F_PHI_SIGN
 
-SOURCE = "001_0e42c9827a20e409.txt (Part I)"
+SOURCE = "001_0e42c9827a20e409.txt"
 SECTION = "III. Motion of planar patches"
 OCR_F = "The seed prints F as \\bar{r} in (17) (OCR); read as F, the only symbol that balances the units of (12)."
 
@@ -64,8 +65,12 @@ def _unknown(sym, expr_fn, defs=True):
     return target
 
 
+NO_REPAIR_18 = ("(18) rests on a wrong value of 1 + c̄ (finding th1.eq18-k), several terms deep; no single edit nor "
+                "pair of edits repairs any of its eight formulas (the full search runs in tests/claims/test_th1_findings.py)")
+
+
 def _translation(sym):
-    return lambda: Target(derived=sp.Eq(sym, p.pure_translation()[sym]), scene=sc.translation())
+    return lambda: Target(derived=sp.Eq(sym, p.pure_translation()[sym]), scene=sc.translation(), no_repair=NO_REPAIR_18)
 
 
 L11 = (r"a_{1} = \frac{b_{11} + a\Delta x}{b_{33} + c\Delta z} \qquad a_{4} = \frac{b_{21} + a\Delta y}{b_{33} + c\Delta z} "
@@ -117,94 +122,118 @@ T15 = "The seed breaks d4 and d2 over two lines; the continuation lines (- 3h2h3
 L14 = r"d_6 \Delta x''^6 + d_5 \Delta x''^5 + d_4 \Delta x''^4 + d_3 \Delta x''^3 + d_2 \Delta x''^2 + d_1 \Delta x'' + d_0 = 0"
 F14 = ("d6*Deltax''^6 + d5*Deltax''^5 + d4*Deltax''^4 + d3*Deltax''^3 + d2*Deltax''^2 + d1*Deltax'' + d0 = 0; "
        + "; ".join(f"d{k} = {D_PLAIN[k]}" for k in range(6, -1, -1)))
-SIGN_NOTE = ("φ in (17) has the opposite sign to (4) and (12) (R replaced by −R, to first order the inverse rotation); "
-             "the numerical example uses the same opposite sign (see th1.example.pure_parameters).")
+SIGN_NOTE = ("Judged as printed: φ in (17) has the opposite sign to (4) and (12), so (17) returns −φ, i.e. the "
+             "first-order rotation I − R = (I + R)ᵀ, the inverse of I + R; the numerical example uses the same "
+             "opposite sign (see th1.example.pure_parameters).")
+
+
+PHI_17 = (  # key, label, printed, transcription, φ index, equation of (12) solved, transcription note, seed line
+    ("phi1.1", "(17), φ1 (first form)", r"\varphi_1 = b'' - (\bar{c} + 1)a_8 \bar{r}",
+     "varphi1 = b'' - (barc + 1)*a8*F", 0, 7, OCR_F, 250),
+    ("phi1.2", "(17), φ1 (second form)", r"\varphi_1 = … = (\bar{c} + 1)\frac{a_6}{\bar{r}} - \Delta y''\bar{c}",
+     "varphi1 = (barc + 1)*a6/F - Deltay''*barc", 0, 5, OCR_F, 250),
+    ("phi2.1", "(17), φ2 (first form)", r"\varphi_2 = -a'' + (\bar{c} + 1)a_7 \bar{r}",
+     "varphi2 = -a'' + (barc + 1)*a7*F", 1, 6, OCR_F, 252),
+    ("phi2.2", "(17), φ2 (second form)", r"\varphi_2 = … = -(\bar{c} + 1)\frac{a_3}{\bar{r}} + \Delta x''\bar{c}",
+     "varphi2 = -(barc + 1)*a3/F + Deltax''*barc", 1, 2, OCR_F, 252),
+    ("phi3.1", "(17), φ3 (first form)", r"\varphi_3 = \Delta y''a'' - a_\Delta (\bar{c} + 1)",
+     "varphi3 = Deltay''*a'' - a4*(barc + 1)", 2, 3,
+     "The seed prints a_\\Delta (OCR); read as a_4, the pure parameter paired with φ3 in (12).", 254),
+    ("phi3.2", "(17), φ3 (second form)", r"\varphi_3 = … = -\Delta x''b'' + a_2(\bar{c} + 1)",
+     "varphi3 = -Deltax''*b'' + a2*(barc + 1)", 2, 1, "", 254),
+)
+L12_LINE = {1: 170, 2: 172, 3: 174, 6: 176, 7: 178, 8: 180}
+D_LINES = {6: (207, 207), 5: (209, 209), 4: (211, 213), 3: (215, 215), 2: (217, 219), 1: (221, 221), 0: (223, 223)}
 
 CLAIMS = [
-    _claim("eq9", "(9)", r"z = \frac{F}{aX + bY + cF}", "z = F/(a*X + b*Y + c*F)", _eq9, try_latex_parser=True),
+    _claim("eq9", "(9)", r"z = \frac{F}{aX + bY + cF}", "z = F/(a*X + b*Y + c*F)", _eq9, try_latex_parser=True,
+           seed_lines=(143, 145)),
     _claim("eq10", "(10)", r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1} \stackrel{\triangle}{=} T_1(X, Y) "
                            r"Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_8 Y + 1} \stackrel{\triangle}{=} T_2(X, Y)",
            "Matrix([X', Y']) = Matrix([(a1*X + a2*Y + a3)/(a7*X + a8*Y + 1), (a4*X + a5*Y + a6)/(a7*X + a8*Y + 1)])",
-           _eq10, hypotheses=("the point lies on the plane (8) at t1",)),
-    _claim("eq11", "(11)", L11, F11, _eq11),
+           _eq10, hypotheses=("the point lies on the plane (8) at t1",), seed_lines=(147, 152)),
+    _claim("eq11", "(11)", L11, F11, _eq11, seed_lines=(154, 166),
+           transcription="The eight lines of (11) written as one vector a1..a8 (the seed prints them in two columns)."),
     *[_claim(f"eq12.a{i}", f"(12), a{i}", L12[i], F12[i], _eq12(i - 1), transcription=T12_8 if i == 8 else "",
+             finding=F_A8 if i == 8 else None, seed_lines=(L12_LINE[i], L12_LINE[i]),
              try_latex_parser=True, hypotheses=("rigid motion, R + I the rotation to first order in θ",))
       for i in (1, 2, 3, 6, 7, 8)],
     Claim(id="th1.eq12.lost", source=SOURCE, label="(12), lines a4, a5", section=SECTION,
-          latex="(the lines for a_4 and a_5 of (12) are not in the seed)", formula=None,
-          target=lambda: PropertyTarget(missing="the printed lines a4, a5 of (12); the derivation gives "
-                                                "a4 = (φ3 + aΔy)/(1 + cΔz), a5 = (1 + bΔy)/(1 + cΔz)",
+          latex=r"We now specialize to the case of a rigid planar patch. Then Eqs. (11) become … (12)", formula=None,
+          seed_lines=(168, 182),
+          target=lambda: PropertyTarget(missing="the printed lines a4, a5 of (12) (the seed goes from a3 to a6); the "
+                                                "derivation gives a4 = (φ3 + aΔy)/(1 + cΔz), a5 = (1 + bΔy)/(1 + cΔz)",
                                         check_target="th1.eq12.a1")),
-    _claim("eq12.first_order", "(12), small-angle form", r"(R+I) \text{ is the rotation matrix; Eqs. (11) become (12)}",
-           None, lambda: PropertyTarget(check=chk.first_order_check),
+    _claim("eq12.first_order", "(12), small-angle form",
+           r"(R+I), where I is a 3x3 unit matrix, is the rotation matrix … We now specialize to the case of a rigid "
+           r"planar patch. Then Eqs. (11) become", None, lambda: PropertyTarget(check=chk.first_order_check),
+           seed_lines=(128, 168),
            notes="(12) is (11) with B = I + R, exact only to first order in θ; the check measures the error."),
-    _claim("eq13", "(13)", r"a'' \stackrel{\triangle}{=} a\Delta z \qquad b'' = b\Delta z \qquad \bar{c} \stackrel{\triangle}{=} c\Delta z "
-                           r"\Delta x'' \stackrel{\triangle}{=} \frac{\Delta x}{\Delta z} \qquad \Delta y'' \stackrel{\triangle}{=} \frac{\Delta y}{\Delta z}",
-           None, lambda: PropertyTarget(check=chk.scale_check),
+    _claim("eq13", "(13)",
+           r"It is obvious first of all from looking at the right-hand sides of Eqs. (12) that  $\Delta z$  is a scale "
+           r"factor which cannot be determined; \mathbf{a''} \stackrel{\triangle}{=} \mathbf{a} \triangle \mathbf{z} "
+           r"\qquad \mathbf{b''} = \mathbf{b} \triangle \mathbf{z} \qquad \overline{\mathbf{c}} \stackrel{\triangle}{=} "
+           r"\mathbf{c} \triangle \mathbf{z}; \Delta \mathbf{x''} \stackrel{\triangle}{=} \frac{\Delta \mathbf{x}}"
+           r"{\Delta \mathbf{z}} \qquad \Delta \mathbf{y''} \stackrel{\triangle}{=} \frac{\Delta \mathbf{y}}"
+           r"{\Delta \mathbf{z}}; Thus we have 8 nonlinear equations with 8 unknowns.",
+           None, lambda: PropertyTarget(check=chk.scale_check), seed_lines=(186, 198),
+           transcription="The seed prints Δ in a'', b'', c̄ of (13) as \\triangle (OCR) and the symbols in bold; read "
+                         "as a'' = aΔz, b'' = bΔz, c̄ = cΔz.",
            notes="Statement checked: Δz is a scale that cannot be determined, and (12) becomes 8 equations in the 8 unknowns "
                  "φ1, φ2, φ3, Δx'', Δy'', a'', b'', c̄ (with a non-singular Jacobian, so isolated solutions)."),
-    _claim("eq16", "(16)", r"h_{2} = a_{2} + a_{4} \quad h_{3} = \frac{a_{3}}{F} + a_{7}F \quad h_{6} = \frac{a_{6}}{F} + a_{8}F "
-                           r"\quad a_{10} = a_{1} - 1 \quad a_{50} = a_{5} - 1",
-           None, lambda: PropertyTarget(check=chk.h_check),
+    _claim("sec3.not_unique", "III, after (13)",
+           "This, however, does not mean that the solution is necessarily unique. In fact, it turns out it is not.",
+           None, lambda: PropertyTarget(check=chk.not_unique_check), seed_lines=(198, 198)),
+    _claim("eq16", "(16)", r"h_{2} = a_{2} + a_{4}; h_{3} = \frac{a_{3}}{F} + a_{7}F; h_{6} = \frac{a_{6}}{F} + a_{8}F; "
+                           r"a_{10} = a_{1} - 1; a_{50} = a_{5} - 1",
+           None, lambda: PropertyTarget(check=chk.h_check), seed_lines=(229, 238),
            notes="Statement checked: eliminating φ1, φ2, φ3 from (12) leaves the pure parameters only in these combinations."),
-    _claim("eq14", "(14)", L14, F14, _sextic, transcription=T15,
+    _claim("eq14", "(14)", L14, F14, _sextic, transcription=T15, seed_lines=(200, 225), finding=F_D4,
+           composed="(14) with the coefficients d0..d6 of (15) substituted (the printed d4 included)",
            notes="(16) is used through the symbols h2, h3, h6, a10, a50 (checked in th1.eq16)."),
     *[_claim(f"eq15.d{k}", f"(15), d{k}", D_LATEX[k], f"d{k} = {D_PLAIN[k]}", _coefficient(k),
-             transcription=T15 if k in (4, 2) else "") for k in range(6, -1, -1)],
+             transcription=T15 if k in (4, 2) else "", seed_lines=D_LINES[k], finding=F_D4 if k == 4 else None)
+      for k in range(6, -1, -1)],
     _claim("eq17.dy", "(17), Δy''",
            r"\Delta y'' = \frac{-h_6 \Delta x''^3 + h_2 \Delta x''^2 - h_6 \Delta x'' + h_2}{-h_3 \Delta x''^2 + 2a_{10} \Delta x'' + h_3}",
            "Deltay'' = (-h6*Deltax''^3 + h2*Deltax''^2 - h6*Deltax'' + h2)/(-h3*Deltax''^2 + 2*a10*Deltax'' + h3)",
-           _unknown(p.dypp, lambda: p.back_substitution_chain()[p.dypp])),
+           _unknown(p.dypp, lambda: p.back_substitution_chain()[p.dypp]), seed_lines=(240, 242)),
     _claim("eq17.cbar.1", "(17), c̄ (first form)", r"\bar{c} = \frac{h_3 \Delta x'' - a_{10}}{\Delta x''^2 - h_3 \Delta x'' + a_1}",
            "barc = (h3*Deltax'' - a10)/(Deltax''^2 - h3*Deltax'' + a1)",
-           _unknown(p.cbar, lambda: p.back_substitution_chain()[p.cbar])),
-    _claim("eq17.cbar.2", "(17), c̄ (second form)", r"\bar{c} = \frac{h_6 \Delta y'' - a_{50}}{\Delta y''^2 - h_6 \Delta y'' + a_5}",
+           _unknown(p.cbar, lambda: p.back_substitution_chain()[p.cbar]), seed_lines=(244, 244)),
+    _claim("eq17.cbar.2", "(17), c̄ (second form)",
+           r"\bar{c} = … = \frac{h_6 \Delta y'' - a_{50}}{\Delta y''^2 - h_6 \Delta y'' + a_5}",
            "barc = (h6*Deltay'' - a50)/(Deltay''^2 - h6*Deltay'' + a5)",
-           _unknown(p.cbar, lambda: p.solve_step("cbar_y", p.cbar))),
+           _unknown(p.cbar, lambda: p.solve_step("cbar_y", p.cbar)), seed_lines=(244, 244)),
     _claim("eq17.b", "(17), b''", r"b'' = \bar{c} (h_6 - \Delta y'') + h_6", "b'' = barc*(h6 - Deltay'') + h6",
-           _unknown(p.bpp, lambda: p.back_substitution_chain()[p.bpp])),
+           _unknown(p.bpp, lambda: p.back_substitution_chain()[p.bpp]), seed_lines=(246, 246)),
     _claim("eq17.a", "(17), a''", r"a'' = \bar{c} (h_3 - \Delta x'') + h_3", "a'' = barc*(h3 - Deltax'') + h3",
-           _unknown(p.app, lambda: p.back_substitution_chain()[p.app])),
-    _claim("eq17.phi1.1", "(17), φ1 (first form)", r"\varphi_1 = b'' - (\bar{c} + 1)a_8 \bar{r}",
-           "varphi1 = b'' - (barc + 1)*a8*F", _unknown(p.phi[0], lambda: p.solve_equation(7, p.phi[0])),
-           transcription=OCR_F, notes=SIGN_NOTE),
-    _claim("eq17.phi1.2", "(17), φ1 (second form)", r"\varphi_1 = (\bar{c} + 1)\frac{a_6}{\bar{r}} - \Delta y''\bar{c}",
-           "varphi1 = (barc + 1)*a6/F - Deltay''*barc", _unknown(p.phi[0], lambda: p.solve_equation(5, p.phi[0])),
-           transcription=OCR_F, notes=SIGN_NOTE),
-    _claim("eq17.phi2.1", "(17), φ2 (first form)", r"\varphi_2 = -a'' + (\bar{c} + 1)a_7 \bar{r}",
-           "varphi2 = -a'' + (barc + 1)*a7*F", _unknown(p.phi[1], lambda: p.solve_equation(6, p.phi[1])),
-           transcription=OCR_F, notes=SIGN_NOTE),
-    _claim("eq17.phi2.2", "(17), φ2 (second form)", r"\varphi_2 = -(\bar{c} + 1)\frac{a_3}{\bar{r}} + \Delta x''\bar{c}",
-           "varphi2 = -(barc + 1)*a3/F + Deltax''*barc", _unknown(p.phi[1], lambda: p.solve_equation(2, p.phi[1])),
-           transcription=OCR_F, notes=SIGN_NOTE),
-    _claim("eq17.phi3.1", "(17), φ3 (first form)", r"\varphi_3 = \Delta y''a'' - a_\Delta (\bar{c} + 1)",
-           "varphi3 = Deltay''*a'' - a4*(barc + 1)", _unknown(p.phi[2], lambda: p.solve_equation(3, p.phi[2])),
-           transcription="The seed prints a_\\Delta (OCR); read as a_4, the pure parameter paired with φ3 in (12).",
-           notes=SIGN_NOTE),
-    _claim("eq17.phi3.2", "(17), φ3 (second form)", r"\varphi_3 = -\Delta x''b'' + a_2(\bar{c} + 1)",
-           "varphi3 = -Deltax''*b'' + a2*(barc + 1)", _unknown(p.phi[2], lambda: p.solve_equation(1, p.phi[2])),
-           notes=SIGN_NOTE),
+           _unknown(p.app, lambda: p.back_substitution_chain()[p.app]), seed_lines=(248, 248)),
+    *[_claim(f"eq17.{key}", label, latex, formula, _unknown(p.phi[i], lambda i=i, eq=eq: p.solve_equation(eq, p.phi[i])),
+             transcription=tr, notes=SIGN_NOTE, finding=F_PHI_SIGN, seed_lines=(line, line))
+      for key, label, latex, formula, i, eq, tr, line in PHI_17],
 ]
 
-_T18 = "The seed prints the last line of (18) as c; the unknowns of (13) have c̄ there, so it is read as c̄."
-CLAIMS_18 = [
+_T18 = ("The seed prints the unknown of the last line of (18) as c; the unknowns of (13) have c̄ there, so it is "
+        "read as c̄.")
+CLAIMS_18 = [  # key, label, unknown, printed, transcription, transcription note, seed line
     ("dx", "Δx''", p.dxpp, r"\Delta x'' = \frac{a_1(a_1a_8F - a_1 + 1) + (a_1a_8 - a_2a_7)F}{a_7F(a_1a_8F - a_1 + 1)}",
-     "Deltax'' = (a1*(a1*a8*F - a1 + 1) + (a1*a8 - a2*a7)*F)/(a7*F*(a1*a8*F - a1 + 1))", ""),
+     "Deltax'' = (a1*(a1*a8*F - a1 + 1) + (a1*a8 - a2*a7)*F)/(a7*F*(a1*a8*F - a1 + 1))", "", 279),
     ("dy", "Δy''", p.dypp, r"\Delta y'' = \frac{a_3(a_5a_7F - a_5 + 1) + (a_5a_7 - a_4a_8)F}{a_8F(a_5a_7F - a_5 + 1)}",
-     "Deltay'' = (a3*(a5*a7*F - a5 + 1) + (a5*a7 - a4*a8)*F)/(a8*F*(a5*a7*F - a5 + 1))", ""),
+     "Deltay'' = (a3*(a5*a7*F - a5 + 1) + (a5*a7 - a4*a8)*F)/(a8*F*(a5*a7*F - a5 + 1))", "", 281),
     ("a.1", "a'' (first form)", p.app, r"a'' = \frac{(a_5a_7F - a_5 + 1)a_7}{a_5a_7 - a_4a_8}",
-     "a'' = (a5*a7*F - a5 + 1)*a7/(a5*a7 - a4*a8)", ""),
-    ("a.2", "a'' (second form)", p.app, r"a'' = \frac{(a_1a_8F - a_1 + 1)a_7}{a_1a_8 - a_2a_7}",
-     "a'' = (a1*a8*F - a1 + 1)*a7/(a1*a8 - a2*a7)", ""),
+     "a'' = (a5*a7*F - a5 + 1)*a7/(a5*a7 - a4*a8)", "", 283),
+    ("a.2", "a'' (second form)", p.app, r"a'' = … = \frac{(a_1a_8F - a_1 + 1)a_7}{a_1a_8 - a_2a_7}",
+     "a'' = (a1*a8*F - a1 + 1)*a7/(a1*a8 - a2*a7)", "", 283),
     ("b.1", "b'' (first form)", p.bpp, r"b'' = \frac{(a_5a_7F - a_5 + 1)a_8}{a_5a_7 - a_4a_8}",
-     "b'' = (a5*a7*F - a5 + 1)*a8/(a5*a7 - a4*a8)", ""),
-    ("b.2", "b'' (second form)", p.bpp, r"b'' = \frac{(a_1a_8F - a_1 + 1)a_8}{a_1a_8 - a_2a_7}",
-     "b'' = (a1*a8*F - a1 + 1)*a8/(a1*a8 - a2*a7)", ""),
+     "b'' = (a5*a7*F - a5 + 1)*a8/(a5*a7 - a4*a8)", "", 285),
+    ("b.2", "b'' (second form)", p.bpp, r"b'' = … = \frac{(a_1a_8F - a_1 + 1)a_8}{a_1a_8 - a_2a_7}",
+     "b'' = (a1*a8*F - a1 + 1)*a8/(a1*a8 - a2*a7)", "", 285),
     ("c.1", "c̄ (first form)", p.cbar, r"c = \frac{a_2a_7F - a_1 + 1}{(a_1a_2 - a_7a_2)F}",
-     "barc = (a2*a7*F - a1 + 1)/((a1*a2 - a7*a2)*F)", _T18),
-    ("c.2", "c̄ (second form)", p.cbar, r"c = \frac{a_4a_8F - a_5 + 1}{(a_5a_7 - a_3a_4)F}",
-     "barc = (a4*a8*F - a5 + 1)/((a5*a7 - a3*a4)*F)", _T18),
+     "barc = (a2*a7*F - a1 + 1)/((a1*a2 - a7*a2)*F)", _T18, 287),
+    ("c.2", "c̄ (second form)", p.cbar, r"c = … = \frac{a_4a_8F - a_5 + 1}{(a_5a_7 - a_3a_4)F}",
+     "barc = (a4*a8*F - a5 + 1)/((a5*a7 - a3*a4)*F)", _T18, 287),
 ]
 CLAIMS += [_claim(f"eq18.{key}", f"(18), {label}", latex, formula, _translation(sym), transcription=tr,
-                  hypotheses=("pure translation: φ1 = φ2 = φ3 = 0",))
-           for key, label, sym, latex, formula, tr in CLAIMS_18]
+                  hypotheses=("pure translation: φ1 = φ2 = φ3 = 0",), finding=F_EQ18, seed_lines=(line, line))
+           for key, label, sym, latex, formula, tr, line in CLAIMS_18]

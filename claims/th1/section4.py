@@ -9,12 +9,13 @@ from functools import lru_cache
 
 import sympy as sp
 
-from eqaudit import Claim, PropertyTarget, Scene, Target, rational
+from eqaudit import Claim, PropertyTarget, Scene, Target, rational, symbols
 from eqaudit.derivations.th1 import elimination as p, lie
 from eqaudit.models.planar import X, Y
 from eqaudit.formula import Namespace, parse
+from .findings import F_EQ24, F_GROUP
 
-SOURCE = "001_0e42c9827a20e409.txt (Part I)"
+SOURCE = "001_0e42c9827a20e409.txt"
 SECTION = "IV. Determining the 8 pure parameters"
 
 
@@ -90,39 +91,68 @@ def _eq24():
                             "not in one symbol; th1.eq24.order searches all orders and sign conventions instead")
 
 
+BETA = symbols(r"\beta_1 \beta_2 \beta_3 \beta_4 \beta_5 \beta_6 \beta_7 \beta_8")
+
+
+@lru_cache(maxsize=None)
+def _beta_scene() -> Scene:
+    """β_i free (any increments), a_i = β_i + e_i with e the identity element solved from (10)."""
+    e = lie.identity_element()
+    values = {b: b for b in BETA}
+    values.update({a: b + ei for a, b, ei in zip(p.A, BETA, e)})
+    return Scene("th1.beta", tuple(BETA), values, lambda rng: {b: rational(rng, -0.5, 0.5) for b in BETA},
+                 hypotheses=("β_i = a_i − e_i, e the parameters of the identity map (X, Y) -> (X, Y)",))
+
+
+def _beta():
+    e = lie.identity_element()
+    return Target(derived=sp.Eq(sp.ImmutableMatrix(p.A), sp.ImmutableMatrix([b + ei for b, ei in zip(BETA, e)]),
+                                evaluate=False), scene=_beta_scene())
+
+
 CLAIMS = [
     _claim("sec4.group", "IV, the group G",
-           r"Let us consider the collection G of transformation corresponding to all (a_1,a_2,\ldots,a_8)\in\mathbb{R}^8. "
-           r"We shall show that it is a continuous (Lie) group of dimension eight ... G satisfies the four group axioms",
-           None, lambda: PropertyTarget(check=lie.group_check)),
+           r"Let us consider the collection G of transformation corresponding to all  $(a_1,a_2,\ldots,a_8)\in\mathbb{R}^8$ . "
+           r"We shall show that it is a continuous (Lie) group of dimension eight … G satisfies the four group axioms",
+           None, lambda: PropertyTarget(check=lie.group_check), seed_lines=(294, 296), finding=F_GROUP),
     _claim("sec4.essential", "IV, essential parameters",
-           r"the a_i's in (10) are essential parameters in the sense that the a_i's are functionally independent",
-           None, lambda: PropertyTarget(check=lie.essential_check)),
-    _claim("sec4.identity", "identity e", r"e = (1,0,0,0,1,0,0,0)", None,
-           lambda: PropertyTarget(check=lie.identity_check)),
-    _claim("eq20", "(20)", r"X_{1} = X \frac{\partial}{\partial X} \; X_{2} = Y \frac{\partial}{\partial X} \; "
-                           r"X_{3} = \frac{\partial}{\partial X} \; X_{4} = X \frac{\partial}{\partial Y} \; "
-                           r"X_{5} = Y \frac{\partial}{\partial Y} \; X_{6} = \frac{\partial}{\partial Y} \; "
-                           r"X_{7} = -X^{2} \frac{\partial}{\partial X} - XY \frac{\partial}{\partial Y} \; "
+           r"the  $a_i$ 's in (10) are essential parameters in the sense that the  $a_i$ 's are functionally independent",
+           None, lambda: PropertyTarget(check=lie.essential_check), seed_lines=(296, 296)),
+    _claim("sec4.identity", "identity e", r"The identity element of the group is obviously e = (1,0,0,0,1,0,0,0)", None,
+           lambda: PropertyTarget(check=lie.identity_check), seed_lines=(298, 298)),
+    _claim("eq20", "(20)", r"X_{1} = X \frac{\partial}{\partial X}; X_{2} = Y \frac{\partial}{\partial X}; "
+                           r"X_{3} = \frac{\partial}{\partial X}; X_{4} = X \frac{\partial}{\partial Y}; "
+                           r"X_{5} = Y \frac{\partial}{\partial Y}; X_{6} = \frac{\partial}{\partial Y}; "
+                           r"X_{7} = -X^{2} \frac{\partial}{\partial X} - XY \frac{\partial}{\partial Y}; "
                            r"X_{8} = -XY \frac{\partial}{\partial X} - Y^{2} \frac{\partial}{\partial Y}",
            "Matrix([xi1, eta1, xi2, eta2, xi3, eta3, xi4, eta4, xi5, eta5, xi6, eta6, xi7, eta7, xi8, eta8]) = "
-           "Matrix([X, 0, Y, 0, 1, 0, 0, X, 0, Y, 0, 1, -X^2, -X*Y, -X*Y, -Y^2])", _eq20,
+           "Matrix([X, 0, Y, 0, 1, 0, 0, X, 0, Y, 0, 1, -X^2, -X*Y, -X*Y, -Y^2])", _eq20, seed_lines=(298, 320),
            transcription="X_j = ξ_j ∂/∂X + η_j ∂/∂Y; the transcription lists (ξ_j, η_j) for j = 1..8.",
            notes="(19) defines X_j from (10) at the identity; the model side is that derivative."),
+    _claim("sec4.independent", "IV, before (21)",
+           r"It can be easily verified that none of the  $X_j$  can be expressed as a linear combination of the others",
+           None, lambda: PropertyTarget(check=lie.independence_check), seed_lines=(322, 322)),
     _claim("eq21", "(21)", r"[X_{i},X_{j}] \stackrel{\triangle}{=} X_{i}X_{j} - X_{j}X_{i} = \sum_{k} c_{ij}^{k} X_{k}",
-           None, lambda: PropertyTarget(check=lie.closure_check),
-           notes="Also checked: 'none of the X_j can be expressed as a linear combination of the others'."),
-    _claim("eq22", "(22), (23)", r"X' = \exp(\lambda_8 X_8) \exp(\lambda_7 X_7) \dots \exp(\lambda_1 X_1) X, "
-                                 r"Y' = \exp(\lambda_8 X_8) \dots \exp(\lambda_1 X_1) Y \text{ is equivalent to (23)}",
-           None, lambda: PropertyTarget(check=lie.equivalence_check)),
-    _claim("eq24", "(24)", r" \qquad ".join(L24.values()) + r" \qquad " + LAM_LATEX,
+           None, lambda: PropertyTarget(check=lie.closure_check), seed_lines=(322, 327)),
+    _claim("eq22", "(22), (23)", r"X' = \exp(\lambda_8 X_8) \exp(\lambda_7 X_7) \dots \exp(\lambda_1 X_1) X; "
+                                 r"Y' = \exp(\lambda_8 X_8) \exp(\lambda_7 X_7) \dots \exp(\lambda_1 X_1) Y; "
+                                 r"It is proved in [6] that (22) is equivalent to the following:; "
+                                 r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1} \qquad "
+                                 r"Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_8 Y + 1}",
+           None, lambda: PropertyTarget(check=lie.equivalence_check), seed_lines=(329, 339)),
+    _claim("eq24", "(24)", "; ".join(L24.values()) + "; " + LAM_LATEX,
            "Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([" + ", ".join(F24[k] for k in range(1, 9)) + "]); " + LAM_DEF,
-           _eq24, transcription=T24,
+           _eq24, transcription=T24, seed_lines=(341, 351), finding=F_EQ24,
            hypotheses=("the composition of (22) in its stated order, exp(λ X) as the Lie series (flow of X)",)),
-    _claim("eq24.order", "(24), composition order", r"\text{(22) is equivalent to (23) with (24)}", None,
-           lambda: PropertyTarget(check=lambda: lie.order_check(printed_24())),
-           notes="Exhaustive search over the 8! orders, the signs fixed by the first-order terms of (24)."),
-    _claim("eq25", "(25)", r"\Delta f = \sum_{i=1}^{8} \beta_{i} X_{i} f, \quad \beta_i = a_i - e_i", None,
-           lambda: PropertyTarget(check=lie.taylor_check),
+    _claim("eq24.order", "(24), composition order",
+           r"It is proved in [6] that (22) is equivalent to the following: … where … (24)", None,
+           lambda: PropertyTarget(check=lambda: lie.order_check(printed_24())), seed_lines=(336, 347),
+           finding=F_EQ24, notes="Exhaustive search over the 8! orders, the signs fixed by the first-order terms of (24)."),
+    _claim("eq25", "(25)", r"\Delta f = \sum_{i=1}^{8} \beta_{i} X_{i} f; \beta_i = a_i - e_i", None,
+           lambda: PropertyTarget(check=lie.taylor_check), seed_lines=(355, 362),
            notes="Checked as a first-order relation (the paper derives it from Lie group theory)."),
+    _claim("sec4.beta", "IV, after (25)", r"Clearly,; a_1 = \beta_1 + 1; a_5 = \beta_5 + 1; a_i = \beta_i, i = 2,3,4,6,7,8",
+           "Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([beta1 + 1, beta2, beta3, beta4, beta5 + 1, beta6, "
+           "beta7, beta8])", _beta, seed_lines=(366, 370), try_latex_parser=False,
+           transcription="The three printed lines written as one vector a1..a8."),
 ]

@@ -115,3 +115,44 @@ def decomposition_check() -> Evidence:
                     "Every B splits uniquely into its symmetric part S (the form (3)) and its skew part R, which is of "
                     "the form (4) with φ1 = (b32 − b23)/2, φ2 = (b13 − b31)/2, φ3 = (b21 − b12)/2. (R + I is a rotation "
                     "only to first order; see th1.eq12.first_order.)")
+
+
+def rotation_check(printed_R: sp.Matrix) -> Evidence:
+    """(4)-(6) and the text after them: with φ = θ n (5), |n| = 1 (6), I + R is the rotation by θ about the axis n
+    to first order (Rodrigues' formula, :func:`eqaudit.models.rigid.rodrigues`), and R n = 0 (n is the axis)."""
+    from eqaudit.models.rigid import rodrigues
+    n = sp.Matrix(p.nvec)
+    exact = rodrigues(n, p.theta)
+    first = sp.diff(exact, p.theta).subs(p.theta, 0) * p.theta           # the θ-linear part of the rotation
+    on_axis = {f: p.theta * k for f, k in zip(p.phi, p.nvec)}          # (5)
+    unit = {p.nvec[2] ** 2: 1 - p.nvec[0] ** 2 - p.nvec[1] ** 2}       # (6)
+    R = printed_R.xreplace(on_axis)
+
+    def zero(m) -> bool:
+        return sp.simplify(sp.expand(m).subs(unit)) == sp.zeros(*m.shape)
+    linear = zero(first - R)
+    axis = zero(exact * n - n) and zero(R * n)
+    angle = zero(sp.Matrix([exact.trace() - (1 + 2 * sp.cos(p.theta))]))
+    holds = linear and axis and angle
+    return Evidence(holds, holds, r"\mathrm{Rot}(n, \theta) = I + R + O(\theta^2),\ R n = 0",
+                    f"With φ = θ n and n1² + n2² + n3² = 1, the θ-linear part of the rotation by θ about n (Rodrigues) "
+                    f"is the printed R (4): {linear}; n is fixed by the rotation and R n = 0 (the axis): {axis}; "
+                    f"trace = 1 + 2 cos θ (the angle is θ): {angle}. So φ of (5) is the rotation vector, and (4) fixes "
+                    f"its sign: a positive φ3 turns the x axis towards the y axis.")
+
+
+def not_unique_check() -> Evidence:
+    """'It turns out it is not [unique]': the swapped solution gives the same pure parameters (12) and differs
+    from the true one unless the translation t = (Δx'', Δy'', 1) is parallel to the plane normal (a'', b'', c̄)."""
+    from eqaudit.derivations.th1 import roots
+    same = roots.swap_identity()
+    t = sp.Matrix([p.dxpp, p.dypp, 1])
+    n = sp.Matrix([p.app, p.bpp, p.cbar])
+    # Δx'' -> a''/c̄ keeps Δx'' for every solution only where a'' = c̄ Δx'' (and likewise for Δy''): t ∥ n
+    differ = sp.factor(p.app / p.cbar - p.dxpp) != 0 and sp.factor(t.cross(n)[1]) != 0
+    holds = same and differ
+    return Evidence(holds, holds, r"(t, n, \varphi) \mapsto (n/\bar{c}, \bar{c}\, t, \varphi + n \times t)",
+                    f"The swap (Δx'', Δy'', a'', b'', c̄, φ) -> (a''/c̄, b''/c̄, c̄Δx'', c̄Δy'', c̄, φ + n × t) leaves "
+                    f"every pure parameter of (12) unchanged (symbolic: {same}); it moves Δx'' to a''/c̄, a different "
+                    f"solution unless t = (Δx'', Δy'', 1) is parallel to n = (a'', b'', c̄), i.e. unless the motion "
+                    f"is along the plane normal (see th1.sec3.two_real_roots).")

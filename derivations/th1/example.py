@@ -164,21 +164,40 @@ def real_roots_with(coefficients_h, a=None, focal: float = FOCAL) -> list[float]
     return roots.real_roots(np.roots(coeffs[::-1]))
 
 
-def _solution_check(k: int, printed, printed_coefficients=None) -> Evidence:
-    r = reproduce()
-    fp, ff = r["from_printed"][k], r["from_forward"][k]
+def _spread(k: int) -> str:
     cloud = rounding_cloud()
     col = 1 if k == 1 else 0
-    spread = f"[{np.nanmin(cloud[:, col]):.3f}, {np.nanmax(cloud[:, col]):.3f}]"
+    return f"[{np.nanmin(cloud[:, col]):.3f}, {np.nanmax(cloud[:, col]):.3f}]"
+
+
+def table_check() -> Evidence:
+    """The printed (3-decimal) a_i as the example's input: do they give the printed Solutions 1 and 2?"""
+    r = reproduce()
+    fp = r["from_printed"]
+    bad = {k: fp[k].mismatches for k in (1, 2) if fp[k].mismatches}
     details = (f"From the printed a_i (F = 1) the derived sextic has the real roots "
-               f"{', '.join(f'{x:.4f}' for x in r['printed_roots'])}; the solution nearest Solution {k}: {_table(fp)}. "
-               f"From Solution 1's unrounded a_i (computed forward) the real roots are "
-               f"{', '.join(f'{x:.6f}' for x in r['forward_roots'])}, and Solution {k} is reproduced as {_table(ff)}. "
-               f"Rounding sensitivity: with the a_i anywhere within ±0.0005 of the printed values this root moves "
-               f"over {spread}, so the printed 3-decimal a_i cannot determine the printed solutions; with a4 = .026 "
-               f"(Solution 1's correctly rounded value) the real roots are "
-               f"{', '.join(f'{x:.4f}' for x in r['corrected_roots'])}. "
-               f"φ is reported with the sign of (17); Δz = 1 fixes the scale.")
+               f"{', '.join(f'{x:.4f}' for x in r['printed_roots'])} (Solution 1's unrounded a_i give "
+               f"{', '.join(f'{x:.6f}' for x in r['forward_roots'])}). The solution nearest Solution 1: {_table(fp[1])}; "
+               f"nearest Solution 2: {_table(fp[2])}. With the a_i anywhere within ±0.0005 of the printed values the "
+               f"two roots move over {_spread(1)} and {_spread(2)}, so three decimals cannot determine the printed "
+               f"solutions; with a4 = .026 (Solution 1's correctly rounded value) the real roots are "
+               f"{', '.join(f'{x:.4f}' for x in r['corrected_roots'])}.")
+    cex = {"point": {"a": "printed", "F": FOCAL},
+           "note": "; ".join(f"Solution {k}: " + ", ".join(m) for k, m in bad.items())} if bad else None
+    return Evidence(holds=not bad, proved=False,
+                    derived=rf"\text{{real roots }}\Delta x'' = {', '.join(f'{x:.4f}' for x in r['printed_roots'])}",
+                    details=details, counterexample=cex)
+
+
+def _solution_check(k: int, printed_coefficients=None) -> Evidence:
+    """Solution k against the real solutions of (14), (17) for Solution 1's unrounded a_i (the example's input
+    before the printed rounding, th1.example.table), φ reported with the sign of (17) as the example does."""
+    r = reproduce()
+    ff = r["from_forward"][k]
+    details = (f"From Solution 1's unrounded a_i (computed forward by (12) with F = 1) the derived sextic has the real "
+               f"roots {', '.join(f'{x:.6f}' for x in r['forward_roots'])}, and Solution {k} is reproduced as "
+               f"{_table(ff)}. φ is reported with the sign of (17), as the example does (with the sign of (4) the "
+               f"same a_i give the rotation about the opposite axis: th1.eq17.phi3.1); Δz = 1 fixes the scale.")
     if printed_coefficients is not None:
         details += (" With the printed coefficients (15) (d4 as printed) the sextic at Solution 1's a_i has the real "
                     f"roots {', '.join(f'{x:.4f}' for x in real_roots_with(printed_coefficients))} instead: the "
@@ -186,14 +205,17 @@ def _solution_check(k: int, printed, printed_coefficients=None) -> Evidence:
     if k == 2:
         details += (" Solution 2 is Solution 1 with the translation direction and the plane normal swapped "
                     "(Δ₂ ∝ (a, b, c)₁; see th1.sec3.two_real_roots).")
-    cex = {"point": {"a": "printed", "F": FOCAL}, "note": "; ".join(fp.mismatches)} if fp.mismatches else None
-    return Evidence(holds=not fp.mismatches, proved=False, derived=rf"\text{{{_table(ff)}}}", details=details, counterexample=cex)
+    cex = {"point": {"a": "Solution 1's, unrounded", "F": FOCAL}, "note": "; ".join(ff.mismatches)} \
+        if ff.mismatches else None
+    return Evidence(holds=not ff.mismatches, proved=False, derived=rf"\text{{{_table(ff)}}}", details=details,
+                    counterexample=cex)
 
 
 def solution1_check(printed_coefficients=None) -> Evidence:
     """Solution 1; with ``printed_coefficients`` (d0..d6 of (15) as printed) also the roots of the printed sextic."""
-    return _solution_check(1, SOLUTION1, printed_coefficients)
+    return _solution_check(1, printed_coefficients)
 
 
 def solution2_check() -> Evidence:
-    return _solution_check(2, SOLUTION2)
+    """Solution 2 (the swapped solution)."""
+    return _solution_check(2)

@@ -317,3 +317,23 @@ def essential_check() -> Evidence:
     return Evidence(rank == 8, rank == 8, rf"\operatorname{{rank}} = {rank}",
                     f"At a random rational a the eight functions ∂(T1, T2)/∂a_j of (X, Y) (times the squared denominator) "
                     f"have coefficient rank {rank} on the monomials: the a_i are essential parameters.")
+
+
+@lru_cache(maxsize=None)
+def identity_element() -> tuple[sp.Expr, ...]:
+    """The parameters a for which (10) is the identity map, solved from N_k(a) = (X, Y)_k · D(a) in (X, Y)."""
+    T1, T2 = transformation()
+    eqs = []
+    for coord, target in zip((T1, T2), (X, Y)):
+        num, den = sp.fraction(sp.together(coord))
+        eqs += sp.Poly(sp.expand(num - target * den), X, Y).coeffs()
+    (sol,) = sp.solve(eqs, p.A, dict=True)
+    return tuple(sol[a] for a in p.A)
+
+
+def independence_check() -> Evidence:
+    """'None of the X_j can be expressed as a linear combination of the others' (before (21))."""
+    rank = independence_rank()
+    return Evidence(rank == 8, True, rf"\operatorname{{rank}} = {rank}",
+                    f"The coefficients of X1..X8 (20) on the monomials 1, X, Y, X², XY, Y² of ∂/∂X and ∂/∂Y form an "
+                    f"8 × 12 matrix of rank {rank}: the operators are linearly independent over the constants.")

@@ -87,6 +87,8 @@ def translation() -> Scene:
     """Pure translation (φ = 0): the special case printed as (18)."""
     zero = {f: 0 for f in p.phi}
     values = rigid_values(tuple(e.xreplace(zero) for e in p.pure_parameters_rigid()), (0, 0, 0))
+    for k in p.H_DEFINITIONS:   # (18) is in a1..a8 and F only: no abbreviation of (16) may enter a repair
+        del values[k]
 
     def draw(rng):
         while True:
@@ -99,3 +101,20 @@ def translation() -> Scene:
                 return pt
     return Scene("th1.translation", (*DELTA, *PLANE, F), values, draw,
                  hypotheses=("φ = 0 (no rotation)", "Δx, Δy, Δz != 0, 1 + cΔz > 0", "c > 0"))
+
+
+x, y, zp, xp, yp = symbols("x y z' x' y'")
+
+
+@lru_cache(maxsize=None)
+def projection() -> Scene:
+    """Object points in front of the camera at t1 and t2 and their images by the model's projection (eq. (1))."""
+    values = {s: s for s in (x, y, z, xp, yp, zp, F)}
+    (values[X], values[Y]), (values[Xp], values[Yp]) = model.project(sp.Matrix([x, y, z])), \
+        model.project(sp.Matrix([xp, yp, zp]))
+
+    def draw(rng):
+        return {x: rational(rng, -1, 1), y: rational(rng, -1, 1), z: rational(rng, 1, 5),
+                xp: rational(rng, -1, 1), yp: rational(rng, -1, 1), zp: rational(rng, 1, 5), F: rational(rng, 0.5, 2)}
+    return Scene("th1.projection", (x, y, z, xp, yp, zp, F), values, draw,
+                 hypotheses=("the point is in front of the camera at t1 and t2 (z > 0, z' > 0)",))

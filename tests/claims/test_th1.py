@@ -11,6 +11,8 @@ from eqaudit.derivations.th1 import elimination as p, example as ex, lie, roots 
 from pins import pinned
 
 VERDICTS = {
+    "th1.eq1": "discrepancy",
+    "th1.eq4": "confirmed",
     "th1.eq7": "confirmed",
     "th1.eq9": "confirmed",
     "th1.eq10": "confirmed",
@@ -24,6 +26,7 @@ VERDICTS = {
     "th1.eq12.lost": "unverifiable",
     "th1.eq12.first_order": "confirmed",
     "th1.eq13": "confirmed",
+    "th1.sec3.not_unique": "confirmed",
     "th1.eq16": "confirmed",
     "th1.eq14": "discrepancy",
     "th1.eq15.d6": "confirmed",
@@ -38,12 +41,12 @@ VERDICTS = {
     "th1.eq17.cbar.2": "confirmed",
     "th1.eq17.b": "confirmed",
     "th1.eq17.a": "confirmed",
-    "th1.eq17.phi1.1": "confirmed_up_to",
-    "th1.eq17.phi1.2": "confirmed_up_to",
-    "th1.eq17.phi2.1": "confirmed_up_to",
-    "th1.eq17.phi2.2": "confirmed_up_to",
-    "th1.eq17.phi3.1": "confirmed_up_to",
-    "th1.eq17.phi3.2": "confirmed_up_to",
+    "th1.eq17.phi1.1": "discrepancy",
+    "th1.eq17.phi1.2": "discrepancy",
+    "th1.eq17.phi2.1": "discrepancy",
+    "th1.eq17.phi2.2": "discrepancy",
+    "th1.eq17.phi3.1": "discrepancy",
+    "th1.eq17.phi3.2": "discrepancy",
     "th1.eq18.dx": "discrepancy",
     "th1.eq18.dy": "discrepancy",
     "th1.eq18.a.1": "discrepancy",
@@ -54,17 +57,20 @@ VERDICTS = {
     "th1.eq18.c.2": "discrepancy",
     "th1.sec3.two_real_roots": "confirmed_numerically",
     "th1.example.pure_parameters": "discrepancy",
-    "th1.example.solution1": "discrepancy",
+    "th1.example.table": "discrepancy",
+    "th1.example.solution1": "confirmed_numerically",
     "th1.example.solution2": "discrepancy",
     "th1.sec4.group": "discrepancy",
     "th1.sec4.essential": "confirmed",
     "th1.sec4.identity": "confirmed",
     "th1.eq20": "confirmed",
+    "th1.sec4.independent": "confirmed",
     "th1.eq21": "confirmed",
     "th1.eq22": "confirmed",
     "th1.eq24": "discrepancy",
     "th1.eq24.order": "discrepancy",
     "th1.eq25": "confirmed",
+    "th1.sec4.beta": "confirmed",
     "th1.sec5.result1": "confirmed",
     "th1.sec5.result2": "confirmed_numerically",
     "th1.sec5.result3": "confirmed",
@@ -80,8 +86,9 @@ def test_a8_repair_restores_the_missing_1_over_F(results):
 
 
 def test_d4_needs_a10_squared(results):
-    assert results["th1.eq15.d4"].repairs == ["multiply $4 a_{10} a_{50}$ by $a_{10}$"]
-    assert results["th1.eq14"].repairs == ["coefficient of $\\Delta{x}''^{4}$: multiply $4 a_{10} a_{50}$ by $a_{10}$"]
+    assert "multiply $4 a_{10} a_{50}$ by $a_{10}$" in results["th1.eq15.d4"].repairs
+    assert "coefficient of $\\Delta{x}''^{4}$: multiply $4 a_{10} a_{50}$ by $a_{10}$" in results["th1.eq14"].repairs
+    assert results["th1.eq14"].finding == results["th1.eq15.d4"].finding == "th1.eq15-d4"
 
 
 def test_sextic_is_irreducible_degree_six_in_the_h_combinations():
@@ -96,7 +103,11 @@ def test_sextic_is_irreducible_degree_six_in_the_h_combinations():
 
 def test_phi_in_17_has_the_opposite_sign(results):
     for k in ("phi1.1", "phi1.2", "phi2.1", "phi2.2", "phi3.1", "phi3.2"):
-        assert results[f"th1.eq17.{k}"].up_to == "sign"
+        r = results[f"th1.eq17.{k}"]
+        assert r.up_to is None and r.cause == "misprint" and r.finding == "th1.eq17-phi-sign"
+        assert f"flip the sign of $\\varphi_{{{k[3]}}}$" in r.repairs
+        cx = r.counterexample
+        assert float(cx["model"]) == pytest.approx(-float(cx["published"]), rel=1e-12)
 
 
 def test_pure_translation_closed_form():
@@ -105,10 +116,11 @@ def test_pure_translation_closed_form():
     assert sp.cancel(pt[p.dypp] - p.a4 / (p.F * p.a7)) == 0
 
 
-def test_eq18_printed_forms_fail_without_single_edit_repair(results):
+def test_eq18_is_one_error(results):
     for k in ("dx", "dy", "a.1", "a.2", "b.1", "b.2", "c.1", "c.2"):
         r = results[f"th1.eq18.{k}"]
-        assert r.counterexample is not None and not r.repairs
+        assert r.cause == "error" and r.finding == "th1.eq18-k" and not r.repairs
+        assert float(r.counterexample["model"]) != pytest.approx(float(r.counterexample["published"]), rel=1e-6)
 
 
 def test_root_distribution_always_two_real_roots_true_and_swapped_among_them():
@@ -243,3 +255,16 @@ def test_api_exact_on_rational_instances():
         assert back[p.dypp].xreplace(at) == truth[p.dy] / truth[p.dz]
         assert back[p.cbar].xreplace(at) == truth[pc] * truth[p.dz]
         assert [back[f].xreplace(at) for f in p.phi] == [truth[f] for f in p.phi]
+
+
+def test_eq1_is_a_seed_garble_whose_reading_is_confirmed(results):
+    r = results["th1.eq1"]
+    assert r.cause == "transcription" and r.finding == "th1.eq1-case"
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("object coordinates", "confirmed")]
+
+
+def test_example_solution1_from_its_unrounded_parameters(results):
+    r = results["th1.example.solution1"]
+    assert "MISMATCH" not in r.derived and "0.707107, 0.900000" in r.summary
+    t = results["th1.example.table"]
+    assert t.finding == "th1.example-precision" and "0.7583, 0.8412" in t.summary
