@@ -22,7 +22,8 @@ SCENE = Scene("pythagoras", (c, t), {c: c, t: t, a: c * (1 - t**2) / (1 + t**2),
 
 
 def _target():
-    return Target(derived=sp.Eq(c**2, a**2 + b**2), scene=SCENE)
+    """The hypotenuse is the distance between the far ends of the legs (the published claims are checked on the scene)."""
+    return Target(derived=sp.Eq(c, sp.sqrt(a**2 + b**2)), scene=SCENE)
 
 
 CLAIMS = [

@@ -177,3 +177,20 @@ def _scene() -> Scene:
 
 
 SCENE = _scene()
+
+
+# a''_1, a''_3: printed in Theorem 2.1's fourth condition and defined nowhere in the paper
+a1pp, a3pp = symbols("a''_1 a''_3")
+
+
+def _draw_undefined(rng: random.Random) -> dict:
+    """A point of :data:`SCENE` with a''_1, a''_3 drawn freely (nothing in the paper fixes them)."""
+    return {**_draw(rng), a1pp: rational(rng, -2, 2), a3pp: rational(rng, -2, 2)}
+
+
+def _scene_undefined() -> Scene:
+    return Scene("lzk.section2.undefined", SCENE.params + (a1pp, a3pp), {**SCENE.values, a1pp: a1pp, a3pp: a3pp},
+                 _draw_undefined, hypotheses=SCENE.hypotheses + ("a''_1, a''_3 are never defined: any values",))
+
+
+SCENE_UNDEFINED = _scene_undefined()

@@ -14,6 +14,8 @@ from functools import lru_cache
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
+from eqaudit.formula import RealCbrt
+from eqaudit.judges.root_formula import F, depressed
 from eqaudit.models.rigid import half_angle
 
 a1, a2, a3, b1, b2, b3, c1, c2, c3 = symbols("a_1 a_2 a_3 b_1 b_2 b_3 c_1 c_2 c_3")
@@ -77,6 +79,13 @@ def tan_half_angle() -> sp.Expr:
     linear = [f for f, _ in factors if sp.degree(f, x) == 1]
     assert len(linear) == 1, factors
     return sp.factor(sp.solve(linear[0], x)[0])
+
+
+def cardano_as_printed() -> sp.Expr:
+    """(19)'s root read as the seed sets it, ∓B/2 inside the square roots, in the monic coefficients f, g, h."""
+    A, B = depressed()
+    disc = B**2 / 4 + A**3 / 27
+    return RealCbrt(sp.sqrt(disc - B / 2)) - RealCbrt(sp.sqrt(disc + B / 2)) - F / 3
 
 
 def _draw(rng: random.Random) -> dict:
