@@ -157,8 +157,8 @@ def _check_formula(args) -> int:
                   file=sys.stderr)
             return USAGE
         claim = find(claims, target.check_target)
-    from .formula import has_equation, parse
-    parse(args.formula, claim.target().namespace, bare=not has_equation(claim.formula or ""))
+    from .formula import parse_like
+    parse_like(args.formula, claim.target().namespace, claim.formula)
     r = judge(claim, formula=args.formula)
     print(f"{claim.id} {claim.label}: {r.verdict}" + (f" ({r.up_to})" if r.up_to else ""))
     print(r.summary)

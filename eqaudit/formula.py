@@ -447,8 +447,27 @@ def parse(text: str, namespace: Namespace, bare: bool = True) -> list[sp.Eq]:
             if k == 0 and not bare:
                 raise FormulaError("the formula needs '=': write 'lhs = rhs' (this claim is an equation)", text,
                                    start + len(chunk.rstrip()))
-        out.append(_equation(lhs, rhs, text, start))
+        eq = _equation(lhs, rhs, text, start)
+        if k and isinstance(eq.lhs, sp.MatrixBase):
+            raise FormulaError("a definition after ';' names a number, not a matrix", text, start)
+        out.append(eq)
     return out
+
+
+def _shape(eq: sp.Eq) -> str:
+    return f"a {eq.lhs.shape[0]}×{eq.lhs.shape[1]} matrix equation" if isinstance(eq.lhs, sp.MatrixBase) \
+        else "a scalar equation"
+
+
+def parse_like(text: str, namespace: Namespace, like: str | None) -> list[sp.Eq]:
+    """A user's ``text`` for the claim transcribed as ``like``: it needs ``=`` if ``like`` has one, and its
+    statement has the same shape (scalar, or a matrix of the same size)."""
+    eqs = parse(text, namespace, bare=like is None or not has_equation(like))
+    if like is not None:
+        want, got = _shape(parse(like, namespace)[0]), _shape(eqs[0])
+        if want != got:
+            raise FormulaError(f"the claim is {want}; this formula is {got}", text, 0)
+    return eqs
 
 
 def _equation(lhs, rhs, text: str, start: int) -> sp.Eq:

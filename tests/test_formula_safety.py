@@ -274,3 +274,9 @@ def test_an_unreadable_claim_is_reported_counted_and_fails_strict(tmp_path, monk
     assert doc["counts"]["error"] == 1 and doc["counts"]["confirmed"] == 1
     assert doc["claims"][1]["verdict"] == "error"
     assert doc["claims"][1]["summary"] == "Cannot read the formula: syntax error (column 13)."
+
+
+def test_a_users_formula_has_the_shape_of_the_claim(capsys):
+    assert "names a number, not a matrix" in str(error("b3 = r3 + x; x = Matrix([r3, r6])"))
+    rc, out, err = check(capsys, "lzk.def.b3", "b3 = Matrix([r3, r6])")
+    assert rc == 2 and "the claim is a scalar equation; this formula is a 2×1 matrix equation" in err
