@@ -24,6 +24,7 @@ MARK = "eq-diff"
 _SEQUENCES = {"math", "mrow", "mtd", "mstyle", "mtable", "mtr", "mpadded", "mphantom"}
 _TOKENS = {"mi", "mn", "mo", "mtext", "ms", "mspace"}
 _SCRIPTS = {"msub", "msup", "msubsup"}
+_OPEN, _CLOSE = {"(", "[", "{"}, {")", "]", "}"}
 _BREAKS = {"=", "+", "−", "-", "<", ">", "≤", "≥", "≠", "⇔", "⇒"}
 _COMMAND = re.compile(r"\\(?:operatorname|text|mathrm|mathit|mathbf|mathcal|mathbb)\{[^{}]*\}|\\[A-Za-z]+")
 _PROSE = re.compile(r"(?<![A-Za-z])[A-Za-z]{2,}\)?[ ,]+\(?[A-Za-z]{2,}(?![A-Za-z])")
@@ -230,6 +231,30 @@ def mark(elements) -> None:
         el.set("class", MARK)
 
 
+def mark_run(where: tuple[ET.Element, int, int]) -> None:
+    """Mark the siblings ``where`` names (``find_term``'s answer) as one highlighted row."""
+    row, i, j = where
+    run = list(row)[i:j]
+    if len(run) == 1:
+        mark(run)
+        return
+    wrapped = ET.Element("mrow", {"class": MARK})
+    for el in run:
+        row.remove(el)
+        wrapped.append(el)
+    row.insert(i, wrapped)
+
+
+def leaves(el: ET.Element) -> int:
+    return sum(1 for x in el.iter() if x.tag in _TOKENS)
+
+
+def marks_most(tree: ET.Element, marked: list[ET.Element], share: float = 0.35) -> bool:
+    """Whether ``marked`` covers more than ``share`` of ``tree``'s tokens: two forms that differ
+    throughout, where marking would point at nothing."""
+    return sum(leaves(e) for e in marked) > share * leaves(tree)
+
+
 def mark_like(tree: ET.Element, marked: list[ET.Element], source: ET.Element) -> int:
     """Mark in ``tree`` the subtrees equal to the ``marked`` ones of ``source`` (an operator alone,
     or a subtree that occurs more often in ``tree`` than in ``source``, is not carried over).
@@ -312,12 +337,14 @@ def break_lines(root: ET.Element, limit: float = 90) -> list[ET.Element]:
     body = _unwrap(root[0]) if len(root) == 1 else root
     if width(root) <= limit or body.tag != "mrow" or len(body) < 3:
         return [root]
-    lines, current, w = [], [], 0.0
+    lines, current, w, depth = [], [], 0.0, 0
     for el in list(body):
-        we = width(el)
-        if current and w + we > limit and el.tag == "mo" and (el.text or "").strip() in _BREAKS:
+        base = _unwrap(el[0]) if el.tag in _SCRIPTS and len(el) else el  # a bracket may carry a script: ]^T
+        we, op = width(el), (base.text or "").strip() if base.tag == "mo" else ""
+        if current and w + we > limit and op in _BREAKS and depth == 0:
             lines.append(current)
             current, w = [], 0.0
+        depth += (op in _OPEN) - (op in _CLOSE)  # brackets printed as loose tokens: never break inside
         current.append(el)
         w += we
     lines.append(current)

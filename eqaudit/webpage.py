@@ -31,7 +31,7 @@ VERDICT_LABEL = {"confirmed": "confirmed", "confirmed_numerically": "confirmed n
                  "error": "cannot be read"}
 _ASSET = Path(__file__).with_name("webpage_assets")
 _MARKED = ("discrepancy", "confirmed_up_to")  # verdicts whose formulas are diffed
-LINE = 90  # a display formula wider than this many characters is broken into lines
+LINE = 55  # a display formula wider than this many characters (half a card) is broken into lines
 
 
 def _e(text) -> str:
@@ -76,20 +76,28 @@ class _Page:
         return f'<div class="formula">{self.block(tree if tree is not None else self.conv.tree(latex))}</div>'
 
     def trees(self, r: Result):
-        """(printed, published, derived) trees of a discrepancy (None otherwise), the differences of
-        published and derived marked, and carried over to the printed formula."""
+        """(printed, published, derived) trees of a discrepancy (None otherwise) with the places
+        they differ marked: the tree diff of transcription and derivation where it is local, and in
+        the printed formula the same subtrees, or the term the first repair edits."""
         if r.verdict not in _MARKED:
             return None, None, None
         printed, published, derived = (self.conv.tree(s) if s and not mathml.is_prose(s) else None
                                        for s in (r.printed, r.published, r.derived))
-        if published is not None and derived is not None:
-            in_pub, in_der = mathml.diff(published, derived)
+        if published is None or derived is None:
+            return printed, published, derived
+        in_pub, in_der = mathml.diff(published, derived)
+        local = not (mathml.marks_most(published, in_pub) or mathml.marks_most(derived, in_der))
+        if local:
             mathml.mark(in_pub)
             mathml.mark(in_der)
-            if printed is not None and r.printed != r.published:
-                mathml.mark_like(printed, in_pub, published)
-            elif printed is not None:
-                printed = published
+        edit = _edit(r.repairs[0]) if r.repairs else None
+        term = self.conv.tree(edit[0], display=False) if edit else None
+        if printed is not None and r.printed == r.published:
+            printed = published
+        elif printed is not None and term is not None and mathml.find_term(printed, term) is not None:
+            mathml.mark_run(mathml.find_term(printed, term))
+        elif printed is not None and local:
+            mathml.mark_like(printed, in_pub, published)
         return printed, published, derived
 
     # -- one repair as before/after -------------------------------------------------------
@@ -104,9 +112,7 @@ class _Page:
             if where_b is None:
                 before = after = None
             else:
-                row, i, j = where_b
-                for el in list(row)[i:j]:
-                    el.set("class", mathml.MARK)
+                mathml.mark_run(where_b)
                 where_a = mathml.find_term(after, term)
                 mathml.replace_term(after, where_a, None if new is None else self.conv.tree(new, display=False))
         out = f'<li><p>{self.inline(text)}</p>'

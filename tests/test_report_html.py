@@ -9,11 +9,11 @@ import pytest
 from eqaudit import mathml
 from eqaudit.cli import WIDTH, _summary_table, main
 from eqaudit.mathml import Converter
-from eqaudit.report import md_text, to_markdown
+from eqaudit.report import INLINE_MAX, md_text, to_markdown
 from eqaudit.unicodemath import latex_to_unicode, text_to_unicode
 from eqaudit.webpage import to_html
 
-# b3 (Li, Zang, Klette, Theorem 2.1), a statement in words, a matrix, and a 7,911-character matrix formula
+# b3 (Li, Zang, Klette, Theorem 2.1), a statement in words, a matrix, long matrix formulas
 SAMPLE = ["lzk.def.b3", "lzk.sensor", "lzk.sensor.xv1", "th2.theorem1.count", "th2.eq14"]
 
 
@@ -100,8 +100,10 @@ def test_audit_md_has_no_prose_in_math_and_no_linebreak_inline(sample):
     assert inline and not any("\\\\" in x or mathml.is_prose(x) for x in inline)
     assert not re.search(r"(?<!`)\$(?!`)[^$\n]+(?<!`)\$(?!`)", outside_blocks)   # no bare $…$ left
     assert md.index("## Findings") < md.index("## Claims") and "1 misprint" in md
+    assert all(len(x) <= INLINE_MAX for x in inline)
     blocks = re.findall(r"```math\n(.*?)\n```", md, flags=re.S)
-    assert max(map(len, blocks)) > 5000                         # the long formula is a display block
+    longest = max((x for r in sample for x in (r.printed, r.published, r.derived) if not mathml.is_prose(x)), key=len)
+    assert len(longest) > 500 and longest.strip() in blocks      # the longest formula is a display block
     assert "1 consistent solution(s)" not in "".join(blocks)
 
 
