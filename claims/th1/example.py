@@ -6,7 +6,7 @@ symmetry) and :mod:`eqaudit.derivations.th1.example` (both reproductions).
 from __future__ import annotations
 
 from eqaudit import Claim, PropertyTarget
-from eqaudit.derivations.th1 import elimination as p, example as ex, roots as rt
+from eqaudit.derivations.th1 import checks as chk, elimination as p, example as ex, roots as rt
 from eqaudit.formula import Namespace, parse
 from .findings import F_EX_A4, F_EX_SOL2, F_EX_TABLE
 from .section3 import D_PLAIN
@@ -33,6 +33,9 @@ CLAIMS = [
            "For all the numerical examples we have tried, only two real roots are found for Eq. (14).",
            rt.two_real_roots_check, seed_lines=(256, 256),
            hypotheses=("first-order rigid model (12); random admissible motions and planes",)),
+    _claim("sec3.root_solutions", "after (17)",
+           "Since Eq. (14) is a sixth-order polynomial equation, we can have potentially 6 real roots which give us 6 "
+           "solutions for the motion parameters.", chk.solutions_from_roots_check, seed_lines=(256, 256)),
     _claim("example.pure_parameters", "example, a_i", A_TABLE, ex.pure_parameters_check, seed_lines=(258, 261),
            finding=F_EX_A4,
            notes="Checked against Solution 1 pushed forward through (12); F = 1 is inferred (not printed)."),

@@ -46,3 +46,12 @@ F_EQ24 = Finding(
     "th1.eq24-composition", "(24) is not the composition (22) in its stated order: it needs exp(−λ7X7), exp(−λ8X8) "
                             "(a7 = −λ7 to first order, against (19)-(20)) and one of 12 other orders of the factors.",
     "error")
+F_SMALL_ROTATION = Finding(
+    "th1.small-rotation", "'(R+I) … is the rotation matrix' and hence (12) hold only to first order in θ: I + R is "
+                          "not orthogonal (det = 1 + θ²), and the a_i of (12) differ from the exact rotation's by "
+                          "O(θ²) (1e-2 at 10°).", "hidden_assumption",
+    assumption="a small rotation angle θ (first order in θ), which Part I does not state (Part II does)")
+F_EQ25 = Finding(
+    "th1.eq25-first-order", "(25) Δf = Σ β_i X_i f is printed as an equality; it is the first-order term of "
+                            "f(T(X, Y; e + β)) − f(X, Y) only (the remainder is O(|β|²)).", "hidden_assumption",
+    assumption="β = a − e small (first order in β)")

@@ -39,13 +39,14 @@ CLAIMS = [
           latex=r"R = \begin{bmatrix} 0 & -\phi_3 & \phi_2 \\ \phi_3 & 0 & -\phi_1 \\ -\phi_2 & \phi_1 & 0 \end{bmatrix}; "
                 r"\varphi_1 = n_1 \theta, \quad \varphi_2 = n_2 \theta, \quad \varphi_3 = n_3 \theta; "
                 r"n_1^2 + n_2^2 + n_3^2 = 1; "
-                r"(R+I), where I is a 3x3 unit matrix, is the rotation matrix. The rotation is around an axis through "
-                r"the origin and with directional cosines … The amount of rotation is  $\theta$ . Therefore, the  "
+                r"The rotation is around an axis through the origin and with directional cosines … The amount of "
+                r"rotation is  $\theta$ . Therefore, the  "
                 r"$\phi_1$ ,  $\phi_2$ ,  $\phi_3$  defined in (5) are the x, y and z components of the rotation "
                 r"vector with length  $\theta$  and directional cosines  $(n_1, n_2, n_3)$",
           formula=None, target=lambda: PropertyTarget(check=lambda: chk.rotation_check(R_PRINTED)),
           seed_lines=(120, 128), try_latex_parser=False,
-          notes="Checked against Rodrigues' formula for the rotation by θ about n: I + R is its first-order part."),
+          notes="Checked against Rodrigues' formula for the rotation by θ about n: I + R is its first-order part "
+                "('(R+I) … is the rotation matrix' itself is th1.eq12.first_order)."),
     Claim(id="th1.eq7", source=SOURCE, label="(7)", section=SECTION,
           latex="Clearly, Eq. (2) represents an afine transformation … Conversely, any afine transformation can be "
                 "decomposed as in Eq. (2).",

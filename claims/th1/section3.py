@@ -10,7 +10,7 @@ import sympy as sp
 from eqaudit import Claim, PolynomialTarget, PropertyTarget, Target
 from eqaudit.models import planar as model
 from eqaudit.derivations.th1 import elimination as p, checks as chk, scenes as sc
-from .findings import F_A8, F_D4, F_EQ18, F_PHI_SIGN
+from .findings import F_A8, F_D4, F_EQ18, F_PHI_SIGN, F_SMALL_ROTATION
 
 SOURCE = "001_0e42c9827a20e409.txt"
 SECTION = "III. Motion of planar patches"
@@ -167,8 +167,9 @@ CLAIMS = [
     _claim("eq12.first_order", "(12), small-angle form",
            r"(R+I), where I is a 3x3 unit matrix, is the rotation matrix … We now specialize to the case of a rigid "
            r"planar patch. Then Eqs. (11) become", None, lambda: PropertyTarget(check=chk.first_order_check),
-           seed_lines=(128, 168),
-           notes="(12) is (11) with B = I + R, exact only to first order in θ; the check measures the error."),
+           seed_lines=(128, 168), finding=F_SMALL_ROTATION,
+           notes="(12) is (11) with B = I + R, exact only to first order in θ; the check measures the error. The "
+                 "claims (12)-(17) are judged on that first-order model, the model the paper uses."),
     _claim("eq13", "(13)",
            r"It is obvious first of all from looking at the right-hand sides of Eqs. (12) that  $\Delta z$  is a scale "
            r"factor which cannot be determined; \mathbf{a''} \stackrel{\triangle}{=} \mathbf{a} \triangle \mathbf{z} "

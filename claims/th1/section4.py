@@ -13,7 +13,7 @@ from eqaudit import Claim, PropertyTarget, Scene, Target, rational, symbols
 from eqaudit.derivations.th1 import elimination as p, lie
 from eqaudit.models.planar import X, Y
 from eqaudit.formula import Namespace, parse
-from .findings import F_EQ24, F_GROUP
+from .findings import F_EQ24, F_EQ25, F_GROUP
 
 SOURCE = "001_0e42c9827a20e409.txt"
 SECTION = "IV. Determining the 8 pure parameters"
@@ -149,7 +149,7 @@ CLAIMS = [
            lambda: PropertyTarget(check=lambda: lie.order_check(printed_24())), seed_lines=(336, 347),
            finding=F_EQ24, notes="Exhaustive search over the 8! orders, the signs fixed by the first-order terms of (24)."),
     _claim("eq25", "(25)", r"\Delta f = \sum_{i=1}^{8} \beta_{i} X_{i} f; \beta_i = a_i - e_i", None,
-           lambda: PropertyTarget(check=lie.taylor_check), seed_lines=(355, 362),
+           lambda: PropertyTarget(check=lie.taylor_check), seed_lines=(355, 362), finding=F_EQ25,
            notes="Checked as a first-order relation (the paper derives it from Lie group theory)."),
     _claim("sec4.beta", "IV, after (25)", r"Clearly,; a_1 = \beta_1 + 1; a_5 = \beta_5 + 1; a_i = \beta_i, i = 2,3,4,6,7,8",
            "Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([beta1 + 1, beta2, beta3, beta4, beta5 + 1, beta6, "

@@ -48,23 +48,57 @@ def first_order_bias(angles_deg=ANGLES_DEG) -> list[tuple[float, float]]:
 
 
 def first_order_check() -> Evidence:
-    """(12) agrees with the exact rotation's pure parameters to first order in θ, not beyond."""
+    """'(R+I) ... is the rotation matrix' and (12): exact only to first order in θ (orthogonal only at θ = 0)."""
     on_axis = {f: p.theta * n for f, n in zip(p.phi, p.nvec)}
     diffs = [e - s.xreplace(on_axis) for e, s in zip(p.pure_parameters_exact(), p.pure_parameters_rigid())]
     zero0 = all(sp.cancel(d.subs(p.theta, 0)) == 0 for d in diffs)
     zero1 = all(sp.cancel(sp.diff(d, p.theta).subs(p.theta, 0)) == 0 for d in diffs)
     second = sp.factor(sp.cancel(sp.diff(diffs[0], p.theta, 2).subs(p.theta, 0) / 2))  # the θ² term of a1
-    table = ", ".join(f"θ = {deg}°: {err:.2e}" for deg, err in first_order_errors())
-    holds = zero0 and zero1 and second != 0
-    return Evidence(holds=holds, proved=holds,
-                    derived=r"a_i^{\mathrm{exact}}(\theta) - a_i^{(12)}(\theta n) = O(\theta^2)",
-                    details=("(12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the first "
-                             "derivative (symbolic); the θ² term is non-zero (e.g. in a1 it is "
+    Q = sp.eye(3) + rotation_generator(p.phi)
+    det = sp.expand(Q.det())                                          # 1 + |φ|² = 1 + θ²
+    errors = first_order_errors()
+    table = ", ".join(f"θ = {deg}°: {err:.2e}" for deg, err in errors)
+    first_order = zero0 and zero1
+    deg, err = errors[2]
+    return Evidence(holds=False, proved=first_order and second != 0,
+                    derived=r"(I + R)^T (I + R) = I + R^T R,\ \det(I + R) = " + sp.latex(det)
+                            + r",\ a_i^{\mathrm{exact}} - a_i^{(12)} = O(\theta^2)",
+                    details=(f"I + R is orthogonal only for φ = 0: (I + R)ᵀ(I + R) − I = RᵀR ≠ 0 and det(I + R) = "
+                             f"{det} = 1 + θ². (12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the "
+                             f"first derivative (symbolic: {first_order}); the θ² term is non-zero (in a1 it is "
                              f"${sp.latex(second)}$). Largest error over a1..a8 on the example's geometry with axis "
-                             f"(2, 3, 6)/7: {table} — it grows as θ². Solving the sextic (14) with the exact a_i, the root near the "
-                             f"true Δx'' = 0.9 is off by " + ", ".join(f"{e:.1e} at {d}°" for d, e in first_order_bias())
-                             + ".") if holds else
-                    "(12) does not agree with the exact rotation to first order in θ.")
+                             f"(2, 3, 6)/7: {table} — it grows as θ². Solving the sextic (14) with the exact a_i, the "
+                             f"root near the true Δx'' = 0.9 is off by "
+                             + ", ".join(f"{e:.1e} at {d}°" for d, e in first_order_bias())
+                             + ". Part I never says the rotation is small; Part II (Section II) does."),
+                    counterexample={"point": {"θ": f"{deg}°", "axis": "(2, 3, 6)/7", "Δ": "(.9, .9, 1)",
+                                              "plane": "(cos 60°, cos 60°, cos 45°)/10", "F": 1},
+                                    "model": f"max |a_i(exact) − a_i(12)| = {err:.3e}", "published": "0 (I + R a rotation)"},
+                    assumptions=("Δz != 0, 1 + cΔz > 0 (the patch stays in front of the camera)",))
+
+
+def solutions_from_roots_check() -> Evidence:
+    """'potentially 6 real roots which give us 6 solutions': each real root of (14), back-substituted by (17),
+    is a solution of (12), i.e. reproduces every pure parameter (measured on random admissible motions)."""
+    import numpy as np
+    from eqaudit.derivations.th1 import roots
+    rng = np.random.default_rng(16)
+    worst, count = 0.0, 0
+    for _ in range(200):
+        m = roots.draw_motion(rng)
+        a = roots.pure_parameters(m)
+        for x in roots.real_roots(roots.sextic_roots(a, m["F"])):
+            sol = roots.back_substitute(x, a, m["F"])
+            back = roots.pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
+                                          "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": m["F"]})
+            worst = max(worst, float(np.max(np.abs(back - a))))
+            count += 1
+    holds = worst < 1e-8
+    return Evidence(holds, False, rf"\max_i |a_i(\text{{solution}}) - a_i| = {worst:.1e}",
+                    f"200 random admissible motions, {count} real roots: every root back-substituted by (17) (rational "
+                    f"in Δx'', one solution per root) reproduces all eight a_i by (12) to {worst:.1e}, so k real "
+                    f"roots give k solutions (at most 6).",
+                    assumptions=("first-order rigid model (12)", "1 + cΔz > 0, patch visible"))
 
 
 def scale_check() -> Evidence:

@@ -243,7 +243,8 @@ def order_check(printed: list[sp.Expr]) -> Evidence:
 
 
 def taylor_check() -> Evidence:
-    """(25): f(T(X, Y; e + εβ)) − f(X, Y) = ε Σ β_i X_i f + O(ε²) for any smooth f."""
+    """(25) as printed (an equality) against f(T(X, Y; e + εβ)) − f(X, Y) = ε Σ β_i X_i f + O(ε²): it holds to
+    first order only; ``proved`` says the first-order identity was proved symbolically."""
     eps = sp.Symbol("epsilon")
     beta = sp.symbols("beta1:9")
     f = sp.Function("f")
@@ -264,13 +265,18 @@ def taylor_check() -> Evidence:
         exact = blob.xreplace({X: T[0], Y: T[1]}) - blob.xreplace(pt)
         lin = e * sum(b * (xi * sp.diff(blob, X) + eta * sp.diff(blob, Y)) for b, (xi, eta) in zip(bv, operators()))
         rows.append((e, float(sp.N((exact - lin.xreplace(pt)) / e ** 2, 15))))
-    return Evidence(holds, holds, r"\Delta f = \sum_i \beta_i X_i f + O(|\beta|^2)",
+    e, r = rows[0]
+    cex = {"point": {"β": f"{float(e)} × (" + ", ".join(str(b) for b in bv) + ")", "(X, Y)": "(0.3, -0.2)",
+                     "f": "exp(-4((X - 1/5)² + Y²))"},
+           "model": f"Δf − Σ β_i X_i f = {float(r * e ** 2):.3e}", "published": "0"}
+    return Evidence(False, holds, r"\Delta f = \sum_i \beta_i X_i f + O(|\beta|^2)",
                     ("d/dε [f(T(X, Y; e + εβ)) − f(X, Y)] at ε = 0 equals Σ β_i X_i f for a generic smooth f "
                      "(symbolic), with β_i = a_i − e_i (so a1 = β1 + 1, a5 = β5 + 1, a_i = β_i otherwise). (25) is a "
                      "first-order relation: for a Gaussian blob warped by (10) the remainder/ε² is "
                      + ", ".join(f"{r:.4f} at ε = {float(e)}" for e, r in rows) + " (bounded, so O(ε²)). Note: Δf is "
                      "defined as f(X', Y') − f(X, Y) with the same f; the observable difference of two frames, "
-                     "I2(X, Y) − I1(X, Y) with I2(X', Y') = I1(X, Y), is −Σ β_i X_i I1 to first order."))
+                     "I2(X, Y) − I1(X, Y) with I2(X', Y') = I1(X, Y), is −Σ β_i X_i I1 to first order. (25) is "
+                     "printed as an equality; it holds only to first order in β."), counterexample=cex)
 
 
 def matrix(a) -> sp.Matrix:

@@ -203,3 +203,38 @@ def test_24_contradicts_20_in_the_sign_of_lambda7_lambda8():
     T1, T2 = lie.transformation()
     at_e = dict(zip(p.A, lie.IDENTITY))
     assert sp.simplify(sp.diff(T1, a7).xreplace(at_e) - xi7) == 0 and sp.simplify(sp.diff(T2, a7).xreplace(at_e) - eta7) == 0
+
+
+def test_i_plus_r_is_a_rotation_only_to_first_order():
+    from eqaudit.models.rigid import rodrigues
+    Q = sp.eye(3) + model.rotation_generator(p.phi)
+    assert sp.expand(Q.det() - 1 - sum(f ** 2 for f in p.phi)) == 0            # det = 1 + θ²
+    # at 10° about (2, 3, 6)/7, 50 digits: I + R is not orthogonal and differs from the rotation by O(θ²)
+    with mpmath.workdps(50):
+        th = mpmath.radians(10)
+        n = [mpmath.mpf(2) / 7, mpmath.mpf(3) / 7, mpmath.mpf(6) / 7]
+        Qn = mpmath.matrix(Q.xreplace({f: sp.Float(str(th * k), 50) for f, k in zip(p.phi, n)}).tolist())
+        gram = Qn.T * Qn - mpmath.eye(3)
+        assert abs(gram[0, 0] - (th * n[1]) ** 2 - (th * n[2]) ** 2) < mpmath.mpf(10) ** -40
+        exact = mpmath.matrix(rodrigues(sp.Matrix([sp.Rational(2, 7), sp.Rational(3, 7), sp.Rational(6, 7)]),
+                                        sp.Float(str(th), 50)).evalf(50).tolist())
+        err = max(abs(x) for x in (exact - Qn))
+        assert mpmath.mpf("0.3") * th ** 2 < err < th ** 2
+
+
+def test_eq25_holds_to_first_order_only():
+    """f(T(e + β)) − f = Σ β_i X_i f + O(|β|²): the remainder of a quadratic f, exactly."""
+    beta = [sp.Rational(k, 40) for k in (1, -2, 3, 1, -1, 2, 1, -3)]
+    a = [e + b for e, b in zip(lie.IDENTITY, beta)]
+    T1, T2 = lie.transformation(a)
+    f = model.X ** 2 + model.X * model.Y
+    pt = {model.X: sp.Rational(1, 3), model.Y: sp.Rational(-1, 4)}
+    exact = (f.xreplace({model.X: T1, model.Y: T2}) - f).xreplace(pt)
+    linear = sum(b * (xi * sp.diff(f, model.X) + eta * sp.diff(f, model.Y))
+                 for b, (xi, eta) in zip(beta, lie.operators())).xreplace(pt)
+    assert exact != linear
+    half = [b / 2 for b in beta]                                # halving β quarters the remainder (to leading order)
+    T1h, T2h = lie.transformation([e + b for e, b in zip(lie.IDENTITY, half)])
+    exact_h = (f.xreplace({model.X: T1h, model.Y: T2h}) - f).xreplace(pt)
+    ratio = (exact - linear) / (exact_h - linear / 2)
+    assert 3 < ratio < 5
