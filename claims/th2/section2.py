@@ -10,6 +10,7 @@ import sympy as sp
 from eqaudit import Evidence, PropertyTarget, Target
 from eqaudit.models.planar import pa, pb, pc
 from eqaudit.derivations.th2 import theorems as d
+from eqaudit.derivations.th2 import facts as fa
 from eqaudit.derivations.th2 import frames as fr
 
 from .common import ABC_ROW, A_MAT, A_MAT_T, DELTA, claimer, mat, mat_t
@@ -69,8 +70,9 @@ def _norms():
 
 
 def _norms_matrix():
+    """(16) as a 1 x 1 matrix, with the SVD identity A^T A = V Λ^2 V^T it rests on."""
     e = _norms()
-    return sp.Eq(sp.Matrix([[e.lhs]]), sp.Matrix([[e.rhs]]))
+    return [sp.Eq(sp.Matrix([[e.lhs]]), sp.Matrix([[e.rhs]])), sp.Eq(fa.A_SYM.T * fa.A_SYM, d.V * fa.LAM**2 * d.V.T)]
 
 
 XN = "Matrix([xn, yn, zn])"

@@ -121,7 +121,7 @@ def _theorem1_condition() -> Evidence:
                f"of the camera at t1 and t2, k = 1): translation along the normal at t2, yet λ^2 = {sv}.")
     return Evidence(holds and necessary, necessary, "λ1 = λ2 != λ3  ⇔  Δ = q R(a, b, c) with q != 0 and q|n|^2 != -2",
                     details, {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"},
-                              "symbols": {"q": "2", "n.R^T Delta": "-2", "k": "1"}},
+                              "symbols": {"q": "-2", "n.R^T Delta": "-2", "k": "1"}},
                     assumptions=IN_FRONT)
 
 
@@ -437,7 +437,10 @@ def _step68():
     c2 = (d.k * d.lam[0])**2
     e64 = (d.xnp.T * d.xnp)[0] - c2 * (d.xn.T * d.xn)[0]
     e67 = (d.xn.T * d.xn)[0] - ((d.xnp - d.delta_n).T * (d.xnp - d.delta_n))[0]
-    derived = sp.Eq(sp.collect(sp.expand(-(e64 + c2 * e67)), c2), 0)
+    dot = (d.delta_n.T * d.xnp)[0]
+    lhs = (c2 - 1) * (d.xnp.T * d.xnp)[0] - c2 * (2 * dot - (d.delta_n.T * d.delta_n)[0])
+    assert sp.expand(lhs + e64 + c2 * e67) == 0  # the elimination of |x_n|^2
+    derived = sp.Eq(lhs, 0)
     return Target(derived=derived, scene=fr.step68_scene(), defined_up_to="scale")
 
 
@@ -541,7 +544,7 @@ CLAIMS = [
           None, _prop(_eq37_unique), hypotheses=("λ1 = λ2, λ3 = 0",), seed_lines=(802, 814)),
     claim("eq37.AV", "(37) A V_i", r"It is obvious from (8) that, (\lambda_1^{-1}A) \quad V_1 = U_1, (\lambda_1^{-1}A) \quad V_2 = U_2",
           f"Matrix([{A_MAT}*{col('V', 1)}/lambda1, {A_MAT}*{col('V', 2)}/lambda1]) = Matrix([{col('U', 1)}, {col('U', 2)}])",
-          _on("I", _svd("AV")), transcription="The two displays stacked as one column of six entries.", seed_lines=(804, 808)),
+          _on("I", _svd("AV"), prove=False), transcription="The two displays stacked as one column of six entries.", seed_lines=(804, 808)),
     claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \text{if we take } q \text{ as } w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
           f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I", _eq38), seed_lines=(822, 847),
           composed="(38) with the q the text determines after (40)."),
@@ -559,12 +562,12 @@ CLAIMS = [
     # --- Theorem II ------------------------------------------------------------------------
     claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^{T}",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
-          _signed("II", _t2f("R")), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
+          _signed("II", _t2f("R", "k")), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
     claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
-          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II", _t2f("Delta")),
+          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II", _t2f("Delta", "k")),
           transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56).", seed_lines=(857, 868)),
     claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
-          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II", _t2f("abc")), transcription=PM, notes="Also (41).",
+          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II", _t2f("abc", "k")), transcription=PM, notes="Also (41).",
           seed_lines=(859, 862)),
     claim("theorem2.delta", "Theorem II, δ", r"\delta = \pm \left(\frac{\lambda_1^2 - \lambda_2^2}{\lambda_2^2 - \lambda_3^2}\right)^{\frac{1}{2}}",
           "delta^2 = (lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2)",
@@ -631,7 +634,9 @@ CLAIMS = [
           finding=EQ63_LAMBDA,
           notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------
-    claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III", lambda: [fa.theorem3_R()]),
+    claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III", lambda: [fa.theorem3_R()], no_repair=(
+              "R = λ1^{-1}A fails only where det A < 0 (s = -1): there R = λ1^{-1}A (I - 2 n n^T/|n|^2) and the camera "
+              "sees the patch from behind at t2; a statement that misses a family of motions, not a misprint")),
           hypotheses=("λ1 = λ2 = λ3",), seed_lines=(1042, 1042), inherited_from="th2.theorem3.condition",
           notes="Fails only where det A < 0 (s = -1): there Δ = -2 R n/|n|^2 != 0 and R = λ1^{-1}A (I - 2 n n^T/|n|^2), and "
                 "the camera sees the patch from behind at t2 (the plane is (Rn)·x' = 1 + n·R^TΔ = -1). For det A > 0 "
@@ -659,7 +664,9 @@ CLAIMS = [
                 "(65)-(66) fail whenever U != V, even for Δ = 0. The proof uses only |x''_n| = |x_n| and (67), where the "
                 "mix survives when Δ != 0 (th2.eq67)."),
     claim("eq67", "(67)", r"x_{n}^{2} + y_{n}^{2} + z_{n}^{2} = (x_{n}^{i} - \Delta x^{i})^{2} + (y_{n}^{i} - \Delta y^{i})^{2} + (z_{n}^{i} - \Delta z^{i})^{2}",
-          "xn^2 + yn^2 + zn^2 = (xn' - Deltax')^2 + (yn' - Deltay')^2 + (zn' - Deltaz')^2", _on("III", _eq67), seed_lines=(1069, 1072),
+          "xn^2 + yn^2 + zn^2 = (xn' - Deltax')^2 + (yn' - Deltay')^2 + (zn' - Deltaz')^2", _on("III", _eq67, no_repair=(
+              "(67) needs Δ' = V^T Δ, the frame of x'_n (12), where (24) gives U^T Δ; they differ whenever Δ != 0, which "
+              "on Theorem III's scene means det A < 0")), seed_lines=(1069, 1072),
           inherited_from="th2.eq65_66",
           transcription="Primes printed as 'i' in the seed; Δ' = U^T Δ as (66) says ('as defined by (23) and (24)').",
           notes="x'_n = V^T x' by (12), so (67) needs Δ' = V^T Δ; with (24)'s U^T Δ it fails whenever Δ != 0, which on "

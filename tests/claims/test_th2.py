@@ -14,6 +14,7 @@ from pins import pinned
 
 VERDICTS = {
     "th2.eq1": "confirmed",
+    "th2.eq2": "confirmed",
     "th2.eq5": "confirmed",
     "th2.eq6.a1": "confirmed",
     "th2.eq6.a2": "confirmed",
@@ -28,33 +29,39 @@ VERDICTS = {
     "th2.eq10": "confirmed",
     "th2.eq13": "confirmed_numerically",
     "th2.eq14": "confirmed_numerically",
+    "th2.eq15": "confirmed_numerically",
     "th2.eq16": "confirmed",
     "th2.theorem1.R": "confirmed",
     "th2.theorem1.Delta": "confirmed",
     "th2.theorem1.abc": "confirmed",
     "th2.theorem1.count": "confirmed_numerically",
     "th2.theorem1.condition": "discrepancy",
-    "th2.eq17_18": "confirmed_numerically",
-    "th2.eq20": "confirmed_numerically",
-    "th2.eq21": "confirmed_numerically",
+    "th2.eq17_18": "confirmed",
+    "th2.sphere_ellipsoid": "confirmed",
+    "th2.lambda_nonzero": "confirmed",
+    "th2.eq20": "confirmed",
+    "th2.eq21": "confirmed",
     "th2.eq22": "confirmed_numerically",
     "th2.eq25": "confirmed_numerically",
     "th2.eq26": "confirmed",
+    "th2.nonzero": "confirmed_numerically",
     "th2.eq27": "confirmed",
     "th2.eq28": "confirmed_numerically",
     "th2.eq29": "confirmed",
     "th2.k_positive": "discrepancy",
     "th2.eq30.k": "confirmed",
-    "th2.eq30": "confirmed_numerically",
+    "th2.eq30": "confirmed",
     "th2.eq30.s": "confirmed",
     "th2.eq31": "confirmed",
     "th2.eq34": "confirmed_numerically",
     "th2.eq35": "confirmed_up_to",
     "th2.eq36": "confirmed_up_to",
+    "th2.p_rank": "confirmed",
     "th2.eq36.s": "confirmed_numerically",
     "th2.eq37": "confirmed",
     "th2.eq37.unique": "confirmed",
-    "th2.eq38": "confirmed_numerically",
+    "th2.eq37.AV": "confirmed_numerically",
+    "th2.eq38": "confirmed",
     "th2.eq39": "confirmed_numerically",
     "th2.eq40": "confirmed_numerically",
     "th2.eq40.substituted": "confirmed",
@@ -67,7 +74,8 @@ VERDICTS = {
     "th2.theorem2.sign": "confirmed",
     "th2.theorem2.count": "confirmed_numerically",
     "th2.theorem2.condition": "confirmed_numerically",
-    "th2.eq42": "confirmed_numerically",
+    "th2.longest_axis": "confirmed",
+    "th2.eq42": "confirmed",
     "th2.eq43": "confirmed_numerically",
     "th2.eq46": "confirmed_numerically",
     "th2.eq47": "confirmed",
@@ -79,17 +87,21 @@ VERDICTS = {
     "th2.eq53": "confirmed",
     "th2.eq54": "discrepancy",
     "th2.eq55": "confirmed",
+    "th2.eq59": "confirmed",
+    "th2.eq60": "confirmed",
     "th2.eq61": "confirmed",
     "th2.eq62": "confirmed",
     "th2.eq63.substituted": "discrepancy",
     "th2.theorem3.R": "discrepancy",
+    "th2.theorem3.anywhere": "confirmed",
     "th2.eq69": "confirmed",
     "th2.eq70": "confirmed",
     "th2.theorem3.condition": "discrepancy",
-    "th2.eq64": "confirmed_numerically",
+    "th2.eq64": "confirmed",
     "th2.eq65_66": "discrepancy",
     "th2.eq67": "discrepancy",
     "th2.eq68": "discrepancy",
+    "th2.eq68.coefficients": "discrepancy",
 }
 
 test_verdict, test_every_claim_is_pinned = pinned("th2", VERDICTS)
@@ -130,17 +142,9 @@ def test_negative_k_motions_are_missed():
     assert t.truth_found == 0
 
 
-def test_eq68_with_primes_restored(claims):
-    f = ("(k^2*lambda1^2 - 1)*(xn'^2 + yn'^2 + zn'^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn'"
-         " - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0")
-    r = judge(claims["th2.eq68"], f)
-    # primed, (68) still fails, and only on the det A < 0 family (Δ' = U^T Δ is not the frame of x'_n)
-    assert r.verdict == "discrepancy" and r.counterexample["point"]["s"].startswith("-1")
-
-
 def test_eq35_eq36_hold_with_eigenvectors_as_rows(results):
     for cid in ("th2.eq35", "th2.eq36"):
-        assert results[cid].up_to.startswith("convention: Q's rows are the eigenvectors")
+        assert results[cid].up_to.startswith("convention: Q's rows are the eigenvectors") and results[cid].proof
 
 
 def test_eq65_66_holds_in_the_V_frame_and_fails_for_pure_rotations(claims):

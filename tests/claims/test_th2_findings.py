@@ -1,0 +1,176 @@
+"""Part II (seed 001): each finding's mathematics, re-derived independently of the engine's verdicts.
+
+Counterexamples are re-evaluated with the forward model (x' = R x + Δ on the plane n·x = 1,
+image X = x/z) at 50 digits, with the paper's standing assumptions (the points in front of the
+camera at t1 and t2, F = 1) checked at the point; repairs are checked against the model's value.
+"""
+from __future__ import annotations
+
+import random
+
+import mpmath as mp
+import sympy as sp
+
+from eqaudit.claims.th2 import CLAIMS, findings
+from eqaudit.derivations.th2 import facts as fa
+from eqaudit.derivations.th2 import frames as fr
+from eqaudit.derivations.th2 import numeric as nu
+from eqaudit.derivations.th2 import theorems as d
+from eqaudit.models import planar as model
+from eqaudit.numeric import evaluate
+from eqaudit.verdict import judge
+
+mp.mp.dps = 50
+PATCH = [(-0.4, 0.3), (0.1, -0.2), (0.35, 0.45), (-0.25, -0.5)]  # image points (X, Y) at t1
+
+
+def _mp(M):
+    return mp.matrix([[mp.mpf(sp.Rational(e).p) / sp.Rational(e).q for e in row] for row in M.tolist()])
+
+
+def _in_front(R, t, n):
+    """Depths (z, z') of the patch points: the forward model, x = ray/(n·ray), x' = R x + Δ."""
+    out = []
+    for X, Y in PATCH:
+        ray = mp.matrix([mp.mpf(X), mp.mpf(Y), 1])
+        x = ray / (n.T * ray)[0]
+        out.append((x[2], (R * x + t)[2]))
+    return out
+
+
+def _singular_values(R, t, n):
+    H = R + t * n.T
+    _, S, _ = mp.svd_r(H / H[2, 2])
+    return sorted(S, reverse=True), H
+
+
+def test_every_discrepancy_has_a_declared_root_cause(results):
+    disc = [c for c in CLAIMS if results[c.id].verdict == "discrepancy"]
+    assert all(c.finding is not None or c.inherited_from for c in disc)
+    declared = {c.finding.id for c in CLAIMS if c.finding is not None}
+    assert len(declared) < len(disc)
+    for c in disc:  # a correct statement is shown, never a placeholder
+        assert results[c.id].derived and "s = s" not in results[c.id].derived
+
+
+def test_a6_the_model_has_minus_n1_sin_theta():
+    r23 = sp.expand(d.rotation()[1, 2])
+    assert r23.coeff(sp.sin(d.theta)) == -d.n1
+
+
+def test_same_face_exact_counterexample_of_theorem1_condition():
+    """R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1: Δ along the t2 normal (n·R^TΔ = -2), all λ equal."""
+    R, t, n = _mp(sp.diag(1, -1, -1)), mp.matrix([0, 0, 2]), mp.matrix([0, 0, 1])
+    assert all(z > 0 and zp > 0 for z, zp in _in_front(R, t, n))          # standing assumption
+    Rn = R * n
+    q = (t.T * Rn)[0] / (Rn.T * Rn)[0]
+    assert mp.norm(t - q * Rn) == 0 and q * (n.T * n)[0] == -2            # translation along the t2 normal
+    lam, H = _singular_values(R, t, n)
+    assert H[2, 2] == 1 and max(lam) - min(lam) < mp.mpf(10) ** -45        # k = 1 > 0, multiplicity three
+    # the camera sees the patch from behind at t2: the t2 plane is (Rn)·x' = det H = -1
+    assert mp.det(H) == -1 and (Rn.T * (R * mp.matrix([0.3, -0.2, 1]) + t))[0] == -1
+
+
+def test_same_face_theorem3_R_fails_exactly_for_det_A_negative(claims):
+    """On Theorem III's scene R = λ1^{-1}A holds where s = +1 and fails where s = -1, where the derived R holds."""
+    sc = fr.scene("III")
+    derived = fa.theorem3_R()
+    A = fa.A_SYM
+    seen = set()
+    for p in sc.points(16, 50):
+        printed_ok = max(abs(evaluate(e, p)) for e in d.Rs - A / d.lam[0]) < mp.mpf(10) ** -40
+        assert max(abs(evaluate(e, p)) for e in derived.lhs - derived.rhs) < mp.mpf(10) ** -40
+        assert printed_ok == (p[d.s] == 1)
+        seen.add(int(p[d.s]))
+    assert seen == {1, -1}
+    assert judge(claims["th2.theorem3.R"]).cause == "inherited"
+
+
+def test_same_face_coefficients_step_has_nonzero_translation():
+    """The exact motion: (67) and primed (68) hold at every point of the patch, yet Δ' = U^T Δ = (0, 0, 2)."""
+    X, Y = sp.symbols("X Y")
+    x = sp.Matrix([X, Y, 1])
+    xp = sp.diag(1, -1, -1) * x + sp.Matrix([0, 0, 2])
+    U = sp.diag(1, -1, 1)                    # A = diag(1, -1, 1) = U I V^T with V = I: s = -1
+    dp = U.T * sp.Matrix([0, 0, 2])
+    r67 = (x.T * x)[0] - ((xp - dp).T * (xp - dp))[0]
+    r68 = -(2 * (dp.T * xp)[0] - (dp.T * dp)[0])  # k λ1 = 1
+    assert sp.expand(r67) == 0 and sp.expand(r68) == 0 and dp != sp.zeros(3, 1)
+
+
+def test_k_positive_counterexample_with_four_points_in_front():
+    c, s_ = mp.mpf(-3) / 5, mp.mpf(4) / 5
+    R = mp.matrix([[c, 0, s_], [0, 1, 0], [-s_, 0, c]])
+    n, t = mp.matrix([0, 0, 1]), mp.matrix([0, 0, 0])
+    pts = [(-1, 0), (-1.5, 0.5), (-2, -0.5), (-1.25, -1)]
+    for X, Y in pts:
+        x = mp.matrix([X, Y, 1])
+        assert x[2] > 0 and (R * x + t)[2] > 0
+    assert (R + t * n.T)[2, 2] == c < 0              # k < 0
+    assert (R * mp.matrix([0, 0, 1]))[2] < 0         # the patch's point on the optical axis is behind at t2
+    assert findings.K_POSITIVE.cause == "hidden_assumption"
+
+
+def test_eq54_repaired_form_holds_on_the_frame_solution():
+    al, be = fa.theorem2_alpha_beta()
+    d2 = d.circular_section_delta()
+    for sign in (1, -1):
+        ab = {d.alpha: al, d.beta: be}
+        good = fa.eq54_correct().xreplace(ab).xreplace({d.s: sign})
+        printed = sp.Eq(d.delta * (d.alpha + d.s * d.lam[2] / d.lam[1]), d.beta).xreplace(ab).xreplace({d.s: sign})
+        res = sp.factor(good.lhs - good.rhs)
+        assert sp.simplify(res.xreplace({d.delta: sp.sqrt(d2)})) == 0
+        assert sp.simplify((printed.lhs - printed.rhs).xreplace({d.delta: sp.sqrt(d2)})) != 0
+
+
+def test_eq63_condition_is_lambda1_plus_s_lambda3():
+    v = fr.necessity_values()
+    res = sp.factor(-v[d.delta_n[0]] - d.s * d.delta * v[d.delta_n[2]])
+    assert sp.cancel(res / (d.lam[0] + d.s * d.lam[2])).free_symbols.isdisjoint({d.lam[0]})
+
+
+def test_frames_mixed_eq67_holds_with_V_transpose(claims):
+    f = ("xn^2 + yn^2 + zn^2 = (xn' - (V11*Deltax + V21*Deltay + V31*Deltaz))^2 + (yn' - (V12*Deltax + V22*Deltay"
+         " + V32*Deltaz))^2 + (zn' - (V13*Deltax + V23*Deltay + V33*Deltaz))^2")
+    assert judge(claims["th2.eq67"], f).verdict.startswith("confirmed")
+    r = judge(claims["th2.eq67"])
+    assert r.verdict == "discrepancy" and r.counterexample["point"]["s"].startswith("-1")
+
+
+def test_eq68_primes_printed_fails_where_k_lambda1_is_not_one():
+    """An exact point where (64) and (67) hold, k λ1 = 2: the primed (68) vanishes, the printed one does not."""
+    xn = sp.Matrix([1, 2, 2])                       # |x_n| = 3
+    c = 2
+    xnp = c * sp.Matrix([2, 1, 2])                  # |x'_n| = 6 = c |x_n|   (64)
+    dp = xnp - sp.Matrix([2, 2, 1])                 # |x'_n - Δ'| = 3 = |x_n|  (67)
+    assert (xnp.T * xnp)[0] == c**2 * (xn.T * xn)[0] and ((xnp - dp).T * (xnp - dp))[0] == (xn.T * xn)[0]
+    bracket = 2 * (dp.T * xnp)[0] - (dp.T * dp)[0]
+    assert (c**2 - 1) * (xnp.T * xnp)[0] - bracket * c**2 == 0
+    assert (c**2 - 1) * (xn.T * xn)[0] - bracket * c**2 != 0
+
+
+def test_eq68_reading_with_primes_is_confirmed(results):
+    r = results["th2.eq68"]
+    assert r.verdict == "discrepancy" and r.cause == "transcription"
+    assert [rd["verdict"] for rd in r.readings] == ["confirmed"]
+
+
+def test_theorem3_random_det_negative_motions_are_seen_from_behind():
+    rng = random.Random(5)
+    with mp.workdps(50):
+        for _ in range(5):
+            m = nu.random_motion(rng, "III-")
+            assert mp.det(m.A) < 0 and mp.det(m.H) < 0
+            for X, Y in m.points:  # the standing assumption, by the forward model
+                x = mp.matrix([X, Y, 1]) / (m.n.T * mp.matrix([X, Y, 1]))[0]
+                assert x[2] > 0 and (m.R * x + m.t)[2] > 0
+            Rn = m.R * m.n  # the t2 plane (Rn)·x' = det H < 0: the origin is on the far side of the patch
+            assert mp.almosteq(1 + (Rn.T * m.t)[0], mp.det(m.H), mp.mpf(10) ** -40)
+
+
+def test_eq2_is_first_order_in_theta(results):
+    assert results["th2.eq2"].verdict == "confirmed"
+    true = d.pure_parameters()[d.a_[1]]
+    printed = (-d.n3 * d.theta + model.pb * d.dx) / (1 + model.pc * d.dz)
+    second = sp.diff(printed - true, d.theta, 2).subs(d.theta, 0)
+    assert sp.simplify(second) != 0   # (2) is only a first-order statement
