@@ -1,0 +1,215 @@
+"""Li, Zang, Klette (seed 000): each finding's mathematics, re-derived independently of the engine's verdicts.
+
+Counterexamples are re-evaluated at 50 digits with the forward models written out here: the
+sensor display x_b = s_x x_v/d'_x + c_x; the turntable C = R P + T, P' = T_c + R_θ (P − T_c)
+(R from a quaternion); and [5]'s model z_1 a − c = R(θ)(z_2 b − c) about the vertical axis.
+The standing assumptions of each section (points in front of the camera, b_3 ≠ 0, …) are
+checked at the point.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+from pathlib import Path
+
+import mpmath as mp
+import pytest
+import sympy as sp
+
+from eqaudit.claims.lzk import CLAIMS, findings
+from eqaudit.models.rigid import quaternion_rotation
+from eqaudit.verdict import judge
+
+SEED = Path(__file__).resolve().parents[2] / "claims" / "seeds" / "000_12f33fbe4c2ed754.txt"
+BY_ID = {c.id: c for c in CLAIMS}
+mp.mp.dps = 50
+DIGITS = mp.mpf(10) ** -40
+
+
+def _mp(text):
+    return mp.mpf(text)
+
+
+def _params(cex):
+    """A counterexample's parameters, exact: the scenes draw rationals with denominator 997 (shown to 20 digits)."""
+    out = {}
+    for k, v in cex["point"].items():
+        q = Fraction(v).limit_denominator(1000)
+        out[k] = mp.mpf(q.numerator) / q.denominator
+    return out
+
+
+def _section3_point(cex):
+    """[5]'s model at a counterexample's parameters: a, b, c, z_1, z_2, x = tan(θ/2)."""
+    p = _params(cex)
+    t = p["t"]
+    cs, sn = (1 - t**2) / (1 + t**2), 2 * t / (1 + t**2)
+    q2 = mp.matrix([p["q_1"], p["q_2"], p["q_3"]])
+    q1 = mp.matrix([[cs, -sn, 0], [sn, cs, 0], [0, 0, 1]]) * q2
+    c = mp.matrix([p["c_1"], p["c_2"], p["c_3"]])
+    a, b = (q1 + c) / p["s_1"], (q2 + c) / p["s_2"]
+    v = {f"a{i + 1}": a[i] for i in range(3)} | {f"b{i + 1}": b[i] for i in range(3)} | {f"c{i + 1}": c[i] for i in range(3)}
+    v.update(z1=p["s_1"], z2=p["s_2"], x=t, cos=cs, sin=sn)
+    assert v["z1"] > 0 and v["z2"] > 0 and abs(v["b3"]) > 0 and t != 0  # Section 3's standing assumptions
+    assert mp.norm(v["z1"] * a - c - q1) < DIGITS and mp.norm(v["z2"] * b - c - q2) < DIGITS  # both rays meet the point
+    return v
+
+
+def test_every_discrepancy_has_a_declared_root_cause(results):
+    disc = [c for c in CLAIMS if results[c.id].verdict == "discrepancy"]
+    assert all(c.finding is not None or c.inherited_from for c in disc)
+    declared = {c.finding.id for c in CLAIMS if c.finding is not None}
+    assert len(declared) < len(disc)
+    assert all(results[c.id].derived and "s = s" not in results[c.id].derived for c in disc)
+
+
+# --- lzk.sensor-inversion: x_v = (x_i − c_x) d'_x/s_x, y_v = (y_i − c_y) d_y --------------------------------------
+
+XB, XV, SX, DXP, CX = sp.symbols("x_b x_v s_x d'_x c_x", positive=True)
+
+
+def test_sensor_inversion_solves_the_display_and_the_printed_one_does_not():
+    forward = sp.Eq(XB, SX * XV / DXP + CX)  # the sensor display (lzk.sensor, confirmed)
+    inverse = sp.solve(forward, XV)[0]
+    printed = (XB * DXP - CX) / SX
+    assert sp.simplify(inverse - (XB - CX) * DXP / SX) == 0
+    assert sp.factor(printed - inverse) == CX * (DXP - 1) / SX  # zero only for d'_x = 1 or c_x = 0
+    assert sp.simplify((XB * DXP - CX * DXP) / SX - inverse) == 0  # the repair: multiply −c_x by d'_x
+
+
+@pytest.mark.parametrize("claim_id, scale, centre", [
+    ("lzk.sensor.xv1", "d'_{x}", "c_{x}"), ("lzk.sensor.yv1", "d_{y}", "c_{y}"),
+    ("lzk.sensor.xv2", "d'_{x}", "c_{x}"), ("lzk.sensor.yv2", "d_{y}", "c_{y}")])
+def test_sensor_inversion_counterexample_and_repair(results, claim_id, scale, centre):
+    r = results[claim_id]
+    assert r.finding == findings.F_SENSOR.id and r.cause == "error"
+    assert r.repairs == [f"multiply $- {centre}$ by ${scale}$"]
+    p = _params(r.counterexample)
+    assert p["s_x"] > 0 and p["d'_x"] > 0 and p["d_y"] > 0 and abs(p["x_v"]) <= 1 and abs(p["y_v"]) <= 1
+    if "x" in claim_id:
+        xb = p["s_x"] * p["x_v"] / p["d'_x"] + p["c_x"]
+        printed, true = (xb * p["d'_x"] - p["c_x"]) / p["s_x"], p["x_v"]
+    else:
+        yb = p["y_v"] / p["d_y"] + p["c_y"]
+        printed, true = yb * p["d_y"] - p["c_y"], p["y_v"]
+    assert abs(printed - true) > 1  # c_x, c_y are hundreds of pixels
+
+
+# --- lzk.theorem2.1-hyp4: the condition is the leading coefficient of the quadratic in Z_k ---------------------------
+
+def test_hyp4_reconstruction_is_the_leading_coefficient_of_the_proof():
+    a1, a3, a1p, a3p, b1, b3, k, z = sp.symbols("a_1 a_3 a'_1 a'_3 b_1 b_3 k' Z_k")
+    # (33) with Z'_k = k' Z_k: horizontal distance to the axis kept
+    quad = sp.expand((a1p**2 + a3p**2) * (k * z) ** 2 + 2 * (a1p * b1 + a3p * b3) * k * z
+                     - (a1**2 + a3**2) * z**2 - 2 * (a1 * b1 + a3 * b3) * z)
+    reconstruction = a1**2 + a3**2 - k**2 * (a1p**2 + a3p**2)
+    assert sp.expand(quad.coeff(z, 2) + reconstruction) == 0
+
+
+def test_hyp4_names_symbols_the_paper_never_defines(results):
+    lines = SEED.read_text(encoding="utf-8").splitlines()
+    assert [i + 1 for i, line in enumerate(lines) if "a''" in line] == [103]  # only in the condition itself
+    r = results["lzk.theorem2.1.hyp4"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.F_HYP4.id)
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("Appendix A", "confirmed_up_to")]
+
+
+# --- lzk.b3-index: the third row of −Rᵀ T − T_c has r_9 T_z -------------------------------------------------------
+
+def test_b3_third_row_of_rt_t():
+    r = sp.symbols("r_1:10")
+    R, T = sp.Matrix(3, 3, r), sp.Matrix(sp.symbols("T_x T_y T_z"))
+    third = (R.T * T)[2]
+    assert sp.expand(third - (r[2] * T[0] + r[5] * T[1] + r[8] * T[2])) == 0
+    printed = r[2] * T[0] + r[5] * T[1] + r[7] * T[2]
+    assert sp.expand(printed - third - (r[7] - r[8]) * T[2]) == 0
+
+
+def test_b3_counterexample_with_the_turntable_model(results):
+    res = results["lzk.def.b3"]
+    assert res.repairs == ["replace $r_{8}$ by $r_{9}$"] and res.finding == findings.F_B3.id
+    p = _params(res.counterexample)
+    R = quaternion_rotation(*sp.symbols("q_0:4"))
+    Rm = mp.matrix([[sp.lambdify(sp.symbols("q_0:4"), R[i, j], "mpmath")(p["q_0"], p["q_1"], p["q_2"], p["q_3"])
+                     for j in range(3)] for i in range(3)])
+    T, Tc = mp.matrix([p["T_x"], p["T_y"], p["T_z"]]), mp.matrix([p["X_c"], 0, p["Z_c"]])
+    t = p["t"]
+    Rth = mp.matrix([[(1 - t**2) / (1 + t**2), 0, 2 * t / (1 + t**2)], [0, 1, 0], [-2 * t / (1 + t**2), 0, (1 - t**2) / (1 + t**2)]])
+    P = mp.matrix([p["P_x"], p["P_y"], p["P_z"]])
+    C, C2 = Rm * P + T, Rm * (Tc + Rth * (P - Tc)) + T
+    assert C[2] > 1 and C2[2] > 1  # in front of the camera in both views
+    b3 = (-Rm.T * T - Tc)[2]
+    printed = -(Rm[0, 2] * T[0] + Rm[1, 2] * T[1] + Rm[2, 1] * T[2] + p["Z_c"])
+    assert abs(b3 - _mp(res.counterexample["model"])) < DIGITS
+    assert abs(printed - b3) > mp.mpf("1e-3")
+
+
+# --- lzk.eq13-b3: (13) and (17) lose the factor b_3 -------------------------------------------------------------
+
+@pytest.mark.parametrize("claim_id", ["lzk.eq13", "lzk.eq17"])
+def test_z1_formula_misses_b3(results, claim_id):
+    r = results[claim_id]
+    assert r.repairs and all(e.endswith("by $b_{3}$") for e in r.repairs)
+    assert r.finding == (findings.F_EQ13.id if claim_id == "lzk.eq13" else "") and \
+        r.inherited_from == ("" if claim_id == "lzk.eq13" else "lzk.eq13")
+    v = _section3_point(r.counterexample)
+    num = v["c1"] - v["c1"] * v["cos"] + v["c2"] * v["sin"]
+    den = v["a1"] * v["b3"] - v["a3"] * v["b1"] * v["cos"] + v["a3"] * v["b2"] * v["sin"]
+    assert abs(v["b3"] * num / den - v["z1"]) < DIGITS  # with b_3, (10): the model's depth
+    assert abs(num / den - v["z1"]) > mp.mpf("1e-3")   # as printed
+
+
+# --- lzk.eq18-x2-sign and (19)'s f ---------------------------------------------------------------------------
+
+def _cubic(v, sign):
+    """(18) at the point, with the x² term −2a_3(b_1c_1 + sign·b_2c_2) (sign = −1 as printed)."""
+    a1, a2, a3, b1, b2, b3, c1, c2 = (v[k] for k in ("a1", "a2", "a3", "b1", "b2", "b3", "c1", "c2"))
+    return [c1 * (a2 * b3 + a3 * b2) - c2 * (a1 * b3 + a3 * b1),
+            -2 * a3 * (b1 * c1 + sign * b2 * c2) + c2 * (a2 * b3 + a3 * b2) + c1 * (a1 * b3 + a3 * b1),
+            -2 * a3 * (b1 * c2 - b2 * c1) + c1 * (a2 * b3 - a3 * b2) - c2 * (a1 * b3 - a3 * b1),
+            c2 * (a2 * b3 - a3 * b2) + c1 * (a1 * b3 - a3 * b1)]
+
+
+def test_cubic_x2_sign(results):
+    r = results["lzk.eq18"]
+    assert r.repairs == ["coefficient of $x^{2}$: flip the sign of the term $- b_{2} c_{2}$"]
+    assert r.finding == findings.F_EQ18.id
+    for cid in ("lzk.eq13", "lzk.eq19.cardano"):  # two counterexample points of Section 3
+        v = _section3_point(results[cid].counterexample)
+        assert abs(mp.polyval(_cubic(v, +1), v["x"])) < DIGITS   # tan(θ/2) is a root of the repaired cubic
+        assert abs(mp.polyval(_cubic(v, -1), v["x"])) > mp.mpf("1e-3")
+
+
+def test_eq19_inherits_the_sign_and_with_it_repaired_the_cardano_reading_holds(results):
+    r = results["lzk.eq19"]
+    assert (r.verdict, r.cause, r.inherited_from) == ("discrepancy", "inherited", "lzk.eq18")
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("Cardano", "discrepancy")]
+    claim = BY_ID["lzk.eq19"]
+    cardano = claim.readings[0].formula
+    assert cardano.count("b1*c1 - b2*c2") == 1  # the x² coefficient inside f
+    fixed = judge(claim, cardano.replace("f = -2*a3*(b1*c1 - b2*c2)", "f = -2*a3*(b1*c1 + b2*c2)"))
+    assert fixed.verdict in ("confirmed", "confirmed_numerically"), fixed.summary
+
+
+# --- lzk.eq19-radical: ∓b/2 inside the square roots -------------------------------------------------------------
+
+def _roots(f, g, h):
+    """(as the seed sets it, Cardano's) root of x³ + f x² + g x + h, written out here."""
+    A, B = g - f**2 / 3, 2 * f**3 / 27 - f * g / 3 + h
+    d = B**2 / 4 + A**3 / 27
+    cbrt = lambda u: mp.sign(u) * abs(u) ** (mp.mpf(1) / 3)
+    return cbrt(mp.sqrt(d - B / 2)) - cbrt(mp.sqrt(d + B / 2)) - f / 3, cbrt(mp.sqrt(d) - B / 2) - cbrt(mp.sqrt(d) + B / 2) - f / 3
+
+
+def test_radical_as_printed_fails_on_x3_minus_8():
+    printed, cardano = _roots(mp.mpf(0), mp.mpf(0), mp.mpf(-8))
+    assert mp.nstr(printed, 3) == "0.134" and abs(cardano - 2) < DIGITS
+
+
+def test_radical_counterexample_on_the_model(results):
+    r = results["lzk.eq19.cardano"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.F_RADICAL.id)
+    v = _section3_point(r.counterexample)
+    lc, *rest = _cubic(v, +1)
+    printed, cardano = _roots(*(c / lc for c in rest))
+    assert abs(cardano - v["x"]) < DIGITS and abs(printed - v["x"]) > mp.mpf("1e-3")
+    assert abs(_mp(r.counterexample["model"]) - v["x"]) < DIGITS
