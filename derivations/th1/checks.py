@@ -64,7 +64,7 @@ def first_order_check() -> Evidence:
                     derived=r"(I + R)^T (I + R) = I + R^T R,\ \det(I + R) = " + sp.latex(det)
                             + r",\ a_i^{\mathrm{exact}} - a_i^{(12)} = O(\theta^2)",
                     details=(f"I + R is orthogonal only for φ = 0: (I + R)ᵀ(I + R) − I = RᵀR ≠ 0 and det(I + R) = "
-                             f"{det} = 1 + θ². (12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the "
+                             f"1 + φ1² + φ2² + φ3² = 1 + θ². (12) equals the exact pure parameters (Rodrigues rotation) at θ = 0 and in the "
                              f"first derivative (symbolic: {first_order}); the θ² term is non-zero (in a1 it is "
                              f"${sp.latex(second)}$). Largest error over a1..a8 on the example's geometry with axis "
                              f"(2, 3, 6)/7: {table} — it grows as θ². Solving the sextic (14) with the exact a_i, the "

@@ -232,7 +232,10 @@ def order_check(printed: list[sp.Expr]) -> Evidence:
     holds = bool(stated) and all(s == 1 for s in signs)
     flipped = [f"λ{k + 1}" for k, s in enumerate(signs) if s < 0]
     text = ", ".join("Φ" + "∘Φ".join(map(str, o)) for o in orders)
-    return Evidence(holds, False, rf"\text{{signs }} {signs}\text{{; {len(orders)} orders}}",
+    first = r"\circ ".join(f"\\Phi_{{{k}}}" for k in orders[0]) if orders else r"\text{none}"
+    derived = (rf"\text{{(24)}} = {first},\ \Phi_k = \exp(s_k \lambda_k X_k),\ s = {signs}"
+               rf"\ \text{{(one of {len(orders)} orders)}}")
+    return Evidence(holds, False, derived,
                     (f"The first-order terms of (24) fix the signs: (24) needs exp(−λ_k X_k) for "
                      f"{', '.join(flipped) or 'no k'} (a7 = −λ7 to first order, while (19)/(20) make a7 = +λ7). With "
                      f"these signs, of the 8! orders exactly {len(orders)} reproduce (24) at two random λ (all give "
