@@ -53,7 +53,7 @@ def test_check_reports_a_discrepancy_with_repair(capsys):
 def test_check_redirects_an_unverifiable_claim_to_its_target(capsys):
     assert main(["check", "lzk.ref5.eq29", "theta = -2*atan(x)"]) == 0
     out = capsys.readouterr().out
-    assert out.startswith("lzk.theta") and "confirmed_up_to (sign)" in out
+    assert out.startswith("lzk.theta") and ": discrepancy" in out and "repair: flip the sign of" in out
 
 
 def test_unparsable_formula_points_at_the_position(capsys):

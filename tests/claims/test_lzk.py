@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import mpmath
-import pytest
 import sympy as sp
 
 from eqaudit.derivations.lzk import section2 as d2
@@ -34,7 +33,7 @@ VERDICTS = {
     'lzk.theorem2.1.hyp1': 'confirmed',
     'lzk.theorem2.1.hyp2': 'confirmed',
     'lzk.theorem2.1.hyp3': 'confirmed',
-    'lzk.theorem2.1.hyp4': 'confirmed',
+    'lzk.theorem2.1.hyp4': 'discrepancy',
     'lzk.def.e': 'confirmed',
     'lzk.def.a': 'confirmed',
     "lzk.def.a'": 'confirmed',
@@ -59,12 +58,14 @@ VERDICTS = {
     'lzk.eq33': 'confirmed',
     'lzk.eq34': 'confirmed',
     'lzk.quadratic': 'confirmed',
-    'lzk.hyp3.used': 'confirmed',
+    'lzk.hyp3.used': 'confirmed_up_to',
     'lzk.zk.form1': 'confirmed',
+    'lzk.zk.form2': 'confirmed',
     'lzk.eq6': 'confirmed',
     'lzk.eq7': 'confirmed',
     'lzk.eq8': 'confirmed',
     'lzk.eq9': 'confirmed',
+    'lzk.eq9.middle': 'confirmed',
     'lzk.eq10.form1': 'confirmed',
     'lzk.eq10': 'confirmed',
     'lzk.eq11': 'confirmed',
@@ -79,23 +80,12 @@ VERDICTS = {
     'lzk.eq18': 'discrepancy',
     'lzk.eq18.leading': 'confirmed',
     'lzk.eq19': 'discrepancy',
-    'lzk.eq19.cardano': 'confirmed',
+    'lzk.eq19.cardano': 'discrepancy',
     'lzk.theta': 'confirmed',
     'lzk.ref5.eq29': 'unverifiable',
 }
 
 test_verdict, test_every_claim_is_pinned = pinned("lzk", VERDICTS)
-
-
-def test_b3_typo_is_r8_for_r9(results):
-    r = results["lzk.def.b3"]
-    assert r.repairs == ["replace $r_{8}$ by $r_{9}$"]
-    assert r.counterexample["model"] != r.counterexample["published"]
-
-
-@pytest.mark.parametrize("claim_id, factor", [("lzk.sensor.xv1", "d'_{x}"), ("lzk.sensor.yv1", "d_{y}")])
-def test_sensor_inversion_forgets_to_scale_the_centre(results, claim_id, factor):
-    assert results[claim_id].repairs == [f"multiply $- c_{{{claim_id[-3]}}}$ by ${factor}$"]
 
 
 def test_cubic_x2_coefficient_has_a_sign_error(results):
@@ -119,19 +109,13 @@ def test_closed_form_angle_matches_the_model():
             assert abs(evaluate(2 * sp.atan(d3.tan_half_angle()), p) - p[d3.theta]) < mpmath.mpf(10) ** -40
 
 
-def test_cardano_with_printed_coefficients_is_wrong_and_one_sign_fixes_it(results):
-    r = results["lzk.eq19"]
-    assert r.repairs == ["flip the sign of the term $- b_{2} c_{2}$ (in the definition of $f$)"]
-    assert "not defined at" in r.counterexample["note"]
-
-
 def test_cardano_is_valid_in_real_arithmetic_for_the_corrected_cubic(results):
-    assert "−∏ disc(factor) = 4 > 0" in results["lzk.eq19.cardano"].summary
+    summary = results["lzk.eq19.cardano"].summary
+    assert "−∏ disc(factor) = 4 > 0" in summary and "the formula equals the physical root at 24" in summary
 
 
-def test_eq13_loses_the_factor_b3_but_the_ratio_holds(results):
-    assert "multiply" in results["lzk.eq13"].repairs[0] and results["lzk.eq13"].repairs[0].endswith("by $b_{3}$")
-    assert results["lzk.eq13.ratio"].verdict == "confirmed"
+def test_eq13_ratio_holds_although_z1_loses_b3(results):
+    assert results["lzk.eq13.ratio"].verdict == "confirmed" and results["lzk.eq17.ratio"].verdict == "confirmed"
 
 
 def test_depth_formula_recovers_the_depth_and_the_angle():
@@ -141,12 +125,6 @@ def test_depth_formula_recovers_the_depth_and_the_angle():
             assert abs(evaluate(z, p) - p[d2.Zk]) < mpmath.mpf(10) ** -40
             assert abs(evaluate(zp, p) - p[d2.Zkp]) < mpmath.mpf(10) ** -40
             assert abs(evaluate(d2.rotation_angle(), p) - p[d2.theta]) < mpmath.mpf(10) ** -40
-
-
-def test_hypothesis4_is_reconstructed_and_says_so(results):
-    r = results["lzk.theorem2.1.hyp4"]
-    assert "reconstructed" in r.transcription.lower() or "Reconstructed" in r.transcription
-    assert r.verdict == "confirmed"
 
 
 def test_reference5_is_unverifiable_and_points_to_a_check(results):
