@@ -16,8 +16,9 @@ from eqaudit.derivations.th2 import theorems as d
 from eqaudit.derivations.th2 import frames as fr
 from eqaudit.derivations.th2 import facts as fa
 from eqaudit.derivations.th2 import numeric as nu
+from eqaudit.numeric import evaluate
 
-from .common import ABC, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
+from .common import ABC, ABC_ROW, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
 from .findings import EQ54_SIGN, EQ63_LAMBDA, EQ68_PRIMES, FRAMES_MIXED, K_POSITIVE, SAME_FACE
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
@@ -347,6 +348,39 @@ def _coefficients_step() -> Evidence:
                     assumptions=IN_FRONT + ("λ1 = λ2 = λ3 (Theorem III)",))
 
 
+def _two_circular_sections() -> Evidence:
+    """Planes through the centre cutting a circle from x^T Λ^2 x = const (λ1 > λ2 > λ3 > 0): exactly two.
+
+    A plane section is a circle of radius 1/μ iff Λ^2 - μ^2 I vanishes on the plane.  For μ = λ1 or λ3 that form is
+    semidefinite with a one-dimensional kernel (no plane); for μ = λ2 it is diag(+, 0, -) and vanishes exactly on the
+    planes spanned by e2 and (1, 0, ζ) with ζ^2 = (λ1^2 - λ2^2)/(λ2^2 - λ3^2).
+    """
+    l1, l2, l3 = d.lam
+    zeta = sp.Symbol("zeta", real=True)
+    forms = {name: sp.diag(l1**2 - mu**2, l2**2 - mu**2, l3**2 - mu**2) for name, mu in (("λ1", l1), ("λ2", l2), ("λ3", l3))}
+    v = sp.Matrix([1, 0, zeta])
+    middle = forms["λ2"]
+    roots = sp.solve((v.T * middle * v)[0], zeta)
+    mixed = (v.T * middle * sp.Matrix([0, 1, 0]))[0]
+    ok = len(roots) == 2 and mixed == 0 and middle[1, 1] == 0 and sp.factor(roots[0]**2 - d.circular_section_delta()) == 0
+    return Evidence(ok, ok, r"\text{two planes: } n' \propto (\delta, 0, 1),\ \delta = \pm\left(\frac{\lambda_1^2-\lambda_2^2}{\lambda_2^2-\lambda_3^2}\right)^{1/2}",
+                    f"The form Λ^2 - μ^2 I must vanish on the plane; for μ = λ1 it is diag(0, -, -) and for μ = λ3 "
+                    f"diag(+, +, 0), semidefinite with a one-dimensional kernel, so no plane; for μ = λ2 it vanishes on span(e2, "
+                    f"(1, 0, ζ)) exactly for ζ in {roots} (symbolic): two orientations, with ζ^2 = δ^2 of Theorem II.")
+
+
+def _s_unique() -> Evidence:
+    """s = det U det V equals sgn det A on Theorem II's scene (so it does not depend on the SVD chosen)."""
+    sc = fr.scene("II")
+    A = fa.A_SYM
+    dets = [(evaluate(A.det(), p), p[d.s]) for p in sc.points(24, nu.DPS)]
+    ok = all(mp.sign(da) == sg for da, sg in dets)
+    return Evidence(ok, False, r"s = \operatorname{sgn}\det A",
+                    f"On {len(dets)} motions of Theorem II's scene (both signs of s drawn) s = sgn det A at "
+                    f"{sum(mp.sign(da) == sg for da, sg in dets)}/{len(dets)} (det A = s λ1 λ2 λ3 with λ3 > 0): the sign "
+                    f"flips of U_i and V_i go together, as the text says.", assumptions=sc.hypotheses)
+
+
 def _equal_axes() -> Evidence:
     """(17) has three unit coefficients (a sphere); (18) with λ1 = λ2 has two equal semi-axes √d/(kλ1)."""
     v = fr.scene("I").values
@@ -517,6 +551,12 @@ CLAIMS = [
     claim("eq30.s", "(30) s", r"s = det(U)det(V)", f"s = {det('U')}*{det('V')}", _on("I", _svd("s")), seed_lines=(729, 729)),
     claim("eq31", "(31)", r"\Delta z^{\dagger} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w",
           _on("I", _t1f("dp")), transcription="The seed's z^{\\dagger} is read as z' (Δz' of (24)).", seed_lines=(729, 731)),
+    claim("eq32", "(32)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = U \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} = U \cdot \begin{bmatrix} 0 \\ 0 \\ w^{-1}(\frac{\lambda_3}{\lambda_1} - s) \end{bmatrix}",
+          f"{DELTA} = {mat('U')}*Matrix([0, 0, (lambda3/lambda1 - s)/w])", _on("I", _t1f("Delta", "dp")), seed_lines=(733, 736),
+          composed="The chain's first and last members; the middle one is (24) inverted (U orthogonal)."),
+    claim("eq33", "(33)", r"R = \lambda_1^{-1}A - \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} a & b & c \end{bmatrix}",
+          f"{mat('R')} = {A_MAT}/lambda1 - {DELTA}*{ABC_ROW}", _on("I", _t1f("R", "k")), seed_lines=(738, 743),
+          notes="The chain's last member is th2.theorem1.R."),
     claim("eq34", "(34)", r"A A^T U_3 = \lambda_3^2 U_3", f"{A_MAT}*{A_MAT_T}*{col('U', 3)} = lambda3^2*{col('U', 3)}",
           _on("I", _svd("AAt")), seed_lines=(747, 749)),
     claim("eq35", "(35)", r"A A^{T} = Q^{T} \begin{bmatrix} \lambda_{1}^{2} \\ \lambda_{2}^{2} \\ \lambda_{3}^{2} \end{bmatrix} Q",
@@ -584,6 +624,8 @@ CLAIMS = [
           None, _count("II", 2, 8, "distinct singular values, k > 0"), seed_lines=(853, 853)),
     claim("theorem2.condition", "Theorem II, condition", "a necessary and sufficient condition for distinct singular values is that the motion can be decomposed into rotation around an axis through the origin followed by translation along a direction different from the normal direction of the object surface at time t_2",
           None, _prop(_theorem2_condition), seed_lines=(872, 872)),
+    claim("two_sections", "Theorem II, two planes", r"It is easy to verify using basic analytical geometry that a plane can be oriented in only two possible directions (see Fig. 5) in order to cut a circle out of an ellipsoid whose three principal axes are of different lengths.",
+          None, _prop(_two_circular_sections), seed_lines=(876, 876)),
     claim("longest_axis", "Theorem II, axes", r"Since \lambda_1 > \lambda_2 > \lambda_3, the longest principal axis is aligned with z_n axis",
           None, _prop(_longest_axis), seed_lines=(876, 876)),
     claim("eq42", "(42)", r"k A = k U \Lambda V^{T} = R + w \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} \delta & 0 & 1 \end{bmatrix} V^{T}",
@@ -608,6 +650,8 @@ CLAIMS = [
           "Matrix([beta, beta, beta^2]) = Matrix([-Deltax', s*delta*Deltaz', 1 - alpha^2])", _on("II", _t2f("alpha", "beta")),
           transcription="The chain of equalities as three components; ± as the square.", seed_lines=(942, 943)),
     claim("eq52", "(52)", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("II", _svd("s")), seed_lines=(945, 945)),
+    claim("eq52.unique", "(52) s unique", r"Therefore, when U_1 changes its sign, V_i will also, where i = 1, 2, 3. Hence the sign of det(U)det(V) remains fixed. Thus, s is unique.",
+          None, _prop(_s_unique), seed_lines=(957, 957)),
     claim("eq53", "(53)", r"\alpha - \frac{\lambda_1}{\lambda_2} = \beta \cdot \delta", "alpha - lambda1/lambda2 = beta*delta",
           _on("II", _t2f("alpha", "beta")), try_latex_parser=True, seed_lines=(959, 961)),
     claim("eq54", "(54)", r"\delta(\alpha + s \frac{\lambda_3}{\lambda_2}) = \beta", "delta*(alpha + s*lambda3/lambda2) = beta",
@@ -616,6 +660,10 @@ CLAIMS = [
           notes="With the printed (54), (53) and (54) would give α = (λ1 + sλ3δ²)/(λ2(1 - δ²)), not the printed α; the second form of (50) with the second form of (51) gives δ(sλ3/λ2 - α) = β, which does give it."),
     claim("eq55", "(55)", r"\begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} = \begin{bmatrix} -\beta \\ 0 \\ \frac{\lambda_3}{\lambda_2} - s\alpha \end{bmatrix}",
           f"{DELTAP} = Matrix([-beta, 0, lambda3/lambda2 - s*alpha])", _on("II", _t2f("dp", "alpha", "beta")), seed_lines=(973, 976)),
+    claim("eq56", "(56)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} U \begin{bmatrix} \Delta x^{i} \\ \Delta y^{i} \\ \Delta z^{i} \end{bmatrix}",
+          f"{DELTA} = {mat('U')}*{DELTAP}/w", _on("II", _t2f("Delta", "dp")), seed_lines=(978, 982),
+          transcription="The seed prints the primes as 'i' (Δx^{i} for Δx'); the chain's first member, (45) inverted. Its last "
+                        "member is th2.theorem2.Delta."),
     claim("eq59", "(59)", r"-\beta = w h (\alpha \cdot \delta + \beta)", "-beta = w*h*(alpha*delta + beta)", _readoff(),
           seed_lines=(1008, 1013),
           notes="Read off the display before it (the first row). (58) with (41)'s w gives w²h there; the display drops (41)'s w, "
