@@ -52,13 +52,31 @@ def values_at(statement: Statement, target: Target, point: dict, arith: Arithmet
     """(model, published) values at ``point``, or a string saying why they are undefined.
 
     ``cache`` (optional) keeps definition values across statements that share definition
-    objects (the repair search edits one equation at a time).
+    objects (the repair search edits one equation at a time), and, for statements without
+    definitions, the value of each entry.
     """
     try:
         pt = statement.with_definitions(point, arith, cache)
-        return [(evaluate(m, pt, arith), evaluate(p, pt, arith)) for m, p in pairs(statement, target)]
+        if cache is None or statement.definitions:
+            return [(evaluate(m, pt, arith), evaluate(p, pt, arith)) for m, p in pairs(statement, target)]
+        return [(_cached(m, point, pt, arith, cache), _cached(p, point, pt, arith, cache))
+                for m, p in pairs(statement, target)]
     except (NotReal, ZeroDivisionError, ValueError) as exc:
         return f"not defined at this point ({exc})"
+
+
+def _cached(expr: sp.Basic, point: dict, pt: dict, arith: Arithmetic, cache: dict):
+    """The value of one entry, kept per point: candidates one edit apart share every other entry."""
+    key = (id(point), expr)
+    if key not in cache:
+        try:
+            cache[key] = evaluate(expr, pt, arith)
+        except (NotReal, ZeroDivisionError, ValueError) as exc:
+            cache[key] = exc
+    value = cache[key]
+    if isinstance(value, Exception):
+        raise value
+    return value
 
 
 def numeric(statement: Statement, target: Target, points: list[dict], digits: int = DIGITS,
@@ -166,9 +184,25 @@ def is_zero(expr: sp.Expr) -> bool:
     return sp.expand(num) == 0
 
 
+def _model_aliases(target: Target) -> dict:
+    """Claim symbols the model gives the same value (e.g. b'_1 = b_1), each mapped to the first of its class."""
+    first, out = {}, {}
+    for s, v in target.scene.values.items():
+        if v == s:
+            continue
+        rep = first.setdefault(v, s)
+        if rep != s:
+            out[s] = rep
+    return out
+
+
 def symbolic(statement: Statement, target: Target, relation: str = "equal", factor=None) -> str:
-    """A short description of a symbolic proof of ``relation``, or ``""`` if none was found."""
-    defs = dict(target.definitions)
+    """A short description of a symbolic proof of ``relation``, or ``""`` if none was found.
+
+    In the claim's own symbols, symbols the model defines by the same expression are identified
+    first (a proof that uses the model only for those identities); then, on the forward model.
+    """
+    defs = {**dict(target.definitions), **_model_aliases(target)}
     try:
         prs = [(m.xreplace(defs), p.xreplace(defs)) for m, p in pairs(statement, target, expanded=True)]
     except ValueError:

@@ -36,7 +36,7 @@ def point_text(point: dict, params, claim_symbols) -> dict:
             "symbols": {alias(s.name): fmt(point[s], 20) for s in own}}
 
 
-def base_result(claim: Claim, verdict: str, published: str, derived: str, summary: str, **kw) -> Result:
+def base_result(claim: Claim, verdict: str, published: str = "", derived: str = "", summary: str = "", **kw) -> Result:
     """The :class:`Result` of ``claim`` with the fields every judge fills the same way."""
     return Result(id=claim.id, source=claim.source, equation=claim.label, section=claim.section,
                   verdict=verdict, published=published, printed=claim.latex, derived=derived, summary=summary,

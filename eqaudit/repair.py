@@ -7,12 +7,12 @@ changed by ±1 or negated, one term or factor dropped, one factor (a symbol of t
 2, or a constant the comparison found) multiplied in or divided out, one matrix transposed.
 Candidates are screened at a few points at low precision and the survivors re-checked at
 every point at full precision.  When no single edit works, pairs of edits are tried within
-a time budget, starting from the single edits that fix the most entries.
+a fixed budget of candidates (so the result never depends on the machine's speed), starting
+from the single edits that come closest.
 """
 from __future__ import annotations
 
 import re
-import time
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
@@ -54,6 +54,8 @@ def _nodes(expr: sp.Basic, path: Path = ()) -> Iterator[tuple[Path, sp.Basic]]:
 
 
 def _replace(expr: sp.Basic, path: Path, new: sp.Basic) -> sp.Basic:
+    """``expr`` with the node at ``path`` replaced by ``new``; the ancestors are rebuilt without
+    evaluation (flattening a large sum for every candidate would cost more than judging it)."""
     if not path:
         return new
     i = path[0]
@@ -63,6 +65,8 @@ def _replace(expr: sp.Basic, path: Path, new: sp.Basic) -> sp.Basic:
         return sp.ImmutableMatrix(expr.rows, expr.cols, flat)
     args = list(expr.args)
     args[i] = _replace(args[i], path[1:], new)
+    if isinstance(expr, (sp.Add, sp.Mul, sp.Pow)):
+        return expr.func(*args, evaluate=False)
     return expr.func(*args)
 
 
@@ -96,16 +100,17 @@ def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol],
         for i, a in enumerate(node.args):
             if a != -1:
                 yield "drop the factor {} from {}", (a, node), sp.Mul(*(node.args[:i] + node.args[i + 1:]))
-    if not node.is_Number and not isinstance(node, sp.MatrixBase):
-        if parent is None or parent.is_Add or parent.is_Pow or parent.is_Function or isinstance(parent, sp.Eq):
-            for s in list(pool) + [sp.Integer(2)]:
-                yield "multiply {} by {}", (node, s), node * s
-                yield "divide {} by {}", (node, s), node / s
-            if parent is None or isinstance(parent, sp.Eq):
-                for c in factors:
-                    yield "multiply {} by {}", (node, c), node * c
-            if parent is None or isinstance(parent, sp.Eq):
-                yield "flip the sign of {}", (node,), -node
+    if node.is_Number:
+        return
+    side = parent is None or isinstance(parent, sp.Eq)  # a whole side of the equation
+    if not isinstance(node, sp.MatrixBase) and (side or parent.is_Add or parent.is_Pow or parent.is_Function):
+        for s in list(pool) + [sp.Integer(2)]:
+            yield "multiply {} by {}", (node, s), node * s
+            yield "divide {} by {}", (node, s), node / s
+    if side:
+        for c in factors:
+            yield "multiply {} by {}", (node, c), node * c
+        yield "flip the sign of {}", (node,), -node
 
 
 def _entry(expr: sp.Basic, path: Path) -> str:
@@ -127,7 +132,8 @@ def _swaps(statement: Statement, pool: list[sp.Symbol]) -> Iterator[tuple[str, t
     for i, a in enumerate(pool):
         for b in pool[i + 1:]:
             if family(a) == family(b) and a in present and b in present:
-                eqs = [e.xreplace({a: b, b: a}) for e in statement.equations()]
+                eqs = [sp.Eq(e.lhs.xreplace({a: b, b: a}), e.rhs.xreplace({a: b, b: a}), evaluate=False)
+                       for e in statement.equations()]
                 yield "swap {} and {} everywhere", (a, b), Statement(eqs[0], tuple(eqs[1:]))
 
 
@@ -163,11 +169,11 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
 
 SINGLE_LIMIT = 20000   # single edits tried at most
 PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pair search starts from
-PAIR_BUDGET = 0.5      # seconds the pair search may take per statement
+PAIR_LIMIT = 1200      # pairs of edits the pair search may try per statement
 
 
 def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Statement, int], float],
-           factors: tuple = (), limit: int = SINGLE_LIMIT, pair_budget: float = PAIR_BUDGET) -> tuple[list[Edit], int, str]:
+           factors: tuple = (), limit: int = SINGLE_LIMIT, pair_limit: int = PAIR_LIMIT) -> tuple[list[Edit], int, str]:
     """Edits whose statement agrees with the derivation.
 
     ``mismatch(statement, n)`` is how far the statement is from the derivation (0 = agrees):
@@ -176,33 +182,34 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Stat
     sentence on the pair search (empty when it did not run).
     """
     found, partial, tried = [], [], 0
-    base = mismatch(statement, 3)
+    base = mismatch(statement, 1)
     for edit in candidates(statement, pool, factors):
         tried += 1
         if tried > limit:
             break
-        m = mismatch(edit.statement, 3)
+        m = mismatch(edit.statement, 1)
         if m == 0:
-            if mismatch(edit.statement, 0) == 0:
+            if mismatch(edit.statement, 3) == 0 and mismatch(edit.statement, 0) == 0:
                 found.append(edit)
         elif m < base:
             partial.append((m, tried, edit))
-    if found or pair_budget <= 0 or not partial:
+    if found or pair_limit <= 0 or not partial:
         return found, tried, ""
     partial.sort(key=lambda x: (x[0], x[1]))
-    deadline, pairs, complete = time.perf_counter() + pair_budget, 0, True
+    pairs, complete = 0, True
     for _, _, first in partial[:PAIR_SEEDS]:
         for second in candidates(first.statement, pool, factors):
-            if time.perf_counter() > deadline:
+            if pairs >= pair_limit:
                 complete = False
                 break
             pairs += 1
-            if mismatch(second.statement, 3) == 0 and mismatch(second.statement, 0) == 0:
+            if mismatch(second.statement, 1) == 0 and mismatch(second.statement, 3) == 0 \
+                    and mismatch(second.statement, 0) == 0:
                 both = f"{first.description}, and {second.description}".replace("{", "{{").replace("}", "}}")
                 found.append(Edit(both, (), "", second.statement))
         if not complete:
             break
     seeds = min(len(partial), PAIR_SEEDS)
     scope = (f"{pairs} pairs of edits from the {seeds} single edits that come closest"
-             + ("" if complete else f" (stopped at the {pair_budget:g} s budget)"))
+             + ("" if complete else f" (the budget of {pair_limit} pairs ran out)"))
     return found, tried, (f" Pairs: {len(found)} of {scope} repair it." if found else f" No pair among {scope} repairs it either.")

@@ -100,3 +100,21 @@ def test_every_reported_repair_really_repairs(capsys):
     assert r.repairs == ["replace $r_{8}$ by $r_{9}$"]
     assert main(["check", "lzk.def.b3", "b3 = -(r3*Tx + r6*Ty + r9*Tz + Zc)"]) == 0
     assert "confirmed" in capsys.readouterr().out
+
+
+PYTHAGORAS = str(__import__("pathlib").Path(__file__).resolve().parents[1] / "examples" / "pythagoras.py")
+
+
+@pytest.mark.parametrize("formula, expected", [("c^2 = 2*(a^2 + b^2)", "multiply"), ("c^2 = -(a^2 + b^2)", "flip the sign")])
+def test_a_scaled_or_negated_hypotenuse_is_a_discrepancy(formula, expected, capsys):
+    """c² is a length squared, not a quantity defined up to scale: `--strict` fails with the repair."""
+    assert main(["check", "demo.pythagoras", formula, "--module", PYTHAGORAS, "--strict"]) == 1
+    out = capsys.readouterr().out
+    assert "discrepancy" in out and f"repair: {expected}" in out
+
+
+def test_a_rotation_off_by_an_overall_sign_is_a_discrepancy():
+    r = judge(find(CLAIMS, "lzk.Rtheta"),
+              formula="Matrix([[-cos(theta), 0, -sin(theta)], [0, -1, 0], [sin(theta), 0, -cos(theta)]])")
+    assert r.verdict == "discrepancy" and r.up_to is None
+    assert any("flip the sign" in e for e in r.repairs), r.repairs

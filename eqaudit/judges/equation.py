@@ -58,30 +58,54 @@ def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> 
     """Audit ``claim`` (or, with ``formula``, a user's candidate for the same target)."""
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
-    points = target.scene.points(compare.POINTS, compare.DPS)
-    derived_tex = derived_latex(target)
     parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
+    return judge_statement(claim, target, statement, parser)[0]
+
+
+def judge_statement(claim: Claim, target: Target, statement: Statement, parser: str = "not applicable") \
+        -> tuple[Result, list[repair.Edit]]:
+    """The verdict on ``statement`` read as ``claim``'s published text, and the repairing edits found."""
+    points = target.scene.points(compare.POINTS, compare.DPS)
     with mpmath.workdps(compare.DPS):
         comp = compare.numeric(statement, target, points)
-    common = dict(points=len(points), digits=compare.DIGITS, latex_parser=parser)
-    pub_tex = statement.latex()
+    common = dict(published=statement.latex(), derived=derived_latex(target), points=len(points),
+                  digits=compare.DIGITS, latex_parser=parser)
+    agreement = _agreement(claim, target, statement, comp, points, common)
+    if agreement is not None:
+        return agreement, []
+    found = f" The published value is {_difference(comp)} at every point." if comp.relation in ("sign", "scale") else ""
+    tried, edits = 0, []
+    if target.no_repair:
+        fix = f" Repair search not run: {target.no_repair}."
+    else:
+        with mpmath.workdps(compare.DPS):
+            factors = [1 / comp.factor] if comp.relation == "scale" else []
+        edits, tried, pairs = find_repairs(statement, target, points, factors)
+        if pairs or not edits:
+            fix = f" None of {tried} single edits repairs it." + pairs
+        else:
+            fix = f" Single-edit repair: {edits[0].description}." if len(edits) == 1 else f" {len(edits)} single edits repair it."
+    return base_result(claim, "discrepancy", summary="Disagrees with the derivation." + found + fix,
+                       repairs=[e.description for e in edits], repairs_tried=tried,
+                       counterexample=counterexample(statement, target, comp, points), **common), edits
+
+
+def _agreement(claim, target, statement, comp, points, common) -> Result | None:
+    """The confirming verdict when the published statement agrees (exactly, within what the quantity
+    is defined up to, or under a stated convention); None when it does not."""
+    at = f"{len(points)} random admissible points at {compare.DPS} digits"
     if comp.relation == "equal":
         proof = compare.symbolic(statement, target)
         if proof:
-            return base_result(claim, "confirmed", pub_tex, derived_tex,
-                               f"Agrees with the derivation: symbolic proof and {len(points)} random admissible points at {compare.DPS} digits.",
+            return base_result(claim, "confirmed", summary=f"Agrees with the derivation: symbolic proof and {at}.",
                                proof=proof, **common)
-        return base_result(claim, "confirmed_numerically", pub_tex, derived_tex,
-                           f"Agrees at {len(points)} random admissible points at {compare.DPS} digits; no symbolic proof was found.",
-                           **common)
+        return base_result(claim, "confirmed_numerically", summary=f"Agrees at {at}; no symbolic proof was found.", **common)
     if comp.relation in ("sign", "scale") and _allowed(target, comp.relation):
         up_to = "sign" if comp.relation == "sign" else f"scale (published = {nice(comp.factor)} × derived)"
         proof = compare.symbolic(statement, target, comp.relation, comp.factor)
-        verdict = "confirmed_up_to" if proof else "confirmed_numerically"
-        how = "symbolic proof and " if proof else ""
-        return base_result(claim, verdict, pub_tex, derived_tex,
-                           f"Agrees with the derivation up to {up_to}, which the quantity is only defined up to: "
-                           f"{how}{len(points)} random admissible points at {compare.DPS} digits.",
+        return base_result(claim, "confirmed_up_to" if proof else "confirmed_numerically",
+                           summary=f"Agrees with the derivation up to {up_to}, which the quantity is only defined up to: "
+                                   f"{'symbolic proof and ' if proof else ''}{at}.",
                            up_to=up_to, proof=proof, **common)
     for conv in target.conventions:
         alt = Statement(conv.rewrite(statement.main), statement.definitions)
@@ -89,27 +113,20 @@ def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> 
             c2 = compare.numeric(alt, target, points)
         if c2.relation == "equal":
             proof = compare.symbolic(alt, target)
-            return base_result(claim, "confirmed_up_to" if proof else "confirmed_numerically", pub_tex, derived_tex,
-                               f"Agrees with the derivation under the convention: {conv.name}.",
+            return base_result(claim, "confirmed_up_to" if proof else "confirmed_numerically",
+                               summary=f"Agrees with the derivation under the convention: {conv.name}.",
                                up_to=f"convention: {conv.name}", proof=proof, **common)
-    cex = counterexample(statement, target, comp, points)
-    found = ""
-    if comp.relation in ("sign", "scale"):
-        found = f" The published value is {_difference(comp)} at every point."
-    tried = 0
-    if target.no_repair:
-        repairs, fix = [], f" Repair search not run: {target.no_repair}."
-    else:
-        with mpmath.workdps(compare.DPS):
-            factors = [1 / comp.factor] if comp.relation == "scale" else []
-        edits, tried, extra = find_repairs(statement, target, points, factors)
-        repairs = [e.description for e in edits]
-        if extra or not repairs:
-            fix = f" None of {tried} single edits repairs it." + extra
-        else:
-            fix = f" Single-edit repair: {repairs[0]}." if len(repairs) == 1 else f" {len(repairs)} single edits repair it."
-    return base_result(claim, "discrepancy", pub_tex, derived_tex, "Disagrees with the derivation." + found + fix,
-                       repairs=repairs, repairs_tried=tried, counterexample=cex, **common)
+    return None
+
+
+def repair_pool(statement: Statement, target: Target) -> list[sp.Symbol]:
+    """The symbols an edit may bring in: the statement's, the derivation's, and their families'."""
+    pool = statement.main.free_symbols | set().union(*(d.free_symbols for d in statement.definitions))
+    families = {repair.family(p) for p in pool}
+    derived = target.derived if isinstance(target.derived, list) else [target.derived]
+    used = set().union(*(d.free_symbols for d in derived)) & set(target.namespace.symbols)  # e.g. a factor the parser cancelled
+    return sorted(pool | used | {s for s in target.namespace.symbols if repair.family(s) in families},
+                  key=lambda s: s.name)
 
 
 def find_repairs(statement: Statement, target: Target, points: list[dict], factors=()):
@@ -121,12 +138,7 @@ def find_repairs(statement: Statement, target: Target, points: list[dict], facto
     of a factor the comparison found).  Returns (edits, single edits tried, a sentence on
     the pair search when it ran).
     """
-    pool = statement.main.free_symbols | set().union(*(d.free_symbols for d in statement.definitions))
-    families = {repair.family(p) for p in pool}
-    derived = target.derived if isinstance(target.derived, list) else [target.derived]
-    used = set().union(*(d.free_symbols for d in derived)) & set(target.namespace.symbols)  # e.g. a factor the parser cancelled
-    pool = sorted(pool | used | {s for s in target.namespace.symbols if repair.family(s) in families},
-                  key=lambda s: s.name)
+    pool = repair_pool(statement, target)
     screen = [{k: float(v) for k, v in p.items()} for p in points[:3]]
     cache_float, cache_mp = {}, {}
 
