@@ -32,12 +32,19 @@ def _four(derived):
     return lambda: Target(derived=derived(), scene=sc.four_scene())
 
 
+LOST = "the printed left side lost the primes of the moved point (a transcription loss): the reading restores them"
+
+
 def _camera(derived, prove=True, no_repair=""):
     return lambda: Target(derived=derived(), scene=sc.camera_scene(), prove_on_model=prove, no_repair=no_repair)
 
 
-def _lemma(derived):
-    return lambda: Target(derived=derived(), scene=d.lemma_scene())
+DEGREE = ("each printed cofactor has degree 3 in the image coordinates and the true one (the determinant of the "
+          "printed 5 x 5 minor) degree 5, with terms the printed bracket lacks; no single or double edit bridges that")
+
+
+def _lemma(derived, no_repair=""):
+    return lambda: Target(derived=derived(), scene=d.lemma_scene(), no_repair=no_repair)
 
 
 def _system():
@@ -279,19 +286,19 @@ CLAIMS = [
                         "signs of the printed cofactor of the (1,1) entry (unknowns a1, a2, a4, a5, -a7, -a8); its (1,1) minor "
                         "is the 5 x 5 matrix printed in the proof."),
     claim("lemma1.cof1", "Lemma I, cof(d1X1)", r"\cos(d_1X_1) = d_2d_3(X_2Y_3 - X_3Y_2)[e_2(d_3f_1 - d_1f_3)Y_3 - e_3(d_2f_1 - d_1f_2)Y_2]",
-          "cof1 = d2*d3*(X2*Y3 - X3*Y2)*(e2*(d3*f1 - d1*f3)*Y3 - e3*(d2*f1 - d1*f2)*Y2)", _lemma(lambda: forms.cofactor(1)),
+          "cof1 = d2*d3*(X2*Y3 - X3*Y2)*(e2*(d3*f1 - d1*f3)*Y3 - e3*(d2*f1 - d1*f2)*Y2)", _lemma(lambda: forms.cofactor(1), DEGREE),
           seed_lines=(1361, 1367), finding=F.COFACTORS,
           transcription="'cos' (and 'cot' in the next two) is OCR for cof: the cofactor of the entry d_1 X_1, i.e. the "
                         "determinant of the printed 5 x 5 minor."),
     claim("lemma1.cof2", "Lemma I, cof(d2X2)", r"\cot(d_2X_2) = d_1d_3(X_1Y_3 - X_3Y_1)[e_1(d_3f_2 - d_2f_3)Y_3 - e_3(d_1f_2 - d_2f_1)Y_1]",
-          "cof2 = d1*d3*(X1*Y3 - X3*Y1)*(e1*(d3*f2 - d2*f3)*Y3 - e3*(d1*f2 - d2*f1)*Y1)", _lemma(lambda: forms.cofactor(2)),
+          "cof2 = d1*d3*(X1*Y3 - X3*Y1)*(e1*(d3*f2 - d2*f3)*Y3 - e3*(d1*f2 - d2*f1)*Y1)", _lemma(lambda: forms.cofactor(2), DEGREE),
           seed_lines=(1367, 1369), finding=F.COFACTORS, transcription="'cot' is OCR for cof (the cofactor of d_2 X_2)."),
     claim("lemma1.cof3", "Lemma I, cof(d3X3)", r"\cot(d_3X_3) = d_2d_1(X_2Y_1 - X_1Y_2)[e_2(d_1f_3 - d_3f_1)Y_1 - e_1(d_2f_3 - d_3f_2)Y_2]",
-          "cof3 = d2*d1*(X2*Y1 - X1*Y2)*(e2*(d1*f3 - d3*f1)*Y1 - e1*(d2*f3 - d3*f2)*Y2)", _lemma(lambda: forms.cofactor(3)),
+          "cof3 = d2*d1*(X2*Y1 - X1*Y2)*(e2*(d1*f3 - d3*f1)*Y1 - e1*(d2*f3 - d3*f2)*Y2)", _lemma(lambda: forms.cofactor(3), DEGREE),
           seed_lines=(1370, 1371), finding=F.COFACTORS, transcription="'cot' is OCR for cof (the cofactor of d_3 X_3)."),
     claim("eq15", "(15)", r"\begin{bmatrix} x_{i} \\ y_{i} \\ z_{i} \end{bmatrix} = k_{o}A_{o} \begin{bmatrix} x_{i} \\ y_{i} \\ z_{i} \end{bmatrix}",
           "Matrix([x, y, z]) = k*Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]])*Matrix([x, y, z])",
-          _camera(_moved_point), seed_lines=(1395, 1398), finding=F.PRIMES,
+          _camera(_moved_point, no_repair=LOST), seed_lines=(1395, 1398), finding=F.PRIMES,
           readings=(Reading("primes restored", f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])",
                             "x'_i = k_0 A_0 x_i, Part II (10), as 'From (15), z'_i = ...' uses it"),),
           transcription="Checked for one point; k_o, A_o are the camera scene's k, A. As printed the left side lost its primes."),
@@ -352,7 +359,8 @@ CLAIMS = [
           f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])", _camera(_moved_point), notes="Part II (10) (th2.eq10), restated.",
           try_latex_parser=True, seed_lines=(1601, 1604)),
     claim("eq29.step", "(28) in the R0 frame", r"\begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix} = k A R_{0} \begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix}",
-          f"{XN} = k*{A_MAT}*{mat('r')}*{XN}", _camera(_rotated_step, prove=False), seed_lines=(1614, 1624), finding=F.PRIMES,
+          f"{XN} = k*{A_MAT}*{mat('r')}*{XN}", _camera(_rotated_step, prove=False, no_repair=LOST), seed_lines=(1614, 1624),
+          finding=F.PRIMES,
           readings=(Reading("R_0 and primes restored", f"{mat('r')}*{XNP} = k*{A_MAT}*{mat('r')}*{XN}",
                             "the two substitutions before it, x = R_0 x_n and x' = R_0 x'_n, into (28)"),),
           transcription="As printed the left side is x_n (unprimed, without R_0)."),

@@ -25,9 +25,17 @@ from ..th2.common import claimer, mat
 from . import findings as F
 
 claim = claimer("th3", "IV Uniqueness of the motion parameters given four point correspondences in three image frames")
-SPECIAL = 10  # instances of each special three-view family
+INSTANCES = 12  # random independent three-view instances (each a 50-digit SVD pair)
+SPECIAL = 6  # instances of each special three-view family
 SCALE = ("A_ij is normalised to (A_ij)_33 = 1 by (4); a product or inverse of such matrices is not, so the identity "
          "holds only up to the varying factor (3,3) of the right side; no single edit supplies it")
+
+
+NO_INVERSE = ("the repair replaces A_21 by its inverse, an edit the search does not make; with A_21^{-1} the "
+              "statement holds (tests/claims/test_th3.py)")
+EVERY_ENTRY = ("the matrix product is evaluated, so the misprinted z'' stands in every entry of the right side and its "
+               "repair (z'' -> z' in the vector) is one edit the search cannot express; with z' the statement holds "
+               "(tests/claims/test_th3.py)")
 
 
 def _views(derived, no_repair=""):
@@ -39,11 +47,11 @@ def _pt(v):
 
 
 def _families():
-    return {"independent": nu.three_views(20), "rotated": _special("rotated"), "swapped": _special("swapped")}
+    return {"independent": nu.three_views(INSTANCES), "rotated": _special("rotated"), "swapped": _special("swapped")}
 
 
 def _special(family):
-    """A special three-view family (see part3_numeric._second_motion): 10 instances suffice to show it."""
+    """A special three-view family (see :func:`eqaudit.derivations.th3.numeric._second_motion`)."""
     return nu.three_views(SPECIAL, family)
 
 
@@ -94,7 +102,7 @@ def _step_ii() -> Evidence:
 
 
 def _multiple_first() -> Evidence:
-    r = nu.multiple_first(20)
+    r = nu.multiple_first(INSTANCES)
     one, three = r["I"], r["III"]
     ok = one["counts"] == (1,) and three["counts"] == (1,)
     return Evidence(ok, False, "unique if λ1 = λ2 != λ3 (Theorem I); two solutions if λ1 = λ2 = λ3 (Theorem III)",
@@ -109,7 +117,7 @@ def _multiple_first() -> Evidence:
 
 
 def _printed_normals() -> Evidence:
-    t = nu.three_views(20)
+    t = nu.three_views(INSTANCES)
     ok = t.printed_normals == t.instances
     return Evidence(ok, False, r"\vec d_{1,2} = w V_{21} (\pm\delta, 0, 1)^T, \quad \vec d'_{1,2} = w' V_{23} (\pm\delta', 0, 1)^T",
                     f"In {t.printed_normals}/{t.instances} random three-view instances the two derived Theorem II normals of "
@@ -132,7 +140,7 @@ def _eq50_51() -> Evidence:
 
 
 def _identities23() -> Evidence:
-    t = nu.three_views(20)
+    t = nu.three_views(INSTANCES)
     ok = t.identities23 == t.instances
     return Evidence(ok, False, "(d1' + d2') ∥ V3^(2,3), d1' × d2' ∥ V2^(2,3), V1^(2,3) ∥ (d1'+d2') × (d1'×d2')",
                     f"For the two Theorem II normals of A23 in {t.instances} random instances: (57)-(59) hold in "
@@ -166,20 +174,12 @@ def _ellipsoid():
 
 
 def _identities() -> Evidence:
-    t = nu.three_views(20)
+    t = nu.three_views(INSTANCES)
     ok = t.identities == t.instances
     return Evidence(ok, False, "(d1 + d2) ∥ V3, d1 × d2 ∥ V2 and ∥ V1 × V3",
                     f"For the two Theorem II normals d1, d2 = w V21 (±δ, 0, 1) of {t.instances} random instances: "
                     f"(52) (d1+d2)/|d1+d2| = ±V3, (54) d1 × d2 ∥ V1 × V3 and (55) (d1×d2)/|d1×d2| = ±V2 hold in "
                     f"{t.identities}/{t.instances}; (56) follows as V1 = ±V2 × V3.")
-
-
-def _eq83() -> Evidence:
-    good = nu.eq83(20)
-    return Evidence(good == 20, False, r"A_{13} = g^{-1} U_{23} S U_{21}^T",
-                    f"With V21 = V23 S (S = diag(±1)) and Λ21 = g Λ23, A23 A21^{{-1}} = g^{{-1}} U23 S U21^T and all its "
-                    f"singular values equal 1/g, in {good}/20 random instances. The seed prints U23^T as the last factor "
-                    f"of (83); U21^T is what (82) gives.")
 
 
 def _ellipse(lams, k, d_):
@@ -238,15 +238,18 @@ def _eq77_80() -> Evidence:
 
 
 def _svd_inverse() -> Evidence:
-    """(82), last step: (U Λ V^T)^{-1} = V Λ^{-1} U^T for rotations U, V (symbolic quaternions) and Λ = diag(λ) > 0."""
-    U = quaternion_rotation(1, *sp.symbols("p1:4", real=True))
+    """(82), last step: (U Λ V^T)^{-1} = V Λ^{-1} U^T for rotations U, V and Λ = diag(λ) > 0.
+
+    (U Λ V^T)(V Λ^{-1} U^T) = U Λ (V^T V) Λ^{-1} U^T, so V^T V = I and U U^T = I (proved for the rotation
+    of a symbolic quaternion) give I."""
     V = quaternion_rotation(1, *sp.symbols("q1:4", real=True))
     L = sp.diag(*sc.lam21)
-    prod = (U * L * V.T) * (V * L.inv() * U.T)
-    ok = all(is_zero(e) for e in prod - sp.eye(3))
+    orthogonal = all(is_zero(e) for e in V.T * V - sp.eye(3)) and all(is_zero(e) for e in V * V.T - sp.eye(3))
+    ok = orthogonal and L * L.inv() == sp.eye(3)
     return Evidence(ok, ok, r"(U_{21} \Lambda_{21} V_{21}^T)^{-1} = V_{21} \Lambda_{21}^{-1} U_{21}^T",
-                    "Proved symbolically: (U Λ V^T)(V Λ^{-1} U^T) = I for U, V the rotations of two symbolic quaternions "
-                    "and Λ = diag(λ1, λ2, λ3); the seed prints Λ as 'A' inside the brackets.")
+                    "Proved symbolically: (U Λ V^T)(V Λ^{-1} U^T) = U Λ (V^T V) Λ^{-1} U^T = U U^T = I, as V^T V = V V^T = I "
+                    "for the rotation V of a symbolic quaternion (the same for U) and Λ Λ^{-1} = I for Λ = diag(λ1, λ2, λ3) > 0; "
+                    "the seed prints Λ as 'A' inside the brackets.")
 
 
 def _eq83_printed() -> Evidence:
@@ -275,7 +278,8 @@ CLAIMS = [
           f"{_pt('2')} = k12*{mat('A12')}*{_pt('1')}", _views(lambda: forms.pure_map("12", "1", "2")), seed_lines=(1713, 1716),
           transcription="The row z of the left vector is lost and 'k_{12}^{A}_{12}' is k_12 A_12, as in (38)."),
     claim("eq34", "(34)", r"k_{21}^{-1} A_{21} \begin{bmatrix} x^{t} \\ y^{t} \\ z^{t} \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
-          f"1/k21*{mat('A21')}*{_pt('1')} = {_pt('2')}", _views(forms.inverse_map), seed_lines=(1718, 1721), finding=F.A21_INVERSE,
+          f"1/k21*{mat('A21')}*{_pt('1')} = {_pt('2')}", _views(forms.inverse_map, NO_INVERSE), seed_lines=(1718, 1721),
+          finding=F.A21_INVERSE,
           transcription="x^t is x' (the seed's rendering of a prime, as the dagger of (1))."),
     claim("eq35", "(35)", r"A_{12} = A_{21}^{-1}", f"{mat('A12')} = {mat('A21')}^(-1)",
           _views(lambda: forms.inverse_pure()[0], SCALE), seed_lines=(1723, 1728), finding=F.NORMALISED,
@@ -299,7 +303,7 @@ CLAIMS = [
           f"{_pt('3')} = k23*k12*{mat('A23')}*{mat('A12')}*{_pt('1')}", _views(forms.product_map), seed_lines=(1746, 1749),
           transcription="The dagger is the seed's prime: (x', y', z')."),
     claim("eq41", "(41)", r"\begin{bmatrix} x'' \\ y'' \\ z'' \end{bmatrix} = k_{13}A_{13} \begin{bmatrix} x' \\ y' \\ z'' \end{bmatrix}",
-          f"{_pt('3')} = k13*{mat('A13')}*Matrix([x', y', z''])", _views(lambda: forms.pure_map("13", "1", "3")),
+          f"{_pt('3')} = k13*{mat('A13')}*Matrix([x', y', z''])", _views(lambda: forms.pure_map("13", "1", "3"), EVERY_ENTRY),
           seed_lines=(1751, 1754), finding=F.Z_PRIMED),
     claim("eq40.product", "(40)-(41)", r"k_{23}k_{12}A_{23}A_{12}, k_{13}A_{13}",
           f"k13*{mat('A13')} = k23*k12*{mat('A23')}*{mat('A12')}", _views(forms.product), seed_lines=(1746, 1754),

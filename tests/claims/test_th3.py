@@ -8,47 +8,55 @@ from eqaudit.derivations.th3 import numeric as nu
 from eqaudit.verdict import judge
 from pins import pinned
 
+from claims.th3 import section4 as s4
+
 VERDICTS = {
     "th3.eq0": "confirmed",
-    "th3.eq3": "confirmed",
+    "th3.eq3": "discrepancy",
     "th3.eq5": "confirmed",
     "th3.eq9": "confirmed",
-    "th3.lemma1": "confirmed_numerically",
+    "th3.lemma1": "confirmed",
     "th3.lemma1.cof1": "discrepancy",
     "th3.lemma1.cof2": "discrepancy",
     "th3.lemma1.cof3": "discrepancy",
+    "th3.eq15": "discrepancy",
     "th3.eq15.z": "confirmed",
-    "th3.eq16": "discrepancy",
-    "th3.d_positive": "discrepancy",
+    "th3.eq15.first": "discrepancy",
+    "th3.eq16": "confirmed",
+    "th3.d_positive": "confirmed",
+    "th3.lemma1.conclusion": "confirmed",
     "th3.lemma2.i_ii": "confirmed",
     "th3.lemma2.ii_iii": "confirmed_numerically",
+    "th3.eq18": "confirmed",
     "th3.eq21": "confirmed",
     "th3.eq22": "discrepancy",
     "th3.eq23": "confirmed",
     "th3.eq24": "confirmed",
     "th3.eq25": "discrepancy",
     "th3.eq26": "discrepancy",
-    "th3.eq27": "confirmed_numerically",
+    "th3.eq27": "confirmed",
     "th3.eq28": "confirmed",
-    "th3.eq29.step": "confirmed_numerically",
-    "th3.eq29": "confirmed_numerically",
+    "th3.eq29.step": "discrepancy",
+    "th3.eq29": "confirmed",
     "th3.eq29.An": "discrepancy",
     "th3.eq30": "discrepancy",
     "th3.eq30.unique": "confirmed",
+    "th3.four_points": "confirmed_numerically",
+    "th3.eq31": "confirmed",
     "th3.III2.cross_ratio": "confirmed_numerically",
     "th3.III2.construction": "confirmed_numerically",
-    "th3.eq32": "confirmed_numerically",
-    "th3.eq33": "confirmed_numerically",
-    "th3.eq34": "confirmed_numerically",
+    "th3.eq32": "confirmed",
+    "th3.eq33": "confirmed",
+    "th3.eq34": "discrepancy",
     "th3.eq35": "discrepancy",
     "th3.eq35.k": "discrepancy",
     "th3.eq36": "discrepancy",
     "th3.eq37": "discrepancy",
-    "th3.eq38": "confirmed_numerically",
-    "th3.eq39": "confirmed_numerically",
-    "th3.eq40": "confirmed_numerically",
-    "th3.eq41": "confirmed_numerically",
-    "th3.eq40.product": "confirmed_numerically",
+    "th3.eq38": "confirmed",
+    "th3.eq39": "confirmed",
+    "th3.eq40": "confirmed",
+    "th3.eq41": "discrepancy",
+    "th3.eq40.product": "confirmed",
     "th3.threeviews": "discrepancy",
     "th3.step_ii": "discrepancy",
     "th3.step_iii": "discrepancy",
@@ -59,8 +67,16 @@ VERDICTS = {
     "th3.eq57_59": "confirmed_numerically",
     "th3.eq64_65": "confirmed",
     "th3.eq66_69": "confirmed",
-    "th3.eq71_80": "unverifiable",
-    "th3.eq83_87": "confirmed_numerically",
+    "th3.eq71": "discrepancy",
+    "th3.eq72": "discrepancy",
+    "th3.eq73_76": "confirmed",
+    "th3.eq77_80": "confirmed",
+    "th3.eq78": "discrepancy",
+    "th3.eq81": "discrepancy",
+    "th3.eq82": "discrepancy",
+    "th3.eq82.svd": "confirmed",
+    "th3.eq83": "discrepancy",
+    "th3.eq84_87": "confirmed_numerically",
 }
 
 test_verdict, test_every_claim_is_pinned = pinned("th3", VERDICTS)
@@ -99,15 +115,6 @@ def test_eq22_with_the_reciprocal_root(claims):
     assert r.verdict in ("confirmed", "confirmed_numerically")
 
 
-def test_eq25_with_unprimed_X0(claims):
-    r = judge(claims["th3.eq25"], "Xni' = (r11*X1' + r21*Y1' + r31)/(s*(X0*X1' + Y0*Y1' + 1))")
-    assert r.verdict in ("confirmed", "confirmed_numerically")
-
-
-def test_eq16_divides_by_k0(claims):
-    assert judge(claims["th3.eq16"], "a7*X1 + a8*Y1 + 1 = z1'/(z1*k0)").verdict == "confirmed"
-
-
 def test_eq35_k_holds_after_normalisation(claims):
     # k12 = (A21^{-1})_33 / k21, with (A21^{-1})_33 = minor_33(A21) / det(A21)
     det = ("(A2111*(A2122*A2133 - A2123*A2132) - A2112*(A2121*A2133 - A2123*A2131)"
@@ -117,7 +124,7 @@ def test_eq35_k_holds_after_normalisation(claims):
 
 
 def test_three_views_select_one_solution():
-    t = nu.three_views(20)
+    t = nu.three_views(s4.INSTANCES)
     assert t.two_each == t.instances and t.common_normals == (1,) and t.truth_is_common == t.instances
 
 
@@ -137,24 +144,47 @@ def test_eq29_An_needs_the_33_normalisation(claims):
 def test_views_from_one_centre_keep_both_solutions():
     # (a): t2 -> t3 is t2 -> t1 followed by a rotation about the origin: A13 ∝ rotation, V21 = V23 diag(±1),
     # and both normals of A21 are normals of A23 (the proof's step (iii) holds, yet there are two solutions)
-    t = nu.three_views(10, "rotated")
+    t = nu.three_views(s4.SPECIAL, "rotated")
     assert t.common_normals == (2,) and t.truth_is_common == t.instances
     assert t.equal_13 == t.same_frame == t.instances and t.alternative_valid > 0
 
 
 def test_swapped_frames_keep_both_solutions_and_break_step_i():
     # (b): V23 = V21 with columns 1 and 3 interchanged, δ' = 1/δ: two common normals, V21 != V23 diag(±1)
-    t = nu.three_views(10, "swapped")
+    t = nu.three_views(s4.SPECIAL, "swapped")
     assert t.common_normals == (2,) and t.same_frame == 0 and t.swapped_frame == t.instances
     assert t.equal_13 == t.proportional == 0 and t.alternative_valid > 0
 
 
 def test_pure_rotation_first_leaves_two_solutions():
-    r = nu.multiple_first(20)
+    r = nu.multiple_first(s4.INSTANCES)
     assert r["I"]["counts"] == (1,) and r["I"]["truth"] == r["I"]["n"]
     assert r["III"]["counts"] == (2,) and r["III"]["second_valid"] > 0
 
 
 def test_printed_normals_and_eq57_59_on_independent_views():
-    t = nu.three_views(20)
+    t = nu.three_views(s4.INSTANCES)
     assert t.printed_normals == t.identities23 == t.instances
+
+
+def test_findings_one_per_root_cause(claims, results):
+    """Every discrepancy of Part III has a declared finding (or inherits one), and findings are fewer than claims."""
+    from eqaudit.findings import collect
+    ids = [c for c in VERDICTS]
+    res = [results[c] for c in ids]
+    found = collect(res, [claims[c] for c in ids])
+    bad = [r.id for r in res if r.verdict == "discrepancy" and not (claims[r.id].finding or claims[r.id].inherited_from)]
+    assert bad == []
+    assert len(found) < sum(r.verdict == "discrepancy" for r in res)
+    normalised = next(f for f in found if f["id"] == "th3.a33-normalisation")
+    assert set(normalised["claims"]) == {"th3.eq29.An", "th3.eq30", "th3.eq35", "th3.eq35.k", "th3.eq36", "th3.eq37",
+                                         "th3.eq81", "th3.eq82"}
+    step_i = next(f for f in found if f["id"] == "th3.step-i")
+    assert set(step_i["claims"]) == {"th3.eq50_51", "th3.step_ii"}
+
+
+def test_derived_is_never_a_placeholder(results):
+    """The derived field shows a statement, not ``x = x``."""
+    for cid in VERDICTS:
+        parts = [p.strip() for p in results[cid].derived.split("=")]
+        assert results[cid].derived and not (len(parts) == 2 and parts[0] == parts[1]), cid

@@ -1,0 +1,224 @@
+"""Part III (seed 001): every finding's mathematics, asserted independently of the verdict strings.
+
+Each test re-evaluates the printed statement and its correction with the forward model (x' = (R + Δ n^T) x on
+the plane, A = H/H_33, k = H_33) at an exact admissible point (or at 50 digits), with Part III's standing
+assumptions checked there, or judges the repaired text.
+"""
+from __future__ import annotations
+
+import random
+
+import mpmath as mp
+import pytest
+import sympy as sp
+
+from eqaudit.derivations.th2 import numeric as nu2
+from eqaudit.derivations.th3 import forms
+from eqaudit.derivations.th3 import numeric as nu
+from eqaudit.derivations.th3 import scenes as sc
+from eqaudit.derivations.th3 import systems as d
+from eqaudit.verdict import judge
+
+from claims.th2.common import mat
+
+
+def _exact(scene, i: int = 0) -> dict:
+    """Every claim symbol of ``scene`` at its i-th exact admissible point."""
+    p = scene.exact_points(i + 1)[i]
+    return {s: sp.sympify(v).xreplace(p) for s, v in scene.values.items()}
+
+
+def _four_point_assumptions(v: dict) -> None:
+    """Part III's set-up at a point of the four-point scene: point 0 on the axis, every point in front, a_9 = 1."""
+    assert all(v[z] > 0 for z in sc.zs + sc.zps) and v[sc.a9] == 1
+    assert v[d.Xps[0]] == v[d.a_[2]] and v[d.Yps[0]] == v[d.a_[5]]  # X_0 = Y_0 = 0 maps to (a_3, a_6)
+
+
+def test_eq3_a9_is_a8():
+    v = _exact(sc.four_scene())
+    _four_point_assumptions(v)
+    X, Y = v[d.Xs[1]], v[d.Ys[1]]
+    a = [v[s] for s in d.a_]
+    num = a[3] * X + a[4] * Y + a[5]
+    assert num / (a[6] * X + a[7] * Y + 1) == v[d.Yps[1]]
+    assert num / (a[6] * X + v[sc.a9] * Y + 1) != v[d.Yps[1]]
+
+
+def test_lemma1_cofactors_are_not_the_printed_minor():
+    """The 5 x 5 minor printed in Lemma I's proof (seed line 1363), its determinant against the printed cof(d1X1)."""
+    e1, e2, e3 = d.e_
+    f1, f2, f3 = d.f_
+    d1, d2, d3 = d.d_
+    X1, X2, X3 = d.Xs[1:4]
+    Y1, Y2, Y3 = d.Ys[1:4]
+    minor = sp.Matrix([[d2 * Y2, 0, 0, e2 * X2, e2 * Y2], [d3 * Y3, 0, 0, e3 * X3, e3 * Y3],
+                       [0, d1 * X1, d1 * Y1, f1 * X1, f1 * Y1], [0, d2 * X2, d2 * Y2, f2 * X2, f2 * Y2],
+                       [0, d3 * X3, d3 * Y3, f3 * X3, f3 * Y3]])
+    true1 = minor.det()
+    printed = [d2 * d3 * (X2 * Y3 - X3 * Y2) * (e2 * (d3 * f1 - d1 * f3) * Y3 - e3 * (d2 * f1 - d1 * f2) * Y2),
+               d1 * d3 * (X1 * Y3 - X3 * Y1) * (e1 * (d3 * f2 - d2 * f3) * Y3 - e3 * (d1 * f2 - d2 * f1) * Y1),
+               d2 * d1 * (X2 * Y1 - X1 * Y2) * (e2 * (d1 * f3 - d3 * f1) * Y1 - e1 * (d2 * f3 - d3 * f2) * Y2)]
+    D = d.D_matrix()
+    assert D.minor_submatrix(0, 0) == minor
+    true = [true1] + [D.cofactor(i, 0) for i in (1, 2)]
+    xy = sp.Poly(true1, *d.Xs[1:4], *d.Ys[1:4]).total_degree()
+    assert xy == 5 and all(sp.Poly(p, *d.Xs[1:4], *d.Ys[1:4]).total_degree() == 3 for p in printed)
+    pt = dict(zip(d.e_ + d.f_ + d.d_ + d.Xs[1:4] + d.Ys[1:4], [sp.Rational(k, 7) for k in (1, 2, -3, 4, -1, 2, 3, 1, 5, 2, -1, 3, 1, 4, -2)]))
+    assert all(sp.expand(t - p).xreplace(pt) != 0 for t, p in zip(true, printed))
+    assert all(sp.expand(t - forms.cofactor(i + 1).rhs) == 0 for i, t in enumerate(true))
+    # Lemma I itself is right: the first-column expansion with the true cofactors is the printed det(D)
+    G = sp.Matrix([d.e_, d.f_, d.d_])
+    printed_det = d1 * d2 * d3 * G.det() * (X1 * Y2 - X2 * Y1) * (X2 * Y3 - X3 * Y2) * (X3 * Y1 - X1 * Y3)
+    assert sp.expand(sum(D[i, 0] * true[i] for i in range(3)) - printed_det) == 0
+
+
+def test_eq15_and_eq29_lost_primes():
+    v = _exact(sc.camera_scene())
+    x = sp.Matrix([v[s] for s in (sc.p2.x, sc.p2.y, sc.p2.z)])
+    xp = sp.Matrix([v[s] for s in (sc.p2.xp, sc.p2.yp, sc.p2.zp)])
+    A = d.A0.xreplace(v)
+    R0 = sc.r0.xreplace(v)
+    assert x[2] > 0 and xp[2] > 0
+    assert sp.simplify(xp - v[sc.p2.k] * A * x) == sp.zeros(3, 1) and sp.simplify(x - v[sc.p2.k] * A * x) != sp.zeros(3, 1)
+    xn, xnp = R0.T * x, R0.T * xp
+    assert sp.simplify(R0 * xnp - v[sc.p2.k] * A * R0 * xn) == sp.zeros(3, 1)
+    assert sp.simplify(xn - v[sc.p2.k] * A * R0 * xn) != sp.zeros(3, 1)
+
+
+def test_eq15_first_line_needs_object_coordinates(claims):
+    v = _exact(sc.four_scene())
+    _four_point_assumptions(v)
+    a7, a8, k0, z, zp, X, Y = (v[s] for s in (d.a_[6], d.a_[7], sc.k0, sc.zs[1], sc.zps[1], d.Xs[1], d.Ys[1]))
+    assert zp == k0 * (a7 * z * X + a8 * z * Y + z) and zp != k0 * (a7 * X + a8 * Y + z)
+    assert judge(claims["th3.eq15.first"], "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)").verdict == "confirmed"
+
+
+def test_eq16_reading_with_k0_as_a_factor_is_wrong(claims):
+    v = _exact(sc.four_scene())
+    den = v[d.a_[6]] * v[d.Xs[1]] + v[d.a_[7]] * v[d.Ys[1]] + 1
+    assert den == v[sc.zps[1]] / (v[sc.k0] * v[sc.zs[1]]) and v[sc.k0] != 1
+    assert judge(claims["th3.eq16"], "a7*X1 + a8*Y1 + 1 = z1'/z1*k0").verdict == "discrepancy"
+
+
+def test_d_positive_holds_under_the_set_up():
+    """k_0 = z'_0/z_0 for point 0 on the axis; the old counterexample moves point 0 behind the camera."""
+    S = sc.four_scene()
+    for i in range(5):
+        v = _exact(S, i)
+        _four_point_assumptions(v)
+        assert v[sc.k0] == v[sc.zps[0]] / v[sc.zs[0]] > 0
+        assert all(v[d.a_[6]] * v[d.Xs[j]] + v[d.a_[7]] * v[d.Ys[j]] + 1 > 0 for j in (1, 2, 3))
+    R = sp.Matrix([[sp.Rational(-3, 5), 0, sp.Rational(4, 5)], [0, 1, 0], [sp.Rational(-4, 5), 0, sp.Rational(-3, 5)]])
+    assert (R * sp.Matrix([0, 0, 1]))[2] == sp.Rational(-3, 5)  # plane z = 1, Δ = 0: point 0 has z'_0 < 0, k_0 = -3/5
+
+
+def test_eq22_unit_column_needs_the_reciprocal_root():
+    X0, Y0 = sp.Rational(1, 3), sp.Rational(-2, 5)
+    w = X0**2 + Y0**2 + 1
+    for e, norm in ((sp.Rational(1, 2), w**2), (sp.Rational(-1, 2), 1)):
+        col = w**e * sp.Matrix([X0, Y0, 1])
+        assert sp.simplify((col.T * col)[0] - norm) == 0
+
+
+@pytest.mark.parametrize("cid, fixed", [
+    ("th3.eq25", "Xni' = (r11*X1' + r21*Y1' + r31)/(s*(X0*X1' + Y0*Y1' + 1))"),
+    ("th3.eq26", "Yni' = (r12*X1' + r22*Y1' + r32)/(s*(X0*X1' + Y0*Y1' + 1))"),
+])
+def test_eq25_26_with_unprimed_X0(claims, cid, fixed):
+    assert judge(claims[cid], fixed).verdict in ("confirmed", "confirmed_numerically")
+    v = _exact(sc.camera_scene())
+    J = sp.Matrix([v[d.Xps[1]], v[d.Yps[1]], 1])
+    R0 = sc.r0.xreplace(v)
+    row = sp.Matrix([[v[d.Xps[0]], v[d.Yps[0]], 1]])
+    assert sp.simplify((R0[:, 2].T * J)[0] - v[sc.s0] * (sp.Matrix([[v[d.Xs[0]], v[d.Ys[0]], 1]]) * J)[0]) == 0
+    assert sp.simplify((R0[:, 2].T * J)[0] - v[sc.s0] * (row * J)[0]) != 0
+
+
+def _views_point():
+    v = _exact(sc.views_scene())
+    assert v[sc.KS["21"]] > 0 and v[sc.KS["23"]] > 0 and all(v[sc.P[t][2]] > 0 for t in "123")
+    A = {ij: sc.VIEWS[ij].xreplace(v) for ij in sc.VIEWS}
+    k = {ij: v[sc.KS[ij]] for ij in sc.KS}
+    return v, A, k
+
+
+def test_normalisation_inverse_and_product():
+    """(35)-(37): k A products agree exactly, the normalised matrices only up to the (3,3) factor."""
+    _, A, k = _views_point()
+    inv = A["21"].inv()
+    assert k["12"] * A["12"] == (k["21"] * A["21"]).inv()
+    assert A["12"] == inv / inv[2, 2] and inv[2, 2] != 1 and A["12"] != inv
+    assert k["12"] == inv[2, 2] / k["21"] != 1 / k["21"]
+    M = A["23"] * A["12"]
+    assert k["13"] * A["13"] == k["23"] * k["12"] * M
+    assert A["13"] == M / M[2, 2] and M[2, 2] != 1 and k["13"] != k["23"] * k["12"]
+
+
+def test_normalisation_of_eq29_eq30(claims):
+    v = _exact(sc.camera_scene())
+    R0, A = sc.r0.xreplace(v), d.A0.xreplace(v)
+    An = sp.Matrix(3, 3, [*[v[s] for s in sc.An], 1])
+    M = R0.T * A * R0
+    assert sp.simplify(An - M / M[2, 2]) == sp.zeros(3, 3) and sp.simplify(M[2, 2] - 1) != 0
+    assert sp.simplify(A - R0 * An * R0.T / (R0 * An * R0.T)[2, 2]) == sp.zeros(3, 3)
+    fixed = (f"Matrix([[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]]) = {mat('r')}*Matrix([[an1, an2, an3], [an4, an5, an6], "
+             f"[an7, an8, 1]])*Matrix([[r11, r21, r31], [r12, r22, r32], [r13, r23, r33]])/(r31*(an1*r31 + an2*r32 + "
+             f"an3*r33) + r32*(an4*r31 + an5*r32 + an6*r33) + r33*(an7*r31 + an8*r32 + r33))")
+    assert judge(claims["th3.eq30"], fixed).verdict in ("confirmed", "confirmed_numerically")
+
+
+def test_eq34_with_the_inverse_and_eq41_with_z_prime(claims):
+    v, A, k = _views_point()
+    x1, x2, x3 = (sc.P[t].xreplace(v) for t in "123")
+    assert A["21"].inv() * x1 / k["21"] == x2 and A["21"] * x1 / k["21"] != x2
+    assert k["13"] * A["13"] * x1 == x3
+    assert k["13"] * A["13"] * sp.Matrix([x1[0], x1[1], x3[2]]) != x3
+    assert judge(claims["th3.eq34"], f"1/k21*{mat('A21')}^(-1)*Matrix([x', y', z']) = Matrix([x, y, z])").verdict == "confirmed"
+    assert judge(claims["th3.eq41"], f"Matrix([x'', y'', z'']) = k13*{mat('A13')}*Matrix([x', y', z'])").verdict == "confirmed"
+
+
+def test_views_from_one_centre_two_valid_solutions():
+    """th3.threeviews, family (a), by the forward model at 50 digits: each Theorem II solution (R', Δ', n') of H21 is
+    a rigid motion reproducing H21, and (R_c R', R_c Δ', n') reproduces H23 = R_c H21; the points are in front on both planes."""
+    rng = random.Random("test/th3/one-centre")
+    with mp.workdps(50):
+        m21 = nu2.random_motion(rng, "II")
+        Rc = nu2._rotation(rng)
+        H21 = m21.H
+        H23 = Rc * H21
+        lam, U, V = nu2.svd(m21.A)
+        s = int(mp.sign(mp.det(U) * mp.det(V)))
+        sols = nu2.derived_solutions("II", lam, U, V, s)
+        assert len(sols) == 2
+        in_front = 0
+        for R, t, n, _ in sols:
+            scale = H21[2, 2] / (R + t * n.T)[2, 2]
+            assert mp.norm(R.T * R - mp.eye(3)) < 1e-40 and abs(mp.det(R) - 1) < 1e-40
+            assert mp.norm(scale * (R + t * n.T) - H21) < 1e-40
+            assert mp.norm(scale * (Rc * R + Rc * t * n.T) - H23) < 1e-40
+            rays = [mp.matrix([X, Y, 1]) for X, Y in m21.points]
+            depth2 = [1 / (n.T * r)[0] for r in rays]       # on the plane n . x = 1 at t2
+            depth1 = [(d_ * (R + t * n.T) * r)[2] for d_, r in zip(depth2, rays)]
+            depth3 = [(d_ * Rc * (R + t * n.T) * r)[2] for d_, r in zip(depth2, rays)]
+            in_front += all(x > 0 for x in depth2 + depth1) and (all(x > 0 for x in depth3) or all(x < 0 for x in depth3))
+        assert mp.norm(sols[0][2] / mp.norm(sols[0][2]) - sols[1][2] / mp.norm(sols[1][2])) > 1e-3
+        assert in_front >= 1
+
+
+def test_eq71_72_with_k_restored(claims):
+    lhs71 = "(lambda1^2 + (lambda3/gamma*alpha)^2)*xn^2 - 2*alpha/gamma^2*lambda3^2*xn + lambda2^2*yn^2 + (lambda3/gamma)^2"
+    lhs72 = "(lambda1'^2 + (lambda3'/gamma*alpha)^2)*xn^2 - 2*alpha*(lambda3'/gamma)^2*xn + lambda2'^2*yn^2 + (lambda3'/gamma)^2"
+    assert judge(claims["th3.eq71"], f"{lhs71} = d1/k21^2").verdict == "confirmed"
+    assert judge(claims["th3.eq72"], f"{lhs72} = d2/k23^2").verdict == "confirmed"
+    v = _exact(sc.ellipse_scene())
+    assert v[sc.k21] != 1 and v[sc.dd[0]] == sc.section(sc.lam21, sc.k21).xreplace(v)
+
+
+def test_eq78_sign(claims):
+    assert judge(claims["th3.eq78"], "lambda2 = g*lambda2'").verdict == "confirmed"
+    v = _exact(sc.scale_scene())
+    assert v[sc.lam21[1]] > 0 and v[sc.g_] * v[sc.lam23[1]] > 0  # -λ2 = g λ2' is impossible for positive values
+
+
+def test_eq83_last_factor():
+    assert nu.eq83(20) == 20 and nu.eq83_printed(20)[0] == 0
