@@ -47,9 +47,15 @@ CLAIMS = [
           seed_lines=(120, 128), try_latex_parser=False,
           notes="Checked against Rodrigues' formula for the rotation by θ about n: I + R is its first-order part "
                 "('(R+I) … is the rotation matrix' itself is th1.eq12.first_order)."),
-    Claim(id="th1.eq7", source=SOURCE, label="(7)", section=SECTION,
-          latex="Clearly, Eq. (2) represents an afine transformation … Conversely, any afine transformation can be "
+    Claim(id="th1.eq7", source=SOURCE, label="(2), (3), (7)", section=SECTION,
+          latex=r"= \mathbf{S} \begin{bmatrix} \mathbf{x} \\ \mathbf{y} \\ \mathbf{z} \end{bmatrix} + \mathbf{R} "
+                r"\begin{bmatrix} \mathbf{x} \\ \mathbf{y} \\ \mathbf{z} \end{bmatrix} + \begin{bmatrix} \Delta "
+                r"\mathbf{x} \\ \Delta \mathbf{y} \\ \Delta \mathbf{z} \end{bmatrix}; "
+                r"S = \begin{bmatrix} s_{11} & s_{12} & s_{13} \\ s_{12} & s_{22} & s_{23} \\ s_{13} & s_{23} & "
+                r"s_{33} \end{bmatrix}; "
+                "Clearly, Eq. (2) represents an afine transformation … Conversely, any afine transformation can be "
                 "decomposed as in Eq. (2).",
           formula=None, target=lambda: PropertyTarget(check=chk.decomposition_check), try_latex_parser=False,
-          seed_lines=(130, 135)),
+          seed_lines=(110, 135),
+          notes="(2) with S symmetric (3) and R of the form (4) is every affine map (7), and conversely."),
 ]
