@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit import Target
+from eqaudit import Evidence, PropertyTarget, Target
 from eqaudit.derivations.lzk import section2 as d
+from eqaudit.derivations.lzk import section3 as d3
 
 from .common import claim
+from .findings import F_REFS
 from .section2 import RT, RTH, T, TC
 
 SECTION = "A Proof of Theorem 2.1"
@@ -35,6 +37,40 @@ def _rotated():
 def _second():
     """a' Z'_k + b': the left-hand side of (20) in the abbreviations."""
     return d.ap * d.Zkp + d.bp
+
+
+def _residual(conclusion: sp.Eq, premise: sp.Eq, unknown: sp.Symbol) -> sp.Expr:
+    """What is left of ``conclusion`` once ``premise`` is solved for ``unknown`` and substituted (0: it follows)."""
+    value = sp.solve(premise, unknown)[0]
+    return sp.expand((conclusion.lhs - conclusion.rhs).subs(unknown, value))
+
+
+def _cited(conclusion, name: str, cited: tuple, source: tuple) -> Evidence:
+    """Whether step ``name`` follows from the equation the text cites (``cited``: label, equation, unknown solved
+    for) and from the one it does follow from (``source``, likewise)."""
+    (cl, ceq, cu), (sl, seq, su) = cited, source
+    wrong, right = _residual(conclusion, ceq, cu), _residual(conclusion, seq, su)
+    # a point where the cited equation holds (it fixes its own unknown) and the step does not: cos θ, sin θ = 3/5, 4/5
+    point = {v: sp.Rational(k + 2, 7) for k, v in enumerate(sorted(wrong.free_symbols - {d.theta}, key=str))}
+    at = wrong.subs({sp.cos(d.theta): sp.Rational(3, 5), sp.sin(d.theta): sp.Rational(4, 5)}).subs(point)
+    return Evidence(
+        holds=wrong == 0, proved=True, derived=f"{name} follows from {sl}",
+        details=f"{name} follows from {sl} (with {sl} solved for ${sp.latex(su)}$ the two sides agree: "
+                f"{'proved' if right == 0 else 'NOT proved'}), not from the cited {cl}: with {cl} solved for "
+                f"${sp.latex(cu)}$, {name} still differs by ${sp.latex(wrong)}$ (= {at} at cos θ = 3/5, sin θ = 4/5 "
+                "and the values below).",
+        counterexample={"point": {str(k): str(v) for k, v in point.items()}, "symbols": {}, "model": "0",
+                        "published": str(at)})
+
+
+def _eq28_from() -> Evidence:
+    eq = sp.Eq(_second()[0], _rotated()[0])
+    return _cited(eq, "(28)", ("(10)", sp.Eq(d3.z1, d3.z1_from(0)), d3.z1), ("(24)", sp.Eq(_rotated()[0], _second()[0]), d.b1p))
+
+
+def _eq29_from() -> Evidence:
+    eq = sp.Eq(_second()[2], _rotated()[2])
+    return _cited(eq, "(29)", ("(24)", sp.Eq(_rotated()[0], _second()[0]), d.b1p), ("(26)", sp.Eq(_rotated()[2], _second()[2]), d.b3p))
 
 
 def _sq(v):
@@ -74,11 +110,14 @@ CLAIMS = [
           notes="From (25) with b_2 = b_2'.", try_latex_parser=False, seed_lines=(285, 285)),
     claim("eq28", "(28)", SECTION, r"a_1'Z_k' + b_1' = \cos\theta \cdot (a_1Z_k + b_1) + \sin\theta \cdot (a_3Z_k + b_3).",
           f"a1'*Zk' + b1' = {ROW1}", _model(lambda: sp.Eq(_second()[0], _rotated()[0])),
-          notes="The text says 'From equation (10)': (10) is a Section 3 equation; the step follows from (24).",
           try_latex_parser=False, seed_lines=(289, 289)),
+    claim("eq28.from", "Appendix A, the step to (28)", SECTION, "From equation (10), it follows that", None,
+          lambda: PropertyTarget(check=_eq28_from), seed_lines=(287, 287), finding=F_REFS),
     claim("eq29", "(29)", SECTION, r"a_3'Z_k' + b_3' = (-\sin\theta) \cdot (a_1Z_k + b_1) + \cos\theta \cdot (a_3Z_k + b_3).",
           f"a3'*Zk' + b3' = {ROW3}", _model(lambda: sp.Eq(_second()[2], _rotated()[2])),
-          notes="The text says 'From equation (24)'; the step follows from (26).", try_latex_parser=False, seed_lines=(294, 294)),
+          try_latex_parser=False, seed_lines=(294, 294)),
+    claim("eq29.from", "Appendix A, the step to (29)", SECTION, "From equation (24), it follows that", None,
+          lambda: PropertyTarget(check=_eq29_from), seed_lines=(292, 292), finding=F_REFS),
     claim("eq30", "(30)", SECTION,
           r"(a_1'Z_k' + b_1')^2 + (a_3'Z_k' + b_3')^2 = [\cos\theta \cdot (a_1Z_k + b_1) + \sin\theta \cdot (a_3Z_k + b_3)]^2 + [(-\sin\theta) \cdot (a_1Z_k + b_1) + \cos\theta \cdot (a_3Z_k + b_3)]^2",
           f"(a1'*Zk' + b1')^2 + (a3'*Zk' + b3')^2 = ({ROW1})^2 + ({ROW3})^2",

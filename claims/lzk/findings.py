@@ -18,6 +18,10 @@ F_HYP4 = Finding(
 F_B3 = Finding(
     "lzk.b3-index", "b_3 prints r_8 T_z; the third row of −Rᵀ T − T_c is −(r_3 T_x + r_6 T_y + r_9 T_z + Z_c): "
                     "replace r_8 by r_9.", "misprint")
+F_REFS = Finding(
+    "lzk.appendix-references", "Appendix A derives (28) 'from equation (10)' and (29) 'from equation (24)': (28) is "
+                               "(24) and (29) is (26) with the sides exchanged, (10) is Section 3's z_1 and (24) the X "
+                               "row: read (24) for (10) and (26) for (24).", "misprint")
 F_EQ13 = Finding(
     "lzk.eq13-b3", "(13) states z_1 = (c_1 − c_1 cos θ + c_2 sin θ)/(a_1 b_3 − a_3 b_1 cos θ + a_3 b_2 sin θ): the "
                    "factor b_3 of (10) is lost from the numerator (the equation between the two fractions still "

@@ -213,3 +213,20 @@ def test_radical_counterexample_on_the_model(results):
     printed, cardano = _roots(*(c / lc for c in rest))
     assert abs(cardano - v["x"]) < DIGITS and abs(printed - v["x"]) > mp.mpf("1e-3")
     assert abs(_mp(r.counterexample["model"]) - v["x"]) < DIGITS
+
+
+# --- lzk.appendix-references: (28) is (24), (29) is (26) -----------------------------------------------------------
+
+def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(results):
+    a1, a3, b1, b3, a1p, a3p, b1p, b3p, z, zp, th = sp.symbols("a_1 a_3 b_1 b_3 a'_1 a'_3 b'_1 b'_3 Z_k Z'_k theta")
+    row1 = sp.cos(th) * (a1 * z + b1) + sp.sin(th) * (a3 * z + b3)
+    row3 = -sp.sin(th) * (a1 * z + b1) + sp.cos(th) * (a3 * z + b3)
+    eq24, eq26 = row1 - (a1p * zp + b1p), row3 - (a3p * zp + b3p)   # the X and Z rows of (20)
+    eq28, eq29 = (a1p * zp + b1p) - row1, (a3p * zp + b3p) - row3
+    assert sp.expand(eq28 + eq24) == 0 and sp.expand(eq29 + eq26) == 0
+    assert not eq29.free_symbols <= eq24.free_symbols  # (24) says nothing about a'_3, b'_3
+    z1, c1 = sp.symbols("z_1 c_1")  # (10) is about z_1 and c of Section 3, which (28) does not contain
+    assert not ({z1, c1} & eq28.free_symbols)
+    for cid in ("lzk.eq28.from", "lzk.eq29.from"):
+        r = results[cid]
+        assert (r.verdict, r.finding) == ("discrepancy", findings.F_REFS.id) and "proved" in r.summary
