@@ -122,6 +122,9 @@ def test_eq18_follows_from_a_wrong_one_plus_cbar():
     dx_k = rhs("Deltax'' = (a1*(a1*a8*F - a1 + 1) - (a1*a8 - a2*a7)*F)/(a7*F*(a1*a8*F - a1 + 1))")
     dy_k = rhs("Deltay'' = (a5*(a5*a7*F - a5 + 1) - (a5*a7 - a4*a8)*F)/(a8*F*(a5*a7*F - a5 + 1))")
     assert sp.cancel(dx_k - wrong2["dx"]) == 0 and sp.cancel(dy_k - wrong1["dy"]) == 0
+    k2, k1 = a1 * a8 * F - a1 + 1, a5 * a7 * F - a5 + 1
+    assert sp.cancel(printed["dx"] - dx_k - 2 * (a1 * a8 - a2 * a7) / (a7 * k2)) == 0            # the sign
+    assert sp.cancel(printed["dy"].subs(a3, a5) - dy_k - 2 * (a5 * a7 - a4 * a8) / (a8 * k1)) == 0  # a3, sign
     # the model's k, and when the paper's agrees with it
     true = p.pure_translation()
     assert sp.cancel(true[p.cbar] + 1 - a8 / (a1 * a8 - a2 * a7)) == 0
