@@ -281,7 +281,7 @@ def stubs(items: list[Item], name: str, source: str) -> str:
            "the model (docs/writing-claims.md), and complete `formula` where the transcription is missing.",
            '"""',
            "from eqaudit import Claim, PropertyTarget", "",
-           f"SOURCE = {source!r}", "",
+           f"SOURCE = {source!r}", f"SEED = {source!r}  # the text `eqaudit coverage` reads (next to this module)", "",
            "",
            "def _todo() -> PropertyTarget:",
            '    return PropertyTarget(missing="the derivation of this claim (not written yet)")',

@@ -22,8 +22,8 @@ from .registry import RegistryError
 from .scene import Scene
 
 TARGETS = (Target, PolynomialTarget, PropertyTarget)
-TAUTOLOGY_NOTE = ("The derived statement was the transcription itself, so a symbolic step would prove nothing; "
-                  "it was skipped and the verdict rests on the model (the scene) alone.")
+TAUTOLOGY_NOTE = ("The derived statement is the transcription itself, so comparing them would prove nothing; "
+                  "that step was skipped and the verdict rests on the model (the scene) alone.")
 
 
 class GuardError(RegistryError):
@@ -132,9 +132,9 @@ def check(claims: list[Claim], path: str, warn=print) -> list[Claim]:
                                  f"scene's values (add the symbol and its model expression there) or the target's "
                                  f"extra_symbols\n{str(exc).partition(chr(10))[2]}".rstrip()) from None
         if isinstance(target, Target) and is_tautology(claim, target):
-            warn(f"eqaudit: {path}: claim {claim.id}: the derived statement is literally the transcription, so the "
-                 f"symbolic step proves nothing; the verdict rests on the model alone. Fix: derive the statement "
-                 f"from the model (e.g. from the scene's expressions) instead of typing the formula again",
+            warn(f"eqaudit: {path}: claim {claim.id}: the derived statement is literally the transcription, so "
+                 f"comparing them proves nothing; the verdict rests on the model alone. Fix: if you typed it from "
+                 f"the paper, derive it from the model (e.g. from the scene's expressions) instead",
                  file=sys.stderr)
             claim = _without_symbolic_step(claim)
         out.append(claim)

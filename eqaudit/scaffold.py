@@ -50,7 +50,7 @@ SCENE = Scene("{name}.triangle", (a, b, t),
 
 # 4. The derivation: what the model says about c^2, computed by SymPy (not typed from the paper).
 def _cosines() -> Target:
-    derived = sp.trigsimp(sp.expand(SIDE_C**2))  # |A - B|^2 = a^2 + b^2 - 2 a b cos(theta)
+    derived = sp.expand(SIDE_C**2)  # |A - B|^2, expanded: the symbolic step reduces cos^2 + sin^2 itself
     return Target(derived=sp.Eq(c**2, derived), scene=SCENE)
 
 
