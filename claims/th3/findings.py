@@ -31,6 +31,11 @@ NORMALISED = Finding("th3.a33-normalisation",
                      "A_13 = A_23 A_12 and k_13 = k_23 k_12 hold only up to the varying (3,3) factor (the products "
                      "k A are right); the uniqueness conclusions are unaffected.", "error")
 
+NOT_PARALLEL = Finding("th3.III2-parallel", "III.2's 'Obviously, A'D' is also not parallel to B'C'' is false: when the "
+                       "intersection G of AD and BC is imaged at infinity at t2 (its object point on the camera's "
+                       "focal plane), A'D' and B'C' are parallel although A..D are in front; the construction of G' "
+                       "then needs another pairing of the four points.", "error")
+
 A21_INVERSE = Finding("th3.eq34-inverse", "(34) prints k_21^{-1} A_21 x' = x; inverting (32) gives k_21^{-1} A_21^{-1} x' = x.",
                       "misprint")
 

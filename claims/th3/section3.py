@@ -168,6 +168,61 @@ def _iii2(key, what):
     return lambda: PropertyTarget(check=check)
 
 
+def _collinear_images() -> Evidence:
+    """III.2: image points collinear iff their object points on the plane are (the plane not through the origin).
+
+    Symbolically: the object point of (X, Y) on n . x = 1 is (X, Y, 1)/(n . (X, Y, 1)); three such points are
+    collinear iff det[(X_i, Y_i, 1)] = 0, since their 3 x 3 determinant is that times 1/prod(n . J_i)
+    and collinear points of a plane not through the origin span a plane through the origin only if collinear."""
+    P = [model.backproject_on_plane(d.Xs[i], d.Ys[i], sc.N, 1) for i in (1, 2, 3)]
+    J = sp.Matrix([[d.Xs[i], d.Ys[i], 1] for i in (1, 2, 3)])
+    obj = sp.Matrix.hstack(*P)
+    dens = [(sc.N.T * sp.Matrix([d.Xs[i], d.Ys[i], 1]))[0] for i in (1, 2, 3)]
+    ok = is_zero(obj.det() - J.det() / (dens[0] * dens[1] * dens[2]))
+    # object points on the plane: collinear iff (P2 - P1) x (P3 - P1) = 0; with det(P1 P2 P3) = 0 and n . P_i = 1
+    # they lie on a plane through the origin and on n . x = 1, i.e. on a line
+    return Evidence(ok, ok, r"\det[P_1 P_2 P_3] = \frac{\det[J_1 J_2 J_3]}{\prod_i n^T J_i}",
+                    "Proved symbolically: the object points P_i = J_i/(n·J_i) of image points J_i = (X_i, Y_i, 1) on the "
+                    "plane n·x = 1 have det[P1 P2 P3] = det[J1 J2 J3]/∏ n·J_i, so the images are collinear iff the P_i "
+                    "lie on a plane through the origin, which meets n·x = 1 (not through the origin) in a line: collinear "
+                    "object points, and conversely.")
+
+
+def _not_parallel() -> Evidence:
+    """III.2's 'Obviously, A'D' is also not parallel to B'C'': false when G = AD ∩ BC is imaged at infinity at t2.
+
+    Plane z = 1, R about the y axis (sin = 3/5, cos = 4/5), Δ = (0, 0, 1): G = (3, 0) has depth 0 at t2 while
+    A, B, C, D (lines through G and (0, ±1/2)) are in front at t1 and t2."""
+    R = sp.Matrix([[sp.Rational(4, 5), 0, sp.Rational(3, 5)], [0, 1, 0], [sp.Rational(-3, 5), 0, sp.Rational(4, 5)]])
+    H = p2.homography(R, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1]))
+    G = sp.Matrix([3, 0, 1])
+    half = sp.Rational(1, 2)
+
+    def on(y0, X):
+        return sp.Matrix([X, y0 * (1 - X / 3), 1])
+    A, D, B, C = on(half, -half), on(half, half), on(-half, -half), on(-half, half)
+    depths = [(H * p)[2] for p in (A, B, C, D)]
+    img = [H * p for p in (A, B, C, D)]
+    A2, B2, C2, D2 = (sp.Matrix([v[0] / v[2], v[1] / v[2]]) for v in img)
+    dAD, dBC = D2 - A2, C2 - B2
+    parallel = dAD[0] * dBC[1] - dAD[1] * dBC[0] == 0
+    t1 = (D - A)[:2, 0], (C - B)[:2, 0]
+    crossing = t1[0][0] * t1[1][1] - t1[0][1] * t1[1][0] != 0
+    noncollinear = all(sp.Matrix.hstack(*trio).det() != 0 for trio in ((A, B, C), (A, B, D), (A, C, D), (B, C, D)))
+    holds = not (parallel and crossing and noncollinear and all(z > 0 for z in depths) and H[2, 2] > 0)
+    return Evidence(holds, True, r"A'D' \parallel B'C' \iff G = AD \cap BC \text{ is imaged at infinity at } t_2",
+                    f"False as stated: plane z = 1, R about the y axis (cos = 4/5, sin = 3/5), Δ = (0, 0, 1); "
+                    f"A, D on the line through G = (3, 0) and (0, 1/2), B, C on the line through G and (0, -1/2), X = ∓1/2: "
+                    f"no three collinear, AD and BC meet at G, all four in front at t2 (depths {depths}, k = {H[2, 2]}), "
+                    f"but G has depth (H G)_3 = {(H * G)[2]} at t2, so A'D' and B'C' are parallel "
+                    f"(A' = {list(A2)}, D' = {list(D2)}, B' = {list(B2)}, C' = {list(C2)}). The construction of G' then "
+                    f"fails for this pairing; the seed also prints B'D' for B'C'.",
+                    {"point": {"R": "[[4/5,0,3/5],[0,1,0],[-3/5,0,4/5]]", "Delta": "(0, 0, 1)", "plane": "z = 1",
+                               "A, B, C, D": "(-1/2, 7/12), (-1/2, -7/12), (1/2, -5/12), (1/2, 5/12)"}},
+                    assumptions=("the plane not through the camera centre", "A, B, C, D in front at t1 and t2, k > 0",
+                                 "no three of A, B, C, D collinear", "AD not parallel to BC"))
+
+
 def _projection():
     """(0) from the model: central projection with F = 1 of the point and of its moved position."""
     x, xp = sp.Matrix([p2.x, p2.y, p2.z]), sp.Matrix([p2.xp, p2.yp, p2.zp])
@@ -381,6 +436,10 @@ CLAIMS = [
     claim("eq31", "(31)", r"X_{i} = aY_{i} + b, x_i = ay_i + bz_i \tag{21}", "xi = a*yi + b*zi", _line_plane(), section=SEC32,
           seed_lines=(1656, 1666), transcription="(31) is printed with the tag '(21)' (the text after it cites it as (31)); "
                                                  "X_i = aY_i + b is its hypothesis (the scene)."),
+    claim("III2.collinear", "III.2 collinear points", r"It is easy to see that if a set of points in the image space are colinear, the corresponding points on the planar patch in the object space … must also be colinear and vise versa",
+          None, lambda: PropertyTarget(check=_collinear_images), section=SEC32, seed_lines=(1656, 1658)),
+    claim("III2.not_parallel", "III.2 A'D' ∦ B'C'", r"we can assume without losing generality that the line passing through points A,D, denoted by \overrightarrow{AD}, is not parallel to \overrightarrow{BC}. Obviously, \overrightarrow{A'D'} is also not parallel to \overrightarrow{B'C'} in this case.",
+          None, lambda: PropertyTarget(check=_not_parallel), section=SEC32, seed_lines=(1675, 1675), finding=F.NOT_PARALLEL),
     claim("III2.cross_ratio", "III.2 cross ratio", "the cross ratios for the two sets of four points, one at t_1 and the other at t_2, are the same",
           None, _iii2("cross_ratio", "cross ratio of four collinear image points equal at t1 and t2"), section=SEC32,
           seed_lines=(1671, 1673)),

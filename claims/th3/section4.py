@@ -27,6 +27,9 @@ from . import findings as F
 claim = claimer("th3", "IV Uniqueness of the motion parameters given four point correspondences in three image frames")
 INSTANCES = 12  # random independent three-view instances (each a 50-digit SVD pair)
 SPECIAL = 6  # instances of each special three-view family
+VIEWS_SETUP = ("three distinct views t1, t2, t3 of one rigid plane not through the camera centre",
+               "the four points in front of the camera at t1, t2 and t3 (k_21, k_23 > 0)",
+               "no three of the four image points collinear in any view", "F = 1")
 SCALE = ("A_ij is normalised to (A_ij)_33 = 1 by (4); a product or inverse of such matrices is not, so the identity "
          "holds only up to the varying factor (3,3) of the right side; no single edit supplies it")
 
@@ -72,7 +75,7 @@ def _three_views() -> Evidence:
                     f"common normal(s), the second valid in {swp.alternative_valid}/{swp.instances}. (In both the same "
                     f"H = A/λ2 serves both solutions, so the second plane has the points in front at all three times "
                     f"as soon as it has them at t2.) Four correspondences in three views then leave two solutions.",
-                    {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}})
+                    {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}}, assumptions=VIEWS_SETUP)
 
 
 def _step_iii() -> Evidence:
@@ -87,7 +90,7 @@ def _step_iii() -> Evidence:
                     f"valid (points in front at all three times) in {rot.alternative_valid}/{rot.instances}. A unique motion "
                     f"t1 -> t3 (a pure rotation, Theorem III) says nothing about the plane, so it does not contradict two "
                     f"solutions for t2 -> t1 and t2 -> t3: the proof's conclusion is not a contradiction.",
-                    {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}})
+                    {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}}, assumptions=VIEWS_SETUP)
 
 
 def _step_ii() -> Evidence:
@@ -98,7 +101,7 @@ def _step_ii() -> Evidence:
                     f"Λ21 ∝ Λ23 in {rot.proportional}/{rot.instances}. (b) V23 = V21 with columns 1 and 3 interchanged, "
                     f"δ' = 1/δ: Λ21 ∝ Λ23 in {swp.proportional}/{swp.instances} (there δ' != δ, so the singular value "
                     f"ratios differ). Step (ii) rests on step (i) (V21 = V23 diag(±1)), which fails in (b) (th3.eq50_51).",
-                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}})
+                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}}, assumptions=VIEWS_SETUP)
 
 
 def _multiple_first() -> Evidence:
@@ -113,7 +116,7 @@ def _multiple_first() -> Evidence:
                     f"{'/'.join(map(str, three['counts']))} of the two solutions t2 -> t3 remain (the second with the points "
                     f"in front at all three times in {three['second_valid']}/{three['n']}); 'the orientation of the object "
                     f"surface at t2 [is] unique according to Theorem I' holds for two equal singular values only.",
-                    {"point": {"case": "Δ21 = 0 (λ1 = λ2 = λ3)", **(three["example"] or {})}})
+                    {"point": {"case": "Δ21 = 0 (λ1 = λ2 = λ3)", **(three["example"] or {})}}, assumptions=VIEWS_SETUP)
 
 
 def _printed_normals() -> Evidence:
@@ -136,7 +139,7 @@ def _eq50_51() -> Evidence:
                     f"scale, and V1^(2,1) ∥ V3^(2,3) and V3^(2,1) ∥ V1^(2,3) (computed from the SVDs) in {swp.swapped_frame}/"
                     f"{swp.instances}, not V3^(2,1) = ±V3^(2,3) as (52) with (57) would give. Equal orientations fix the normals "
                     f"only up to independent scales (w is 'some normalizing constant'), so step (i) misses this case.",
-                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}})
+                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}}, assumptions=VIEWS_SETUP)
 
 
 def _identities23() -> Evidence:
@@ -352,6 +355,8 @@ CLAIMS = [
     claim("eq71", "(71)", r"\left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} + \left[ \frac{\lambda_{3}^{(2,1)}}{\gamma} \alpha \right]^{2} \right\} x_{n}^{2} - \frac{2 d}{\gamma^{2}} \left[ \lambda_{3}^{(2,1)} \right]^{2} x_{n} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2}, + \left[ \frac{\lambda_3^{(2,1)}}{\gamma} \right]^2 = d_1",
           "(lambda1^2 + (lambda3/gamma*alpha)^2)*xn^2 - 2*alpha/gamma^2*lambda3^2*xn + lambda2^2*yn^2 + (lambda3/gamma)^2 = d1",
           _ellipse(sc.lam21, sc.k21, sc.dd[0]), seed_lines=(1975, 1983), finding=F.K_DROPPED,
+          readings=(Reading("2d as 2 d_1", "(lambda1^2 + (lambda3/gamma*alpha)^2)*xn^2 - 2*d1/gamma^2*lambda3^2*xn + "
+                                           "lambda2^2*yn^2 + (lambda3/gamma)^2 = d1", "the printed d taken as the d_1 of (66)"),),
           transcription="'2d/γ²' is OCR for 2α/γ² (the x_n term of (1 − α x_n)²/γ², as (72) prints it); λ_j^(2,1) is lambda_j. "
                         "(70) is the plane α x_n + β y_n + γ z_n = 1 with β = 0 (its normal is ⊥ y_n, the text after (59))."),
     claim("eq72", "(72)", r"\left\{ \left[ \lambda_{1}^{(2,3)} \right]^{2} + \left[ \frac{\lambda_{3}^{(2,3)}}{\gamma} \alpha \right]^{2} \right\} x_{n}^{2} - 2\alpha \left[ \frac{\lambda_{3}^{(2,3)}}{\gamma} \right]^{2} x_{n} + \left[ \lambda_{2}^{(2,3)} \right]^{2} y_{n}^{2}, + \left[ \frac{\lambda_3^{(2,3)}}{Y} \right]^2 = d_2",

@@ -43,6 +43,8 @@ VERDICTS = {
     "th3.eq30.unique": "confirmed",
     "th3.four_points": "confirmed_numerically",
     "th3.eq31": "confirmed",
+    "th3.III2.collinear": "confirmed",
+    "th3.III2.not_parallel": "discrepancy",
     "th3.III2.cross_ratio": "confirmed_numerically",
     "th3.III2.construction": "confirmed_numerically",
     "th3.eq32": "confirmed",

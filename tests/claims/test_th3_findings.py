@@ -222,3 +222,23 @@ def test_eq78_sign(claims):
 
 def test_eq83_last_factor():
     assert nu.eq83(20) == 20 and nu.eq83_printed(20)[0] == 0
+
+
+def test_III2_parallel_images_of_crossing_lines():
+    """G = AD ∩ BC on the camera's focal plane at t2: A'D' ∥ B'C' (forward model, exact), with the set-up checked."""
+    R = sp.Matrix([[sp.Rational(4, 5), 0, sp.Rational(3, 5)], [0, 1, 0], [sp.Rational(-3, 5), 0, sp.Rational(4, 5)]])
+    assert R.T * R == sp.eye(3) and R.det() == 1
+    t, n = sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1])              # plane z = 1 at t1, not through the centre
+    pts = [sp.Matrix([sp.Rational(*x), sp.Rational(*y), 1]) for x, y in
+           (((-1, 2), (7, 12)), ((-1, 2), (-7, 12)), ((1, 2), (-5, 12)), ((1, 2), (5, 12)))]   # A, B, C, D on z = 1
+    A, B, C, D = pts
+    moved = [R * p + t for p in pts]                                # rigid motion of the object points
+    assert all(p[2] > 0 for p in pts + moved)                       # in front at t1 and t2
+    assert all(sp.Matrix.hstack(*q).det() != 0 for q in ((A, B, C), (A, B, D), (A, C, D), (B, C, D)))
+    cross = lambda u, v: u[0] * v[1] - u[1] * v[0]
+    assert cross(D - A, C - B) != 0                                 # AD and BC cross at t1 ...
+    img = [sp.Matrix([m[0] / m[2], m[1] / m[2]]) for m in moved]
+    A2, B2, C2, D2 = img
+    assert cross(D2 - A2, C2 - B2) == 0                             # ... but their images are parallel at t2
+    G = sp.Matrix([3, 0, 1])
+    assert cross(G - A, D - A) == 0 and cross(G - B, C - B) == 0 and (R * G + t)[2] == 0
