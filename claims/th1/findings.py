@@ -32,7 +32,8 @@ F_EX_A4 = Finding(
 F_EX_TABLE = Finding(
     "th1.example-precision", "The example's a_i are printed to three decimals, too few to determine its solutions: "
                              "from the printed table the sextic's real roots are Δx'' = 0.758, 0.841, not 0.707, 0.9, "
-                             "and moving the a_i within their rounding moves a root over about 0.16.", "error")
+                             "and moving the a_i within their rounding moves a root over about 0.16.",
+    "hidden_assumption", assumption="the a_i to more digits than the three printed (Solution 1's unrounded values)")
 F_EX_SOL2 = Finding(
     "th1.example-solution2", "Solution 2 of the example prints θ = 1.59°; the second solution of Solution 1's "
                              "a_i has θ = 1.49° (and n3 = cos 47.9°, printed 'cos 47' without decimals or degree "

@@ -29,7 +29,7 @@ CLAIMS = [
     Claim(id="th1.eq1", source=SOURCE, label="(1)", section=SECTION,
           latex=r"X = F \frac{X}{z} \qquad X' = F \frac{X'}{z'}; Y = F \frac{Y}{z} \qquad Y' = F \frac{Y'}{z'}",
           formula="Matrix([X, X', Y, Y']) = Matrix([F*X/z, F*X'/z', F*Y/z, F*Y'/z'])", target=_eq1,
-          seed_lines=(95, 108), finding=F_EQ1,
+          seed_lines=(95, 108), finding=F_EQ1, try_latex_parser=False,
           transcription="Judged as printed: the seed writes the object coordinates x, y (x', y') of lines 95-97 as "
                         "the image coordinates X, Y (X', Y') in (1) (OCR case loss).",
           readings=(Reading("object coordinates", "Matrix([X, X', Y, Y']) = Matrix([F*x/z, F*x'/z', F*y/z, F*y'/z'])",

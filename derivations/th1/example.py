@@ -18,6 +18,8 @@ from eqaudit.derivations.th1 import elimination as p, roots
 from eqaudit.models.planar import F, pa, pb, pc
 
 FOCAL = 1.0
+ASSUMPTIONS = ("first-order rigid model (12)", "F = 1 (not printed; a3 = a6 = .059 fix it)",
+               "Δz = 1 fixes the scale of the translation")
 PRINTED_A = (0.976, 0.058, 0.059, 0.027, 0.976, 0.059, 0.047, 0.047)
 A_DECIMALS = 3
 CORRECTED_A = (0.976, 0.058, 0.059, 0.026, 0.976, 0.059, 0.047, 0.047)  # Solution 1's a_i rounded to 3 decimals
@@ -151,7 +153,7 @@ def pure_parameters_check() -> Evidence:
                              f"a4 = {r['forward_a'][3]:.5f} rounds to .026, not .027. With the exact rotation instead "
                              f"of (12) the a_i change by at most {np.max(np.abs(exact - r['forward_a'])):.1e} "
                              f"(a4 = {exact[3]:.5f}): the misprint is not the first-order approximation."),
-                    counterexample=cex)
+                    counterexample=cex, assumptions=ASSUMPTIONS)
 
 
 def real_roots_with(coefficients_h, a=None, focal: float = FOCAL) -> list[float]:
@@ -186,7 +188,7 @@ def table_check() -> Evidence:
            "note": "; ".join(f"Solution {k}: " + ", ".join(m) for k, m in bad.items())} if bad else None
     return Evidence(holds=not bad, proved=False,
                     derived=rf"\text{{real roots }}\Delta x'' = {', '.join(f'{x:.4f}' for x in r['printed_roots'])}",
-                    details=details, counterexample=cex)
+                    details=details, counterexample=cex, assumptions=ASSUMPTIONS)
 
 
 def _solution_check(k: int, printed_coefficients=None) -> Evidence:
@@ -208,7 +210,7 @@ def _solution_check(k: int, printed_coefficients=None) -> Evidence:
     cex = {"point": {"a": "Solution 1's, unrounded", "F": FOCAL}, "note": "; ".join(ff.mismatches)} \
         if ff.mismatches else None
     return Evidence(holds=not ff.mismatches, proved=False, derived=rf"\text{{{_table(ff)}}}", details=details,
-                    counterexample=cex)
+                    counterexample=cex, assumptions=ASSUMPTIONS)
 
 
 def solution1_check(printed_coefficients=None) -> Evidence:
