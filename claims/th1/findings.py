@@ -19,7 +19,8 @@ F_D4 = Finding(
 F_PHI_SIGN = Finding(
     "th1.eq17-phi-sign", "(17) gives φ1, φ2, φ3 with the opposite sign to (4) and (12): a reader who uses (17) gets "
                          "−φ, i.e. I − R = (I + R)ᵀ, the inverse of the rotation I + R (to first order); flip the "
-                         "sign of each right-hand side.", "misprint")
+                         "sign of each right-hand side. The numerical example follows (17): by (12) its Solution 1 "
+                         "(1° about +z) has a2 = .026, a4 = .058, the printed a2 and a4 exchanged.", "misprint")
 F_EQ18 = Finding(
     "th1.eq18-k", "The pure-translation formulas (18) are built on a wrong 1 + c̄ = (a1a8F − a1 + 1)/((a1a8 − a2a7)F) "
                   "(resp. (a5a7F − a5 + 1)/((a5a7 − a4a8)F)); (12) with φ = 0 gives 1 + c̄ = a8/(a1a8 − a2a7) = "

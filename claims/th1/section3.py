@@ -151,7 +151,8 @@ CLAIMS = [
     _claim("eq10", "(10)", r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1} \stackrel{\triangle}{=} T_1(X, Y) "
                            r"Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_8 Y + 1} \stackrel{\triangle}{=} T_2(X, Y)",
            "Matrix([X', Y']) = Matrix([(a1*X + a2*Y + a3)/(a7*X + a8*Y + 1), (a4*X + a5*Y + a6)/(a7*X + a8*Y + 1)])",
-           _eq10, hypotheses=("the point lies on the plane (8) at t1",), seed_lines=(147, 152)),
+           _eq10, hypotheses=("the point lies on the plane (8) at t1",), seed_lines=(147, 152),
+           transcription="The names ≜ T1(X, Y), T2(X, Y) that (10) gives the two maps are dropped."),
     _claim("eq11", "(11)", L11, F11, _eq11, seed_lines=(154, 166),
            transcription="The eight lines of (11) written as one vector a1..a8 (the seed prints them in two columns)."),
     *[_claim(f"eq12.a{i}", f"(12), a{i}", L12[i], F12[i], _eq12(i - 1), transcription=T12_8 if i == 8 else "",

@@ -241,3 +241,10 @@ def test_eq25_holds_to_first_order_only():
     exact_h = (f.xreplace({model.X: T1h, model.Y: T2h}) - f).xreplace(pt)
     ratio = (exact - linear) / (exact_h - linear / 2)
     assert 3 < ratio < 5
+
+
+def test_example_follows_the_sign_of_17():
+    """Solution 1 pushed through (12) with φ as (4) defines it exchanges the printed a2 and a4."""
+    eq4 = ex.forward_pure_parameters(+1)
+    assert (round(eq4[1], 3), round(eq4[3], 3)) == (0.026, 0.058)
+    assert (ex.PRINTED_A[1], ex.PRINTED_A[3]) == (0.058, 0.027)
