@@ -69,7 +69,8 @@ MAX_DIGITS = 1_000
 LIMITS = {
     "length": (MAX_LENGTH, "characters in a formula"),
     "nodes": (MAX_NODES, "syntax nodes in a formula (numbers, names, operators, calls), counted before any expansion"),
-    "depth": (MAX_DEPTH, "nesting depth of the syntax tree (each operator, call or parenthesised term is one level)"),
+    "depth": (MAX_DEPTH, "nesting depth of the syntax tree (a call, a power, a sign or a bracketed term is one level; "
+                         "a + b - c * d / e ... adds one level however long)"),
     "exponent": (MAX_EXPONENT, "absolute value of a numeric exponent (numerator and denominator of a fraction)"),
     "literal": (MAX_LITERAL_DIGITS, "digits of a number written in a formula"),
     "digits": (MAX_DIGITS, "digits of a number the formula computes (numerator and denominator)"),
@@ -139,23 +140,25 @@ def _digits(n: int) -> int:
     return int(abs(n).bit_length() * 0.30103) + 1
 
 
-class _Limit(Exception):
-    """A limit of :data:`LIMITS` exceeded while computing one node: the message names it."""
+class _Refused(Exception):
+    """A value a formula may not compute (a limit of :data:`LIMITS` exceeded, an infinity): the message says which."""
 
 
 def _check_number(v: sp.Basic) -> None:
+    if v in (sp.oo, -sp.oo, sp.zoo, sp.nan):
+        raise _Refused("the value is infinite or undefined (a division by zero?)")
     if isinstance(v, sp.Rational) and max(_digits(v.p), _digits(v.q)) > MAX_DIGITS:
-        raise _Limit(f"a number with more than {MAX_DIGITS} digits (limit 'digits')")
+        raise _Refused(f"formula too large: a number with more than {MAX_DIGITS} digits (limit 'digits')")
 
 
 def _check_result(v) -> None:
     """Bound the numbers and exponents of a freshly computed value (and of the terms SymPy merged into it)."""
     items = list(v) if isinstance(v, sp.MatrixBase) else [v]
     for e in items:
-        for x in (e, *getattr(e, "args", ())):
+        for x in (e, *(e.args if isinstance(e, (sp.Mul, sp.Pow)) else ())):  # a Mul merges powers, a Pow folds them
             _check_number(x)
             if isinstance(x, sp.Pow) and isinstance(x.exp, sp.Rational) and max(abs(x.exp.p), x.exp.q) > MAX_EXPONENT:
-                raise _Limit(f"an exponent beyond ±{MAX_EXPONENT} (limit 'exponent'): {x.exp}")
+                raise _Refused(f"formula too large: an exponent beyond ±{MAX_EXPONENT} (limit 'exponent'): {x.exp}")
 
 
 def power(base, exp):
@@ -167,15 +170,16 @@ def power(base, exp):
         else:
             size = abs(float(exp)) if exp.is_finite else math.inf
         if size > MAX_EXPONENT:
-            raise _Limit(f"an exponent beyond ±{MAX_EXPONENT} (limit 'exponent'): {exp}")
+            raise _Refused(f"formula too large: an exponent beyond ±{MAX_EXPONENT} (limit 'exponent'): {exp}")
         if isinstance(base, sp.Rational) and isinstance(exp, sp.Integer) and base != 0:
             if abs(int(exp)) * max(math.log10(abs(base.p)), math.log10(base.q)) + 1 > MAX_DIGITS:
-                raise _Limit(f"a number with more than {MAX_DIGITS} digits (limit 'digits')")
+                raise _Refused(f"formula too large: a number with more than {MAX_DIGITS} digits (limit 'digits')")
     return base ** exp
 
 
 _OPS = {ast.Add: (lambda a, b: a + b, "+"), ast.Sub: (lambda a, b: a - b, "-"), ast.Mult: (lambda a, b: a * b, "*"),
         ast.Div: (lambda a, b: a / b, "/"), ast.Pow: (power, "^")}
+_CHAINED = (ast.Add, ast.Sub, ast.Mult, ast.Div)  # left-associative: a chain of them adds no depth
 _KINDS = {ast.Attribute: "attribute access ('.')", ast.Subscript: "subscripts ('[...]')", ast.Lambda: "lambda",
           ast.Dict: "braces", ast.Set: "braces", ast.Starred: "'*' unpacking", ast.IfExp: "if/else",
           ast.BoolOp: "and/or", ast.NamedExpr: "':='", ast.JoinedStr: "strings", ast.List: "a list outside Matrix(...)",
@@ -267,7 +271,9 @@ class _Reader:
             count += 1
             if depth > MAX_DEPTH:
                 raise self.fail(f"formula too large: nested more than {MAX_DEPTH} levels deep (limit 'depth')", node)
-            stack += [(c, depth + 1) for c in ast.iter_child_nodes(node) if isinstance(c, ast.expr)]
+            chained = isinstance(node, ast.BinOp) and isinstance(node.op, _CHAINED)
+            stack += [(c, depth + (not (chained and c is node.left)))
+                      for c in ast.iter_child_nodes(node) if isinstance(c, ast.expr)]
         self.nodes[0] += count
         if self.nodes[0] > MAX_NODES:
             raise FormulaError(f"formula too large: more than {MAX_NODES} syntax nodes (limit 'nodes')")
@@ -279,11 +285,18 @@ class _Reader:
         if isinstance(node, ast.Name):
             return self.name(node)
         if isinstance(node, ast.BinOp):
-            if type(node.op) not in _OPS:
-                raise self.fail("operator not in the plain syntax (only + - * / ^)", self.operator(node))
-            fn, sym = _OPS[type(node.op)]
-            left, right = self.value(node.left), self.value(node.right)
-            return self.compute(lambda: fn(left, right), self.operator(node), f"'{sym}'")
+            chain = []  # a left-associative chain (a + b - c ...) is read in a loop, not by recursion
+            while isinstance(node, ast.BinOp) and (not chain or isinstance(node.op, _CHAINED)):
+                if type(node.op) not in _OPS:
+                    raise self.fail("operator not in the plain syntax (only + - * / ^)", self.operator(node))
+                chain.append(node)
+                node = node.left
+            acc = self.value(node)
+            for n in reversed(chain):
+                fn, sym = _OPS[type(n.op)]
+                left, right = acc, self.value(n.right)
+                acc = self.compute(lambda: fn(left, right), self.operator(n), f"'{sym}'")
+            return acc
         if isinstance(node, ast.UnaryOp):
             if not isinstance(node.op, (ast.USub, ast.UAdd)):
                 raise self.fail("operator not in the plain syntax (only + - * / ^)", node)
@@ -313,8 +326,8 @@ class _Reader:
             v = fn()
             _check_result(v)
             return v
-        except _Limit as exc:
-            raise self.fail(f"formula too large: {exc}", node) from None
+        except _Refused as exc:
+            raise self.fail(str(exc), node) from None
         except (TypeError, ValueError, ArithmeticError, AttributeError, NotImplementedError) as exc:
             raise self.fail(f"cannot compute {what} here: {exc}", node) from None
 
@@ -529,6 +542,8 @@ _LATEX_FUNCS = {sp.Add, sp.Mul, sp.Pow, sp.Eq, *(f for f in FUNCTIONS.values() i
 def _rebuild(expr: sp.Basic, text: str, names: dict) -> sp.Basic:
     """``expr`` rebuilt bottom-up under the limits, with only the plain syntax's functions and ``names``."""
     if isinstance(expr, sp.Symbol):
+        if expr.name == "pi" and expr not in names:  # the LaTeX parser reads \pi as a symbol
+            return sp.pi
         if expr not in names:
             near = difflib.get_close_matches(alias(expr.name), sorted(names.values()), n=3, cutoff=0.4)
             hint = f"; did you mean {', '.join(near)}?" if near else ""
@@ -536,20 +551,20 @@ def _rebuild(expr: sp.Basic, text: str, names: dict) -> sp.Basic:
             m = re.search(r"\\?" + spelled, text)
             raise FormulaError(f"unknown name '{alias(expr.name)}'{hint}", text, m.start() if m else None)
         return expr
-    if isinstance(expr, sp.Number) or expr is sp.pi:
-        _check_number(expr)
-        return expr
-    if expr.func not in _LATEX_FUNCS:
+    if expr.func not in _LATEX_FUNCS and not isinstance(expr, sp.Number) and expr not in (sp.pi, sp.zoo):
         raise FormulaError(f"LaTeX: {expr.func.__name__} is not part of what a formula may use", text, None)
-    args = [_rebuild(a, text, names) for a in expr.args]
     try:
+        if not expr.args:  # a number, or pi
+            _check_number(expr)
+            return expr
+        args = [_rebuild(a, text, names) for a in expr.args]
         if expr.func is sp.Pow:
             return power(*args)
         v = expr.func(*args, evaluate=False) if expr.func is sp.Eq else expr.func(*args)
         _check_result(v)
         return v
-    except _Limit as exc:
-        raise FormulaError(f"formula too large: {exc}", text, None) from None
+    except _Refused as exc:
+        raise FormulaError(str(exc), text, None) from None
 
 
 def _user_latex(text: str, namespace: Namespace) -> sp.Eq:

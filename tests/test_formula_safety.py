@@ -280,3 +280,18 @@ def test_a_users_formula_has_the_shape_of_the_claim(capsys):
     assert "names a number, not a matrix" in str(error("b3 = r3 + x; x = Matrix([r3, r6])"))
     rc, out, err = check(capsys, "lzk.def.b3", "b3 = Matrix([r3, r6])")
     assert rc == 2 and "the claim is a scalar equation; this formula is a 2×1 matrix equation" in err
+
+
+@pytest.mark.parametrize("text", ["b3 = 1/0", "b3 = r3/0 + 1", "b3 = 0^-1", "b3 = log(0)", r"b_3 = \frac{r_3}{0}",
+                                  r"b_3 = \infty"])
+def test_an_infinite_value_is_an_error(text):
+    assert "infinite or undefined" in str(error(text))
+
+
+def test_latex_pi_is_the_constant():
+    assert parse(r"b_3 = \pi r_3", NS) == [sp.Eq(b3, sp.pi * r3)]
+
+
+def test_a_long_sum_is_not_deep():
+    terms = ["r3", "-r6*Tx", "r9/Ty", "Tz^2"] * 300  # 1200 terms: one level of the depth limit, not 1200
+    assert parse("b3 = " + " + ".join(terms), NS)[0].rhs == 300 * (r3 - r6 * Tx + r9 / Ty + Tz ** 2)
