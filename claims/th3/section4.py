@@ -21,7 +21,7 @@ from eqaudit.derivations.th3 import forms
 from eqaudit import Reading
 from eqaudit.compare import is_zero
 
-from ..th2.common import claimer, mat
+from ..th2.common import claimer, mat, mat_t
 from . import findings as F
 
 claim = claimer("th3", "IV Uniqueness of the motion parameters given four point correspondences in three image frames")
@@ -240,6 +240,12 @@ def _eq77_80() -> Evidence:
                     "th3.threeviews, where Λ21 ∝ Λ23 holds in family (a) and fails in (b) with step (i), th3.step_ii.")
 
 
+def _frame_normal(w, delta):
+    """After (59): V^T (w V (δ, 0, 1)^T) = w (δ, 0, 1)^T, from V^T V = I (the model's rotation)."""
+    u = sp.Matrix([delta, 0, 1])
+    return lambda: Target(derived=sp.Eq(sc.Vs.T * (w * sc.Vs * u), w * u), scene=sc.normals_scene())
+
+
 def _svd_inverse() -> Evidence:
     """(82), last step: (U Λ V^T)^{-1} = V Λ^{-1} U^T for rotations U, V and Λ = diag(λ) > 0.
 
@@ -287,6 +293,9 @@ CLAIMS = [
     claim("eq35", "(35)", r"A_{12} = A_{21}^{-1}", f"{mat('A12')} = {mat('A21')}^(-1)",
           _views(lambda: forms.inverse_pure()[0], SCALE), seed_lines=(1723, 1728), finding=F.NORMALISED,
           notes="From (32)-(34): k12 A12 = (k21 A21)^{-1}, so A12 = A21^{-1}/(A21^{-1})_33 and k12 = (A21^{-1})_33/k21."),
+    claim("IV.inverse", "Section IV, A_ij = A_ji^{-1}", r"It can be shown that A_{ij} = A_{ji}^{-1}",
+          f"{mat('A13')} = {mat('A31')}^(-1)", _views(lambda: sp.Eq(forms.A("13"), forms.normalised(forms.A("31").inv())), SCALE),
+          seed_lines=(1708, 1708), finding=F.NORMALISED, transcription="Checked for i = 1, j = 3."),
     claim("eq35.k", "(35) k", r"k_{12} = k_{21}^{-1}", "k12 = 1/k21", _views(lambda: forms.inverse_pure()[1]),
           try_latex_parser=True, seed_lines=(1723, 1728), finding=F.NORMALISED),
     claim("eq36", "(36)", r"A_{ij} = A_{nj} A_{in}", f"{mat('A13')} = {mat('A23')}*{mat('A12')}",
@@ -344,6 +353,13 @@ CLAIMS = [
                         "(61) defines x_n = V21^T x. The right sides lost V23^T: the line before (64) prints the product with "
                         "V23 and the text after it says the systems are obtained 'by rotating the old coordinate systems using "
                         "V23'. In (65) x^n, y^n, z^n is x'', y'', z'' and the left side the V21 coordinates of the t3 point."),
+    claim("IV.normals21", "after (61), t2 -> t1", r"V_{21}^{T} w V_{21} \begin{bmatrix} \pm \delta \\ 0 \\ 1 \end{bmatrix} = w' \begin{bmatrix} \pm \delta \\ 0 \\ 1 \end{bmatrix}",
+          f"{mat_t('v')}*w*{mat('v')}*Matrix([delta, 0, 1]) = w'*Matrix([delta, 0, 1])", _frame_normal(sc.w_, sc.delta_),
+          seed_lines=(1959, 1961), finding=F.W_PRIMED,
+          transcription="Checked for +δ; the columns of V21 are v_ij."),
+    claim("IV.normals23", "after (61), t2 -> t3", r"v_{23}^{T} \cdot w'v_{23} \begin{bmatrix} \pm \delta' \\ 0 \\ 1 \end{bmatrix} = w' \begin{bmatrix} \pm \delta' \\ 0 \\ 1 \end{bmatrix}",
+          f"{mat_t('v')}*w'*{mat('v')}*Matrix([delta', 0, 1]) = w'*Matrix([delta', 0, 1])", _frame_normal(sc.wp_, sc.deltap_),
+          seed_lines=(1963, 1965), transcription="Checked for +δ'; the columns of V23 are v_ij (the same scene)."),
     claim("eq66_69", "(66)-(69)", r"d_{1} = k_{21}^{2} \left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} x_{n}^{2} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2} + \left[ \lambda_{3}^{(2,1)} \right]^{2} z_{n}^{2} \right\}, d_1 = x_n^{12} + y_n^{12} + z_n^{12}",
           "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn'^2 + yn'^2 + zn'^2", _ellipsoid(), seed_lines=(1937, 1957),
           transcription="The two equations (66), (67) share the constant d1 on the circle, so they are checked as one identity "

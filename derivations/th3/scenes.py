@@ -249,3 +249,21 @@ def scale_scene() -> Scene:
     def draw(rng: random.Random) -> dict:
         return {s: rational(rng, 0.1, 2) for s in free}
     return Scene("th3.scale", free, vals, draw, hypotheses=("λ^(2,3)_j > 0, g > 0", "λ^(2,1)_j² = g² λ^(2,3)_j² by (74)-(76)"))
+
+
+w_, wp_, delta_, deltap_ = symbols(r"w w' \delta \delta'")
+
+
+@lru_cache(maxsize=None)
+def normals_scene() -> Scene:
+    """After (59): a rotation V (the columns V_j, symbols v_ij) and the normals w V (±δ, 0, 1)^T, w' V (±δ', 0, 1)^T."""
+    V = d.rotation_q(v_)
+    free = tuple(v_) + (w_, wp_, delta_, deltap_)
+    vals = {s: s for s in free}
+    vals.update({Vs[m]: V[m] for m in range(9)})
+
+    def draw(rng: random.Random) -> dict:
+        p = {s: rational(rng, -1, 1) for s in v_}
+        p.update({s: rational(rng, 0.2, 2) for s in (w_, wp_, delta_, deltap_)})
+        return p
+    return Scene("th3.normals", free, vals, draw, hypotheses=("V orthonormal (a rotation)", "w, w' > 0 normalising constants"))

@@ -51,6 +51,7 @@ VERDICTS = {
     "th3.eq33": "confirmed",
     "th3.eq34": "discrepancy",
     "th3.eq35": "discrepancy",
+    "th3.IV.inverse": "discrepancy",
     "th3.eq35.k": "discrepancy",
     "th3.eq36": "discrepancy",
     "th3.eq37": "discrepancy",
@@ -68,6 +69,8 @@ VERDICTS = {
     "th3.eq52_56": "confirmed_numerically",
     "th3.eq57_59": "confirmed_numerically",
     "th3.eq64_65": "confirmed",
+    "th3.IV.normals21": "discrepancy",
+    "th3.IV.normals23": "confirmed",
     "th3.eq66_69": "confirmed",
     "th3.eq71": "discrepancy",
     "th3.eq72": "discrepancy",
@@ -179,7 +182,7 @@ def test_findings_one_per_root_cause(claims, results):
     assert bad == []
     assert len(found) < sum(r.verdict == "discrepancy" for r in res)
     normalised = next(f for f in found if f["id"] == "th3.a33-normalisation")
-    assert set(normalised["claims"]) == {"th3.eq29.An", "th3.eq30", "th3.eq35", "th3.eq35.k", "th3.eq36", "th3.eq37",
+    assert set(normalised["claims"]) == {"th3.IV.inverse", "th3.eq29.An", "th3.eq30", "th3.eq35", "th3.eq35.k", "th3.eq36", "th3.eq37",
                                          "th3.eq81", "th3.eq82"}
     step_i = next(f for f in found if f["id"] == "th3.step-i")
     assert set(step_i["claims"]) == {"th3.eq50_51", "th3.step_ii"}

@@ -19,7 +19,7 @@ from eqaudit.derivations.th3 import scenes as sc
 from eqaudit.derivations.th3 import systems as d
 from eqaudit.verdict import judge
 
-from claims.th2.common import mat
+from claims.th2.common import mat, mat_t
 
 
 def _exact(scene, i: int = 0) -> dict:
@@ -149,6 +149,8 @@ def test_normalisation_inverse_and_product():
     assert k["12"] * A["12"] == (k["21"] * A["21"]).inv()
     assert A["12"] == inv / inv[2, 2] and inv[2, 2] != 1 and A["12"] != inv
     assert k["12"] == inv[2, 2] / k["21"] != 1 / k["21"]
+    inv31 = A["31"].inv()
+    assert A["13"] == inv31 / inv31[2, 2] and inv31[2, 2] != 1                # Section IV's A_ij = A_ji^{-1}, i, j = 1, 3
     M = A["23"] * A["12"]
     assert k["13"] * A["13"] == k["23"] * k["12"] * M
     assert A["13"] == M / M[2, 2] and M[2, 2] != 1 and k["13"] != k["23"] * k["12"]
@@ -242,3 +244,12 @@ def test_III2_parallel_images_of_crossing_lines():
     assert cross(D2 - A2, C2 - B2) == 0                             # ... but their images are parallel at t2
     G = sp.Matrix([3, 0, 1])
     assert cross(G - A, D - A) == 0 and cross(G - B, C - B) == 0 and (R * G + t)[2] == 0
+
+
+def test_normals_in_the_V21_frame_keep_w(claims):
+    V = d.rotation_q([sp.Rational(1, 3), sp.Rational(-2, 7), sp.Rational(1, 2)])
+    w, wp, delta = sp.Rational(3, 2), sp.Rational(5, 4), sp.Rational(2, 3)
+    u = sp.Matrix([delta, 0, 1])
+    assert V.T * V == sp.eye(3) and V.T * (w * V * u) == w * u != wp * u
+    fixed = (f"{mat_t('v')}*w*{mat('v')}*Matrix([delta, 0, 1]) = w*Matrix([delta, 0, 1])")
+    assert judge(claims["th3.IV.normals21"], fixed).verdict == "confirmed"
