@@ -71,8 +71,10 @@ def _audit(args) -> int:
         if not args.quiet:
             print(f"{head:<{width * 2 + 38}} {r.verdict:<22} " + ("cached" if from_cache else f"{seconds:5.2f} s"),
                   file=sys.stderr, flush=True)
-    md, js = write(results, out, memo=not args.no_cache)
-    print(_summary_table(results))
+    from .findings import collect
+    findings = collect(results, claims)
+    md, js = write(results, out, findings, memo=not args.no_cache)
+    print(_summary_table(results, findings))
     cnt = counts(results)
     print("\n" + ", ".join(f"{n} {v}" for v, n in cnt.items() if n) +
           f" — {len(results)} claims in {time.perf_counter() - t0:.1f} s" + (f" ({hits} from the cache)" if hits else ""))
@@ -83,9 +85,10 @@ def _audit(args) -> int:
 WIDTH = 100  # the terminal tables fit this many columns
 
 
-def _table(rows: list[tuple[str, ...]], caps: tuple[int, ...]) -> list[str]:
-    """Rows as aligned columns two spaces apart within :data:`WIDTH`: a cell longer than its column's
-    cap is cut with an ellipsis, the last column gets what is left and wraps under itself."""
+def _table(rows: list[tuple[str, ...]], caps: tuple[int, ...]) -> list[list[str]]:
+    """Rows as aligned columns two spaces apart within :data:`WIDTH`, the lines of each row: a cell
+    longer than its column's cap is cut with an ellipsis, the last column gets what is left and
+    wraps under itself."""
     widths = [min(max(len(r[i]) for r in rows), cap) for i, cap in enumerate(caps)]
     last = max(20, WIDTH - sum(widths) - 2 * len(widths))
     indent = " " * (sum(widths) + 2 * len(widths))
@@ -97,8 +100,7 @@ def _table(rows: list[tuple[str, ...]], caps: tuple[int, ...]) -> list[str]:
     for r in rows:
         head = "".join(cut(c, w).ljust(w) + "  " for c, w in zip(r, widths))
         tail = _wrap(r[-1], last)
-        out.append((head + tail[0]).rstrip())
-        out += [indent + t for t in tail[1:]]
+        out.append([(head + tail[0]).rstrip()] + [indent + t for t in tail[1:]])
     return out
 
 
@@ -114,14 +116,14 @@ def _summary_table(results, findings=()) -> str:
             by_cause[f["cause"]] = by_cause.get(f["cause"], 0) + 1
         lines.append(f"{len(findings)} findings: " + ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in by_cause.items()))
         rows = [(f["id"], CAUSE_LABEL.get(f["cause"], f["cause"]), text_to_unicode(f["summary"])) for f in findings]
-        for f, line in zip(findings, _table(rows, (28, 18))):
-            lines.append(line)
+        for f, row in zip(findings, _table(rows, (28, 18))):
+            lines += row
             lines += [("    claims: " + chunk) for chunk in _wrap(", ".join(f["claims"]), WIDTH - 12)]
         lines.append("")
     rows = [("claim", "label", "verdict", "summary")]
     rows += [(r.id, latex_to_unicode(r.equation), r.verdict + (f" ({r.up_to})" if r.up_to else ""),
               text_to_unicode(r.summary)) for r in results]
-    return "\n".join(lines + _table(rows, (28, 18, 22)))
+    return "\n".join(lines + [line for row in _table(rows, (28, 18, 22)) for line in row])
 
 
 def _wrap(text: str, width: int) -> list[str]:
@@ -177,7 +179,7 @@ def _check_formula(args) -> int:
 
 def _list(args) -> int:
     rows = [("claim", "label", "section")] + [(c.id, c.label, c.section) for c in _claims(args.modules)]
-    print("\n".join(_table(rows, (36, 30))))
+    print("\n".join(line for row in _table(rows, (36, 30)) for line in row))
     return 0
 
 

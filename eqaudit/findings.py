@@ -53,3 +53,32 @@ def counts_by_cause(findings: list[dict]) -> dict[str, int]:
     """Findings per cause, every cause listed."""
     c = Counter(f["cause"] for f in findings)
     return {k: c.get(k, 0) for k in CAUSES}
+
+
+def markdown_table(findings: list[dict]) -> str:
+    """The findings as the README's Markdown table (one row per root cause, its claims listed)."""
+    rows = ["| finding | cause | claims | what is wrong |", "|---|---|---|---|"]
+    for f in findings:
+        what = f["summary"] + (f" (unstated: {f['assumption']})" if f["assumption"] else "")
+        claims = ", ".join(f"`{c}`" for c in f["claims"])
+        rows.append(f"| `{f['id']}` | {f['cause'].replace('_', ' ')} | {claims} | {what.replace('|', '∣')} |")
+    return "\n".join(rows) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m eqaudit.findings [report/audit.json]``: print the findings table of a report."""
+    import json
+    import sys
+    from pathlib import Path
+    path = Path((argv if argv is not None else sys.argv[1:] or ["report/audit.json"])[0])
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        print(f"eqaudit.findings: cannot read {path}: {exc}", file=sys.stderr)
+        return 2
+    print(markdown_table(doc.get("findings", [])), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
