@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit import Evidence, PropertyTarget, Target
+from eqaudit import Evidence, PropertyTarget, Reading, Target
 from eqaudit.derivations.lzk import section2 as d
 from eqaudit.derivations.lzk import section3 as d3
 
 from .common import claim
-from .findings import F_REFS
+from .findings import F_EQ21, F_REFS
 from .section2 import RT, RTH, T, TC
 
 SECTION = "A Proof of Theorem 2.1"
@@ -83,16 +83,23 @@ CLAIMS = [
           _model(lambda: sp.Eq(d.world_point(d.Zkp, d.Ep) - d.Tc, d.turntable_rotation() * (d.world_point(d.Zk, d.E) - d.Tc))),
           try_latex_parser=False, seed_lines=(272, 272)),
     claim("eq21", "(21)", SECTION,
-          r"= \left| \begin{array}{c} a_1' Z_k' + b_1' \\ a_2' Z_k' + b_2' \\ a_1' Z_1' + b_1' \end{array} \right|.",
-          f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a3'*Zk' + b3'])",
-          _model(lambda: sp.Eq(d.world_point(d.Zkp, d.Ep) - d.Tc, _second())),
-          transcription="The third row prints as a_1' Z_1' + b_1'; the definitions of a', b' and the later use in (26) "
-                        "show it is a_3' Z_k' + b_3'. " + INTERLEAVED, try_latex_parser=False, seed_lines=(283, 283)),
-    claim("eq22", "(22)", SECTION, r"= R_{\theta} \begin{vmatrix} a_1 Z_k + b_1 \\ a_2 Z_k + b_2 \\ a_3 Z_k + b_3 \end{vmatrix}.(22)",
+          r"= \begin{bmatrix} r_1 & r_4 & r_7 \\ r_2 & r_5 & r_8 \\ r_3 & r_6 & r_9 \end{bmatrix} \begin{pmatrix} Z_k' \begin{bmatrix} e_1' \\ e_2' \\ 1 \end{bmatrix} - \begin{bmatrix} T_x \\ T_y \\ T_z \end{bmatrix} \end{pmatrix} - \begin{bmatrix} X_c \\ 0 \\ Z_c \end{bmatrix} \text{…} = \left| \begin{array}{c} a_1' Z_k' + b_1' \\ a_2' Z_k' + b_2' \\ a_1' Z_1' + b_1' \end{array} \right|.",
+          f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a1'*Z1' + b1'])",
+          lambda: Target(derived=sp.Eq(d.world_point(d.Zkp, d.Ep) - d.Tc, _second()), scene=d.SCENE_UNDEFINED,
+                         no_repair="the printed row needs three edits (Z'_1, a'_1, b'_1); the reading 'third row' is "
+                                   "the row with all three made"),
+          transcription="Judged literally: the third row prints a_1' Z_1' + b_1', and Z'_1 is defined nowhere in the paper "
+                        "(the scene draws it freely). The reading 'third row' takes it for a_3' Z_k' + b_3', the third row "
+                        "of a' Z'_k + b' that (26) uses. " + INTERLEAVED,
+          readings=(Reading("third row", f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a3'*Zk' + b3'])",
+                            "the third entry of a' Z'_k + b', as in (26)"),),
+          finding=F_EQ21, try_latex_parser=False, seed_lines=(278, 283)),
+    claim("eq22", "(22)", SECTION, r"= R_{\theta} \begin{bmatrix} r_{1} & r_{4} & r_{7} \\ r_{2} & r_{5} & r_{8} \\ r_{3} & r_{6} & r_{9} \end{bmatrix} \begin{pmatrix} Z_{k} \begin{bmatrix} e_{1} \\ e_{2} \\ 1 \end{bmatrix} - \begin{bmatrix} T_{x} \\ T_{y} \\ T_{z} \end{bmatrix} \end{pmatrix} -R_{\theta} \begin{bmatrix} X_{c} \\ 0 \\ Z_{c} \end{bmatrix} = R_{\theta} \begin{vmatrix} a_1 Z_k + b_1 \\ a_2 Z_k + b_2 \\ a_3 Z_k + b_3 \end{vmatrix}.(22)",
           f"{RTH}*({RT}*(Zk*{EE} - {T})) - {RTH}*{TC} = {RTH}*{AZB}",
           _model(lambda: sp.Eq(d.turntable_rotation() * (d.world_point(d.Zk, d.E) - d.Tc), _rotated())),
-          transcription="The first line of (22) prints X_{u_1}/f, Y_{u_1}/f (capitals) for x_{u_1}/f, y_{u_1}/f = e_1, e_2.",
-          try_latex_parser=False, seed_lines=(317, 317)),
+          notes="The first form of the right-hand side of (20), with X_{u_1}/f, Y_{u_1}/f in capitals, is the same "
+                "expression before e_1 = x_{u_1}/f, e_2 = y_{u_1}/f are introduced.",
+          try_latex_parser=False, seed_lines=(313, 317)),
     claim("eq23", "(23)", SECTION,
           r"\begin{bmatrix} \cos \theta & 0 & \sin \theta \\ 0 & 1 & 0 \\ -\sin \theta & 0 & \cos \theta \end{bmatrix} \begin{bmatrix} a_1 Z_k + b_1 \\ a_2 Z_k + b_2 \\ a_3 Z_k + b_3 \end{bmatrix} = \begin{bmatrix} \cos\theta \cdot (a_{1}Z_{k} + b_{1}) + \\ \sin\theta \cdot (a_{3}Z_{k} + b_{3}) \\ a_{2}Z_{k} + b_{2} \\ (-\sin\theta) \cdot (a_{1}Z_{k} + b_{1}) + \\ \cos\theta \cdot (a_{3}Z_{k} + b_{3}) \end{bmatrix}.",
           f"{RTH}*{AZB} = Matrix([{ROW1}, a2*Zk + b2, {ROW3}])", _model(lambda: sp.Eq(_rotated(), sp.expand(_rotated()))),

@@ -6,6 +6,10 @@ from __future__ import annotations
 
 from eqaudit import Finding
 
+F_SENSOR_SYMBOLS = Finding(
+    "lzk.sensor-symbols", "The sensor display prints s_x x_y/d'_x and y_y/d_y, with x_y, y_y defined nowhere; "
+                          "reconstructed as the distorted coordinates x_v, y_v the text announces (Tsai's model).",
+    "transcription")
 F_SENSOR = Finding(
     "lzk.sensor-inversion", "The four inversions of the sensor display (x_{v_i}, y_{v_i}, i = 1, 2) subtract the "
                             "image centre c_x, c_y (pixels) from x_i d'_x, y_i d_y (sensor units): the display gives "
@@ -18,6 +22,9 @@ F_HYP4 = Finding(
 F_B3 = Finding(
     "lzk.b3-index", "b_3 prints r_8 T_z; the third row of −Rᵀ T − T_c is −(r_3 T_x + r_6 T_y + r_9 T_z + Z_c): "
                     "replace r_8 by r_9.", "misprint")
+F_EQ21 = Finding(
+    "lzk.eq21-row3", "The third row of (21) prints a_1' Z_1' + b_1', with Z'_1 defined nowhere; reconstructed as "
+                     "a_3' Z'_k + b_3', the third row of a' Z'_k + b' that (26) uses.", "transcription")
 F_REFS = Finding(
     "lzk.appendix-references", "Appendix A derives (28) 'from equation (10)' and (29) 'from equation (24)': (28) is "
                                "(24) and (29) is (26) with the sides exchanged, (10) is Section 3's z_1 and (24) the X "

@@ -179,18 +179,19 @@ def _scene() -> Scene:
 SCENE = _scene()
 
 
-# a''_1, a''_3: printed in Theorem 2.1's fourth condition and defined nowhere in the paper
-a1pp, a3pp = symbols("a''_1 a''_3")
+# printed in the seed and defined nowhere in the paper: a''_1, a''_3 (Theorem 2.1's fourth condition), Z'_1 ((21))
+a1pp, a3pp, Z1p = symbols("a''_1 a''_3 Z'_1")
+UNDEFINED = (a1pp, a3pp, Z1p)
 
 
 def _draw_undefined(rng: random.Random) -> dict:
-    """A point of :data:`SCENE` with a''_1, a''_3 drawn freely (nothing in the paper fixes them)."""
-    return {**_draw(rng), a1pp: rational(rng, -2, 2), a3pp: rational(rng, -2, 2)}
+    """A point of :data:`SCENE` with the undefined symbols drawn freely (nothing in the paper fixes them)."""
+    return {**_draw(rng), **{u: rational(rng, -2, 2) for u in UNDEFINED}}
 
 
 def _scene_undefined() -> Scene:
-    return Scene("lzk.section2.undefined", SCENE.params + (a1pp, a3pp), {**SCENE.values, a1pp: a1pp, a3pp: a3pp},
-                 _draw_undefined, hypotheses=SCENE.hypotheses + ("a''_1, a''_3 are never defined: any values",))
+    return Scene("lzk.section2.undefined", SCENE.params + UNDEFINED, {**SCENE.values, **{u: u for u in UNDEFINED}},
+                 _draw_undefined, hypotheses=SCENE.hypotheses + ("a''_1, a''_3, Z'_1 are never defined: any values",))
 
 
 SCENE_UNDEFINED = _scene_undefined()

@@ -11,6 +11,7 @@ from eqaudit.models.camera import pixel, pixel_to_distorted, radial_factor, undi
 xb, yb, xv, yv, xu, yu = symbols("x_b y_b x_v y_v x_u y_u")
 sx, dxp, dy, cx, cy, k1, k2 = symbols("s_x d'_x d_y c_x c_y k_1 k_2")
 Dx, Dy, rr = symbols("D_x D_y r")
+xy, yy = symbols("x_y y_y")  # printed in the sensor display and defined nowhere in the paper
 
 
 def _draw(rng: random.Random) -> dict:
@@ -36,3 +37,12 @@ SCENE = _scene()
 def inverse_pixel() -> tuple[sp.Expr, sp.Expr]:
     """(x_v, y_v) from the pixel (x_b, y_b), solved from the forward mapping."""
     return pixel_to_distorted(xb, yb, sx, dxp, dy, cx, cy)
+
+
+def _draw_undefined(rng: random.Random) -> dict:
+    """A point of :data:`SCENE` with x_y, y_y drawn freely (nothing in the paper fixes them)."""
+    return {**_draw(rng), xy: rational(rng, -1, 1), yy: rational(rng, -1, 1)}
+
+
+SCENE_UNDEFINED = Scene("lzk.sensor.undefined", SCENE.params + (xy, yy), {**SCENE.values, xy: xy, yy: yy}, _draw_undefined,
+                        hypotheses=SCENE.hypotheses + ("x_y, y_y are never defined: any values",))

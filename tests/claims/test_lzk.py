@@ -10,7 +10,7 @@ from eqaudit.numeric import evaluate
 from pins import pinned
 
 VERDICTS = {
-    'lzk.sensor': 'confirmed',
+    'lzk.sensor': 'discrepancy',
     'lzk.sensor.xv1': 'discrepancy',
     'lzk.sensor.yv1': 'discrepancy',
     'lzk.sensor.xv2': 'discrepancy',
@@ -43,7 +43,7 @@ VERDICTS = {
     "lzk.def.b'": 'confirmed',
     "lzk.def.k'": 'confirmed',
     'lzk.eq20': 'confirmed',
-    'lzk.eq21': 'confirmed',
+    'lzk.eq21': 'discrepancy',
     'lzk.eq22': 'confirmed',
     'lzk.eq23': 'confirmed',
     'lzk.eq24': 'confirmed',

@@ -230,3 +230,26 @@ def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(resul
     for cid in ("lzk.eq28.from", "lzk.eq29.from"):
         r = results[cid]
         assert (r.verdict, r.finding) == ("discrepancy", findings.F_REFS.id) and "proved" in r.summary
+
+
+# --- lzk.sensor-symbols, lzk.eq21-row3: symbols the paper never defines -------------------------------------------
+
+@pytest.mark.parametrize("claim_id, finding, undefined, line, reading", [
+    ("lzk.sensor", findings.F_SENSOR_SYMBOLS, ("x_y", "y_y"), 23, "x_v, y_v"),
+    ("lzk.eq21", findings.F_EQ21, ("Z_1'",), 283, "third row")])
+def test_undefined_symbols_are_garbles_with_a_confirmed_reading(results, claim_id, finding, undefined, line, reading):
+    lines = SEED.read_text(encoding="utf-8").splitlines()
+    for name in undefined:
+        assert [i + 1 for i, text in enumerate(lines) if name in text] == [line]
+    r = results[claim_id]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", finding.id)
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [(reading, "confirmed")]
+
+
+def test_eq21_third_row_is_the_z_row_of_r_transpose():
+    r = sp.symbols("r_1:10")
+    e1, e2, z, tx, ty, tz, zc = sp.symbols("e'_1 e'_2 Z'_k T_x T_y T_z Z_c")
+    R = sp.Matrix(3, 3, r)
+    lhs = R.T * (z * sp.Matrix([e1, e2, 1]) - sp.Matrix([tx, ty, tz])) - sp.Matrix([0, 0, zc])
+    a3p, b3p = r[2] * e1 + r[5] * e2 + r[8], -(r[2] * tx + r[5] * ty + r[8] * tz + zc)  # a'_3, b'_3 as defined
+    assert sp.expand(lhs[2] - (a3p * z + b3p)) == 0
