@@ -78,9 +78,12 @@ def _py_unpack(name: str, i: int) -> str:
     return f"{name} = x[..., {i}]"
 
 
+_BATCH_ARGS = ("const double *EQ_RESTRICT in", "double *EQ_RESTRICT out", "int *EQ_RESTRICT status")
+
+
 def _prototypes(s: Solver) -> str:
-    args = ", ".join(s.args + ("const double *in", "double *out"))
-    bargs = ", ".join(("size_t n",) + s.args + ("const double *in", "double *out", "int *status"))
+    args = ", ".join(s.args + ("const double *EQ_RESTRICT in", "double *EQ_RESTRICT out"))
+    bargs = ", ".join(("size_t n",) + s.args + _BATCH_ARGS)
     doc = "\n".join((" * " + ln).rstrip() for ln in s.doc.strip().splitlines())
     return (f"/* {s.title}\n *\n{doc}\n * Generated from {', '.join(s.sources)}. */\n"
             f"int eq_{s.name}({args});\n\n"
@@ -90,7 +93,7 @@ def _prototypes(s: Solver) -> str:
 
 
 def _batch(s: Solver) -> str:
-    bargs = ", ".join(("size_t n",) + s.args + ("const double *in", "double *out", "int *status"))
+    bargs = ", ".join(("size_t n",) + s.args + _BATCH_ARGS)
     call = ", ".join(s.arg_names + (f"in + (size_t)({s.n_in}) * i", f"out + (size_t)({s.n_out}) * i"))
     return (f"void eq_{s.name}_batch({bargs})\n{{\n    size_t i;\n"
             f"    for (i = 0; i < n; ++i)\n        status[i] = eq_{s.name}({call});\n}}\n")
@@ -103,7 +106,7 @@ def render() -> dict[str, str]:
          "#include <stddef.h>\n", "#ifdef __cplusplus\nextern \"C\" {\n#endif\n", template("c/header.h")]
     h += ["\n" + _prototypes(s) for s in SOLVERS]
     h.append("\n#ifdef __cplusplus\n}\n#endif\n#endif\n")
-    c = [_banner(f"{LIB}.c", sources, "c"), f'#include "{LIB}.h"\n\n#include <math.h>\n#include <string.h>\n\n',
+    c = [_banner(f"{LIB}.c", sources, "c"), f'#include "{LIB}.h"\n\n#include <float.h>\n#include <math.h>\n#include <string.h>\n\n',
          template("c/kernels.c")]
     py = [_banner(f"{LIB}.py", sources, "py"), template("numpy/kernels.py")]
     for s in SOLVERS:

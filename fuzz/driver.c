@@ -3,7 +3,8 @@
  * with RUNS = 0 replays each file once, exactly (a crash file, like libFuzzer given files);
  * otherwise feeds RUNS inputs to LLVMFuzzerTestOneInput: random bytes of random length, grid-decoded
  * inputs (byte 0 odd), and, when seed files are given (raw inputs, e.g. fuzz/corpus/<target>/),
- * copies of them with a few bytes or doubles mutated.  Deterministic (fixed xorshift seed).
+ * copies of them with a few bytes or doubles mutated.  Deterministic (a fixed xorshift seed, changed
+ * by the environment variable EQ_FUZZ_SEED=<integer>).  The harness prints its oracle summary at exit.
  * The harness aborts on a violated contract, so a clean exit means every input passed. */
 #include <stdint.h>
 #include <stdio.h>
@@ -11,6 +12,7 @@
 #include <string.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerInitialize(int *argc, char ***argv);
 const char *eq_fuzz_target_name(void);
 
 #define MAX_SIZE 512
@@ -46,6 +48,9 @@ int main(int argc, char **argv)
     int n_seeds = 0, i;
     long runs = argc > 1 ? atol(argv[1]) : 100000, r;
     eq_fuzz_on_fail = dump;
+    LLVMFuzzerInitialize(&argc, &argv);
+    if (getenv("EQ_FUZZ_SEED")) /* another deterministic stream */
+        state ^= (uint64_t)strtoull(getenv("EQ_FUZZ_SEED"), 0, 10) * 0xD1B54A32D192ED03ull;
     for (i = 2; i < argc && n_seeds < MAX_SEEDS; ++i) {
         FILE *f = fopen(argv[i], "rb");
         if (!f) { perror(argv[i]); return 2; }

@@ -6,19 +6,43 @@
  * Input bytes: byte 0 picks the decoding (even: raw little-endian doubles, the form of the
  * seed corpus; odd: each byte is a value on the grid (int8) / 8, so exact zeros, repeats,
  * collinear points and equal singular values are common), byte 1 picks the size argument
- * (npts, or n for the kernels), the rest are the values (missing ones are 0).
+ * (npts, n or the degree, one invalid value below and, for the kernels, one above the valid
+ * range), the rest are the values (missing ones are 0).
  * With -DEQ_FUZZ_MAX_EXP=E, a finite raw double with a binary exponent outside [-E, E] gets
- * its exponent reduced modulo E (its mantissa and sign kept): the contracts are then checked
- * on inputs whose products cannot overflow, apart from the overflow class of findings that
- * the full range finds at once (bench/FINDINGS.md).
+ * its exponent reduced modulo E (its mantissa and sign kept); without it every double occurs.
  *
  * The harness aborts (a crash libFuzzer records) when
  *   - a return value is neither a documented error code nor a count in [0, max solutions];
+ *   - a size argument out of range does not give EQ_ERR_ARGUMENT, a non-finite input does not
+ *     give EQ_ERR_NONFINITE;
  *   - a solution the return value calls valid contains NaN or infinity;
- *   - an input is non-finite and the return value is not EQ_ERR_NONFINITE;
- *   - the batch entry point (two copies of the instance) disagrees with the single call;
+ *   - an answer is wrong (the oracles, computed in long double from the inputs):
+ *       svd3      |A - U diag(s) V^T| <= EQ_SVD_RTOL |A|, U, V orthogonal to EQ_SVD_RTOL, s sorted
+ *                 and >= 0; EQ_ERR_DEGENERATE only for A = 0 or |A|_F beyond DBL_MAX / 2;
+ *       sym_eig   |S V - V diag(w)| <= n EQ_SVD_RTOL |S|, V orthogonal, w ascending;
+ *                 EQ_ERR_DEGENERATE only for |S|_F beyond DBL_MAX / 2;
+ *       solve     |A x - b| <= SOLVE_K eps (|A| |x| + |b|) (the backward error of pivoted elimination);
+ *       real_roots  p changes sign within 16 ulps of every root, or the root has a backward
+ *                 error |p(r)| <= ROOT_K eps sum |c_i r^i| (a multiple root), and no
+ *                 sign of p that long double evaluation with Higham's running error bound
+ *                 certifies changes between two sample points with no root between them
+ *                 (points 16 ulps either side of each root, between roots and beyond them);
+ *                 EQ_ERR_DEGENERATE only for the zero polynomial or one whose monic form or
+ *                 root bound overflows;
+ *       planar_motion, planar_three_views  every solution is a rotation (|R^T R - I| <=
+ *                 MOTION_RTOL, det R > 0) with |n| = 1 and R + t n^T = k A to MOTION_RTOL
+ *                 |R + t n^T| (three views: for A21 = A12^-1 and A23, plus |t| EQ_THREE_VIEW_NTOL);
+ *       planar_pure4  the pure parameters solve the 8 equations of Part III eq. (5) to
+ *                 SOLVE_K eps times the sum of the magnitudes of their terms;
+ *       planar_small_motion  every solution satisfies Part I eq. (12) to the caller's tol, has
+ *                 1 + c_bar > 0, and the solutions are in increasing dx'';
+ *   - the batch entry point, given five different instances (the input and four rotations of
+ *     its values, so the interleaved 4-lane path of planar_motion sees different lanes),
+ *     disagrees with the single calls, bit for bit;
  * and AddressSanitizer sees every read past the documented input and write past the
- * documented output, since both are allocated to exactly their documented sizes. */
+ * documented output, since both are allocated to exactly their documented sizes.
+ * eq_fuzz_report() prints, per oracle, the largest measured error as a fraction of its bound. */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -27,8 +51,16 @@
 
 #include "eqaudit_solvers.h"
 
+typedef long double ld;
+
+#define SOLVE_K 4096.0L   /* pivoted elimination on n <= 9: growth 2^(n-1) <= 256 times 2n */
+#define ROOT_K 64.0L      /* 8 d: a root within a few ulps of the exact one */
+#define MOTION_RTOL 1e-12L
+#define BATCH 5           /* a full group of EQ_LANES lanes and one more */
+
 typedef int (*single_fn)(int npts, const double *in, double *out);
 typedef void (*batch_fn)(size_t n, int npts, const double *in, double *out, int *status);
+typedef void (*oracle_fn)(int npts, const double *in, const double *out, int rc);
 
 /* Adapters to one signature (npts ignored by the solvers without it). */
 #define NO_NPTS(name)                                                                         \
@@ -50,30 +82,36 @@ WITH_NPTS(planar_three_views)
 NO_NPTS(planar_small_motion)
 NO_NPTS(planar_translation)
 
+static void oracle_pure4(int npts, const double *in, const double *out, int rc);
+static void oracle_motion(int npts, const double *in, const double *out, int rc);
+static void oracle_three_views(int npts, const double *in, const double *out, int rc);
+static void oracle_small_motion(int npts, const double *in, const double *out, int rc);
+
 typedef struct {
     const char *name;
     single_fn single;
     batch_fn batch;
     int n_fixed, n_per_pt; /* n_in = n_fixed + n_per_pt * npts */
     int per_solution, max_solutions;
-    int npts_max;          /* npts drawn in [npts_min, npts_max]; npts_max < 0: no size argument */
-    int npts_min;          /* the smallest valid npts (smaller ones must give EQ_ERR_ARGUMENT) */
+    int npts_max;          /* npts drawn in [npts_min - 1, npts_max]; npts_max < 0: no size argument */
+    int npts_min;          /* the smallest valid npts (npts_min - 1 must give EQ_ERR_ARGUMENT) */
+    oracle_fn oracle;      /* the answer check of a solver (0: none beyond finiteness) */
 } target;
 
 static const target TARGETS[] = {
-    {"lzk_depth", lzk_depth_1, lzk_depth_n, 26, 0, 9, 1, -1, 0},
-    {"lzk_angle", lzk_angle_1, lzk_angle_n, 9, 0, 1, 1, -1, 0},
-    {"planar_pure4", planar_pure4_1, planar_pure4_n, 16, 0, 8, 1, -1, 0},
-    {"planar_pure_lsq", planar_pure_lsq_1, planar_pure_lsq_n, 0, 4, 8, 1, 10, 4},
-    {"planar_motion", planar_motion_1, planar_motion_n, 10, 2, 16, 2, 6, 0},
-    {"planar_three_views", planar_three_views_1, planar_three_views_n, 19, 2, 27, 1, 6, 0},
-    {"planar_small_motion", planar_small_motion_1, planar_small_motion_n, 10, 0, 8, 6, -1, 0},
-    {"planar_translation", planar_translation_1, planar_translation_n, 9, 0, 5, 1, -1, 0},
-    /* the kernels (single entry points only) */
-    {"svd3", 0, 0, 9, 0, 0, 0, -1, 0},
-    {"sym_eig", 0, 0, 0, 0, 0, 0, EQ_MAX_N, 1},
-    {"solve", 0, 0, 0, 0, 0, 0, EQ_MAX_N, 1},
-    {"real_roots", 0, 0, 1, 1, 0, 0, EQ_MAX_DEGREE, 0},
+    {"lzk_depth", lzk_depth_1, lzk_depth_n, 26, 0, 9, 1, -1, 0, 0},
+    {"lzk_angle", lzk_angle_1, lzk_angle_n, 9, 0, 1, 1, -1, 0, 0},
+    {"planar_pure4", planar_pure4_1, planar_pure4_n, 16, 0, 8, 1, -1, 0, oracle_pure4},
+    {"planar_pure_lsq", planar_pure_lsq_1, planar_pure_lsq_n, 0, 4, 8, 1, 10, 4, 0},
+    {"planar_motion", planar_motion_1, planar_motion_n, 10, 2, 16, 2, 6, 0, oracle_motion},
+    {"planar_three_views", planar_three_views_1, planar_three_views_n, 19, 2, 27, 1, 6, 0, oracle_three_views},
+    {"planar_small_motion", planar_small_motion_1, planar_small_motion_n, 10, 0, 8, 6, -1, 0, oracle_small_motion},
+    {"planar_translation", planar_translation_1, planar_translation_n, 9, 0, 5, 1, -1, 0, 0},
+    /* the kernels (n / degree drawn in [min - 1, max + 1]) */
+    {"svd3", 0, 0, 9, 0, 0, 0, -1, 0, 0},
+    {"sym_eig", 0, 0, 0, 0, 0, 0, EQ_MAX_N, 1, 0},
+    {"solve", 0, 0, 0, 0, 0, 0, EQ_MAX_N, 1, 0},
+    {"real_roots", 0, 0, 1, 1, 0, 0, EQ_MAX_DEGREE, 0, 0},
 };
 #define N_TARGETS ((int)(sizeof TARGETS / sizeof TARGETS[0]))
 
@@ -112,6 +150,35 @@ static void fail(const char *what, int rc)
     abort();
 }
 
+/* The oracles' bounds: check() fails when err > bound and keeps the largest err / bound. */
+enum { O_RECON, O_ORTHO, O_RESID, O_SIGN, O_ROOT, O_ROT, O_PROP, O_MODEL, N_ORACLES };
+static const char *const ORACLE_NAMES[N_ORACLES] = {
+    "reconstruction", "orthogonality", "residual", "root: sign change within 16 ulps",
+    "root: backward error (no sign change)", "rotation", "R + t n^T = k A", "eq. (12)"};
+static double worst[N_ORACLES];
+static long checked[N_ORACLES];
+
+static void check(int oracle, ld err, ld bound, const char *what, int rc)
+{
+    const double ratio = (double)(err / bound);
+    ++checked[oracle];
+    if (!(err <= bound)) {
+        fprintf(stderr, "eqaudit fuzz [%s]: error %.3Lg, bound %.3Lg\n", TARGETS[EQ_FUZZ_TARGET].name, err, bound);
+        fail(what, rc);
+    }
+    if (ratio > worst[oracle]) worst[oracle] = ratio;
+}
+
+void eq_fuzz_report(void);
+void eq_fuzz_report(void)
+{
+    int i;
+    for (i = 0; i < N_ORACLES; ++i)
+        if (checked[i])
+            printf("%s: oracle %s: %ld checks, largest error %.3g of its bound\n", TARGETS[EQ_FUZZ_TARGET].name,
+                   ORACLE_NAMES[i], checked[i], worst[i]);
+}
+
 /* n values decoded from the fuzz input into a buffer of exactly n doubles (caller frees). */
 static double *decode(const uint8_t *data, size_t size, int n)
 {
@@ -147,15 +214,165 @@ static int all_finite(const double *x, int n)
     return 1;
 }
 
+/* ---------------------------------------------------------------- long double helpers */
+
+static ld max_abs(const double *x, int n)
+{
+    ld m = 0.0L;
+    int i;
+    for (i = 0; i < n; ++i)
+        if (fabsl(x[i]) > m) m = fabsl(x[i]);
+    return m;
+}
+
+static ld frobenius(const double *x, int n)
+{
+    ld s = 0.0L;
+    int i;
+    for (i = 0; i < n; ++i) s += (ld)x[i] * x[i];
+    return sqrtl(s);
+}
+
+/* max |Q^T Q - I| for the row-major n x n Q. */
+static ld orthogonality(int n, const double *Q)
+{
+    ld m = 0.0L;
+    int i, j, k;
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) {
+            ld s = i == j ? -1.0L : 0.0L;
+            for (k = 0; k < n; ++k) s += (ld)Q[n * k + i] * Q[n * k + j];
+            if (fabsl(s) > m) m = fabsl(s);
+        }
+    return m;
+}
+
+static ld det3(const ld *M)
+{
+    return M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
+           M[2] * (M[3] * M[7] - M[4] * M[6]);
+}
+
+/* A motion (R, t, n) against the 3x3 A (long double): R a rotation, |n| = 1 (or t = n = 0 for
+ * Theorem III), R + t n^T = k A for the least-squares k, to (MOTION_RTOL + rel) |R + t n^T| plus slack |t|. */
+static void check_motion(const double *R, const double *t, const double *n, const ld *A, ld rel, ld slack, int rc)
+{
+    ld H[9], Rl[9], HA = 0.0L, AA = 0.0L, HH = 0.0L, k, res = 0.0L, nn, tt;
+    int i;
+    for (i = 0; i < 9; ++i) Rl[i] = R[i];
+    check(O_ROT, orthogonality(3, R), MOTION_RTOL, "R is not orthogonal", rc);
+    if (!(det3(Rl) > 0.0L)) fail("det R <= 0", rc);
+    nn = sqrtl((ld)n[0] * n[0] + (ld)n[1] * n[1] + (ld)n[2] * n[2]);
+    tt = sqrtl((ld)t[0] * t[0] + (ld)t[1] * t[1] + (ld)t[2] * t[2]);
+    if (nn != 0.0L || tt != 0.0L) check(O_ROT, fabsl(nn - 1.0L), MOTION_RTOL, "|n| != 1", rc);
+    for (i = 0; i < 9; ++i) {
+        H[i] = Rl[i] + (ld)t[i / 3] * n[i % 3];
+        HA += H[i] * A[i];
+        AA += A[i] * A[i];
+        HH += H[i] * H[i];
+    }
+    k = HA / AA;
+    for (i = 0; i < 9; ++i) res += (H[i] - k * A[i]) * (H[i] - k * A[i]);
+    check(O_PROP, sqrtl(res), (MOTION_RTOL + rel) * sqrtl(HH) + slack * tt, "R + t n^T is not proportional to A", rc);
+}
+
+/* ---------------------------------------------------------------- solver oracles */
+
+/* Part III eq. (5): X' (a7 X + a8 Y + 1) = a1 X + a2 Y + a3, Y' (a7 X + a8 Y + 1) = a4 X + a5 Y + a6. */
+static void oracle_pure4(int npts, const double *in, const double *a, int rc)
+{
+    ld res = 0.0L, rows = 0.0L, amax = max_abs(a, 8); /* norm-wise: |r| <= K eps (|M| |a| + |b|) */
+    int i, j;
+    (void)npts;
+    for (i = 0; i < 4; ++i) {
+        const ld X = in[4 * i], Y = in[4 * i + 1], img[2] = {in[4 * i + 2], in[4 * i + 3]};
+        const ld den = a[6] * X + a[7] * Y + 1.0L;
+        for (j = 0; j < 2; ++j) {
+            const ld num = a[3 * j] * X + a[3 * j + 1] * Y + a[3 * j + 2];
+            const ld row = fabsl(X) + fabsl(Y) + 1.0L + fabsl(img[j] * X) + fabsl(img[j] * Y);
+            if (fabsl(img[j] * den - num) > res) res = fabsl(img[j] * den - num);
+            if (row > rows) rows = row;
+            if (fabsl(img[j]) > rows) rows = fabsl(img[j]);
+        }
+    }
+    check(O_RESID, res, SOLVE_K * DBL_EPSILON * rows * (amax > 1.0L ? amax : 1.0L), "Part III eq. (5) not solved", rc);
+}
+
+/* Theorems I and III take singular values within tol lambda1 as equal: their answers decompose A
+ * to about tol; Theorem II's to rounding. */
+static void oracle_motion(int npts, const double *in, const double *out, int rc)
+{
+    ld A[9];
+    int i, j;
+    (void)npts;
+    for (i = 0; i < 9; ++i) A[i] = in[i];
+    for (j = 0; j < rc; ++j) {
+        const double *o = out + 16 * j;
+        if (o[15] != 1.0 && o[15] != 2.0 && o[15] != 3.0) fail("case is not 1, 2 or 3", rc);
+        if (o[15] == 3.0 && !(o[9] == 0.0 && o[10] == 0.0 && o[11] == 0.0)) fail("Theorem III with t != 0", rc);
+        check_motion(o, o + 9, o + 12, A, o[15] == 2.0 ? 0.0L : 2.0L * in[9], 0.0L, rc);
+    }
+}
+
+static void oracle_three_views(int npts, const double *in, const double *out, int rc)
+{
+    const double *B = in; /* A21 = A12^-1, proportional to the adjugate of A12 */
+    ld adj[9], A23[9], det, cond, rel, tol = in[18];
+    int i;
+    (void)npts;
+    if (rc != 1) return;
+    adj[0] = (ld)B[4] * B[8] - (ld)B[5] * B[7]; adj[1] = (ld)B[2] * B[7] - (ld)B[1] * B[8];
+    adj[2] = (ld)B[1] * B[5] - (ld)B[2] * B[4]; adj[3] = (ld)B[5] * B[6] - (ld)B[3] * B[8];
+    adj[4] = (ld)B[0] * B[8] - (ld)B[2] * B[6]; adj[5] = (ld)B[2] * B[3] - (ld)B[0] * B[5];
+    adj[6] = (ld)B[3] * B[7] - (ld)B[4] * B[6]; adj[7] = (ld)B[1] * B[6] - (ld)B[0] * B[7];
+    adj[8] = (ld)B[0] * B[4] - (ld)B[1] * B[3];
+    for (i = 0; i < 9; ++i) A23[i] = in[9 + i];
+    det = B[0] * adj[0] + B[1] * adj[3] + B[2] * adj[6];
+    cond = frobenius(B, 9) * sqrtl(adj[0] * adj[0] + adj[1] * adj[1] + adj[2] * adj[2] + adj[3] * adj[3] +
+                                   adj[4] * adj[4] + adj[5] * adj[5] + adj[6] * adj[6] + adj[7] * adj[7] +
+                                   adj[8] * adj[8]) / fabsl(det);
+    rel = 2.0L * tol + 64.0L * DBL_EPSILON * cond; /* the solver's A12^-1 is accurate to cond(A12) eps */
+    check_motion(out, out + 9, out + 24, adj, rel, EQ_THREE_VIEW_NTOL, rc);
+    check_motion(out + 12, out + 21, out + 24, A23, 2.0L * tol, EQ_THREE_VIEW_NTOL, rc);
+}
+
+/* Part I eq. (12), transcribed independently of the generated model: the pure parameters of
+ * the solution (dx'', dy'', a'', b'', c_bar, phi) with focal length F. */
+static void oracle_small_motion(int npts, const double *in, const double *out, int rc)
+{
+    const ld F = in[8], tol = in[9];
+    int j, k;
+    (void)npts;
+    for (j = 0; j < rc; ++j) {
+        const double *o = out + 8 * j;
+        const ld dx = o[0], dy = o[1], a = o[2], b = o[3], c = o[4], p1 = o[5], p2 = o[6], p3 = o[7];
+        const ld m[8] = {(a * dx + 1) / (1 + c), (b * dx - p3) / (1 + c), (F * p2 + F * c * dx) / (1 + c),
+                         (a * dy + p3) / (1 + c), (b * dy + 1) / (1 + c), (-F * p1 + F * c * dy) / (1 + c),
+                         (a - p2) / (F * (1 + c)), (b + p1) / (F * (1 + c))};
+        if (!(1 + c > 0)) fail("1 + c_bar <= 0", rc);
+        if (j > 0 && !(o[0] > o[-8])) fail("solutions not in increasing dx''", rc);
+        const ld terms[8] = {(fabsl(a * dx) + 1) / fabsl(1 + c), (fabsl(b * dx) + fabsl(p3)) / fabsl(1 + c),
+                             (fabsl(F * p2) + fabsl(F * c * dx)) / fabsl(1 + c), (fabsl(a * dy) + fabsl(p3)) / fabsl(1 + c),
+                             (fabsl(b * dy) + 1) / fabsl(1 + c), (fabsl(F * p1) + fabsl(F * c * dy)) / fabsl(1 + c),
+                             (fabsl(a) + fabsl(p2)) / fabsl(F * (1 + c)), (fabsl(b) + fabsl(p1)) / fabsl(F * (1 + c))};
+        for (k = 0; k < 8; ++k) /* the solver's test in double: allow the rounding of the terms (and of 1 + c) */
+            check(O_MODEL, fabsl(m[k] - in[k]), tol * (1 + fabsl(in[k])) * (1 + 64 * DBL_EPSILON) +
+                  64 * DBL_EPSILON * (terms[k] * (1 + fabsl(c) / fabsl(1 + c)) + fabsl(in[k])),
+                  "eq. (12) not satisfied to tol", rc);
+    }
+}
+
+/* ---------------------------------------------------------------- the solvers */
+
 static void check_solver(const target *t, const uint8_t *data, size_t size)
 {
-    int span = t->npts_max - t->npts_min + 1 + (t->npts_min > 0); /* one invalid value below */
-    int npts = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % span : 0) + t->npts_min - (t->npts_min > 0);
-    int n_in = t->n_fixed + t->n_per_pt * (npts > 0 ? npts : 0);
-    int n_out = t->per_solution * t->max_solutions;
-    double *in = decode(data, size, n_in), *in2 = malloc(2 * (size_t)n_in * sizeof(double));
-    double *out = malloc((size_t)n_out * sizeof(double)), *out2 = malloc(2 * (size_t)n_out * sizeof(double));
-    int st[2], rc;
+    const int span = t->npts_max - t->npts_min + 2; /* [npts_min - 1, npts_max] */
+    const int npts = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % span : 0) + t->npts_min - 1;
+    const int n_in = t->n_fixed + t->n_per_pt * (npts > 0 ? npts : 0);
+    const int n_out = t->per_solution * t->max_solutions;
+    double *in = decode(data, size, n_in), *ins = malloc(BATCH * (size_t)n_in * sizeof(double) + 1);
+    double *out = malloc((size_t)n_out * sizeof(double)), *outs = malloc(BATCH * (size_t)n_out * sizeof(double));
+    int st[BATCH], rc, b, i;
     set_current(in, n_in, npts);
     rc = t->single(npts, in, out);
     if (rc < EQ_ERR_ARGUMENT || rc > t->max_solutions) fail("return value out of range", rc);
@@ -165,76 +382,236 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
         fail("non-finite input without EQ_ERR_NONFINITE", rc);
     }
     if (rc > 0 && !all_finite(out, rc * t->per_solution)) fail("NaN or inf in a valid solution", rc);
-    memcpy(in2, in, (size_t)n_in * sizeof(double));
-    memcpy(in2 + n_in, in, (size_t)n_in * sizeof(double));
-    t->batch(2, npts, in2, out2, st);
-    if (st[0] != rc || st[1] != rc) fail("batch status differs from the single call", rc);
-    if (rc > 0 && (memcmp(out2, out, (size_t)rc * t->per_solution * sizeof(double))
-                   || memcmp(out2 + n_out, out, (size_t)rc * t->per_solution * sizeof(double))))
-        fail("batch solutions differ from the single call", rc);
-    free(in); free(in2); free(out); free(out2);
+    if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);
+    for (b = 0; b < BATCH; ++b) /* instance b: the values rotated by b places */
+        for (i = 0; i < n_in; ++i) ins[(size_t)n_in * b + i] = in[(i + b) % n_in];
+    t->batch(BATCH, npts, ins, outs, st);
+    for (b = 0; b < BATCH; ++b) {
+        const int rb = b ? t->single(npts, ins + (size_t)n_in * b, out) : t->single(npts, in, out);
+        if (st[b] != rb) fail("batch status differs from the single call", rb);
+        if (rb > 0 && memcmp(outs + (size_t)n_out * b, out, (size_t)rb * t->per_solution * sizeof(double)))
+            fail("batch solutions differ from the single call", rb);
+    }
+    free(in); free(ins); free(out); free(outs);
+}
+
+/* ---------------------------------------------------------------- the kernels */
+
+static void check_svd3(const double *A, int rc, const double *U, const double *s, const double *V)
+{
+    const ld amax = max_abs(A, 9);
+    ld err = 0.0L;
+    int i, j;
+    if (rc != 0 && rc != EQ_ERR_NONFINITE && rc != EQ_ERR_DEGENERATE) fail("bad return value", rc);
+    if (!all_finite(A, 9)) {
+        if (rc != EQ_ERR_NONFINITE) fail("non-finite input without EQ_ERR_NONFINITE", rc);
+        return;
+    }
+    if (rc == EQ_ERR_DEGENERATE && amax > 0.0L && frobenius(A, 9) <= DBL_MAX / 2)
+        fail("EQ_ERR_DEGENERATE for a non-zero A with representable singular values", rc);
+    if (rc) return;
+    if (!all_finite(U, 9) || !all_finite(s, 3) || !all_finite(V, 9)) fail("NaN or inf in a valid SVD", rc);
+    if (!(s[0] >= s[1] && s[1] >= s[2] && s[2] >= 0)) fail("singular values not sorted", rc);
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            const ld usv = (ld)U[3 * i] * s[0] * V[3 * j] + (ld)U[3 * i + 1] * s[1] * V[3 * j + 1] +
+                           (ld)U[3 * i + 2] * s[2] * V[3 * j + 2];
+            if (fabsl(usv - A[3 * i + j]) > err) err = fabsl(usv - A[3 * i + j]);
+        }
+    check(O_RECON, err, EQ_SVD_RTOL * amax, "A != U diag(s) V^T", rc);
+    check(O_ORTHO, orthogonality(3, U), EQ_SVD_RTOL, "U is not orthogonal", rc);
+    check(O_ORTHO, orthogonality(3, V), EQ_SVD_RTOL, "V is not orthogonal", rc);
+}
+
+static void check_sym_eig(int n, const double *S, int rc, const double *w, const double *V)
+{
+    ld err = 0.0L;
+    int i, j, k;
+    if (rc) {
+        if (rc == EQ_ERR_DEGENERATE && frobenius(S, n * n) <= DBL_MAX / 2)
+            fail("EQ_ERR_DEGENERATE with representable eigenvalues", rc);
+        return;
+    }
+    if (!all_finite(w, n) || !all_finite(V, n * n)) fail("NaN or inf in a valid result", rc);
+    for (i = 1; i < n; ++i)
+        if (!(w[i - 1] <= w[i])) fail("eigenvalues not ascending", rc);
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) {
+            ld r = -(ld)V[n * i + j] * w[j];
+            for (k = 0; k < n; ++k) r += (ld)S[n * i + k] * V[n * k + j];
+            if (fabsl(r) > err) err = fabsl(r);
+        }
+    check(O_RESID, err, n * EQ_SVD_RTOL * max_abs(S, n * n), "S V != V diag(w)", rc);
+    check(O_ORTHO, orthogonality(n, V), n * EQ_SVD_RTOL, "V is not orthogonal", rc);
+}
+
+static void check_solve(int n, const double *A, const double *b, const double *x)
+{
+    ld err = 0.0L, size = 0.0L;
+    int i, k;
+    if (!all_finite(x, n)) fail("NaN or inf in a valid result", 0);
+    for (i = 0; i < n; ++i) {
+        ld r = -(ld)b[i], m = fabsl(b[i]);
+        for (k = 0; k < n; ++k) {
+            r += (ld)A[n * i + k] * x[k];
+            m += fabsl((ld)A[n * i + k] * x[k]);
+        }
+        if (fabsl(r) > err) err = fabsl(r);
+        if (m > size) size = m;
+    }
+    /* an x entry below the normal range is off by up to 2^-1074: allow its product with |A| */
+    check(O_RESID, err, SOLVE_K * DBL_EPSILON * size + n * 0x1p-1070L * max_abs(A, n * n), "A x != b", 0);
+}
+
+/* p(x) in long double by Horner's rule, with Higham's running error bound in *err. */
+static ld horner_ld(int d, const double *c, ld x, ld *err)
+{
+    ld p = c[d], mu = 0.5L * fabsl(p);
+    int i;
+    for (i = d - 1; i >= 0; --i) {
+        p = p * x + c[i];
+        mu = mu * fabsl(x) + fabsl(p);
+    }
+    *err = LDBL_EPSILON * (2.0L * mu - fabsl(p)) + 0x1p-16000L;
+    return p;
+}
+
+/* The sign of p(x) when long double evaluation certifies it, else 0. */
+static int certain_sign(int d, const double *c, ld x)
+{
+    ld err, p = horner_ld(d, c, x, &err);
+    return fabsl(p) > err ? (p > 0 ? 1 : -1) : 0;
+}
+
+/* x moved by k units in the last place of double precision (k may be negative). */
+static ld ulps(double x, int k)
+{
+    const double u = nextafter(fabs(x), INFINITY) - fabs(x);
+    return (ld)x + k * (ld)(isfinite(u) ? u : DBL_MAX * DBL_EPSILON);
+}
+
+static void check_real_roots(int degree, const double *c, int rc, const double *r)
+{
+    int d = degree, i, j, prev, prev_j;
+    ld lead, bound = 0.0L, pts[3 * EQ_MAX_DEGREE + 8];
+    int npt = 0;
+    if (rc > degree || rc < EQ_ERR_ARGUMENT) fail("bad return value", rc);
+    if (degree < 0 || degree > EQ_MAX_DEGREE) {
+        if (rc != EQ_ERR_ARGUMENT) fail("degree out of range without EQ_ERR_ARGUMENT", rc);
+        return;
+    }
+    if (!all_finite(c, degree + 1)) {
+        if (rc != EQ_ERR_NONFINITE) fail("non-finite input without EQ_ERR_NONFINITE", rc);
+        return;
+    }
+    while (d > 0 && c[d] == 0.0) --d;
+    lead = c[d];
+    for (i = 0; i < d; ++i) { /* Fujiwara's bound 2 max |c_i / c_d|^(1/(d-i)) in long double */
+        const ld q = powl(fabsl(c[i] / lead), 1.0L / (d - i));
+        if (2.0L * q > bound) bound = 2.0L * q;
+    }
+    if (rc == EQ_ERR_DEGENERATE) {
+        int overflow = bound > 0x1p1020L;
+        for (i = 0; i < d; ++i) overflow |= fabsl(c[i] / lead) > DBL_MAX;
+        if (c[d] != 0.0 && !overflow) fail("EQ_ERR_DEGENERATE for a polynomial with representable roots", rc);
+        return;
+    }
+    if (rc < 0) fail("bad return value", rc);
+    if (!all_finite(r, rc)) fail("NaN or inf in a root", rc);
+    for (i = 1; i < rc; ++i)
+        if (!(r[i - 1] < r[i])) fail("roots not strictly ascending", rc);
+    for (i = 0; i < rc; ++i) { /* backward error of each root, unless p changes sign within 16 ulps */
+        ld err, mag = 0.0L, p = horner_ld(d, c, r[i], &err);
+        const int below = certain_sign(d, c, ulps(r[i], -16)), above = certain_sign(d, c, ulps(r[i], 16));
+        for (j = d; j >= 0; --j) mag = mag * fabsl(r[i]) + fabsl(c[j]);
+        if (below && above && below != above)
+            check(O_SIGN, 0.0L, 1.0L, "", rc);
+        else
+            check(O_ROOT, fabsl(p), ROOT_K * DBL_EPSILON * mag + err, "a root with a large residual", rc);
+    }
+    /* sample points: beyond the roots, 16 ulps either side of each root (the kernel stops within
+     * 4 eps |x| of a root, by the running error bound), between roots */
+    bound = bound > 1.0L ? 2.0L * bound : 2.0L;
+    pts[npt++] = -bound;
+    for (i = 0; i < rc; ++i) {
+        if (i > 0 && !(ulps(r[i], -16) > ulps(r[i - 1], 16))) return; /* too close to sample between them */
+        if (i > 0) pts[npt++] = 0.5L * ((ld)r[i - 1] + r[i]);
+        pts[npt++] = ulps(r[i], -16);
+        pts[npt++] = ulps(r[i], 16);
+    }
+    pts[npt++] = bound;
+    for (i = 0, j = 0, prev = 0, prev_j = 0; i < npt; ++i) { /* j: the number of roots below pts[i] */
+        const int s = certain_sign(d, c, pts[i]);
+        while (j < rc && r[j] < pts[i]) ++j;
+        if (s && prev && s != prev && j == prev_j) fail("a sign change of p with no root returned in between", rc);
+        if (s) {
+            prev = s;
+            prev_j = j;
+        }
+    }
 }
 
 static void check_kernel(const target *t, const uint8_t *data, size_t size)
 {
-    int k = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % (t->npts_max + 1) : 0);
-    int rc, i, ok;
+    /* n / degree in [min - 1, max + 1]: one invalid value either side */
+    const int k = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % (t->npts_max - t->npts_min + 3) : 0) + t->npts_min - 1;
+    int rc, b;
     if (!strcmp(t->name, "svd3")) {
         double *A = decode(data, size, 9), U[9], s[3], V[9];
         set_current(A, 9, 0);
         rc = eq_svd3(A, U, s, V);
-        ok = all_finite(A, 9);
-        if (rc != 0 && rc != EQ_ERR_NONFINITE && rc != EQ_ERR_DEGENERATE) fail("bad return value", rc);
-        if (!ok && rc != EQ_ERR_NONFINITE) fail("non-finite input without EQ_ERR_NONFINITE", rc);
-        if (rc == 0 && (!all_finite(U, 9) || !all_finite(s, 3) || !all_finite(V, 9)))
-            fail("NaN or inf in a valid SVD", rc);
-        if (rc == 0 && !(s[0] >= s[1] && s[1] >= s[2] && s[2] >= 0)) fail("singular values not sorted", rc);
+        check_svd3(A, rc, U, s, V);
         free(A);
     } else if (!strcmp(t->name, "sym_eig") || !strcmp(t->name, "solve")) {
-        int n = k; /* 0 is invalid: must be EQ_ERR_ARGUMENT */
-        double *M = decode(data, size, n * n + n), *w = malloc((size_t)(n * n + n + 1) * sizeof(double));
-        set_current(M, n * n + n, n);
+        const int n = k, valid = n >= 1 && n <= EQ_MAX_N, m = valid ? n * n + n : 0;
+        double *M = decode(data, size, m), *w = malloc((size_t)(m + 1) * sizeof(double));
+        set_current(M, m, n);
         if (!strcmp(t->name, "sym_eig")) {
             int r, c;
-            for (r = 0; r < n; ++r) /* the kernel's contract: S symmetric */
+            for (r = 0; r < n && valid; ++r) /* the kernel's contract: S symmetric */
                 for (c = 0; c < r; ++c) M[r * n + c] = M[c * n + r];
+            for (r = 0; r < n && valid; ++r) M[n * n + r] = 0.0; /* the right-hand side is solve's only */
             rc = eq_sym_eig(n, M, w, w + n);
-            ok = all_finite(w, n + n * n);
-            for (r = 0; r < n; ++r) M[n * n + r] = 0.0; /* the right-hand side is solve's only */
         } else {
-            rc = eq_solve(n, M, M + n * n, w);
-            ok = all_finite(w, n);
+            rc = eq_solve(n, M, M + (valid ? n * n : 0), w);
         }
         if (rc > 0 || rc < EQ_ERR_ARGUMENT) fail("bad return value", rc);
-        if (n < 1 && rc != EQ_ERR_ARGUMENT) fail("n < 1 without EQ_ERR_ARGUMENT", rc);
-        if (n >= 1 && !all_finite(M, n * n + n) && rc != EQ_ERR_NONFINITE)
-            fail("non-finite input without EQ_ERR_NONFINITE", rc);
-        if (rc == 0 && !ok) fail("NaN or inf in a valid result", rc);
-        free(M); free(w);
-    } else { /* real_roots */
-        int degree = k;
-        double *c = decode(data, size, degree + 1), *r = malloc((size_t)(degree > 0 ? degree : 1) * sizeof(double));
-        set_current(c, degree + 1, degree);
-        rc = eq_real_roots(degree, c, r);
-        if (rc > degree || rc < EQ_ERR_ARGUMENT) fail("bad return value", rc);
-        if (!all_finite(c, degree + 1) && rc != EQ_ERR_NONFINITE) fail("non-finite input without EQ_ERR_NONFINITE", rc);
-        if (rc > 0 && !all_finite(r, rc)) fail("NaN or inf in a root", rc);
-        for (i = 1; i < rc; ++i)
-            if (!(r[i - 1] < r[i])) fail("roots not strictly ascending", rc);
-        { /* the batch entry point: the same answers, bit for bit */
-            const int w = degree > 0 ? degree : 1;
-            double *c2 = malloc(2 * (size_t)(degree + 1) * sizeof(double)), *r2 = malloc(2 * (size_t)w * sizeof(double));
-            int st[2];
-            memcpy(c2, c, (size_t)(degree + 1) * sizeof(double));
-            memcpy(c2 + degree + 1, c, (size_t)(degree + 1) * sizeof(double));
-            eq_real_roots_batch(2, degree, c2, r2, st);
-            if (st[0] != rc || st[1] != rc) fail("batch status differs from the single call", rc);
-            if (rc > 0 && (memcmp(r2, r, (size_t)rc * sizeof(double)) || memcmp(r2 + w, r, (size_t)rc * sizeof(double))))
-                fail("batch roots differ from the single call", rc);
-            free(c2); free(r2);
+        if (!valid && rc != EQ_ERR_ARGUMENT) fail("n out of range without EQ_ERR_ARGUMENT", rc);
+        if (valid && !all_finite(M, m) && rc != EQ_ERR_NONFINITE) fail("non-finite input without EQ_ERR_NONFINITE", rc);
+        if (valid && all_finite(M, m)) {
+            if (!strcmp(t->name, "sym_eig")) check_sym_eig(n, M, rc, w, w + n);
+            else if (rc == 0) check_solve(n, M, M + n * n, w);
         }
-        free(c); free(r);
+        free(M); free(w);
+    } else { /* real_roots, and eq_real_roots_batch on five different polynomials */
+        const int degree = k, valid = degree >= 0 && degree <= EQ_MAX_DEGREE, nc = valid ? degree + 1 : 0;
+        const int w = degree > 0 ? degree : 1;
+        double *c = decode(data, size, nc), *r = malloc((size_t)w * sizeof(double));
+        double *cs = malloc(BATCH * (size_t)nc * sizeof(double) + 1), *rs = malloc(BATCH * (size_t)w * sizeof(double));
+        int st[BATCH], i;
+        set_current(c, nc, degree);
+        rc = eq_real_roots(degree, c, r);
+        check_real_roots(degree, c, rc, r);
+        for (b = 0; b < BATCH; ++b)
+            for (i = 0; i < nc; ++i) cs[(size_t)nc * b + i] = c[(i + b) % nc];
+        eq_real_roots_batch(valid ? BATCH : 1, degree, cs, rs, st);
+        for (b = 0; b < (valid ? BATCH : 1); ++b) {
+            rc = eq_real_roots(degree, cs + (size_t)nc * b, r);
+            if (st[b] != rc) fail("batch status differs from the single call", rc);
+            if (rc > 0 && memcmp(rs + (size_t)w * b, r, (size_t)rc * sizeof(double)))
+                fail("batch roots differ from the single call", rc);
+        }
+        free(c); free(r); free(cs); free(rs);
     }
+}
+
+/* libFuzzer (and fuzz/driver.c) call this once: the oracle summary is printed at exit. */
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc; (void)argv;
+    atexit(eq_fuzz_report);
+    return 0;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -5,6 +5,7 @@
  * or the template under eqaudit/codegen/templates and regenerate. */
 #include "eqaudit_solvers.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -12,6 +13,10 @@
  * Kernels: what SymPy cannot give in closed form.  Written for robustness, verified
  * against mpmath exactly like the generated parts (tests/codegen/test_kernels.py).
  * ---------------------------------------------------------------------------------- */
+
+#if defined(__FAST_MATH__) || defined(__ASSOCIATIVE_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "eqaudit_solvers.c needs IEEE 754 arithmetic (NaN and inf tests, error-free sums): compile it without -ffast-math, -ffinite-math-only and -fassociative-math"
+#endif
 
 #define EQ_LANES 4 /* matrices whose Jacobi sweeps eq_svd3_lanes interleaves */
 
@@ -137,8 +142,50 @@ static void eq_gram_jacobi(int lanes, double g[3][3][EQ_LANES], double V[9][EQ_L
     }
 }
 
-/* U, sv and the sorted V of B = 2^-e A from the eigenvectors V of B^T B (one lane): W = B V has
- * columns sv_j U_j. */
+/* One-sided (Hestenes) Jacobi on the columns of W (row-major 3x3), the same rotations applied to
+ * V, until every pair of columns is orthogonal to working precision relative to their norms
+ * (|w_p . w_q| <= 8 eps |w_p| |w_q|: the rounding of the dot product is up to 3.3 eps |w_p| |w_q|;
+ * the dot products are formed from the columns themselves, so small
+ * singular values keep their accuracy; Demmel and Veselic 1992).  A pair with a column below
+ * 2^-300 |W|_F is left alone: that column is below eps^5 |A| (and its square may be subnormal).  Returns 0,
+ * or EQ_ERR_DEGENERATE when EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
+static int eq_hestenes(double W[9], double V[9])
+{
+    static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
+    double total = 0.0; /* |W|_F^2, which the rotations keep */
+    int sweep, k, r;
+    for (k = 0; k < 9; ++k)
+        total += W[k] * W[k];
+    for (sweep = 0; sweep < EQ_JACOBI_MAX_SWEEPS; ++sweep) {
+        int rotated = 0;
+        for (k = 0; k < 3; ++k) {
+            const int p = P[k], q = Q[k];
+            double alpha = 0.0, beta = 0.0, gamma = 0.0, c, s, t;
+            for (r = 0; r < 3; ++r) {
+                alpha += W[3 * r + p] * W[3 * r + p];
+                beta += W[3 * r + q] * W[3 * r + q];
+                gamma += W[3 * r + p] * W[3 * r + q];
+            }
+            if (fabs(gamma) <= 8.0 * EQ_EPS * sqrt(alpha) * sqrt(beta) || (alpha < beta ? alpha : beta) <= 0x1p-600 * total)
+                continue;
+            rotated = 1;
+            eq_jacobi_rotation(alpha, beta, gamma, &c, &s, &t);
+            for (r = 0; r < 3; ++r) {
+                const double wp = W[3 * r + p], wq = W[3 * r + q], vp = V[3 * r + p], vq = V[3 * r + q];
+                W[3 * r + p] = c * wp - s * wq;
+                W[3 * r + q] = s * wp + c * wq;
+                V[3 * r + p] = c * vp - s * vq;
+                V[3 * r + q] = s * vp + c * vq;
+            }
+        }
+        if (!rotated)
+            return 0;
+    }
+    return EQ_ERR_DEGENERATE;
+}
+
+/* U, sv and the sorted V of B = 2^-e A from the eigenvectors V of B^T B (one lane): W = B V,
+ * made orthogonal by eq_hestenes, has columns sv_j U_j. */
 static int eq_svd3_finish(const double B[9], int e, double U[9], double sv[3], double V[9])
 {
     double W[9], n[3];
@@ -146,6 +193,8 @@ static int eq_svd3_finish(const double B[9], int e, double U[9], double sv[3], d
     for (r = 0; r < 3; ++r)
         for (j = 0; j < 3; ++j)
             W[3 * r + j] = B[3 * r] * V[j] + B[3 * r + 1] * V[3 + j] + B[3 * r + 2] * V[6 + j];
+    if (eq_hestenes(W, V))
+        return EQ_ERR_DEGENERATE;
     for (j = 0; j < 3; ++j)
         n[j] = sqrt(W[j] * W[j] + W[3 + j] * W[3 + j] + W[6 + j] * W[6 + j]);
     for (i = 1; i < 3; ++i) { /* sort the columns by decreasing singular value (insertion sort of 3) */
@@ -215,14 +264,14 @@ static void eq_svd3_lanes(int lanes, const double *A, double *U, double *sv, dou
     }
 }
 
-int eq_svd3(const double A[9], double U[9], double sv[3], double V[9])
+int eq_svd3(const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv, double *EQ_RESTRICT V)
 {
     int rc;
     eq_svd3_lanes(1, A, U, sv, V, &rc);
     return rc;
 }
 
-int eq_sym_eig(int n, const double *S, double *w, double *V)
+int eq_sym_eig(int n, const double *EQ_RESTRICT S, double *EQ_RESTRICT w, double *EQ_RESTRICT V)
 {
     double a[EQ_MAX_N * EQ_MAX_N];
     int sweep, p, q, r, i, j, e;
@@ -235,8 +284,10 @@ int eq_sym_eig(int n, const double *S, double *w, double *V)
         a[i] = e ? eq_scale2(S[i], -e) : S[i];
         V[i] = (i % (n + 1) == 0) ? 1.0 : 0.0;
     }
-    for (sweep = 0; sweep < EQ_JACOBI_MAX_SWEEPS; ++sweep) {
+    for (sweep = 0;; ++sweep) {
         int rotated = 0;
+        if (sweep == EQ_JACOBI_MAX_SWEEPS)
+            return EQ_ERR_DEGENERATE; /* not converged */
         for (p = 0; p < n - 1; ++p) {
             for (q = p + 1; q < n; ++q) {
                 double apq = a[n * p + q], c, s, t;
@@ -267,6 +318,8 @@ int eq_sym_eig(int n, const double *S, double *w, double *V)
     }
     for (i = 0; i < n; ++i)
         w[i] = e ? eq_scale2(a[n * i + i], e) : a[n * i + i];
+    if (!eq_finite(w, (size_t)n))
+        return EQ_ERR_DEGENERATE; /* an eigenvalue beyond the double range */
     for (i = 1; i < n; ++i) { /* ascending eigenvalues, columns of V follow */
         for (j = i; j > 0 && w[j] < w[j - 1]; --j) {
             double t = w[j];
@@ -280,7 +333,7 @@ int eq_sym_eig(int n, const double *S, double *w, double *V)
     return 0;
 }
 
-int eq_solve(int n, const double *A, const double *b, double *x)
+int eq_solve(int n, const double *EQ_RESTRICT A, const double *EQ_RESTRICT b, double *EQ_RESTRICT x)
 {
     double m[EQ_MAX_N * (EQ_MAX_N + 1)], big = 0.0;
     int i, j, k, w = n + 1, ea, eb;
@@ -328,26 +381,6 @@ int eq_solve(int n, const double *A, const double *b, double *x)
     return eq_finite(x, (size_t)n) ? 0 : EQ_ERR_DEGENERATE; /* x beyond double range */
 }
 
-/* p(x) by Horner's rule (coefficients c[0..d], c[i] of x^i), p'(x) and p''(x) in dp[0], dp[1],
- * and in *err Higham's running bound on the rounding error of p(x) (Accuracy and Stability of
- * Numerical Algorithms, Alg. 5.1). */
-static double eq_horner(int d, const double *c, double x, double dp[2], double *err)
-{
-    double p = c[d], q = 0.0, r = 0.0, mu = 0.5 * fabs(p);
-    const double ax = fabs(x);
-    int i;
-    for (i = d - 1; i >= 0; --i) {
-        r = r * x + q;
-        q = q * x + p;
-        p = p * x + c[i];
-        mu = mu * ax + fabs(p);
-    }
-    dp[0] = q;
-    dp[1] = 2.0 * r;
-    *err = EQ_EPS * (2.0 * mu - fabs(p));
-    return p;
-}
-
 /* a + b = s + *e exactly (Knuth's TwoSum). */
 static double eq_two_sum(double a, double b, double *e)
 {
@@ -370,13 +403,72 @@ static double eq_dot2(int n, const double *x, const double *y, double c)
     return s + e;
 }
 
-/* p(x) to twice the working precision: the compensated Horner scheme (Graillat, Langlois,
- * Louvet 2009; TwoProduct by fma, TwoSum by Knuth), and in *err its error bound
- * eps |p| + (2 d eps)^2 sum |c_i x^i|. */
-static double eq_horner_compensated(int d, const double *c, double x, double *err)
+/* p and its derivatives at one point, in a scaled form that cannot overflow: with xs = x 2^-k and
+ * the coefficients c_i 2^(k i - m) (cs), f = p(x) 2^-m, d1 = p'(x) 2^(k-m), d2 = p''(x) 2^(2k-m),
+ * err bounds the rounding error of f.  k = m = 0 (c itself) unless the plain evaluation over- or
+ * underflows; then 2^k is the binary order of x and 2^m that of the largest term c_i x^i. */
+typedef struct {
+    double f, err, d1, d2, xs;
+    int k, m;
+    const double *c; /* the coefficients evaluated: c or cs */
+} eq_value;
+
+/* Horner's rule for p, p', p'' on the coefficients v->c at v->xs, with Higham's running bound on the
+ * rounding error of p (Accuracy and Stability of Numerical Algorithms, Alg. 5.1); returns the bound's
+ * running sum mu. */
+static double eq_horner_pass(int d, eq_value *v)
 {
+    const double *c = v->c, x = v->xs, ax = fabs(x);
+    double p = c[d], q = 0.0, r = 0.0, mu = 0.5 * fabs(p);
+    int i;
+    for (i = d - 1; i >= 0; --i) {
+        r = r * x + q;
+        q = q * x + p;
+        p = p * x + c[i];
+        mu = mu * ax + fabs(p);
+    }
+    v->f = p;
+    v->d1 = q;
+    v->d2 = 2.0 * r;
+    v->err = EQ_EPS * (2.0 * mu - fabs(p));
+    return mu;
+}
+
+/* p(x) (coefficients c[0..d], c[i] of x^i) into *v by eq_horner_pass, rescaled into cs[0..d] when
+ * the plain evaluation leaves the range where its rounding bound holds.  A scaled coefficient
+ * below the normal range loses at most 2^-1075 (times xs^i <= 2^d), which err includes. */
+static void eq_horner(int d, const double *c, double x, double *cs, eq_value *v)
+{
+    double mu;
+    int i, top = -(1 << 20);
+    v->c = c;
+    v->xs = x;
+    v->k = v->m = 0;
+    mu = eq_horner_pass(d, v);
+    if (x == 0.0)
+        v->err = 0.0; /* p(0) = c_0 exactly */
+    if (x == 0.0 || (mu < 0x1p1000 && (mu > 0x1p-900 || mu == 0.0)))
+        return;
+    v->k = ilogb(x);
+    for (i = 0; i <= d; ++i)
+        if (c[i] != 0.0 && ilogb(c[i]) + v->k * i > top)
+            top = ilogb(c[i]) + v->k * i;
+    v->m = top;
+    for (i = 0; i <= d; ++i)
+        cs[i] = ldexp(c[i], v->k * i - v->m);
+    v->c = cs;
+    v->xs = ldexp(x, -v->k);
+    eq_horner_pass(d, v);
+    v->err += (double)(d + 1) * ldexp(1.0, d - 1074);
+}
+
+/* v->f recomputed to twice the working precision, on the same (scaled) coefficients: the
+ * compensated Horner scheme (Graillat, Langlois, Louvet 2009; TwoProduct by fma, TwoSum by
+ * Knuth), with its error bound eps |p| + (2 d eps)^2 sum |c_i x^i| (and the scaling's) in v->err. */
+static void eq_horner_compensated(int d, eq_value *v)
+{
+    const double *c = v->c, x = v->xs, ax = fabs(x);
     double p = c[d], e = 0.0, mu = fabs(p);
-    const double ax = fabs(x);
     int i;
     for (i = d - 1; i >= 0; --i) {
         const double prod = p * x, perr = fma(p, x, -prod);
@@ -385,80 +477,127 @@ static double eq_horner_compensated(int d, const double *c, double x, double *er
         e = e * x + (perr + serr);
         mu = mu * ax + fabs(c[i]);
     }
-    *err = EQ_EPS * fabs(p + e) + 4.0 * (double)(d * d) * EQ_EPS * EQ_EPS * mu;
-    return p + e;
+    v->f = p + e;
+    v->err = EQ_EPS * fabs(p + e) + 4.0 * (double)(d * d) * EQ_EPS * EQ_EPS * mu +
+             (v->k || v->m ? (double)(d + 1) * ldexp(1.0, d - 1074) : 0.0);
 }
 
-/* p(x) with its sign certain whenever possible: the compensated value where the plain one is
- * zero to rounding and precise is allowed; *zero is set when even that is zero to rounding,
- * *d2 is p''(x). */
-static double eq_sign_value(int d, const double *c, double x, int precise, int *zero, double *d2)
+/* p(x) into *v with its sign certain whenever possible: the compensated value where the plain one
+ * is zero to rounding and precise is allowed; returns 1 when even that is zero to rounding. */
+static int eq_sign_value(int d, const double *c, double x, int precise, double *cs, eq_value *v)
 {
-    double dp[2], err, f = eq_horner(d, c, x, dp, &err);
-    if (fabs(f) <= err && precise)
-        f = eq_horner_compensated(d, c, x, &err);
-    *zero = !(fabs(f) > err);
-    *d2 = dp[1];
-    return f;
+    eq_horner(d, c, x, cs, v);
+    if (fabs(v->f) <= v->err && precise)
+        eq_horner_compensated(d, v);
+    return !(fabs(v->f) > v->err);
 }
 
-/* The root of p in [lo, hi] where p changes sign (rising: p(lo) < 0 < p(hi)), from x: Halley
- * steps kept inside the shrinking bracket, a bisection whenever a step would leave it or is not
- * half the one before (rtsafe, Numerical Recipes 9.4).  The bracket moves only on certain signs.
- * Once p(x) is zero to rounding, if precise and the root is not yet known to a few units in the
- * last place, the search goes on with compensated values (and the last plain derivatives). */
-static double eq_bracketed_root(int d, const double *c, double lo, double hi, int rising, int precise, double x)
+#define EQ_ROOT_MAX_STEPS 400 /* 3 (11 + 53) halvings and the compensated phase, with room */
+
+/* A point inside the bracket (lo, hi) that halves it in the floating-point sense: 0 when it
+ * straddles 0, the power of two halfway between the ends' exponents when they are more than a
+ * factor 4 apart (an end may be 0), else the midpoint; a bracket of any width, (-DBL_MAX, DBL_MAX)
+ * included, shrinks to an ulp in at most about 11 + 53 halvings, and nothing overflows. */
+static double eq_midpoint(double lo, double hi)
 {
-    double step = hi - lo, last = step, dp[2], f, err;
+    const double a = fabs(lo) < fabs(hi) ? fabs(lo) : fabs(hi), b = fabs(lo) < fabs(hi) ? fabs(hi) : fabs(lo);
+    const int ea = a > 0.0 ? ilogb(a) : -1074, eb = ilogb(b);
+    if (lo < 0.0 && hi > 0.0)
+        return 0.0;
+    if (b > 4.0 * a && eb - ea >= 2) {
+        const double m = ldexp(1.0, (ea + eb) / 2);
+        return hi > 0.0 ? m : -m;
+    }
+    return 0.5 * lo + 0.5 * hi;
+}
+
+/* The root of p in [lo, hi] where p changes sign (rising: p(lo) < 0 < p(hi)), from x, into *root:
+ * Halley steps kept inside the shrinking bracket, a bisection (eq_midpoint) whenever a step would
+ * leave it or is not half the one before (rtsafe, Numerical Recipes 9.4) or the bracket has not
+ * been halved in three steps (Halley from far away moves by a constant factor only).  The bracket
+ * moves only on certain signs.  Once p(x) is zero to rounding, if precise and the root is not yet
+ * known to a few units in the last place, the search goes on with compensated values.  Every
+ * test is on the scaled values of eq_horner (the ratios do not depend on the scale).  Returns 0,
+ * or EQ_ERR_DEGENERATE when EQ_ROOT_MAX_STEPS steps do not converge. */
+static int eq_bracketed_root(int d, const double *c, double lo, double hi, int rising, int precise, double x,
+                             double *root)
+{
+    double step = hi - lo, last = step, split = eq_midpoint(lo, hi), cs[EQ_MAX_DEGREE + 1];
     int it, compensated = 0;
-    for (it = 0; it < 200; ++it) {
+    for (it = 0; it < EQ_ROOT_MAX_STEPS; ++it) {
         double nx;
-        f = compensated ? eq_horner_compensated(d, c, x, &err) : eq_horner(d, c, x, dp, &err);
-        if (fabs(f) <= err) {
-            if (compensated || !precise || err <= 4.0 * EQ_EPS * fabs(x * dp[0]))
+        eq_value v;
+        eq_horner(d, c, x, cs, &v);
+        if (compensated)
+            eq_horner_compensated(d, &v);
+        if (fabs(v.f) <= v.err) {
+            if (compensated || !precise || v.err <= 4.0 * EQ_EPS * fabs(v.xs * v.d1))
                 break;
             compensated = 1;
             last = step = hi - lo;
             continue;
         }
-        if ((f < 0.0) == rising) lo = x; else hi = x;
-        if (fabs(f) <= EQ_EPS * fabs(x * dp[0]))
+        if ((v.f < 0.0) == rising) lo = x; else hi = x;
+        if (fabs(v.f) <= EQ_EPS * fabs(v.xs * v.d1))
             break; /* the Newton step is below the rounding of x */
-        nx = x - 2.0 * f * dp[0] / (2.0 * dp[0] * dp[0] - f * dp[1]); /* Halley */
+        nx = x - ldexp(2.0 * v.f * v.d1 / (2.0 * v.d1 * v.d1 - v.f * v.d2), v.k); /* Halley */
         if (!(nx > lo && nx < hi) || fabs(nx - x) > 0.5 * last)
-            nx = 0.5 * (lo + hi);
+            nx = eq_midpoint(lo, hi);
+        if (it % 3 == 2) { /* the bracket must lie in one half of the one three steps ago */
+            if (lo < split && hi > split)
+                nx = eq_midpoint(lo, hi);
+            split = eq_midpoint(lo, hi);
+        }
         last = step;
         step = fabs(nx - x);
         x = nx;
         if (step <= EQ_EPS * fabs(x))
             break;
     }
-    return x;
+    *root = x;
+    return it < EQ_ROOT_MAX_STEPS && isfinite(x) ? 0 : EQ_ERR_DEGENERATE;
 }
 
 /* The real roots of p (degree m) given the sorted real roots crit[0..nc) of p': p is monotone
  * between consecutive critical points, so each such interval (and the two out to the bound)
  * holds a root exactly when p changes sign across it; a critical point where p is zero to
- * rounding is a multiple root.  At most m roots, ascending and distinct. */
+ * rounding is a multiple root.  At most m roots, ascending and distinct; EQ_ERR_DEGENERATE when a
+ * root search does not converge. */
 static int eq_roots_between(int m, const double *c, const double *crit, int nc, double bound, int precise,
                             double *out)
 {
+    double u = -bound, cv[EQ_MAX_DEGREE + 1];
+    eq_value vu = {0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0}, vv = vu;
     int j, n = 0, zu = 0, zv = 0;
-    double u = -bound, fu = m % 2 ? -c[m] : c[m], d2u = 0.0, d2v = 0.0; /* beyond the bound: the sign of c_m x^m */
+    vu.f = m % 2 ? -c[m] : c[m]; /* beyond the bound: the sign of c_m x^m */
     for (j = 0; j <= nc && n < m; ++j) {
-        const double v = j < nc ? crit[j] : bound, fv = j < nc ? eq_sign_value(m, c, v, precise, &zv, &d2v) : c[m];
-        if (!zu && !zv && v > u && (fu < 0.0) != (fv < 0.0)) {
+        const double v = j < nc ? crit[j] : bound;
+        if (j < nc) {
+            zv = eq_sign_value(m, c, v, precise, cv, &vv);
+        } else {
+            vv.f = c[m];
+            vv.m = 0;
+        }
+        if (!zu && !zv && v > u && (vu.f < 0.0) != (vv.f < 0.0)) {
             /* start where p's Taylor parabola at the nearer critical end (p' = 0 there) vanishes */
-            const int from_u = j > 0 && (j == nc || fabs(fu) < fabs(fv));
-            const double q = from_u ? -2.0 * fu / d2u : -2.0 * fv / d2v;
-            const double x0 = q > 0.0 ? (from_u ? u + sqrt(q) : v - sqrt(q)) : 0.5 * (u + v);
-            out[n++] = eq_bracketed_root(m, c, u, v, fu < 0.0, precise, x0 > u && x0 < v ? x0 : 0.5 * (u + v));
+            const int from_u = j > 0 && (j == nc || ilogb(vu.f) + vu.m < ilogb(vv.f) + vv.m);
+            const eq_value *w = from_u ? &vu : &vv;
+            const double q = -2.0 * w->f / w->d2, r = q > 0.0 ? ldexp(sqrt(q), w->k) : 0.0;
+            const double x0 = q > 0.0 ? (from_u ? u + r : v - r) : eq_midpoint(u, v);
+            if (eq_bracketed_root(m, c, u, v, vu.f < 0.0, precise, x0 > u && x0 < v ? x0 : eq_midpoint(u, v), out + n++))
+                return EQ_ERR_DEGENERATE;
         }
         if (zv && j < nc && n < m && (n == 0 || v > out[n - 1]))
             out[n++] = v;
-        u = v; fu = fv; zu = zv; d2u = d2v;
+        u = v; vu = vv; zu = zv;
     }
     return n;
+}
+
+/* 1 if x is 0 or a normal double (finite, not subnormal). */
+static int eq_normal_or_zero(double x)
+{
+    return x == 0.0 || (isfinite(x) && fabs(x) >= DBL_MIN);
 }
 
 /* floor(a / b) for b > 0. */
@@ -467,27 +606,32 @@ static int eq_floor_div(int a, int b)
     return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
-/* Whether 2^e bounds the moduli of the roots of the monic p of degree d (c[0..d)): Cauchy's
- * sum_{i<d} |c_i| 2^(e(i-d)) < 1, with room for the rounding of the sum. */
+/* Whether 2^e bounds the moduli of the roots of p of degree d (c[0..d], c[d] != 0): Cauchy's
+ * sum_{i<d} |c_i / c_d| 2^(e(i-d)) < 1, each term formed from the mantissas and exponents (no
+ * over- or underflow of c_i / c_d), with room for the rounding of the sum. */
 static int eq_bounds_roots(int d, const double *c, int e)
 {
-    const double inv = ldexp(1.0, -e);
+    int xd, xi, i;
+    const double md = fabs(frexp(c[d], &xd));
     double s = 0.0;
-    int i;
-    for (i = 0; i < d; ++i)
-        s = (s + fabs(c[i])) * inv;
+    for (i = 0; i < d; ++i) {
+        const double mi = fabs(frexp(c[i], &xi));
+        s += ldexp(mi / md, xi - xd + e * (i - d));
+    }
     return s * (1.0 + 4.0 * (double)d * EQ_EPS) < 1.0;
 }
 
-/* A power of two B beyond every root of the monic p of degree d (c[0..d)), within a factor 2 of
- * the positive root of Cauchy's polynomial: bisection on the exponent, started between
- * max |c_i|^(1/(d-i)) and Fujiwara's bound 2 max |c_i|^(1/(d-i)) from the exponents of c_i. */
-static double eq_root_bound(int d, const double *c)
+/* The exponent of a power of two B beyond every root of p of degree d (c[0..d], c[d] != 0),
+ * within a factor 2 of the positive root of Cauchy's polynomial: bisection on the exponent,
+ * started between max |c_i / c_d|^(1/(d-i)) and Fujiwara's bound 2 max |c_i / c_d|^(1/(d-i))
+ * from the exponents of c_i and c_d (one more either side: the ratio's exponent is theirs +-1). */
+static int eq_root_bound(int d, const double *c)
 {
-    int lo = -1022, hi = -1021, i;
+    int lo = -1076, hi = -1075, i;
     for (i = 0; i < d; ++i)
         if (c[i] != 0.0) {
-            const int e = ilogb(c[i]), l = eq_floor_div(e, d - i) - 1, h = 2 - eq_floor_div(-e - 1, d - i);
+            const int e = ilogb(c[i]) - ilogb(c[d]);
+            const int l = eq_floor_div(e, d - i) - 2, h = 3 - eq_floor_div(-e - 1, d - i);
             lo = lo > l ? lo : l;
             hi = hi > h ? hi : h;
         }
@@ -497,7 +641,7 @@ static double eq_root_bound(int d, const double *c)
         const int mid = lo + (hi - lo) / 2;
         if (eq_bounds_roots(d, c, mid)) hi = mid; else lo = mid;
     }
-    return ldexp(1.0, hi);
+    return hi;
 }
 
 /* The distinct real roots, ascending, of the monic x^2 + c[1] x + c[0] (a derivative of p: a root
@@ -519,10 +663,10 @@ static int eq_quadratic_roots(const double *c, double *out)
     return 2;
 }
 
-int eq_real_roots(int degree, const double *coef, double *roots)
+int eq_real_roots(int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots)
 {
     double der[EQ_MAX_DEGREE][EQ_MAX_DEGREE + 1], crit[EQ_MAX_DEGREE], next[EQ_MAX_DEGREE], bound;
-    int d = degree, i, k, nc;
+    int d = degree, i, k, nc, e;
     if (degree < 0 || degree > EQ_MAX_DEGREE)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(coef, (size_t)degree + 1))
@@ -531,26 +675,31 @@ int eq_real_roots(int degree, const double *coef, double *roots)
         --d;
     if (d == 0)
         return coef[0] == 0.0 ? EQ_ERR_DEGENERATE : 0;
-    for (i = 0; i <= d; ++i) /* der[0]: monic p */
-        der[0][i] = coef[i] / coef[d];
-    if (!eq_finite(der[0], (size_t)d + 1))
-        return EQ_ERR_DEGENERATE; /* too badly scaled to normalise in double precision */
-    bound = eq_root_bound(d, der[0]); /* by Gauss-Lucas it also bounds the roots of every derivative */
-    if (!isfinite(bound))
-        return EQ_ERR_DEGENERATE;
-    for (k = 1; k < d; ++k) /* der[k]: the k-th derivative, monic */
+    e = eq_root_bound(d, coef); /* by Gauss-Lucas it also bounds the roots of every derivative */
+    if (e > 1023)
+        return EQ_ERR_DEGENERATE; /* roots possibly beyond the double range */
+    bound = ldexp(1.0, e);
+    for (i = 0; i <= d; ++i)
+        der[0][i] = coef[i];
+    for (k = 1; k < d; ++k) /* der[k]: the k-th derivative over d (d - 1) ... (d - k + 1): no overflow */
         for (i = 0; i <= d - k; ++i)
-            der[k][i] = (double)(i + 1) * der[k - 1][i + 1] / (double)(d - k + 1);
-    if (d > 2) { /* the roots of the quadratic (d-2)-th derivative */
-        nc = eq_quadratic_roots(der[d - 2], crit);
-        k = d - 3;
-    } else { /* the root of the linear (d-1)-th derivative */
-        crit[0] = -der[d - 1][0];
-        nc = 1;
-        k = d - 2;
+            der[k][i] = (double)(i + 1) / (double)(d - k + 1) * der[k - 1][i + 1];
+    {
+        const double *q = der[d - 2 > 0 ? d - 2 : 0], mc[2] = {q[0] / q[2], q[1] / q[2]};
+        if (d > 2 && eq_normal_or_zero(mc[0]) && eq_normal_or_zero(mc[1])) {
+            nc = eq_quadratic_roots(mc, crit); /* the roots of the quadratic (d-2)-th derivative, made monic */
+            k = d - 3;
+        } else { /* the root of the linear (d-1)-th derivative (inside the bound up to rounding) */
+            crit[0] = -der[d - 1][0] / der[d - 1][1];
+            crit[0] = crit[0] < -bound ? -bound : crit[0] > bound ? bound : crit[0];
+            nc = 1;
+            k = d - 2;
+        }
     }
     for (; k >= 0; --k) { /* the roots of der[k] from those of der[k+1]; p itself unrounded */
-        nc = eq_roots_between(d - k, k ? der[k] : coef, crit, nc, bound, k == 0, next);
+        nc = eq_roots_between(d - k, der[k], crit, nc, bound, k == 0, next);
+        if (nc < 0)
+            return nc;
         for (i = 0; i < nc; ++i)
             crit[i] = next[i];
     }
@@ -559,7 +708,8 @@ int eq_real_roots(int degree, const double *coef, double *roots)
     return nc;
 }
 
-void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots, int *status)
+void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots,
+                         int *EQ_RESTRICT status)
 {
     size_t i;
     const size_t w = degree > 0 ? (size_t)degree : 1;
@@ -569,7 +719,7 @@ void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots
 
 /* ===== Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1) ===== */
 
-int eq_lzk_depth(const double *in, double *out)
+int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const double xb1 = in[0];
     const double yb1 = in[1];
@@ -691,7 +841,7 @@ int eq_lzk_depth(const double *in, double *out)
     return 1;
 }
 
-void eq_lzk_depth_batch(size_t n, const double *in, double *out, int *status)
+void eq_lzk_depth_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
@@ -700,7 +850,7 @@ void eq_lzk_depth_batch(size_t n, const double *in, double *out, int *status)
 
 /* ===== Turntable rotation angle from one correspondence (Li, Zang, Klette, Section 3, model of [5]) ===== */
 
-int eq_lzk_angle(const double *in, double *out)
+int eq_lzk_angle(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const double a1 = in[0];
     const double a2 = in[1];
@@ -737,7 +887,7 @@ int eq_lzk_angle(const double *in, double *out)
     return 1;
 }
 
-void eq_lzk_angle_batch(size_t n, const double *in, double *out, int *status)
+void eq_lzk_angle_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
@@ -746,7 +896,7 @@ void eq_lzk_angle_batch(size_t n, const double *in, double *out, int *status)
 
 /* ===== Planar patch: the eight pure parameters from four correspondences (Tsai & Huang, Part III) ===== */
 
-int eq_planar_pure4(const double *in, double *out)
+int eq_planar_pure4(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     double M[64], b[8];
     int i;
@@ -784,7 +934,7 @@ int eq_planar_pure4(const double *in, double *out)
     return i ? i : 1;
 }
 
-void eq_planar_pure4_batch(size_t n, const double *in, double *out, int *status)
+void eq_planar_pure4_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
@@ -815,7 +965,7 @@ static int eq_hartley(int npts, const double *in, int off, double *c, double *s)
     return 0;
 }
 
-int eq_planar_pure_lsq(int npts, const double *in, double *out)
+int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     double S[81], w[9], V[81], c1[2], c2[2], s1, s2, Hn[9], H[9];
     int i, j, k, rc;
@@ -879,7 +1029,7 @@ int eq_planar_pure_lsq(int npts, const double *in, double *out)
     return 1;
 }
 
-void eq_planar_pure_lsq_batch(size_t n, int npts, const double *in, double *out, int *status)
+void eq_planar_pure_lsq_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
@@ -1007,6 +1157,8 @@ static int eq_planar_motion_svd(const double *Ak, const double *Um, const double
     const double estimate = EQ_EPS * lam[1]; /* times 1 / sqrt(gap (lambda1 - lambda3)), compared squared */
     const int refine = estimate * estimate > EQ_REFINE_ERROR * EQ_REFINE_ERROR * gap * (lam[0] - lam[2]);
     int nsol, i, kept = 0;
+    if (!(lam[1] > EQ_DEGENERATE_RTOL * lam[0]))
+        return EQ_ERR_DEGENERATE; /* rank <= 1: no motion has A = k (R + t n^T) with k = lambda2 = 0 */
     {
         const double U11 = Um[0], U12 = Um[1], U13 = Um[2], U21 = Um[3], U22 = Um[4], U23 = Um[5];
         const double U31 = Um[6], U32 = Um[7], U33 = Um[8];
@@ -1211,17 +1363,18 @@ static int eq_planar_motion_check(int npts, const double *in)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(in, 10 + 2 * (size_t)npts))
         return EQ_ERR_NONFINITE;
-    return in[9] >= 0.0 ? 0 : EQ_ERR_ARGUMENT;
+    return in[9] >= 0.0 && in[9] < 1.0 ? 0 : EQ_ERR_ARGUMENT;
 }
 
-int eq_planar_motion(int npts, const double *in, double *out)
+int eq_planar_motion(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const int rc = eq_planar_motion_check(npts, in);
     return rc ? rc : eq_planar_motion_core(in, in[9], npts, in + 10, out);
 }
 
 /* The batch takes EQ_LANES instances at a time, their SVDs interleaved (eq_svd3_lanes). */
-void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, int *status)
+void eq_planar_motion_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
+                            int *EQ_RESTRICT status)
 {
     const size_t w = 10 + 2 * (size_t)(npts > 0 ? npts : 0);
     size_t i;
@@ -1249,7 +1402,7 @@ void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, i
 
 /* ===== Planar patch: the unique motion from three views (Tsai & Huang, Part III, Section IV) ===== */
 
-int eq_planar_three_views(int npts, const double *in, double *out)
+int eq_planar_three_views(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     double A21[9], s21[32], s23[32], best = INFINITY, second = INFINITY;
     const double tol = in[18];
@@ -1259,7 +1412,7 @@ int eq_planar_three_views(int npts, const double *in, double *out)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(in, 19 + 2 * (size_t)npts))
         return EQ_ERR_NONFINITE;
-    if (!(tol >= 0.0))
+    if (!(tol >= 0.0 && tol < 1.0))
         return EQ_ERR_ARGUMENT;
     {
         const double A1 = in[0], A2 = in[1], A3 = in[2], A4 = in[3], A5 = in[4], A6 = in[5];
@@ -1330,7 +1483,7 @@ int eq_planar_three_views(int npts, const double *in, double *out)
     return 1;
 }
 
-void eq_planar_three_views_batch(size_t n, int npts, const double *in, double *out, int *status)
+void eq_planar_three_views_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
@@ -1339,7 +1492,7 @@ void eq_planar_three_views_batch(size_t n, int npts, const double *in, double *o
 
 /* ===== Planar patch, small rotation: all solutions from the sextic (Tsai & Huang, Part I, eqs. (12)-(17)) ===== */
 
-int eq_planar_small_motion(const double *in, double *out)
+int eq_planar_small_motion(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const double a1 = in[0];
     const double a2 = in[1];
@@ -1355,7 +1508,7 @@ int eq_planar_small_motion(const double *in, double *out)
     int nroots, i, j, kept = 0;
     if (!eq_finite(in, 10))
         return EQ_ERR_NONFINITE;
-    if (!(tol >= 0.0))
+    if (!(tol >= 0.0 && tol < 1.0))
         return EQ_ERR_ARGUMENT;
     {
         /* eqaudit.derivations.th1.elimination.sextic */
@@ -1521,7 +1674,7 @@ int eq_planar_small_motion(const double *in, double *out)
     return kept ? kept : EQ_ERR_NO_SOLUTION;
 }
 
-void eq_planar_small_motion_batch(size_t n, const double *in, double *out, int *status)
+void eq_planar_small_motion_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)
@@ -1530,7 +1683,7 @@ void eq_planar_small_motion_batch(size_t n, const double *in, double *out, int *
 
 /* ===== Planar patch, pure translation in closed form (Tsai & Huang, Part I, eq. (18) corrected) ===== */
 
-int eq_planar_translation(const double *in, double *out)
+int eq_planar_translation(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const double a1 = in[0];
     const double a2 = in[1];
@@ -1563,7 +1716,7 @@ int eq_planar_translation(const double *in, double *out)
     return eq_finite(out, 5) ? 1 : EQ_ERR_DEGENERATE; /* overflow of a quotient: no representable solution */
 }
 
-void eq_planar_translation_batch(size_t n, const double *in, double *out, int *status)
+void eq_planar_translation_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
 {
     size_t i;
     for (i = 0; i < n; ++i)

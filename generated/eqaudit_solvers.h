@@ -9,6 +9,15 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+/* Arrays passed to one call must not overlap (in place is not supported): the pointer
+ * parameters are restrict-qualified.  The library needs IEEE 754 arithmetic and refuses to
+ * compile with -ffast-math, -ffinite-math-only or -fassociative-math. */
+#ifdef __cplusplus
+#define EQ_RESTRICT __restrict
+#else
+#define EQ_RESTRICT restrict
+#endif
+
 /* Error codes: a solver returns the number of solutions (>= 0) or one of these. */
 #define EQ_ERR_NONFINITE   (-1) /* an input is NaN or infinite */
 #define EQ_ERR_DEGENERATE  (-2) /* the configuration is degenerate: the formula divides by ~0 */
@@ -21,24 +30,32 @@ extern "C" {
 #define EQ_PIVOT_RTOL 1e-13         /* pivot <= this * max |entry|: singular system */
 #define EQ_THREE_VIEW_NTOL 1e-6     /* plane normals of two decompositions agree: |n_a - n_b| <= this */
 #define EQ_JACOBI_MAX_SWEEPS 40
+#define EQ_SVD_RTOL 1e-14           /* the accuracy eq_svd3 guarantees (below) */
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
 
 /* 1 if all n values are finite, else 0. */
 int eq_finite(const double *x, size_t n);
 
-/* One-sided (Hestenes) Jacobi SVD of the row-major 3x3 A: A = U diag(sv) V^T with
- * sv[0] >= sv[1] >= sv[2] >= 0, U and V orthogonal (row-major; det may be -1).
- * Returns 0, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE for A = 0. */
-int eq_svd3(const double A[9], double U[9], double sv[3], double V[9]);
+/* SVD of the row-major 3x3 A: A = U diag(sv) V^T with sv[0] >= sv[1] >= sv[2] >= 0, U and V
+ * orthogonal (row-major; det may be -1).  Cyclic Jacobi on the Gram matrix A^T A gives V fast;
+ * one-sided (Hestenes) Jacobi on the columns of A V then orthogonalises them from their own dot
+ * products, so the result is accurate for every rank: |A - U diag(sv) V^T| <= EQ_SVD_RTOL |A|,
+ * |U^T U - I| and |V^T V - I| <= EQ_SVD_RTOL (max-entry norms; |A| the largest entry).
+ * Returns 0, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE for A = 0, a singular value beyond the
+ * double range, or no convergence in EQ_JACOBI_MAX_SWEEPS sweeps. */
+int eq_svd3(const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv, double *EQ_RESTRICT V);
 
 /* Cyclic Jacobi eigen-decomposition of the symmetric row-major n x n S (n <= EQ_MAX_N):
- * eigenvalues w ascending, eigenvectors the columns of V.  Returns 0 or an error code. */
-int eq_sym_eig(int n, const double *S, double *w, double *V);
+ * eigenvalues w ascending, eigenvectors the columns of V, |S V - V diag(w)| <= n EQ_SVD_RTOL |S|
+ * and |V^T V - I| <= n EQ_SVD_RTOL (max-entry norms).  Returns 0, EQ_ERR_ARGUMENT (n out of
+ * range), EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE when an eigenvalue is beyond the double range
+ * or EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
+int eq_sym_eig(int n, const double *EQ_RESTRICT S, double *EQ_RESTRICT w, double *EQ_RESTRICT V);
 
 /* Solve A x = b (row-major n x n, n <= EQ_MAX_N) by Gaussian elimination with partial
  * pivoting.  Returns 0, EQ_ERR_DEGENERATE (pivot <= EQ_PIVOT_RTOL * max |A|) or an error. */
-int eq_solve(int n, const double *A, const double *b, double *x);
+int eq_solve(int n, const double *EQ_RESTRICT A, const double *EQ_RESTRICT b, double *EQ_RESTRICT x);
 
 /* The distinct real roots, ascending, of sum_{i<=degree} coef[i] x^i (degree <= EQ_MAX_DEGREE):
  * isolation by the derivative cascade (p is monotone between the real roots of p', found
@@ -48,11 +65,12 @@ int eq_solve(int n, const double *A, const double *b, double *x);
  * few ulps; a critical point where p vanishes even then is kept as a multiple root.  Returns
  * their number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for
  * the zero polynomial or one too badly scaled to normalise. */
-int eq_real_roots(int degree, const double *coef, double *roots);
+int eq_real_roots(int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots);
 
 /* eq_real_roots over n polynomials of the same degree (coef: n x (degree + 1), roots:
  * n x max(degree, 1)); status[i] is the return value for polynomial i. */
-void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots, int *status);
+void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots,
+                         int *EQ_RESTRICT status);
 
 /* Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1)
  *
@@ -69,11 +87,11 @@ void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots
  * the point lies on the axis (theta undetermined), each to EQ_DEGENERATE_RTOL;
  * EQ_ERR_NO_SOLUTION when Z_k <= 0 or Z'_k <= 0 (the point is behind the camera).
  * Generated from eqaudit.derivations.lzk.section2, eqaudit.derivations.lzk.sensor, eqaudit.models.camera. */
-int eq_lzk_depth(const double *in, double *out);
+int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_lzk_depth over n contiguous instances (in: n x (26), out: n x (9));
  * status[i] is the return value of instance i. */
-void eq_lzk_depth_batch(size_t n, const double *in, double *out, int *status);
+void eq_lzk_depth_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Turntable rotation angle from one correspondence (Li, Zang, Klette, Section 3, model of [5])
  *
@@ -85,11 +103,11 @@ void eq_lzk_depth_batch(size_t n, const double *in, double *out, int *status);
  * Returns 1, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE when numerator and denominator of
  * tan(theta/2) both vanish to EQ_DEGENERATE_RTOL (the angle is undetermined).
  * Generated from eqaudit.derivations.lzk.section3. */
-int eq_lzk_angle(const double *in, double *out);
+int eq_lzk_angle(const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_lzk_angle over n contiguous instances (in: n x (9), out: n x (1));
  * status[i] is the return value of instance i. */
-void eq_lzk_angle_batch(size_t n, const double *in, double *out, int *status);
+void eq_lzk_angle_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Planar patch: the eight pure parameters from four correspondences (Tsai & Huang, Part III)
  *
@@ -99,11 +117,11 @@ void eq_lzk_angle_batch(size_t n, const double *in, double *out, int *status);
  * Returns 1; EQ_ERR_NONFINITE; EQ_ERR_DEGENERATE when the 8x8 system is singular to
  * EQ_PIVOT_RTOL (three of the points collinear in an image, Part III's hypothesis).
  * Generated from eqaudit.derivations.th3.systems. */
-int eq_planar_pure4(const double *in, double *out);
+int eq_planar_pure4(const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_planar_pure4 over n contiguous instances (in: n x (16), out: n x (8));
  * status[i] is the return value of instance i. */
-void eq_planar_pure4_batch(size_t n, const double *in, double *out, int *status);
+void eq_planar_pure4_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Planar patch: the pure parameters from N >= 4 correspondences by normalised least squares
  *
@@ -115,11 +133,11 @@ void eq_planar_pure4_batch(size_t n, const double *in, double *out, int *status)
  * points do not determine h (the two smallest eigenvalues of the normal matrix are both
  * ~0: collinear configurations) or h9 = 0 (the pure parameters do not exist).
  * Generated from eqaudit.derivations.th3.systems. */
-int eq_planar_pure_lsq(int npts, const double *in, double *out);
+int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_planar_pure_lsq over n contiguous instances (in: n x (4 * npts), out: n x (8));
  * status[i] is the return value of instance i. */
-void eq_planar_pure_lsq_batch(size_t n, int npts, const double *in, double *out, int *status);
+void eq_planar_pure_lsq_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Planar patch: motion and plane from the pure parameters (Tsai, Huang, Zhu, Part II, Theorems I-III)
  *
@@ -141,16 +159,23 @@ void eq_planar_pure_lsq_batch(size_t n, int npts, const double *in, double *out,
  * Theorem II solution is refined by one Newton step on k A = R + t n^T with residuals in twice
  * the precision, to the exact decomposition of the given A.
  * Theorem III (all equal, det A > 0) gives R = U V^T, t = 0 and n = 0 (undetermined).
+ * Every solution returned is a rotation, |R^T R - I| <= 1e-12, with |n| = 1 (Theorem III:
+ * t = n = 0) and |R + t n^T - k A| <= (1e-12 + r) |R + t n^T| (Frobenius norms, k by least
+ * squares; r = 0 for Theorem II, r = 2 tol for Theorems I and III, which treat singular
+ * values within tol lambda1 as equal);
+ * when the Newton system of the refinement is singular or its step is not a polish (every
+ * entry moving by at most 1e-6, relative), the unrefined solution is returned.
+ * in and out must not overlap.
  * Returns the number of solutions (1 or 2); EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0,
- * tol < 0); EQ_ERR_DEGENERATE (A = 0, or all singular values equal with det A < 0: a
- * family of motions, no unique answer); EQ_ERR_NO_SOLUTION (no solution puts the points in
- * front of the camera).
+ * tol outside [0, 1)); EQ_ERR_DEGENERATE (A of rank <= 1, lambda2 <= EQ_DEGENERATE_RTOL
+ * lambda1, A = 0 included; or all singular values equal with det A < 0: a family of motions,
+ * no unique answer); EQ_ERR_NO_SOLUTION (no solution puts the points in front of the camera).
  * Generated from eqaudit.derivations.th2.theorems. */
-int eq_planar_motion(int npts, const double *in, double *out);
+int eq_planar_motion(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_planar_motion over n contiguous instances (in: n x (10 + 2 * npts), out: n x (32));
  * status[i] is the return value of instance i. */
-void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, int *status);
+void eq_planar_motion_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Planar patch: the unique motion from three views (Tsai & Huang, Part III, Section IV)
  *
@@ -162,16 +187,16 @@ void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, i
  *       The motion t1 -> t2 is R21^T, -R21^T t21.
  * The solutions of eq_planar_motion for A21 = A12^-1 and for A23 are paired by their plane
  * normals at t2; the pair that agrees (|n_a - n_b| <= EQ_THREE_VIEW_NTOL) is the answer.
- * Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0, tol < 0); EQ_ERR_DEGENERATE (A12
+ * Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0, tol outside [0, 1)); EQ_ERR_DEGENERATE (A12
  * singular, a decomposition degenerate, or no unique agreeing pair, e.g. the motions share
  * both candidate normals or one of them is a pure rotation); EQ_ERR_NO_SOLUTION (no pair
  * agrees).
  * Generated from eqaudit.derivations.th2.theorems, eqaudit.derivations.th3.systems. */
-int eq_planar_three_views(int npts, const double *in, double *out);
+int eq_planar_three_views(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_planar_three_views over n contiguous instances (in: n x (19 + 2 * npts), out: n x (27));
  * status[i] is the return value of instance i. */
-void eq_planar_three_views_batch(size_t n, int npts, const double *in, double *out, int *status);
+void eq_planar_three_views_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Planar patch, small rotation: all solutions from the sextic (Tsai & Huang, Part I, eqs. (12)-(17))
  *
@@ -183,15 +208,15 @@ void eq_planar_three_views_batch(size_t n, int npts, const double *in, double *o
  * A real root of the sextic (14) is a solution when its back-substitution (17) is finite,
  * the eight equations (12) hold to tol * (1 + |a_i|), and 1 + c_bar > 0 (the patch is in
  * front of the camera after the motion).
- * Returns the number of solutions; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (tol < 0);
+ * Returns the number of solutions; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (tol outside [0, 1));
  * EQ_ERR_DEGENERATE (the sextic vanishes identically, e.g. no motion);
  * EQ_ERR_NO_SOLUTION (no real root passes).
  * Generated from eqaudit.derivations.th1.elimination. */
-int eq_planar_small_motion(const double *in, double *out);
+int eq_planar_small_motion(const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_planar_small_motion over n contiguous instances (in: n x (10), out: n x (48));
  * status[i] is the return value of instance i. */
-void eq_planar_small_motion_batch(size_t n, const double *in, double *out, int *status);
+void eq_planar_small_motion_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 /* Planar patch, pure translation in closed form (Tsai & Huang, Part I, eq. (18) corrected)
  *
@@ -202,11 +227,11 @@ void eq_planar_small_motion_batch(size_t n, const double *in, double *out, int *
  * vanishes to EQ_DEGENERATE_RTOL (e.g. a7 = 0 or a8 = 0: the translation has no component
  * that the formula can read off).
  * Generated from eqaudit.derivations.th1.elimination. */
-int eq_planar_translation(const double *in, double *out);
+int eq_planar_translation(const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 
 /* eq_planar_translation over n contiguous instances (in: n x (9), out: n x (5));
  * status[i] is the return value of instance i. */
-void eq_planar_translation_batch(size_t n, const double *in, double *out, int *status);
+void eq_planar_translation_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status);
 
 #ifdef __cplusplus
 }

@@ -597,8 +597,8 @@ def planar_motion(inp, npts=0):
     count = keep1.astype(int) + keep2
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
     status = numpy.where(case3 & (s < 0.0), ERR_DEGENERATE, status)
-    status = numpy.where(l1 > 0.0, status, ERR_DEGENERATE)
-    status = numpy.where(tol >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where(l2 > DEGENERATE_RTOL * l1, status, ERR_DEGENERATE)   # rank <= 1 (or A = 0)
+    status = numpy.where((tol >= 0.0) & (tol < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite, status, ERR_NONFINITE)
     out[:, 16:][~(keep1 & keep2)] = numpy.nan
     out[status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
@@ -662,7 +662,7 @@ def planar_three_views(inp, npts=0):
     status = numpy.where(failed, numpy.where((n21 == ERR_NO_SOLUTION) | (n23 == ERR_NO_SOLUTION),
                                              ERR_NO_SOLUTION, ERR_DEGENERATE), status)
     status = numpy.where(ok, status, ERR_DEGENERATE)
-    status = numpy.where(x[:, 18] >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where((x[:, 18] >= 0.0) & (x[:, 18] < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite.reshape(-1), status, ERR_NONFINITE)
     return _finish(out.reshape(shape + (27,)), status.reshape(shape))
 
@@ -838,7 +838,7 @@ def planar_small_motion(inp):
     sol[numpy.arange(6)[None, :] >= count[:, None]] = numpy.nan
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
     status = numpy.where(nroots < 0, nroots, status)
-    status = numpy.where(tol >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where((tol >= 0.0) & (tol < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite, status, ERR_NONFINITE)
     out = sol.reshape(-1, 48)
     out[status < 1] = numpy.nan

@@ -69,8 +69,15 @@ Near Theorem I's fold (estimated formula error eps l2 / sqrt(gap (l1 - l3)) abov
 Theorem II solution is refined by one Newton step on k A = R + t n^T with residuals in twice
 the precision, to the exact decomposition of the given A.
 Theorem III (all equal, det A > 0) gives R = U V^T, t = 0 and n = 0 (undetermined).
+Every solution returned is a rotation, |R^T R - I| <= 1e-12, with |n| = 1 (Theorem III:
+t = n = 0) and |R + t n^T - k A| <= (1e-12 + r) |R + t n^T| (Frobenius norms, k by least
+squares; r = 0 for Theorem II, r = 2 tol for Theorems I and III, which treat singular
+values within tol lambda1 as equal);
+when the Newton system of the refinement is singular or its step is not a polish (every
+entry moving by at most 1e-6, relative), the unrefined solution is returned.
+in and out must not overlap.
 Returns the number of solutions (1 or 2); EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0,
-tol < 0); EQ_ERR_DEGENERATE (A = 0, or all singular values equal with det A < 0: a
-family of motions, no unique answer); EQ_ERR_NO_SOLUTION (no solution puts the points in
-front of the camera).""",
+tol outside [0, 1)); EQ_ERR_DEGENERATE (A of rank <= 1, lambda2 <= EQ_DEGENERATE_RTOL
+lambda1, A = 0 included; or all singular values equal with det A < 0: a family of motions,
+no unique answer); EQ_ERR_NO_SOLUTION (no solution puts the points in front of the camera).""",
     n_in="10 + 2 * npts", n_out="32", args=("int npts",), blocks=blocks, own_batch=True)

@@ -46,7 +46,7 @@ out = up to 6 solutions of 8 values {dxpp, dypp, app, bpp, cbar, phi1, phi2, phi
 A real root of the sextic (14) is a solution when its back-substitution (17) is finite,
 the eight equations (12) hold to tol * (1 + |a_i|), and 1 + c_bar > 0 (the patch is in
 front of the camera after the motion).
-Returns the number of solutions; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (tol < 0);
+Returns the number of solutions; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (tol outside [0, 1));
 EQ_ERR_DEGENERATE (the sextic vanishes identically, e.g. no motion);
 EQ_ERR_NO_SOLUTION (no real root passes).""",
     inputs=tuple(NAMES.values()), n_in="10", n_out="48", blocks=blocks)

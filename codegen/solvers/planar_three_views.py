@@ -39,7 +39,7 @@ out = {R21 (9), t21 (3), R23 (9), t23 (3), n (3)}: the motions from t2 to t1 and
       The motion t1 -> t2 is R21^T, -R21^T t21.
 The solutions of eq_planar_motion for A21 = A12^-1 and for A23 are paired by their plane
 normals at t2; the pair that agrees (|n_a - n_b| <= EQ_THREE_VIEW_NTOL) is the answer.
-Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0, tol < 0); EQ_ERR_DEGENERATE (A12
+Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0, tol outside [0, 1)); EQ_ERR_DEGENERATE (A12
 singular, a decomposition degenerate, or no unique agreeing pair, e.g. the motions share
 both candidate normals or one of them is a pure rotation); EQ_ERR_NO_SOLUTION (no pair
 agrees).""",

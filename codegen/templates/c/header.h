@@ -1,3 +1,12 @@
+/* Arrays passed to one call must not overlap (in place is not supported): the pointer
+ * parameters are restrict-qualified.  The library needs IEEE 754 arithmetic and refuses to
+ * compile with -ffast-math, -ffinite-math-only or -fassociative-math. */
+#ifdef __cplusplus
+#define EQ_RESTRICT __restrict
+#else
+#define EQ_RESTRICT restrict
+#endif
+
 /* Error codes: a solver returns the number of solutions (>= 0) or one of these. */
 #define EQ_ERR_NONFINITE   (-1) /* an input is NaN or infinite */
 #define EQ_ERR_DEGENERATE  (-2) /* the configuration is degenerate: the formula divides by ~0 */
@@ -10,24 +19,32 @@
 #define EQ_PIVOT_RTOL 1e-13         /* pivot <= this * max |entry|: singular system */
 #define EQ_THREE_VIEW_NTOL 1e-6     /* plane normals of two decompositions agree: |n_a - n_b| <= this */
 #define EQ_JACOBI_MAX_SWEEPS 40
+#define EQ_SVD_RTOL 1e-14           /* the accuracy eq_svd3 guarantees (below) */
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
 
 /* 1 if all n values are finite, else 0. */
 int eq_finite(const double *x, size_t n);
 
-/* One-sided (Hestenes) Jacobi SVD of the row-major 3x3 A: A = U diag(sv) V^T with
- * sv[0] >= sv[1] >= sv[2] >= 0, U and V orthogonal (row-major; det may be -1).
- * Returns 0, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE for A = 0. */
-int eq_svd3(const double A[9], double U[9], double sv[3], double V[9]);
+/* SVD of the row-major 3x3 A: A = U diag(sv) V^T with sv[0] >= sv[1] >= sv[2] >= 0, U and V
+ * orthogonal (row-major; det may be -1).  Cyclic Jacobi on the Gram matrix A^T A gives V fast;
+ * one-sided (Hestenes) Jacobi on the columns of A V then orthogonalises them from their own dot
+ * products, so the result is accurate for every rank: |A - U diag(sv) V^T| <= EQ_SVD_RTOL |A|,
+ * |U^T U - I| and |V^T V - I| <= EQ_SVD_RTOL (max-entry norms; |A| the largest entry).
+ * Returns 0, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE for A = 0, a singular value beyond the
+ * double range, or no convergence in EQ_JACOBI_MAX_SWEEPS sweeps. */
+int eq_svd3(const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv, double *EQ_RESTRICT V);
 
 /* Cyclic Jacobi eigen-decomposition of the symmetric row-major n x n S (n <= EQ_MAX_N):
- * eigenvalues w ascending, eigenvectors the columns of V.  Returns 0 or an error code. */
-int eq_sym_eig(int n, const double *S, double *w, double *V);
+ * eigenvalues w ascending, eigenvectors the columns of V, |S V - V diag(w)| <= n EQ_SVD_RTOL |S|
+ * and |V^T V - I| <= n EQ_SVD_RTOL (max-entry norms).  Returns 0, EQ_ERR_ARGUMENT (n out of
+ * range), EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE when an eigenvalue is beyond the double range
+ * or EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
+int eq_sym_eig(int n, const double *EQ_RESTRICT S, double *EQ_RESTRICT w, double *EQ_RESTRICT V);
 
 /* Solve A x = b (row-major n x n, n <= EQ_MAX_N) by Gaussian elimination with partial
  * pivoting.  Returns 0, EQ_ERR_DEGENERATE (pivot <= EQ_PIVOT_RTOL * max |A|) or an error. */
-int eq_solve(int n, const double *A, const double *b, double *x);
+int eq_solve(int n, const double *EQ_RESTRICT A, const double *EQ_RESTRICT b, double *EQ_RESTRICT x);
 
 /* The distinct real roots, ascending, of sum_{i<=degree} coef[i] x^i (degree <= EQ_MAX_DEGREE):
  * isolation by the derivative cascade (p is monotone between the real roots of p', found
@@ -37,8 +54,9 @@ int eq_solve(int n, const double *A, const double *b, double *x);
  * few ulps; a critical point where p vanishes even then is kept as a multiple root.  Returns
  * their number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for
  * the zero polynomial or one too badly scaled to normalise. */
-int eq_real_roots(int degree, const double *coef, double *roots);
+int eq_real_roots(int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots);
 
 /* eq_real_roots over n polynomials of the same degree (coef: n x (degree + 1), roots:
  * n x max(degree, 1)); status[i] is the return value for polynomial i. */
-void eq_real_roots_batch(size_t n, int degree, const double *coef, double *roots, int *status);
+void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots,
+                         int *EQ_RESTRICT status);

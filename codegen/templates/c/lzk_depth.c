@@ -1,4 +1,4 @@
-int eq_lzk_depth(const double *in, double *out)
+int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     /*@inputs@*/
     if (!eq_finite(in, 26))

@@ -117,6 +117,8 @@ static int eq_planar_motion_svd(const double *Ak, const double *Um, const double
     const double estimate = EQ_EPS * lam[1]; /* times 1 / sqrt(gap (lambda1 - lambda3)), compared squared */
     const int refine = estimate * estimate > EQ_REFINE_ERROR * EQ_REFINE_ERROR * gap * (lam[0] - lam[2]);
     int nsol, i, kept = 0;
+    if (!(lam[1] > EQ_DEGENERATE_RTOL * lam[0]))
+        return EQ_ERR_DEGENERATE; /* rank <= 1: no motion has A = k (R + t n^T) with k = lambda2 = 0 */
     {
         const double U11 = Um[0], U12 = Um[1], U13 = Um[2], U21 = Um[3], U22 = Um[4], U23 = Um[5];
         const double U31 = Um[6], U32 = Um[7], U33 = Um[8];
@@ -189,17 +191,18 @@ static int eq_planar_motion_check(int npts, const double *in)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(in, 10 + 2 * (size_t)npts))
         return EQ_ERR_NONFINITE;
-    return in[9] >= 0.0 ? 0 : EQ_ERR_ARGUMENT;
+    return in[9] >= 0.0 && in[9] < 1.0 ? 0 : EQ_ERR_ARGUMENT;
 }
 
-int eq_planar_motion(int npts, const double *in, double *out)
+int eq_planar_motion(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const int rc = eq_planar_motion_check(npts, in);
     return rc ? rc : eq_planar_motion_core(in, in[9], npts, in + 10, out);
 }
 
 /* The batch takes EQ_LANES instances at a time, their SVDs interleaved (eq_svd3_lanes). */
-void eq_planar_motion_batch(size_t n, int npts, const double *in, double *out, int *status)
+void eq_planar_motion_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
+                            int *EQ_RESTRICT status)
 {
     const size_t w = 10 + 2 * (size_t)(npts > 0 ? npts : 0);
     size_t i;

@@ -1,4 +1,4 @@
-int eq_planar_pure4(const double *in, double *out)
+int eq_planar_pure4(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     double M[64], b[8];
     int i;

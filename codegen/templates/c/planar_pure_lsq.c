@@ -20,7 +20,7 @@ static int eq_hartley(int npts, const double *in, int off, double *c, double *s)
     return 0;
 }
 
-int eq_planar_pure_lsq(int npts, const double *in, double *out)
+int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     double S[81], w[9], V[81], c1[2], c2[2], s1, s2, Hn[9], H[9];
     int i, j, k, rc;

@@ -1,4 +1,4 @@
-int eq_planar_small_motion(const double *in, double *out)
+int eq_planar_small_motion(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     /*@inputs@*/
     const double tol = in[9];
@@ -6,7 +6,7 @@ int eq_planar_small_motion(const double *in, double *out)
     int nroots, i, j, kept = 0;
     if (!eq_finite(in, 10))
         return EQ_ERR_NONFINITE;
-    if (!(tol >= 0.0))
+    if (!(tol >= 0.0 && tol < 1.0))
         return EQ_ERR_ARGUMENT;
     {
         /*@sextic@*/

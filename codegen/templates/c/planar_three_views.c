@@ -1,4 +1,4 @@
-int eq_planar_three_views(int npts, const double *in, double *out)
+int eq_planar_three_views(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     double A21[9], s21[32], s23[32], best = INFINITY, second = INFINITY;
     const double tol = in[18];
@@ -8,7 +8,7 @@ int eq_planar_three_views(int npts, const double *in, double *out)
         return EQ_ERR_ARGUMENT;
     if (!eq_finite(in, 19 + 2 * (size_t)npts))
         return EQ_ERR_NONFINITE;
-    if (!(tol >= 0.0))
+    if (!(tol >= 0.0 && tol < 1.0))
         return EQ_ERR_ARGUMENT;
     {
         const double A1 = in[0], A2 = in[1], A3 = in[2], A4 = in[3], A5 = in[4], A6 = in[5];

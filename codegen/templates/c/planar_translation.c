@@ -1,4 +1,4 @@
-int eq_planar_translation(const double *in, double *out)
+int eq_planar_translation(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     /*@inputs@*/
     if (!eq_finite(in, 9))

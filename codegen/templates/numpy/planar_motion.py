@@ -113,8 +113,8 @@ def planar_motion(inp, npts=0):
     count = keep1.astype(int) + keep2
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
     status = numpy.where(case3 & (s < 0.0), ERR_DEGENERATE, status)
-    status = numpy.where(l1 > 0.0, status, ERR_DEGENERATE)
-    status = numpy.where(tol >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where(l2 > DEGENERATE_RTOL * l1, status, ERR_DEGENERATE)   # rank <= 1 (or A = 0)
+    status = numpy.where((tol >= 0.0) & (tol < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite, status, ERR_NONFINITE)
     out[:, 16:][~(keep1 & keep2)] = numpy.nan
     out[status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)

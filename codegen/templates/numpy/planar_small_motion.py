@@ -23,7 +23,7 @@ def planar_small_motion(inp):
     sol[numpy.arange(6)[None, :] >= count[:, None]] = numpy.nan
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
     status = numpy.where(nroots < 0, nroots, status)
-    status = numpy.where(tol >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where((tol >= 0.0) & (tol < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite, status, ERR_NONFINITE)
     out = sol.reshape(-1, 48)
     out[status < 1] = numpy.nan

@@ -32,6 +32,6 @@ def planar_three_views(inp, npts=0):
     status = numpy.where(failed, numpy.where((n21 == ERR_NO_SOLUTION) | (n23 == ERR_NO_SOLUTION),
                                              ERR_NO_SOLUTION, ERR_DEGENERATE), status)
     status = numpy.where(ok, status, ERR_DEGENERATE)
-    status = numpy.where(x[:, 18] >= 0.0, status, ERR_ARGUMENT)
+    status = numpy.where((x[:, 18] >= 0.0) & (x[:, 18] < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite.reshape(-1), status, ERR_NONFINITE)
     return _finish(out.reshape(shape + (27,)), status.reshape(shape))
