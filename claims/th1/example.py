@@ -40,7 +40,7 @@ CLAIMS = [
            finding=F_EX_A4,
            notes="Checked against Solution 1 pushed forward through (12); F = 1 is inferred (not printed)."),
     _claim("example.table", "example, input", "One such numerical example follows:; " + A_TABLE, ex.table_check,
-           seed_lines=(256, 261), finding=F_EX_TABLE,
+           seed_lines=(256, 261), finding=F_EX_TABLE, composed="the sentence that introduces the example and its table",
            notes="The printed table as the example's input: its real roots against Solutions 1 and 2."),
     _claim("example.solution1", "example, Solution 1",
            r"\Delta x = .9; \Delta y = .9; \Delta z = 1; \theta = 1^{\circ}; n_{1} = \cos 90^{\circ}; "

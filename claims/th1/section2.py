@@ -45,6 +45,7 @@ CLAIMS = [
                 r"vector with length  $\theta$  and directional cosines  $(n_1, n_2, n_3)$",
           formula=None, target=lambda: PropertyTarget(check=lambda: chk.rotation_check(R_PRINTED)),
           seed_lines=(120, 128), try_latex_parser=False,
+          composed="(4), (5), (6) and the sentences after them, checked together",
           notes="Checked against Rodrigues' formula for the rotation by θ about n: I + R is its first-order part "
                 "('(R+I) … is the rotation matrix' itself is th1.eq12.first_order)."),
     Claim(id="th1.eq7", source=SOURCE, label="(2), (3), (7)", section=SECTION,
@@ -56,6 +57,6 @@ CLAIMS = [
                 "Clearly, Eq. (2) represents an afine transformation … Conversely, any afine transformation can be "
                 "decomposed as in Eq. (2).",
           formula=None, target=lambda: PropertyTarget(check=chk.decomposition_check), try_latex_parser=False,
-          seed_lines=(110, 135),
+          seed_lines=(110, 135), composed="(2) with (3), and the sentences around (7)",
           notes="(2) with S symmetric (3) and R of the form (4) is every affine map (7), and conversely."),
 ]

@@ -169,6 +169,7 @@ CLAIMS = [
            r"(R+I), where I is a 3x3 unit matrix, is the rotation matrix … We now specialize to the case of a rigid "
            r"planar patch. Then Eqs. (11) become", None, lambda: PropertyTarget(check=chk.first_order_check),
            seed_lines=(128, 168), finding=F_SMALL_ROTATION,
+           composed="the sentence after (6) with the one that introduces (12)",
            notes="(12) is (11) with B = I + R, exact only to first order in θ; the check measures the error. The "
                  "claims (12)-(17) are judged on that first-order model, the model the paper uses."),
     _claim("eq13", "(13)",
@@ -179,6 +180,7 @@ CLAIMS = [
            r"{\Delta \mathbf{z}} \qquad \Delta \mathbf{y''} \stackrel{\triangle}{=} \frac{\Delta \mathbf{y}}"
            r"{\Delta \mathbf{z}}; Thus we have 8 nonlinear equations with 8 unknowns.",
            None, lambda: PropertyTarget(check=chk.scale_check), seed_lines=(186, 198),
+           composed="the sentence before (13), (13), and the count of equations after it",
            transcription="The seed prints Δ in a'', b'', c̄ of (13) as \\triangle (OCR) and the symbols in bold; read "
                          "as a'' = aΔz, b'' = bΔz, c̄ = cΔz.",
            notes="Statement checked: Δz is a scale that cannot be determined, and (12) becomes 8 equations in the 8 unknowns "

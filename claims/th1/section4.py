@@ -139,7 +139,8 @@ CLAIMS = [
                                  r"It is proved in [6] that (22) is equivalent to the following:; "
                                  r"X' = \frac{a_1 X + a_2 Y + a_3}{a_7 X + a_8 Y + 1} \qquad "
                                  r"Y' = \frac{a_4 X + a_5 Y + a_6}{a_7 X + a_8 Y + 1}",
-           None, lambda: PropertyTarget(check=lie.equivalence_check), seed_lines=(329, 339)),
+           None, lambda: PropertyTarget(check=lie.equivalence_check), seed_lines=(329, 339),
+           composed="(22), the sentence after it and (23)"),
     _claim("eq24", "(24)", "; ".join(L24.values()) + "; " + LAM_LATEX,
            "Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([" + ", ".join(F24[k] for k in range(1, 9)) + "]); " + LAM_DEF,
            _eq24, transcription=T24, seed_lines=(341, 351), finding=F_EQ24,

@@ -32,5 +32,5 @@ CLAIMS = [
                                     "only. … if one can identify 8 or more corresponding point pairs in the two image "
                                     "frames [2], then the a<sub>i</sub>'s can be determined from Eqs. (10) by solving a "
                                     "set of linear equations.",
-           sm.linear_check, seed_lines=(380, 382)),
+           sm.linear_check, seed_lines=(380, 382), composed="result 3) with the remark after the list"),
 ]
