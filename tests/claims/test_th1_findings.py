@@ -17,7 +17,7 @@ from eqaudit import rational
 from eqaudit.claims.th1 import CLAIMS
 from eqaudit.claims.th1.section3 import CLAIMS_18, D_PLAIN, F12, PHI_17
 from eqaudit.claims.th1.section4 import printed_24
-from eqaudit.derivations.th1 import elimination as p, example as ex, lie, scenes as sc
+from eqaudit.derivations.th1 import elimination as p, example as ex, lie
 from eqaudit.formula import Namespace, parse
 from eqaudit.models import planar as model
 from eqaudit.models.planar import F, pa, pb, pc
