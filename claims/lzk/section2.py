@@ -67,6 +67,18 @@ def _zprime_unused() -> Evidence:
                 "front of the camera in both views never meets.")
 
 
+def _axis_meets_the_floor() -> Evidence:
+    """Assumption 1 ⇒ the axis passes through a point (X_c, 0, Z_c): a line parallel to Y meets the plane Y = 0 once."""
+    u, v, w, s_ = sp.symbols("u v w s", real=True)
+    line = sp.Matrix([u, v, w]) + s_ * sp.Matrix([0, 1, 0])  # any line parallel to the world Y axis
+    meets = sp.solve(sp.Eq(line[1], 0), s_)
+    point = line.subs(s_, meets[0]) if len(meets) == 1 else None
+    holds = point is not None and point[1] == 0 and point[0] == u and point[2] == w
+    return Evidence(holds=holds, proved=True, derived=r"$(u, v, w) + s\,(0, 1, 0)$ meets $Y = 0$ at $s = -v$: $T_c = (u, 0, w)$",
+                    details="Every line parallel to the Y axis, (u, v, w) + s (0, 1, 0), meets the plane Y = 0 exactly once "
+                            "(s = -v), at (u, 0, w): so X_c = u, Z_c = w exist for every axis that satisfies Assumption 1.")
+
+
 def _angle_from_one_correspondence() -> Evidence:
     """θ from one correspondence: Theorem 2.1's depths, (3)-(4) for P and P', then the angle between them."""
     z, zp = d.depth()
@@ -129,10 +141,12 @@ CLAIMS += [
     claim("eq1", "(1)", SECTION,
           r"C = Z_k \begin{bmatrix} \frac{x_{u_1}}{f} \\ \frac{y_{u_1}}{f} \\ 1 \end{bmatrix} = Z_k \cdot E",
           f"{C1} = Zk*{E1}", _model(lambda: sp.Eq(sp.Matrix([d.Xk, d.Yk, d.Zk]), _camera_point(d.Zk, d.xu1, d.yu1))),
+          transcription="The last member Z_k · E only names the vector (E = (x_{u_1}/f, y_{u_1}/f, 1)).",
           try_latex_parser=False, seed_lines=(64, 64)),
     claim("eq2", "(2)", SECTION,
           r"C' = Z'_k \begin{bmatrix} \frac{x_{u_2}}{f} \\ \frac{y_{u_2}}{f} \\ 1 \end{bmatrix} = Z'_k \cdot E'.",
           f"{C2} = Zk'*{E2}", _model(lambda: sp.Eq(sp.Matrix([d.Xkp, d.Ykp, d.Zkp]), _camera_point(d.Zkp, d.xu2, d.yu2))),
+          transcription="The last member Z'_k · E' only names the vector (E' = (x_{u_2}/f, y_{u_2}/f, 1)).",
           try_latex_parser=False, seed_lines=(67, 67)),
     claim("extrinsics", "Section 2, display 9", SECTION, r"C = R \cdot P + T \text{ and } C' = R \cdot P' + T.",
           f"Matrix([{C1}, {C2}]) = Matrix([{R_}*{P1} + {T}, {R_}*{P2} + {T}])",
@@ -142,12 +156,17 @@ CLAIMS += [
     claim("eq3", "(3)", SECTION, r"P = R^{-1}(Z_k \cdot E - T) = R^T(Z_k \cdot E - T)",
           f"{P1} = {RT}*(Zk*{E1} - {T})",
           _model(lambda: sp.Eq(sp.Matrix([d.Xw, d.Yw, d.Zw]), _inverse_extrinsics(d.Zk * sp.Matrix([d.xu1 / d.f, d.yu1 / d.f, 1])))),
-          notes="R^{-1} = R^T holds because R is a rotation; the derivation inverts R as a general matrix, "
-                "so the proof uses orthogonality through the quaternion parametrisation.", try_latex_parser=False, seed_lines=(80, 80)),
+          transcription="The chain's last member; its middle member R^{-1}(Z_k E - T) is what the derivation computes "
+                        "(R inverted as a general matrix, its adjugate over its determinant), so the proof of the last "
+                        "member covers R^{-1} = R^T for the rotation R.", try_latex_parser=False, seed_lines=(80, 80)),
     claim("eq4", "(4)", SECTION, r"P' = R^{-1}(Z'_k \cdot E' - T) = R^T(Z'_k \cdot E' - T).",
           f"{P2} = {RT}*(Zk'*{E2} - {T})",
           _model(lambda: sp.Eq(sp.Matrix([d.Xwp, d.Ywp, d.Zwp]), _inverse_extrinsics(d.Zkp * sp.Matrix([d.xu2 / d.f, d.yu2 / d.f, 1])))),
+          transcription="The chain's last member; the middle R^{-1}(Z'_k E' - T) is the derivation's, as for (3).",
           try_latex_parser=False, seed_lines=(83, 83)),
+    claim("axis", "Section 2, the axis through T_c", SECTION,
+          "If the dynamic stereo system satisfies assumption 1, the rotation axis is across the point T_c = (X_c, 0, Z_c)",
+          None, lambda: PropertyTarget(check=_axis_meets_the_floor), seed_lines=(87, 87)),
     claim("Rtheta", "Section 2, R_θ", SECTION,
           r"R_{\theta} = \left[ \begin{array}{ccc} \cos \theta & 0 & \sin \theta \\ 0 & 1 & 0 \\ -\sin \theta & 0 & \cos \theta \end{array} \right].",
           RTH, _model(d.turntable_rotation),

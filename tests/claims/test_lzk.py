@@ -24,6 +24,7 @@ VERDICTS = {
     'lzk.extrinsics': 'confirmed',
     'lzk.eq3': 'confirmed',
     'lzk.eq4': 'confirmed',
+    'lzk.axis': 'confirmed',
     'lzk.Rtheta': 'confirmed',
     'lzk.rotation': 'confirmed',
     'lzk.eq5': 'confirmed',
