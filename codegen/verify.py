@@ -219,7 +219,7 @@ def _motion_model():
     return A_of, R
 
 
-def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-9, toward: str = "zero") -> list[dict]:
+def planar_motion_sweep(scales, n: int = 200, seed: int = 0, tol: float = 1e-12, toward: str = "zero") -> list[dict]:
     """Accuracy of planar_motion toward a degeneracy of Part II.
 
     ``toward="zero"``: |t|/d = ε -> 0, all singular values merge toward 1 (Theorem III);

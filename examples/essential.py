@@ -2,7 +2,8 @@
 
 Source: R. Hartley and A. Zisserman, *Multiple View Geometry in Computer Vision*, 2nd ed.,
 Cambridge University Press, 2003, Section 9.6 ("The essential matrix"): equations (9.11),
-(9.12), (9.14), Result 9.18 and Result 9.19, with the matrices W and Z of (9.13),
+(9.12), (9.14), Result 9.18, Result 9.19 and the two statements that follow it (the
+"twisted pair" and the point in front of both cameras), with the matrices W and Z of (9.13),
 
     W = [[0, -1, 0], [1, 0, 0], [0, 0, 1]],   Z = [[0, 1, 0], [-1, 0, 0], [0, 0, 0]].
 
@@ -137,19 +138,46 @@ def _singular_values() -> Evidence:
 def _four_solutions() -> Evidence:
     """Each of the four (R', t') is a rotation with [t']_x R' = ±E, and the true (R, t) is exactly one of them."""
     found, wrong = [], 0
+    flip = sp.diag(1, -1, -1)  # (U flip) D (V flip)^T is another SVD of E, with u_3 -> -u_3 and W <-> W^T
     for U, V, R, t, E in _at_points(U_MODEL, V_MODEL, R_MODEL, T_MODEL, E_MODEL):
-        u3 = U[:, 2]
-        four = {"[UWV^T | +u_3]": (U * W * V.T, u3), "[UWV^T | -u_3]": (U * W * V.T, -u3),
-                "[UW^TV^T | +u_3]": (U * W.T * V.T, u3), "[UW^TV^T | -u_3]": (U * W.T * V.T, -u3)}
-        ok = all(Rc.T * Rc == sp.eye(3) and Rc.det() == 1 and skew(tc) * Rc in (E, -E) for Rc, tc in four.values())
-        true = [k for k, (Rc, tc) in four.items() if Rc == R and tc == t]
-        wrong += not ok or len(true) != 1
-        found += true
+        for four in (candidates(U, V), candidates(U * flip, V * flip)):
+            ok = all(Rc.T * Rc == sp.eye(3) and Rc.det() == 1 and skew(tc) * Rc in (E, -E) for Rc, tc in four.values())
+            true = [k for k, (Rc, tc) in four.items() if Rc == R and tc == t]
+            wrong += not ok or len(true) != 1
+            found += true
     names = sorted(set(found))
     return Evidence(holds=not wrong, proved=False, derived="the true P' = " + " or ".join(names),
-                    details=f"At {POINTS} random motions, in exact rational arithmetic: all four R' are rotations, "
-                            f"each [t']_x R' = ±E, and the true (R, t) is exactly one of the four "
-                            f"({', '.join(names)}) at {POINTS - wrong} of them.")
+                    details=f"At {POINTS} random motions, each with two SVDs of E, in exact rational arithmetic: all "
+                            f"four R' are rotations, each [t']_x R' = ±E, and the true (R, t) is exactly one of the "
+                            f"four in {2 * POINTS - wrong} of {2 * POINTS} cases (it was {' and '.join(names)}).")
+
+
+def candidates(U: sp.Matrix, V: sp.Matrix) -> dict[str, tuple[sp.Matrix, sp.Matrix]]:
+    """The four (R', t') of Result 9.19 for the SVD factors U, V."""
+    u3 = U[:, 2]
+    return {"[UWV^T | +u_3]": (U * W * V.T, u3), "[UWV^T | -u_3]": (U * W * V.T, -u3),
+            "[UW^TV^T | +u_3]": (U * W.T * V.T, u3), "[UW^TV^T | -u_3]": (U * W.T * V.T, -u3)}
+
+
+def depths(Rc: sp.Matrix, tc: sp.Matrix, x1: sp.Matrix, x2: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
+    """The depths (z, z') with z' x2 = z Rc x1 + tc: the point triangulated with the camera pair (exact)."""
+    A = sp.Matrix.hstack(Rc * x1, -x2)
+    z = (A.T * A).solve(-A.T * tc)
+    return z[0], z[1]
+
+
+def _in_front() -> Evidence:
+    """At each drawn motion, the drawn point triangulated with each candidate: positive depths for one only."""
+    fronts, bad = [], 0
+    for U, V, R, t, X_ in _at_points(U_MODEL, V_MODEL, R_MODEL, T_MODEL, X):
+        x1, x2 = X_ / X_[2], (R * X_ + t) / (R * X_ + t)[2]
+        front = [k for k, (Rc, tc) in candidates(U, V).items() if all(z > 0 for z in depths(Rc, tc, x1, x2))]
+        bad += len(front) != 1
+        fronts += front
+    return Evidence(holds=not bad, proved=False, derived="in front of both cameras: " + ", ".join(sorted(set(fronts))),
+                    details=f"At {POINTS - bad} of {POINTS} random motions (exact rational arithmetic) the point, "
+                            f"in front of both true cameras, triangulates in front of both cameras for exactly one "
+                            f"of the four candidates.")
 
 
 # ---------------------------------------------------------------- the claims
@@ -187,6 +215,9 @@ CLAIMS = [
            r"[UW^{\mathsf T}V^{\mathsf T} \mid +\mathbf{u}_3] \text{ or } [UW^{\mathsf T}V^{\mathsf T} \mid -\mathbf{u}_3]",
            None, lambda: PropertyTarget(check=_four_solutions),
            hypotheses=(r"E = U\,\mathrm{diag}(1, 1, 0)V^{\mathsf T}", "P = [I | 0]")),
+    _claim("in_front", "Sect. 9.6.3",
+           r"a reconstructed point $\mathbf{X}$ will be in front of both cameras in one of these four solutions only",
+           None, lambda: PropertyTarget(check=_in_front), hypotheses=("X in front of both true cameras",)),
     _claim("twisted_pair", "Sect. 9.6.2",
            r"the two solutions differ by a rotation through $180^\circ$ about the line joining the two camera centres",
            f"{_plain(U_)}*{_plain(W)}*{_plain(V_.T)} = (2*{_plain(t_)}*{_plain(t_.T)} - {_plain(sp.eye(3))})*{_plain(R_)}",

@@ -20,5 +20,4 @@ def test_th1_walkthrough_executes_and_shows_the_findings():
     assert "real roots per instance: {2: 2000}" in text                  # always two real roots
     assert "real roots from forward a_i : [0.707107 0.9     ]" in text    # the example, unrounded
     assert "th1.sec4.group" in text and "th1.eq24.order" in text
-    figure = ROOT / "notebooks" / "figures" / "th1_rounding.png"
-    assert figure.is_file() and figure.stat().st_size < 200_000
+    assert any("image/png" in o.get("data", {}) for o in outputs)          # the figure, embedded (no file written)

@@ -18,6 +18,7 @@ PINNED = {
     "hz.eq9.14.W": "confirmed_numerically",
     "hz.eq9.14.WT": "confirmed_numerically",
     "hz.result9.19": "confirmed_numerically",
+    "hz.in_front": "confirmed_numerically",
     "hz.twisted_pair": "confirmed_numerically",
 }
 
@@ -39,7 +40,8 @@ def test_verdicts_are_pinned(results):
 def test_the_sign_of_the_second_factorisation_is_reported(results):
     r = results["hz.eq9.14.WT"]
     assert "up to sign" in r.summary  # U Z W^T V^T = -E: the book's "ignoring signs"
-    assert "exactly one of the four ([UW^TV^T | +u_3])" in results["hz.result9.19"].summary
+    assert "in 48 of 48 cases (it was [UWV^T | -u_3] and [UW^TV^T | +u_3])" in results["hz.result9.19"].summary
+    assert results["hz.in_front"].summary.startswith("At 24 of 24 random motions")
 
 
 def test_the_derived_svd_is_an_svd():
