@@ -28,7 +28,7 @@ _OPEN, _CLOSE = {"(", "[", "{"}, {")", "]", "}"}
 _BREAKS = {"=", "+", "−", "-", "<", ">", "≤", "≥", "≠", "⇔", "⇒"}
 _COMMAND = re.compile(r"\\(?:operatorname|text|mathrm|mathit|mathbf|mathcal|mathbb)\{[^{}]*\}|\\[A-Za-z]+")
 _PROSE = re.compile(r"(?<![A-Za-z])[A-Za-z]{2,}\)?[ ,]+\(?[A-Za-z]{2,}(?![A-Za-z])")
-_INLINE = re.compile(r"\$([^$]+)\$")
+INLINE = re.compile(r"\$([^$]+)\$")
 
 
 def is_symbol(name: str) -> bool:
@@ -38,7 +38,7 @@ def is_symbol(name: str) -> bool:
 
 def is_prose(text: str) -> bool:
     """Whether ``text`` is an English sentence (with at most inline ``$…$`` math), not a formula."""
-    return bool(_PROSE.search(_COMMAND.sub(" ", _INLINE.sub(" ", text))))
+    return bool(_PROSE.search(_COMMAND.sub(" ", INLINE.sub(" ", text))))
 
 
 class Converter:

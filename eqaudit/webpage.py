@@ -44,6 +44,8 @@ def paper(claim_id: str) -> str:
 
 
 class _Page:
+    """The HTML of the page's parts (cards, formulas, prose with math) through one converter."""
+
     def __init__(self, conv: Converter):
         self.conv = conv
 
@@ -51,7 +53,7 @@ class _Page:
     def inline(self, text: str) -> str:
         """Prose with inline ``$…$`` math, escaped, the math as inline MathML."""
         out, last = [], 0
-        for m in mathml._INLINE.finditer(text):
+        for m in mathml.INLINE.finditer(text):
             out.append(_e(text[last:m.start()]))
             x = m.group(1)
             out.append(self.conv.html(x, display=False) if self.conv.converts(x) else f"<code>{_e(x)}</code>")
