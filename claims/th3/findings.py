@@ -15,9 +15,10 @@ PRIMES = Finding("th3.primes-lost", "The seed loses the primes (and R_0) of the 
                  "first line after (28), which then read x = k A x and x_n = k A R_0 x_n; with x'_i, R_0 x'_n restored "
                  "both hold.", "transcription")
 
-XY_CASE = Finding("th3.eq15-image-coordinates", "The first line after (15) prints z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with the "
-                  "image coordinates X_i, Y_i where the object coordinates x_i = z_i X_i, y_i = z_i Y_i belong (the next line "
-                  "has them).", "misprint")
+XY_CASE = Finding("th3.case", "The seed's text confuses the case of x and X: the line after (15) prints "
+                  "z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with X_i, Y_i for the object coordinates x_i, y_i (the next line "
+                  "substitutes x_i = z_i X_i), and (21) prints x_0, y_0 for the image coordinates X_0, Y_0 (the line before "
+                  "it has X_0, Y_0); read so, both hold.", "transcription")
 
 S_EXPONENT = Finding("th3.eq22-exponent", "(22) defines s = (X_0² + Y_0² + 1)^{1/2}; the unit column R03 = s(X_0, Y_0, 1) "
                      "needs the exponent −1/2 (as (21) has it).", "misprint")

@@ -28,10 +28,11 @@ VARYING = ("the two sides differ by the factor (R0^T A R0)_33, which varies from
            "printed matrices can supply it")
 
 
-def _four(derived):
-    return lambda: Target(derived=derived(), scene=sc.four_scene())
+def _four(derived, no_repair=""):
+    return lambda: Target(derived=derived(), scene=sc.four_scene(), no_repair=no_repair)
 
 
+CASE = "the seed confuses the case of x and X (a transcription slip): the reading restores it"
 LOST = "the printed left side lost the primes of the moved point (a transcription loss): the reading restores them"
 
 
@@ -362,8 +363,10 @@ CLAIMS = [
           transcription="Checked for i = 1. The line before this one prints z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with the image "
                         "coordinates where x_i, y_i are meant (th3.eq15.first); this line is after x_i = z_i X_i, y_i = z_i Y_i."),
     claim("eq15.first", "(15) third row, first line", r"z_{i}' = k_{o}(a_{7}^{(o)}X_{i} + a_{8}^{(o)}Y_{i} + z_{i})",
-          "z1' = k0*(a7*X1 + a8*Y1 + z1)", _four(forms.depth), try_latex_parser=True, seed_lines=(1400, 1402),
-          finding=F.XY_CASE, transcription="Checked for i = 1, as printed (image coordinates X_i, Y_i)."),
+          "z1' = k0*(a7*X1 + a8*Y1 + z1)", _four(forms.depth, CASE), try_latex_parser=True, seed_lines=(1400, 1402),
+          finding=F.XY_CASE, transcription="Checked for i = 1, as printed (image coordinates X_i, Y_i).",
+          readings=(Reading("object coordinates", "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)",
+                            "X_i, Y_i read as x_i = z_i X_i, y_i = z_i Y_i, which the next line substitutes"),)),
     claim("eq16", "(16)", r"a_7^{(0)}X_i + a_8^{(0)}Y_i + 1 = \frac{z_i^2}{z_i}k_0", "a7*X1 + a8*Y1 + 1 = z1'/(z1*k0)",
           _four(forms.denominator), seed_lines=(1408, 1411), try_latex_parser=False,
           readings=(Reading("k_0 as a factor", "a7*X1 + a8*Y1 + 1 = z1'/z1*k0",
@@ -386,9 +389,11 @@ CLAIMS = [
           transcription="diag(λ1, λ2, λ3) is printed as a column and each row λ_j V_j^T J as two cells (layout); J = (x, y, z)^T "
                         "and (x'', y'', z'') = U^T (x', y', z') by (19), whose third rows are lost."),
     claim("eq21", "(21) R_o3", r"R_{o3} = \frac{1}{\sqrt{x_0^2 + y_0^2 + 1}} \begin{bmatrix} x_0 \\ y_0 \\ 1 \end{bmatrix}",
-          "Matrix([r13, r23, r33]) = Matrix([X0, Y0, 1])/sqrt(X0^2 + Y0^2 + 1)", _camera(forms.unit_ray), seed_lines=(1541, 1548),
-          transcription="x_0, y_0 in the printed fraction are the image coordinates X_0, Y_0: the line before it prints the "
-                        "ray (x_0/z_0, y_0/z_0, 1) = (X_0, Y_0, 1) (the seed's case is unreliable, as in '(x_0, y_0)' for the image point)."),
+          "Matrix([r13, r23, r33]) = Matrix([x0, y0, 1])/sqrt(x0^2 + y0^2 + 1)", _camera(forms.unit_ray, no_repair=CASE),
+          seed_lines=(1541, 1548), finding=F.XY_CASE,
+          readings=(Reading("image coordinates", "Matrix([r13, r23, r33]) = Matrix([X0, Y0, 1])/sqrt(X0^2 + Y0^2 + 1)",
+                            "x_0, y_0 read as X_0, Y_0, as in the ray (x_0/z_0, y_0/z_0, 1) = (X_0, Y_0, 1) before it"),),
+          transcription="As printed x_0, y_0 are point 0's object coordinates at t1."),
     claim("eq22", "(22)", r"R_{o} = \begin{bmatrix} sX_{o} \\ R_{o1} & R_{o2} & sY_{o} \\ s & s \end{bmatrix}, s = (X_0^2 + Y_0^2 + 1)^{\frac{1}{2}}",
           "Matrix([r13, r23, r33]) = Matrix([s*X0, s*Y0, s]); s = (X0^2 + Y0^2 + 1)^(1/2)", _camera(forms.unit_column),
           seed_lines=(1550, 1556), finding=F.S_EXPONENT,

@@ -72,6 +72,7 @@ def four_scene() -> Scene:
 
 r0 = sp.Matrix(3, 3, symbols(" ".join(f"r_{{{i}{j}}}" for i in (1, 2, 3) for j in (1, 2, 3))))
 s0 = symbols("s")[0]
+x0o, y0o = symbols("x_0 y_0")
 Xn, Yn, Xnp, Ynp = symbols("X_{ni} Y_{ni} X'_{ni} Y'_{ni}")
 kn = symbols("k_n")[0]
 An = symbols(" ".join(f"an_{i}" for i in range(1, 9)))
@@ -87,6 +88,7 @@ def camera_scene() -> Scene:
     vals = {a: A[i // 3, i % 3] for i, a in enumerate(d.a_)}
     vals.update(_point_values(H, 0, X0, Y0))
     vals.update(_point_values(H, 1, X1, Y1))
+    vals.update({x0o: X0 * vals[zs[0]], y0o: Y0 * vals[zs[0]]})  # point 0 in object space at t1
     vals.update({r0[i]: R0[i] for i in range(9)})
     vals[s0] = 1 / sp.sqrt(X0**2 + Y0**2 + 1)
     p1 = model.backproject_on_plane(X1, Y1, N, 1)

@@ -93,6 +93,15 @@ def test_eq15_first_line_needs_object_coordinates(claims):
     assert judge(claims["th3.eq15.first"], "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)").verdict == "confirmed"
 
 
+def test_eq21_with_object_coordinates_is_not_a_unit_ray():
+    v = _exact(sc.camera_scene())
+    X0, Y0, z0 = v[d.Xs[0]], v[d.Ys[0]], v[sc.zs[0]]
+    col = sp.Matrix([v[sc.r0[i, 2]] for i in range(3)])
+    assert z0 > 0 and z0 != 1 and (v[sc.x0o], v[sc.y0o]) == (X0 * z0, Y0 * z0)
+    assert sp.simplify(col - sp.Matrix([X0, Y0, 1]) / sp.sqrt(X0**2 + Y0**2 + 1)) == sp.zeros(3, 1)
+    assert sp.simplify(col - sp.Matrix([X0 * z0, Y0 * z0, 1]) / sp.sqrt((X0 * z0)**2 + (Y0 * z0)**2 + 1)) != sp.zeros(3, 1)
+
+
 def test_eq16_reading_with_k0_as_a_factor_is_wrong(claims):
     v = _exact(sc.four_scene())
     den = v[d.a_[6]] * v[d.Xs[1]] + v[d.a_[7]] * v[d.Ys[1]] + 1
