@@ -23,8 +23,10 @@ def _norm(text: str) -> str:
 
 
 def fragments(printed: str) -> list[str]:
-    """The pieces of a printed field that must each occur in the seed."""
-    return [f for f in JOINS.split(printed) if _norm(f)]
+    """The pieces of a printed field that must each occur in the seed: the formula fragments between
+    the joins, and the prose inside each ``\\text{…}`` (a field written as prose is checked too)."""
+    prose = [p for inner in re.findall(r"\\text\{([^{}]*)\}", printed) for p in inner.split("…")]
+    return [f for f in JOINS.split(printed) + prose if _norm(f)]
 
 
 def seed_text(source: str, lines: tuple[int, int]) -> str:
@@ -36,7 +38,7 @@ def seed_text(source: str, lines: tuple[int, int]) -> str:
 
 def test_fragments_split_only_at_the_allowed_joins():
     assert fragments(r"x_u = \frac{fX_k}{Z_k} \text{ and } y_u = \frac{fY_k}{Z_k}") == \
-        [r"x_u = \frac{fX_k}{Z_k} ", r" y_u = \frac{fY_k}{Z_k}"]
+        [r"x_u = \frac{fX_k}{Z_k} ", r" y_u = \frac{fY_k}{Z_k}", " and "]
     assert fragments("it can never be zero … so P has rank 2") == ["it can never be zero ", " so P has rank 2"]
 
 
