@@ -1,27 +1,44 @@
 #!/bin/sh
-# Build and run the libFuzzer harness of every C entry point of generated/eqaudit_solvers.h.
+# Build and run the fuzz harness of every C entry point of generated/eqaudit_solvers.h.
 #
 #   fuzz/run.sh [RUNS | SECONDSs] [TARGET ...]
 #
-# RUNS (default 20000) executions per target, or a duration such as 600s.  Targets default
-# to all of them (fuzz/harness.c lists them).  Environment: CLANG (default clang-14, else
-# clang), JOBS (parallel targets, default 1), EQ_FUZZ_MAX_EXP (default 64: inputs within
-# 2^+-64; 0 = every double, which finds the overflow class of bench/FINDINGS.md at once),
-# FUZZ_OUT (default fuzz/out), KEEP_GOING=1 (libFuzzer's -fork=1 -ignore_crashes=1: go on after
-# a crash, saving each crash input, to count executions past a known finding; use SECONDSs).  Each run is `nice`d; its log is $FUZZ_OUT/<target>.log and
-# any crash input is $FUZZ_OUT/crash-<target>-*.  Exit status 1 if any target failed.
+# RUNS (default 20000) executions per target, or a duration such as 600s (libFuzzer only).
+# Targets default to all of them (fuzz/harness.c lists them).  Environment: DRIVER (libfuzzer,
+# the default: clang's libFuzzer with AddressSanitizer and UndefinedBehaviorSanitizer; gcc: the
+# plain driver fuzz/driver.c under gcc -O2, random and mutated-seed inputs, no sanitizers unless
+# SANITIZE=1; COVERAGE=1 builds with -O0 --coverage and prints the line coverage by gcov of each
+# function of generated/eqaudit_solvers.c that the target reached),
+# CLANG (default clang-14, else clang), JOBS (parallel targets, default 1), EQ_FUZZ_MAX_EXP
+# (default 64: inputs within 2^+-64; 0 = every double), FUZZ_OUT (default fuzz/out),
+# KEEP_GOING=1 (libFuzzer's -fork=1 -ignore_crashes=1: go on after a crash, saving each crash
+# input; use SECONDSs).  Each run is `nice`d; its log is $FUZZ_OUT/<target>.log (the harness's
+# oracle summary at its end) and any crash input is $FUZZ_OUT/crash-<target>-*.  Exit status 1
+# if any target failed, 2 if the compiler is missing.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(dirname "$HERE")
 LIMIT=${1:-20000}
 [ $# -gt 0 ] && shift
 TARGETS=${*:-"lzk_depth lzk_angle planar_pure4 planar_pure_lsq planar_motion planar_three_views planar_small_motion planar_translation svd3 sym_eig solve real_roots"}
-CLANG=${CLANG:-$(command -v clang-14 || command -v clang)}
+DRIVER=${DRIVER:-libfuzzer}
 OUT=${FUZZ_OUT:-$HERE/out}
 MAX_EXP=${EQ_FUZZ_MAX_EXP:-64}
 JOBS=${JOBS:-1}
+if [ "$DRIVER" = libfuzzer ]; then
+    CLANG=${CLANG:-$(command -v clang-14 || command -v clang || true)}
+    if [ -z "$CLANG" ]; then
+        echo "fuzz/run.sh: clang not found (libFuzzer needs clang, e.g. apt-get install clang-14);" \
+             "set CLANG=/path/to/clang, or run DRIVER=gcc fuzz/run.sh $LIMIT for the plain driver under gcc" >&2
+        exit 2
+    fi
+else
+    command -v gcc >/dev/null || { echo "fuzz/run.sh: gcc not found" >&2; exit 2; }
+    case $LIMIT in *s) echo "fuzz/run.sh: DRIVER=gcc takes a number of runs, not a duration" >&2; exit 2 ;; esac
+fi
 mkdir -p "$OUT/bin"
-[ -d "$OUT/corpus" ] || python3 "$HERE/seeds.py" "$OUT/corpus" >/dev/null
+PY=${PYTHON:-$ROOT/.venv/bin/python}; [ -x "$PY" ] || PY=python3
+[ -d "$OUT/corpus" ] || "$PY" "$HERE/seeds.py" "$OUT/corpus" >/dev/null
 case $LIMIT in
     *s) FLAGS="-max_total_time=${LIMIT%s}" ;;
     *) FLAGS="-runs=$LIMIT" ;;
@@ -31,20 +48,45 @@ index() { # the position of a target in fuzz/harness.c's TARGETS table
     sed -n '/^static const target TARGETS/,/^};/p' "$HERE/harness.c" | grep -o '{"[a-z_0-9]*"' | tr -d '{"' \
         | grep -nx "$1" | cut -d: -f1
 }
+executions() { # from a log: libFuzzer's final stats, or the driver's last line
+    grep -o 'stat::number_of_executed_units: *[0-9]*' "$1" | grep -o '[0-9]*$' ||
+        grep -o '[0-9]* inputs, no contract violated' "$1" | grep -o '^[0-9]*' || echo "?"
+}
 run_one() {
     t=$1; i=$(($(index "$t") - 1))
     bin="$OUT/bin/$t"
     EXP_FLAG=""; [ "$MAX_EXP" -gt 0 ] && EXP_FLAG="-DEQ_FUZZ_MAX_EXP=$MAX_EXP"
-    "$CLANG" -std=c99 -O1 -g -Wall -Wextra -Werror -fsanitize=fuzzer,address,undefined \
-        -fno-sanitize-recover=all -DEQ_FUZZ_TARGET=$i $EXP_FLAG -I"$ROOT/generated" \
-        "$HERE/harness.c" "$ROOT/generated/eqaudit_solvers.c" -lm -o "$bin"
-    mkdir -p "$OUT/work/$t"
-    if nice -n 10 "$bin" $FLAGS -max_len=512 -print_final_stats=1 -artifact_prefix="$OUT/crash-$t-" \
-        "$OUT/work/$t" "$OUT/corpus/$t" >"$OUT/$t.log" 2>&1; then
-        echo "$t: ok, $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$OUT/$t.log" | grep -o '[0-9]*$') executions"
+    if [ "$DRIVER" = libfuzzer ]; then
+        "$CLANG" -std=c99 -O1 -g -Wall -Wextra -Werror -fsanitize=fuzzer,address,undefined \
+            -fno-sanitize-recover=all -DEQ_FUZZ_TARGET=$i $EXP_FLAG -I"$ROOT/generated" \
+            "$HERE/harness.c" "$ROOT/generated/eqaudit_solvers.c" -lm -o "$bin"
+        mkdir -p "$OUT/work/$t"
+        set -- "$bin" $FLAGS -max_len=512 -print_final_stats=1 -artifact_prefix="$OUT/crash-$t-" \
+            "$OUT/work/$t" "$OUT/corpus/$t"
     else
-        echo "$t: FAILED after $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$OUT/$t.log" | grep -o '[0-9]*$') executions:" \
+        EXTRA=""
+        [ "${SANITIZE:-0}" = 1 ] && EXTRA="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+        OPT=-O2; [ "${COVERAGE:-0}" = 1 ] && EXTRA="$EXTRA --coverage" && OPT=-O0
+        mkdir -p "$OUT/gcc-$t"
+        bin="$OUT/gcc-$t/$t"
+        (cd "$OUT/gcc-$t" && rm -f ./*.gcda && gcc -std=c99 $OPT -g -Wall -Wextra -Werror $EXTRA \
+            -DEQ_FUZZ_TARGET=$i $EXP_FLAG -I"$ROOT/generated" "$HERE/harness.c" "$HERE/driver.c" \
+            "$ROOT/generated/eqaudit_solvers.c" -lm -o "$bin")
+        set -- "$bin" "$LIMIT" "$OUT/corpus/$t"/*
+    fi
+    if (cd "$OUT/gcc-$t" 2>/dev/null || cd "$OUT"; nice -n 10 "$@") >"$OUT/$t.log" 2>&1; then
+        echo "$t: ok, $(executions "$OUT/$t.log") executions"
+        grep "oracle" "$OUT/$t.log" || true
+        if [ "${COVERAGE:-0}" = 1 ] && [ "$DRIVER" != libfuzzer ]; then
+            (cd "$OUT/gcc-$t" && gcov -n -f ./*-eqaudit_solvers.gcda 2>/dev/null |
+                grep -A1 "^Function 'eq_" | grep -v "^--" | paste - - |
+                sed "s/^Function '\([a-z_0-9]*\)'.*Lines executed:\([0-9.]*%\) of \([0-9]*\)/  \1: \2 of \3 lines/" |
+                grep -v "^Function\| 0.00% of") || true
+        fi
+    else
+        echo "$t: FAILED after $(executions "$OUT/$t.log") executions:" \
              "$(grep -m1 -E 'eqaudit fuzz|ERROR: AddressSanitizer|runtime error' "$OUT/$t.log")"
+        for f in "$OUT/gcc-$t"/crash-driver-*; do [ -e "$f" ] && mv "$f" "$OUT/crash-$t-driver"; done
         touch "$OUT/.failed"
         return 1
     fi
