@@ -305,6 +305,12 @@ def _svd_step():
     return lambda: Target(derived=sp.Eq(sc.P18["x''"], sc.k0 * sp.diag(*sc.lam21) * sc.Vs.T * x), scene=sc.svd_scene())
 
 
+def _origin_step():
+    """(20) from the model: the point J moved to the origin (x' = 0) has 0 = U^T x' = k_0 Λ V^T J."""
+    x = sc.P18["x"]
+    return lambda: Target(derived=sp.Eq(sp.zeros(3, 1), sc.k0 * sp.diag(*sc.lam21) * sc.Vs.T * x), scene=sc.origin_scene())
+
+
 def _line_plane():
     """(31): with X = aY + b and (x, y, z) = z (X, Y, 1): x = a y + b z (substituting y = Y z)."""
     S = sc.line_scene()
@@ -388,6 +394,11 @@ CLAIMS = [
           _svd_step(), seed_lines=(1452, 1472),
           transcription="diag(λ1, λ2, λ3) is printed as a column and each row λ_j V_j^T J as two cells (layout); J = (x, y, z)^T "
                         "and (x'', y'', z'') = U^T (x', y', z') by (19), whose third rows are lost."),
+    claim("eq20", "(20)", r"\begin{bmatrix} 0 \\ 0 \\ 0 \end{bmatrix} = k \begin{bmatrix} \lambda_1 & {v_1}^T J \\ \lambda_2 & {v_2}^T J \\ \lambda_3 & {v_3}^T J \end{bmatrix}",
+          "Matrix([0, 0, 0]) = k0*Matrix([lambda1*(v11*x + v21*y + v31*z), lambda2*(v12*x + v22*y + v32*z), lambda3*(v13*x + v23*y + v33*z)])",
+          _origin_step(), seed_lines=(1474, 1481),
+          transcription="Each row λ_j V_j^T J is printed as two cells (layout); J = (x, y, z)^T is the t1 point moved to the "
+                        "origin; k is k_0. Checked where the t2 surface passes through the origin (λ3 = 0)."),
     claim("eq21", "(21) R_o3", r"R_{o3} = \frac{1}{\sqrt{x_0^2 + y_0^2 + 1}} \begin{bmatrix} x_0 \\ y_0 \\ 1 \end{bmatrix}",
           "Matrix([r13, r23, r33]) = Matrix([x0, y0, 1])/sqrt(x0^2 + y0^2 + 1)", _camera(forms.unit_ray, no_repair=CASE),
           seed_lines=(1541, 1548), finding=F.XY_CASE,

@@ -269,3 +269,28 @@ def normals_scene() -> Scene:
         p.update({s: rational(rng, 0.2, 2) for s in (w_, wp_, delta_, deltap_)})
         return p
     return Scene("th3.normals", free, vals, draw, hypotheses=("V orthonormal (a rotation)", "w, w' > 0 normalising constants"))
+
+
+tker = symbols("t_0")[0]
+
+
+@lru_cache(maxsize=None)
+def origin_scene() -> Scene:
+    """(20): A_0 = U Λ V^T singular (λ3 = 0, the t2 surface through the origin) and the point J = t V_3 it moves to x' = 0."""
+    U, V = d.rotation_q(u_), d.rotation_q(v_)
+    lam = (lam21[0], lam21[1], sp.Integer(0))
+    x = tker * V[:, 2]
+    xp = k0 * U * sp.diag(*lam) * V.T * x
+    free = tuple(u_) + tuple(v_) + lam21[:2] + (k0, tker)
+    vals = {s: s for s in free}
+    vals[lam21[2]] = sp.Integer(0)
+    vals.update({Vs[m]: V[m] for m in range(9)})
+    vals.update({P18["x"][m]: x[m] for m in range(3)})
+    vals.update({P18["x'"][m]: xp[m] for m in range(3)})
+
+    def draw(rng: random.Random) -> dict:
+        p = {s: rational(rng, -1, 1) for s in tuple(u_) + tuple(v_)}
+        p.update({s: rational(rng, 0.1, 2) for s in lam21[:2] + (k0, tker)})
+        return p
+    return Scene("th3.origin", free, vals, draw,
+                 hypotheses=("U, V rotations", "λ3 = 0 (A_0 singular)", "J = t V_3: the point moved to the origin at t2"))

@@ -28,6 +28,7 @@ VERDICTS = {
     "th3.lemma2.i_ii": "confirmed",
     "th3.lemma2.ii_iii": "confirmed_numerically",
     "th3.eq18": "confirmed",
+    "th3.eq20": "confirmed",
     "th3.eq21": "discrepancy",
     "th3.eq22": "discrepancy",
     "th3.eq23": "confirmed",
