@@ -132,10 +132,9 @@ def _wrap(text: str, width: int) -> list[str]:
 
 
 def _check(args) -> int:
-    from .run import BudgetExceeded, time_limit
+    from .run import BudgetExceeded
     try:
-        with time_limit(args.budget):
-            return _check_formula(args)
+        return _check_formula(args)
     except BudgetExceeded:
         print(f"eqaudit: the check exceeded its wall-clock budget of {args.budget:g} s (limit 'budget'; "
               "raise it with --budget SECONDS)", file=sys.stderr)
@@ -160,8 +159,11 @@ def _check_formula(args) -> int:
             return USAGE
         claim = find(claims, target.check_target)
     from .formula import parse_like
-    parse_like(args.formula, claim.target().namespace, claim.formula)
-    r = judge(claim, formula=args.formula)
+    from .run import time_limit
+    ns = claim.target().namespace
+    with time_limit(args.budget):  # the formula's work; loading the claims is not the user's to pay for
+        parse_like(args.formula, ns, claim.formula)
+        r = judge(claim, formula=args.formula)
     print(f"{claim.id} {claim.label}: {r.verdict}" + (f" ({r.up_to})" if r.up_to else ""))
     print(r.summary)
     print(f"your formula: {r.published}")
