@@ -26,6 +26,7 @@ Z1_NOTE = ("As a formula for z_1 the factor b_3 of (12) is lost; the equation be
            "which is all that (17)-(18) use, still holds because b_3 cancels.")
 
 
+# (19) and the definitions after it, verbatim (seed lines 230-241)
 EQ19 = [r"x = \sqrt[3]{\sqrt{\frac{b^2}{4} + \frac{a^3}{27} - \frac{b}{2}}} - \sqrt[3]{\sqrt{\frac{b^2}{4} + \frac{a^3}{27} + \frac{b}{2}}} - \frac{f}{3}",
         r"a = g - \frac{f^2}{3}", r"\quad b = \frac{2f^3}{27} - \frac{fg}{3} + h",
         r"f = \frac{-2a_3(b_1c_1 - b_2c_2)}{c_1(a_2b_3 + a_3b_2) - c_2(a_1b_3 + a_3b_1)} + \frac{c_2(a_2b_3 + a_3b_2)}{c_1(a_2b_3 + a_3b_2) - c_2(a_1b_3 + a_3b_1)} + \frac{c_1(a_1b_3 + a_3b_1)}{c_1(a_2b_3 + a_3b_2) - c_2(a_1b_3 + a_3b_1)}",
