@@ -1,7 +1,10 @@
-"""Part III, Sections II-III: the projection (0), four correspondences (3)-(9), Lemma I, (15)-(16), Lemma II, (21)-(30), III.2.
+"""Part III, Sections II-III: the projection (0), four correspondences (3)-(9), Lemma I, (15)-(20), Lemma II,
+(21)-(31), the four-point result and III.2's geometric proof.
 
 Derivations: :mod:`eqaudit.derivations.th3.systems` (the linear systems, R0),
-:mod:`eqaudit.derivations.th3.scenes` (motions), :mod:`eqaudit.derivations.th3.numeric`.
+:mod:`eqaudit.derivations.th3.scenes` (motions and the small scenes of (18), (20), (31)),
+:mod:`eqaudit.derivations.th3.forms` (each claim's correct statement in its own symbols),
+:mod:`eqaudit.derivations.th3.numeric`.
 """
 from __future__ import annotations
 

@@ -1,7 +1,8 @@
 """Part III, Section IV: three views, (32)-(41), the uniqueness result and the steps of its proof, (44)-(87).
 
 Derivations: :mod:`eqaudit.derivations.th3.scenes` (one plane, motions 2 -> 1 and
-2 -> 3, every A_ij and k_ij from the model), :mod:`eqaudit.derivations.th3.numeric` (random
+2 -> 3, every A_ij and k_ij from the model; the ellipses of (70)-(80)), :mod:`eqaudit.derivations.th3.forms`
+(the normalised A_ij of (32)-(41), (82)), :mod:`eqaudit.derivations.th3.numeric` (random
 three views, including the two families in which the third view does not decide),
 :mod:`eqaudit.derivations.th2.frames` ((66)-(69) on Part II's Theorem II scene).
 """
@@ -9,17 +10,14 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit import Evidence, PropertyTarget, Target
+from eqaudit import Evidence, PropertyTarget, Reading, Target
+from eqaudit.compare import is_zero
 from eqaudit.models.rigid import quaternion_rotation
 from eqaudit.derivations.th2 import theorems as p2
 from eqaudit.derivations.th2 import frames as fr
-from eqaudit.derivations.th3 import systems as d
+from eqaudit.derivations.th3 import forms
 from eqaudit.derivations.th3 import numeric as nu
 from eqaudit.derivations.th3 import scenes as sc
-
-from eqaudit.derivations.th3 import forms
-from eqaudit import Reading
-from eqaudit.compare import is_zero
 
 from ..th2.common import claimer, mat, mat_t
 from . import findings as F
