@@ -56,11 +56,11 @@ def _frame(derived, case="II", prove=True):
 
 
 def _image_map():
-    return sp.Eq(sp.Matrix([d.Xp, d.Yp]), sp.Matrix(d.image_map()))
+    return fa.eq(sp.Matrix([d.Xp, d.Yp]), sp.Matrix(d.image_map()))
 
 
 def _kA():
-    return sp.Eq(d.k * d.A_matrix(), d.homography())
+    return fa.eq(d.k * d.A_matrix(), d.homography())
 
 
 def _norms():
@@ -72,7 +72,7 @@ def _norms():
 def _norms_matrix():
     """(16) as a 1 x 1 matrix, with the SVD identity A^T A = V Λ^2 V^T it rests on."""
     e = _norms()
-    return [sp.Eq(sp.Matrix([[e.lhs]]), sp.Matrix([[e.rhs]])), sp.Eq(fa.A_SYM.T * fa.A_SYM, d.V * fa.LAM**2 * d.V.T)]
+    return [fa.eq(sp.Matrix([[e.lhs]]), sp.Matrix([[e.rhs]])), fa.eq(fa.A_SYM.T * fa.A_SYM, d.V * fa.LAM**2 * d.V.T)]
 
 
 XN = "Matrix([xn, yn, zn])"
@@ -105,7 +105,7 @@ CLAIMS = [
           None, lambda: PropertyTarget(check=_eq2_first_order), seed_lines=(477, 508),
           transcription="The eight printed a_i (a_8 printed twice) with F = 1; checked as (6) to first order in θ."),
     claim("eq5", "(5)", r"R = \begin{bmatrix} n_1^2 + (1 - n_1^2)\cos\theta & n_1 n_2 (1 - \cos\theta) - n_3 \sin\theta & n_1 n_3 (1 - \cos\theta) + n_2 \sin\theta \\ n_1 n_2 (1 - \cos\theta) + n_3 \sin\theta & n_2^2 + (1 - n_2^2)\cos\theta & n_2 n_3 (1 - \cos\theta) - n_1 \sin\theta \\ n_1 n_3 (1 - \cos\theta) - n_2 \sin\theta & n_2 n_3 (1 - \cos\theta) + n_1 \sin\theta & n_3^2 + (1 - n_3^2)\cos\theta \end{bmatrix}",
-          f"{mat('R')} = {RODRIGUES}", _motion(lambda: sp.Eq(d.Rs, d.rotation())), seed_lines=(513, 516)),
+          f"{mat('R')} = {RODRIGUES}", _motion(lambda: fa.eq(d.Rs, d.rotation())), seed_lines=(513, 516)),
 ] + [
     claim(f"eq6.{name.replace('_', '')}", f"(6) {name}", latex, f"a{i + 1} = ({num})/{KDEN}", _pure(i),
           notes="F = 1 as the paper sets it; the printed F in a3 and a6 is then 1.", seed_lines=(518 + 2 * i, 536),
@@ -119,11 +119,11 @@ CLAIMS = [
           seed_lines=(553, 553)),
     claim("eq10", "(10)", r"\begin{bmatrix} x' \\ y' \\ z' \end{bmatrix} = R \begin{bmatrix} x \\ y \\ z \end{bmatrix} + \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} a & b & c \end{bmatrix} \begin{bmatrix} x \\ y \\ z \end{bmatrix}, = k A \begin{bmatrix} x \\ y \\ z \end{bmatrix}",
           f"Matrix([x', y', z']) = k*{A_MAT}*Matrix([x, y, z])",
-          _motion(lambda: sp.Eq(sp.Matrix([d.xp, d.yp, d.zp]), d.homography() * sp.Matrix([d.x, d.y, d.z]))), section=SEC3,
+          _motion(lambda: fa.eq(sp.Matrix([d.xp, d.yp, d.zp]), d.homography() * sp.Matrix([d.x, d.y, d.z]))), section=SEC3,
           seed_lines=(563, 570), composed="The chain's first line read as its last member, x' = k A x."),
     claim("eq13", "(13)", r"V \begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k A V \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
           f"{mat('V')}*{XNP} = k*{A_MAT}*{mat('V')}*{XN}",
-          _frame(lambda: sp.Eq(d.V * d.xnp, d.k * d.A_matrix(d.Rs, d.T) * d.V * d.xn), prove=False), section=SEC3,
+          _frame(lambda: fa.eq(d.V * d.xnp, d.k * d.A_matrix(d.Rs, d.T) * d.V * d.xn), prove=False), section=SEC3,
           seed_lines=(582, 590),
           notes="Checked on motions drawn in their SVD frame (Theorem II's scene), with (11), (12): x = V x_n, x' = V x'_n."),
     claim("eq14", "(14)", r"\begin{bmatrix} x_{n}^{\prime} & y_{n}^{\prime} & z_{n}^{\prime} \end{bmatrix} \quad V^{T} \quad V \quad \begin{bmatrix} x_{n}^{\prime} \\ y_{n}^{\prime} \\ z_{n}^{\prime} \end{bmatrix} = k^{2} \begin{bmatrix} x_{n} & y_{n} & z_{n} \end{bmatrix} \quad V^{T} \quad A^{T} \quad A \quad V \quad \begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix}",

@@ -48,7 +48,7 @@ def _frame_eq(case, derived):
 
 
 def _world(case, key, sol):
-    return lambda: Target(derived=sp.Eq(_lhs(key), sol()[key]), scene=fr.scene(case))
+    return lambda: Target(derived=fa.eq(_lhs(key), sol()[key]), scene=fr.scene(case))
 
 
 def _lhs(key):
@@ -409,7 +409,7 @@ def _necessity_solved():
 
 def _readoff():
     v = fr.readoff_values()
-    return lambda: Target(derived=[sp.Eq(d.beta, v[d.beta]), sp.Eq(d.lam[2], v[d.lam[2]])], scene=fr.readoff_scene())
+    return lambda: Target(derived=[fa.eq(d.beta, v[d.beta]), fa.eq(d.lam[2], v[d.lam[2]])], scene=fr.readoff_scene())
 
 
 def _eq63_residual():
@@ -422,16 +422,16 @@ def _t1_normal():
 
 
 def _eq20():
-    return [sp.Eq(d.Rs + d.T * _t1_normal().T, d.k * d.U * fa.LAM * d.V.T)]
+    return [fa.eq(d.Rs + d.T * _t1_normal().T, d.k * d.U * fa.LAM * d.V.T)]
 
 
 def _eq21():
-    return [sp.Eq(d.U.T * d.Rs * d.V + d.U.T * d.T * _t1_normal().T * d.V, d.k * fa.LAM)]
+    return [fa.eq(d.U.T * d.Rs * d.V + d.U.T * d.T * _t1_normal().T * d.V, d.k * fa.LAM)]
 
 
 def _eq28():
     Rp, _ = fa.theorem1_frame()
-    return [sp.Eq(d.k * d.lam[2] - d.w * d.delta_n[2], Rp[2, 2])]
+    return [fa.eq(d.k * d.lam[2] - d.w * d.delta_n[2], Rp[2, 2])]
 
 
 def _eq36():
@@ -440,7 +440,7 @@ def _eq36():
 
 
 def _eq38():
-    return [sp.Eq(d.T, fa.theorem1_q() * d.Rs * d.N)]
+    return [fa.eq(d.T, fa.theorem1_q() * d.Rs * d.N)]
 
 
 def _eq39():
@@ -448,12 +448,12 @@ def _eq39():
 
 
 def _eq42():
-    return [sp.Eq(d.k * fa.A_SYM, d.Rs + d.T * fa.theorem2("abc")[0].rhs.T)]
+    return [fa.eq(d.k * fa.A_SYM, d.Rs + d.T * fa.theorem2("abc")[0].rhs.T)]
 
 
 def _pure_rotation():
     """(9) with Δ = 0: k A = R."""
-    return [sp.Eq(d.k * fa.A_SYM, d.Rs)]
+    return [fa.eq(d.k * fa.A_SYM, d.Rs)]
 
 
 def _eq64():
@@ -463,7 +463,7 @@ def _eq64():
 def _eq67():
     """|x''_n| = |x_n| and (66) with the frame of (11)-(12): Δ' = V^T Δ."""
     dv = d.V.T * d.T
-    return [sp.Eq((d.xn.T * d.xn)[0], ((d.xnp - dv).T * (d.xnp - dv))[0])]
+    return [fa.eq((d.xn.T * d.xn)[0], ((d.xnp - dv).T * (d.xnp - dv))[0])]
 
 
 def _step68():
@@ -488,7 +488,7 @@ EQ68_PRIMED = ("(k^2*lambda1^2 - 1)*(xn'^2 + yn'^2 + zn'^2) - (2*Deltax'*xn' + 2
 
 def _frames_mixed():
     """(65)-(66) against the model: x_n = V^T x, x'_n = V^T x' (11)-(12), x' = R x + Δ."""
-    return lambda: Target(derived=sp.Eq(d.xnp, d.V.T * d.Rs * d.V * d.xn + d.V.T * d.T), scene=fr.scene("III"),
+    return lambda: Target(derived=fa.eq(d.xnp, d.V.T * d.Rs * d.V * d.xn + d.V.T * d.T), scene=fr.scene("III"),
                           prove_on_model=False,
                           no_repair="the printed frame matrices U^T R V and U^T Δ differ from V^T R V and V^T Δ in every "
                                     "entry; no single edit of one symbol repairs them")
@@ -576,7 +576,7 @@ CLAIMS = [
           seed_lines=(777, 777)),
     claim("eq37", "(37)", r"R = \lambda_{1}^{-1}A + s U_{3}V_{3}^{T}, = \lambda_{1}^{-1}A + det(U) \cdot U_{3} \cdot det(V) \cdot V_{3}^{T}",
           f"{mat('R')} = {A_MAT}/lambda1 + {det('U')}*{col('U', 3)}*{det('V')}*{row('V', 3)}",
-          lambda: Target(derived=sp.Eq(d.Rs, d.theorem1_solution(l3=0)["R"]), scene=fr.scene("I0")),
+          lambda: Target(derived=fa.eq(d.Rs, d.theorem1_solution(l3=0)["R"]), scene=fr.scene("I0")),
           hypotheses=("λ1 = λ2, λ3 = 0",), seed_lines=(795, 800),
           composed="The chain's last member; the first, R = λ1^{-1}A + s U3 V3^T, is (33) at λ3 = 0 (th2.theorem1.R).",
           notes="Checked on motions with the t2 plane through the origin (A singular), drawn in their SVD frame."),

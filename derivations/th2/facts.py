@@ -20,6 +20,11 @@ LAM = sp.diag(*lam)
 A_SYM = sp.Matrix([[a_[0], a_[1], a_[2]], [a_[3], a_[4], a_[5]], [a_[6], a_[7], 1]])
 
 
+def eq(lhs, rhs) -> sp.Eq:
+    """``Eq`` without SymPy's evaluation (comparing two symbolic matrices entry by entry is slow)."""
+    return sp.Eq(lhs, rhs, evaluate=False)
+
+
 def _frame_lhs() -> sp.Matrix:
     """R' = U^T R V, (23) and (44), in the claim symbols."""
     return U.T * Rs * V
@@ -32,17 +37,22 @@ def theorem1_frame():
     return Rp, dw / w
 
 
+@lru_cache(maxsize=None)
+def _theorem1_facts() -> dict:
+    Rp, dp = theorem1_frame()
+    sol = theorem1_solution()
+    return {"Rp": eq(_frame_lhs(), Rp), "dp": eq(delta_n, dp), "k": eq(k, 1 / lam[0]),
+            "abc": eq(N, sol["normal"]), "R": eq(Rs, sol["R"]), "Delta": eq(T, sol["delta"]),
+            "norms": norms()}
+
+
 def theorem1(*keys: str) -> list:
     """Theorem I's frame facts named by ``keys``.
 
     ``Rp`` R' = U^T R V; ``dp`` Δ' = U^T Δ; ``k`` k = 1/λ1 (the circular section and k > 0);
     ``abc`` (a, b, c) = w V_3; ``R``, ``Delta`` the world solution (32), (33); ``norms`` (16).
     """
-    Rp, dp = theorem1_frame()
-    sol = theorem1_solution()
-    facts = {"Rp": sp.Eq(_frame_lhs(), Rp), "dp": sp.Eq(delta_n, dp), "k": sp.Eq(k, 1 / lam[0]),
-             "abc": sp.Eq(N, sol["normal"]), "R": sp.Eq(Rs, sol["R"]), "Delta": sp.Eq(T, sol["delta"]),
-             "norms": norms()}
+    facts = _theorem1_facts()
     return [facts[key] for key in keys]
 
 
@@ -60,17 +70,22 @@ def theorem2_alpha_beta():
     return sp.factor(Rp[0, 0]), sp.factor(Rp[0, 2])
 
 
+@lru_cache(maxsize=None)
+def _theorem2_facts() -> dict:
+    Rp, dp, nprime = theorem2_frame()
+    al, be = theorem2_alpha_beta()
+    return {"Rp": eq(_frame_lhs(), Rp), "dp": eq(delta_n, dp), "k": eq(k, 1 / lam[1]),
+            "alpha": eq(alpha, al), "beta": eq(beta, be), "R": eq(Rs, U * Rp * V.T),
+            "Delta": eq(T, U * dp / w), "abc": eq(N, w * V * nprime)}
+
+
 def theorem2(*keys: str) -> list:
     """Theorem II's frame facts named by ``keys``.
 
     ``Rp`` R' = U^T R V; ``dp`` Δ' = w U^T Δ (45); ``k`` k = 1/λ2; ``alpha``, ``beta`` R'_11, R'_13;
     ``R``, ``Delta``, ``abc`` the world solution (57), (56), (41) for the true δ.
     """
-    Rp, dp, nprime = theorem2_frame()
-    al, be = theorem2_alpha_beta()
-    facts = {"Rp": sp.Eq(_frame_lhs(), Rp), "dp": sp.Eq(delta_n, dp), "k": sp.Eq(k, 1 / lam[1]),
-             "alpha": sp.Eq(alpha, al), "beta": sp.Eq(beta, be), "R": sp.Eq(Rs, U * Rp * V.T),
-             "Delta": sp.Eq(T, U * dp / w), "abc": sp.Eq(N, w * V * nprime)}
+    facts = _theorem2_facts()
     return [facts[key] for key in keys]
 
 
@@ -79,16 +94,21 @@ def eq54_correct() -> sp.Eq:
 
     Checked against the frame solution (``theorem2_alpha_beta``) in the tests.
     """
-    return sp.Eq(delta * (s * lam[2] / lam[1] - alpha), beta)
+    return eq(delta * (s * lam[2] / lam[1] - alpha), beta)
+
+
+@lru_cache(maxsize=None)
+def _svd_facts() -> dict:
+    return {"AV": eq(A_SYM * V, U * LAM), "AAt": eq(A_SYM * A_SYM.T, U * LAM**2 * U.T),
+            "P": eq(A_SYM * A_SYM.T - lam[2]**2 * sp.eye(3), U * (LAM**2 - lam[2]**2 * sp.eye(3)) * U.T),
+            "det": eq(A_SYM.det(), U.det() * V.det() * lam[0] * lam[1] * lam[2]),
+            "s": eq(s, U.det() * V.det())}
 
 
 def svd_identities(*keys: str) -> list:
     """What (8), A = U Λ V^T with U, V orthogonal, gives: ``AV`` A V = U Λ; ``AAt`` A A^T = U Λ^2 U^T;
     ``P`` A A^T - λ3^2 I = U diag(λ_i^2 - λ3^2) U^T; ``det`` det A = det U det V λ1 λ2 λ3."""
-    facts = {"AV": sp.Eq(A_SYM * V, U * LAM), "AAt": sp.Eq(A_SYM * A_SYM.T, U * LAM**2 * U.T),
-             "P": sp.Eq(A_SYM * A_SYM.T - lam[2]**2 * sp.eye(3), U * (LAM**2 - lam[2]**2 * sp.eye(3)) * U.T),
-             "det": sp.Eq(A_SYM.det(), U.det() * V.det() * lam[0] * lam[1] * lam[2]),
-             "s": sp.Eq(s, U.det() * V.det())}
+    facts = _svd_facts()
     return [facts[key] for key in keys]
 
 
@@ -100,9 +120,9 @@ def theorem3_R() -> sp.Eq:
     normal for s = -1 (det A < 0).
     """
     nn = (N.T * N)[0]
-    return sp.Eq(Rs, A_SYM / lam[0] * (sp.eye(3) - (1 - s) * N * N.T / nn))
+    return eq(Rs, A_SYM / lam[0] * (sp.eye(3) - (1 - s) * N * N.T / nn))
 
 
 def norms() -> sp.Eq:
     """(16) from the model: |x'_n|^2 = |V^T x'|^2 = |k A x|^2 = k^2 x_n^T Λ^2 x_n (x = V x_n, A^T A = V Λ^2 V^T)."""
-    return sp.Eq((xnp.T * xnp)[0], k**2 * (xn.T * LAM**2 * xn)[0])
+    return eq((xnp.T * xnp)[0], k**2 * (xn.T * LAM**2 * xn)[0])
