@@ -16,6 +16,10 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
+import sympy as sp
+
+from .formula import alias
+
 STATEMENT_KINDS = ("theorem", "lemma", "proposition", "corollary", "claim", "result", "assumption", "definition")
 _LABEL = r"\(\s*(\d+[a-z]?)\s*\)"
 _TAG = re.compile(r"\\tag\{([^}]*)\}")
@@ -158,9 +162,10 @@ def _parts(items: list[Item], lines: list[str]) -> list[Item]:
     """
     starts, highest = [], 0
     for it in items:
-        if it.kind != "equation" or not it.number[:-1 if it.number[-1].isalpha() else None].isdigit():
+        number = re.match(r"\d+", it.number)
+        if it.kind != "equation" or not number:
             continue
-        value = int(re.match(r"\d+", it.number).group(0))
+        value = int(number.group(0))
         if value == 1 and highest >= 5:
             starts.append(_after_references(lines, starts[-1] if starts else 1, it.lines[0]))
         highest = max(highest, value)
@@ -241,11 +246,9 @@ def transcribe(latex: str) -> str | None:
     src = latex.strip().rstrip(".,;")
     try:
         from sympy.parsing.latex import parse_latex
-        import sympy as sp
         expr = parse_latex(src)
     except Exception:  # the parser raises its own LaTeXParsingError (and more) on what it cannot read
         return None
-    from .formula import alias
     ren = {s: sp.Symbol(alias(s.name)) for s in expr.free_symbols}
     expr = expr.xreplace(ren)
     if isinstance(expr, sp.Eq):

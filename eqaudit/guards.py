@@ -65,18 +65,12 @@ def _target(claim: Claim):
                          f"not {type(claim.target).__name__}")
     try:
         target = claim.target()
-    except GuardError:
-        raise
     except Exception as exc:
         raise GuardError(f"claim {claim.id}: its target function fails: {type(exc).__name__}: {exc}") from None
     if not isinstance(target, TARGETS):
         raise GuardError(f"claim {claim.id}: the target function returned {type(target).__name__}; "
                          f"it must return a Target, PolynomialTarget or PropertyTarget")
     return target
-
-
-def _eqs(derived) -> list[sp.Eq]:
-    return [d for d in (derived if isinstance(derived, list) else [derived]) if isinstance(d, sp.Eq)]
 
 
 def _same(a: sp.Eq, b: sp.Eq) -> bool:
@@ -93,11 +87,9 @@ def _same(a: sp.Eq, b: sp.Eq) -> bool:
 
 
 def is_tautology(claim: Claim, target: Target) -> bool:
-    """Whether the derived statement is the claim's own transcription (so it proves nothing)."""
-    if not claim.formula:
-        return False
-    derived = _eqs(target.derived)
-    if len(derived) != (1 if not isinstance(target.derived, list) else len(target.derived)) or not derived:
+    """Whether the derived statement is the claim's own transcription (so comparing them proves nothing)."""
+    derived = target.derived if isinstance(target.derived, list) else [target.derived]
+    if not claim.formula or not derived or not all(isinstance(d, sp.Eq) for d in derived):
         return False
     published = parse(claim.formula, target.namespace)
     return len(published) >= len(derived) and all(_same(p, d) for p, d in zip(published, derived))

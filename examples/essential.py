@@ -7,6 +7,9 @@ Cambridge University Press, 2003, Section 9.6 ("The essential matrix"): equation
 
     W = [[0, -1, 0], [1, 0, 0], [0, 0, 1]],   Z = [[0, 1, 0], [-1, 0, 0], [0, 0, 0]].
 
+The printed text of each claim was transcribed from the book's page for this module (no copy of
+the book is in the repository): check a quotation against the printed edition before citing it.
+
 The cameras are P = [I | 0] and P' = [R | t] in normalised coordinates (the book's
 convention: x' = R x + t maps a point from the first camera's frame to the second's, column
 vectors, active rotations).  The model (``eqaudit.models.rigid``): R and U are rotations of
@@ -218,7 +221,7 @@ CLAIMS = [
     _claim("in_front", "Sect. 9.6.3",
            r"a reconstructed point $\mathbf{X}$ will be in front of both cameras in one of these four solutions only",
            None, lambda: PropertyTarget(check=_in_front), hypotheses=("X in front of both true cameras",)),
-    _claim("twisted_pair", "Sect. 9.6.2",
+    _claim("twisted_pair", "Sect. 9.6.3",
            r"the two solutions differ by a rotation through $180^\circ$ about the line joining the two camera centres",
            f"{_plain(U_)}*{_plain(W)}*{_plain(V_.T)} = (2*{_plain(t_)}*{_plain(t_.T)} - {_plain(sp.eye(3))})*{_plain(R_)}",
            _twist, transcription="The 'twisted pair' of the text, written as a formula: the rotation by 180° "

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import textwrap
 
-import pytest
 
 from eqaudit.cli import main
 from eqaudit.guards import TAUTOLOGY_NOTE
