@@ -171,7 +171,8 @@ def _scene() -> Scene:
     values = _forward({s: s for s in params})
     values.update({Tx: Tx, Ty: Ty, Tz: Tz, Xc: Xc, Zc: Zc, f: f, theta: 2 * sp.atan(t)})
     return Scene("lzk.section2", params, values, _draw,
-                 hypotheses=("R is a rotation (quaternion-parametrised)",
+                 hypotheses=("Assumption 1: the turntable axis is parallel to the world Y axis, through T_c = (X_c, 0, Z_c)",
+                             "R is a rotation (quaternion-parametrised)",
                              "the point is in front of the camera in both views (Z_k > 1, Z'_k > 1)",
                              "0 < |θ| <= 2·atan(0.8)", "a'_2 != 0"))
 

@@ -107,7 +107,8 @@ def _scene() -> Scene:
     values.update({ai: (Q1[i] + c[i]) / s1 for i, ai in enumerate((a1, a2, a3))})
     values.update({bi: (Q2[i] + c[i]) / s2 for i, bi in enumerate((b1, b2, b3))})
     return Scene("lzk.section3", (q1, q2, q3, c1, c2, c3, s1, s2, t), values, _draw,
-                 hypotheses=("z1 > 0 and z2 > 0 (the point is in front of the camera in both views)",
+                 hypotheses=("[5]'s set-up: the turntable axis is the vertical (third) axis, z1 a - c = R(θ)(z2 b - c)",
+                             "z1 > 0 and z2 > 0 (the point is in front of the camera in both views)",
                              "b3 != 0 (the second ray is not horizontal)", "0 < |θ| < 2·atan(1.5)"))
 
 
