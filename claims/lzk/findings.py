@@ -15,7 +15,7 @@ F_SENSOR = Finding(
                             "image centre c_x, c_y (pixels) from x_i d'_x, y_i d_y (sensor units): the display gives "
                             "x_v = (x_i − c_x) d'_x/s_x and y_v = (y_i − c_y) d_y.", "error")
 F_HYP4 = Finding(
-    "lzk.theorem2.1-hyp4", "The fourth condition of Theorem 2.1 prints a'_1 + a'_3 − k'²(a''_1 + a''_3) ≠ 0, where "
+    "lzk.theorem2.1-hyp4", "The last condition of Theorem 2.1 (Appendix A's 'third condition') prints a'_1 + a'_3 − k'²(a''_1 + a''_3) ≠ 0, where "
                            "a'' is never defined (each exponent 2 became a prime); reconstructed from Appendix A as "
                            "a_1² + a_3² − k'²(a'_1² + a'_3²) ≠ 0, the leading coefficient the proof divides by.",
     "transcription")

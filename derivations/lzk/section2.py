@@ -180,7 +180,7 @@ def _scene() -> Scene:
 SCENE = _scene()
 
 
-# printed in the seed and defined nowhere in the paper: a''_1, a''_3 (Theorem 2.1's fourth condition), Z'_1 ((21))
+# printed in the seed and defined nowhere in the paper: a''_1, a''_3 (Theorem 2.1's last condition), Z'_1 ((21))
 a1pp, a3pp, Z1p = symbols("a''_1 a''_3 Z'_1")
 UNDEFINED = (a1pp, a3pp, Z1p)
 
