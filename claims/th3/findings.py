@@ -60,6 +60,12 @@ MULTIPLE = Finding("th3.multiple-singular-values", "After (44)-(45): 'if any equ
                    "by Theorem I' holds for λ1 = λ2 != λ3 only; with λ1 = λ2 = λ3 (Theorem III, Δ21 = 0) every plane "
                    "fits the motion t2 -> t1 and both solutions of t2 -> t3 remain.", "error")
 
+CENTRES = Finding("th3.circle-centres", "Step (ii)'s geometry after (69) is wrong: the circles a fixed plane cuts from the "
+                  "ellipsoids (66) all have one centre, Q^{-1}n/(n^T Q^{-1}n), whatever d_1, so it does not approach the "
+                  "z_n axis as d_1 grows, and circles of (66) and (68) with a common centre exist only when the two fixed "
+                  "centres coincide, which fails in the family V23 = V21 P13, δ' = 1/δ where both orientations are common.",
+                  "error")
+
 K_DROPPED = Finding("th3.eq71-72-k", "(71)-(72) substitute (70) into (66), (68) but drop the factors k_21², k_23² of "
                     "(66), (68) (the right sides are d_1/k_21², d_2/k_23²); (73)-(80) only change g by k_23/k_21, so "
                     "Λ21 ∝ Λ23 still follows.", "misprint")

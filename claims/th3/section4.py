@@ -233,15 +233,58 @@ def _eq77_80() -> Evidence:
     return Evidence(ok, ok, r"\Lambda_{21} = g \Lambda_{23}, \quad g = (d_1 h / d_2)^{1/2}",
                     "Proved symbolically: with h/d_2 = g²/d_1, (76) and (74) give λ3² = g² λ3'², (75) λ2² = g² λ2'², and "
                     "(73) with (77) λ1² = g² λ1'²; for λ, λ', g > 0 the only root is λ_j = g λ_j' (77), (79), so Λ21 = g Λ23 "
-                    "(80). (78) is printed with a minus sign, th3.eq78. This is step (ii) under its hypothesis; the "
-                    "hypothesis (the two ellipses (71), (72) proportional) does hold in both special families of "
-                    "th3.threeviews, where Λ21 ∝ Λ23 holds in family (a) and fails in (b) with step (i), th3.step_ii.")
+                    "(80). (78) is printed with a minus sign, th3.eq78. The algebra is right; what it rests on is not always: "
+                    "step (ii)'s hypothesis (both orientations common) holds in both special families of th3.threeviews, but "
+                    "(71), (72) are proportional only if two circles of (66), (68) are concentric, which holds in family (a) "
+                    "(there Λ21 ∝ Λ23) and fails in family (b) (th3.IV.concentric), where Λ21 ∝ Λ23 fails too (th3.step_ii).")
 
 
 def _frame_normal(w, delta):
     """After (59): V^T (w V (δ, 0, 1)^T) = w (δ, 0, 1)^T, from V^T V = I (the model's rotation)."""
     u = sp.Matrix([delta, 0, 1])
     return lambda: Target(derived=sp.Eq(sc.Vs.T * (w * sc.Vs * u), w * u), scene=sc.normals_scene())
+
+
+def _centres() -> Evidence:
+    """After (69): the centre of the circle cut from (66) by the plane does not depend on d_1.
+
+    In the V21 frame (66) is x^T Q x = d_1, Q = k² diag(λ²), and the plane (70) is α x_n + γ z_n = 1 (β = 0).
+    With c = Q^{-1} n/(n^T Q^{-1} n) and x = c + s e_y + t (γ, 0, −α), the section's quadratic in (s, t) has no
+    linear terms: its centre is c for every d_1, at the distance |c_x| from the z_n axis."""
+    l1, l2, l3 = sc.lam21
+    a, g, k = sc.alpha, sc.gamma, sc.k21
+    Q = k**2 * sp.diag(l1**2, l2**2, l3**2)
+    n = sp.Matrix([a, 0, g])
+    c = Q.inv() * n / (n.T * Q.inv() * n)[0]
+    s_, t_ = sp.symbols("s t")
+    x = c + s_ * sp.Matrix([0, 1, 0]) + t_ * sp.Matrix([g, 0, -a])
+    q = sp.expand((x.T * Q * x)[0])
+    centred = all(is_zero(sp.diff(q, v).subs({s_: 0, t_: 0})) for v in (s_, t_)) and is_zero((n.T * c)[0] - 1)
+    pt = {l1: 2, l2: 1, l3: sp.Rational(1, 2), a: sp.Rational(1, 2), g: 1, k: 1}
+    cx = sp.cancel(c[0]).xreplace(pt)
+    holds = not centred
+    return Evidence(holds, centred, r"c = \frac{Q^{-1} n}{n^T Q^{-1} n} \text{ for every } d_1, \quad Q = k_{21}^2 \Lambda_{21}^2",
+                    f"Proved symbolically: in the V21 frame the plane α x_n + γ z_n = 1 cuts the ellipsoid (66), x^T Q x = d_1 "
+                    f"with Q = k21² diag(λ²), in a circle centred at c = Q^{{-1}}n/(n^T Q^{{-1}} n) (the section's quadratic in "
+                    f"plane coordinates about c has no linear terms, and d_1 enters only its constant term). So the centre does "
+                    f"not move as d_1 grows and does not tend to the z_n axis: its distance from it is |c_x| = "
+                    f"(α/λ1²)/(α²/λ1² + γ²/λ3²), e.g. {cx} for λ = (2, 1, 1/2), α = 1/2, γ = 1, k21 = 1, for every d_1. "
+                    f"(The centres are on the x_n z_n plane, as stated.)",
+                    {"point": {"lambda": "(2, 1, 1/2)", "alpha": "1/2", "gamma": "1", "k21": "1", "distance": str(cx)}},
+                    assumptions=VIEWS_SETUP + ("the plane's normal ⊥ y_n (β = 0), as (46)-(49) give it",))
+
+
+def _concentric() -> Evidence:
+    same_b, worst, example = nu.concentric(SPECIAL, "swapped")
+    same_a, _, _ = nu.concentric(SPECIAL, "rotated")
+    holds = same_b == SPECIAL
+    return Evidence(holds, False, r"c^{(2,1)} = c^{(2,3)} \iff (H_{21}^T H_{21})^{-1} n \parallel (H_{23}^T H_{23})^{-1} n",
+                    f"Each family of circles (66), (68) on the plane has one fixed centre c = Q^{{-1}}n/(n^T Q^{{-1}}n), "
+                    f"Q = H^T H (th3.IV.centres), so two concentric circles exist only if the two centres coincide. Under "
+                    f"step (ii)'s hypothesis (both orientations common) they do in family (a) of th3.threeviews "
+                    f"({same_a}/{SPECIAL}, views 1 and 3 share the centre) but not in family (b) (V23 = V21 P13, δ' = 1/δ): "
+                    f"{same_b}/{SPECIAL}, largest distance between the centres {worst}.",
+                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **example}}, assumptions=VIEWS_SETUP)
 
 
 def _svd_inverse() -> Evidence:
@@ -366,6 +409,10 @@ CLAIMS = [
                         "coordinates in the V21 frame are Part II's k, λ, x_n, x'_n; checked on Part II's Theorem II scene. "
                         "(68)-(69) are the same identity for the pair (2, 3).",
           try_latex_parser=False),
+    claim("IV.centres", "after (69), the circles' centres", r"Obviously, for a particular planar patch, as \mathbf{d}_1 increases, the dimension of the ellipsoid in (66) also increases and, consequently, the center of the rigid circle that lies on the intersection of the planar patch and the ellipsoid becomes closer to the z_n axis. In the limit, as d_1 goes to infinity, the center is on the z axis.",
+          None, lambda: PropertyTarget(check=_centres), seed_lines=(1967, 1967), finding=F.CENTRES),
+    claim("IV.concentric", "after (69), concentric circles", r"From the above, it is obvious that there exist at least two rigid circles lying on the intersections of the planar patch and the ellipsoids in (66) and (68), respectively, such that the centers coincide with each other",
+          None, lambda: PropertyTarget(check=_concentric), seed_lines=(1973, 1973), finding=F.CENTRES),
     claim("eq71", "(71)", r"\left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} + \left[ \frac{\lambda_{3}^{(2,1)}}{\gamma} \alpha \right]^{2} \right\} x_{n}^{2} - \frac{2 d}{\gamma^{2}} \left[ \lambda_{3}^{(2,1)} \right]^{2} x_{n} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2}, + \left[ \frac{\lambda_3^{(2,1)}}{\gamma} \right]^2 = d_1",
           "(lambda1^2 + (lambda3/gamma*alpha)^2)*xn^2 - 2*alpha/gamma^2*lambda3^2*xn + lambda2^2*yn^2 + (lambda3/gamma)^2 = d1",
           _ellipse(sc.lam21, sc.k21, sc.dd[0]), seed_lines=(1975, 1983), finding=F.K_DROPPED,

@@ -353,3 +353,31 @@ def eq83_printed(n: int = 20) -> tuple[int, str]:
             worst = max(worst, err)
             good += err < TOL
     return good, mp.nstr(worst, 5)
+
+
+def section_centre(H, n):
+    """Centre of the circle {x : |H x|² = d, n . x = 1} (the plane's section of (66)/(68)): Q^{-1} n/(n^T Q^{-1} n),
+    Q = H^T H; the same for every d, as d only enters the constant term of the section's quadratic form."""
+    Qn = mp.lu_solve(H.T * H, n)
+    return Qn / (n.T * Qn)[0]
+
+
+@lru_cache(maxsize=None)
+def concentric(n: int = 6, family: str = "swapped") -> tuple[int, str, dict]:
+    """Instances of ``family`` (both orientations common) whose circle families (66) and (68) share their centre."""
+    rng = random.Random(f"th3/concentric/{family}")
+    same, worst, example = 0, mp.mpf(0), {}
+    with mp.workdps(DPS):
+        for _ in range(n):
+            m21 = nu.random_motion(rng, "II")
+            m23 = None
+            while m23 is None:
+                m23 = _second_motion(rng, m21, family)
+            c1, c2 = section_centre(m21.H, m21.n), section_centre(m23.H, m21.n)
+            gap = mp.norm(c1 - c2)
+            worst = max(worst, gap)
+            same += gap < TOL
+            if not example and gap > TOL:
+                example = {"R21": _fmt(m21.R), "Delta21": _fmt(m21.t.T), "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
+                           "n (t2)": _fmt(m21.n.T), "centre (66)": _fmt(c1.T), "centre (68)": _fmt(c2.T)}
+    return same, mp.nstr(worst, 5), example

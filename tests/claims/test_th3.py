@@ -73,6 +73,8 @@ VERDICTS = {
     "th3.IV.normals21": "discrepancy",
     "th3.IV.normals23": "confirmed",
     "th3.eq66_69": "confirmed",
+    "th3.IV.centres": "discrepancy",
+    "th3.IV.concentric": "discrepancy",
     "th3.eq71": "discrepancy",
     "th3.eq72": "discrepancy",
     "th3.eq73_76": "confirmed",

@@ -262,3 +262,35 @@ def test_normals_in_the_V21_frame_keep_w(claims):
     assert V.T * V == sp.eye(3) and V.T * (w * V * u) == w * u != wp * u
     fixed = (f"{mat_t('v')}*w*{mat('v')}*Matrix([delta, 0, 1]) = w*Matrix([delta, 0, 1])")
     assert judge(claims["th3.IV.normals21"], fixed).verdict == "confirmed"
+
+
+def test_circle_centre_does_not_move_with_d1():
+    """(66) on the plane (70), λ = (2, 1, 1/2), α = 1/2, γ = 1: the ellipse q(x_n, y_n) = d_1 has its centre at
+    x_n = 2/65, y_n = 0 whatever d_1 (d_1 is only the constant term), not on the z_n axis."""
+    x, y, dv = sp.symbols("x y d")
+    q = 4 * x**2 + y**2 + sp.Rational(1, 4) * (1 - x / 2)**2 - dv
+    centre = sp.solve([sp.diff(q, x), sp.diff(q, y)], [x, y], dict=True)
+    assert centre == [{x: sp.Rational(2, 65), y: 0}]
+
+
+def test_circles_of_the_swapped_family_are_not_concentric():
+    """Family (b): the centre c of each circle family is a centre of symmetry of |H x|² on the plane (50 digits),
+    and the two centres differ, so no circle of (66) is concentric with one of (68)."""
+    rng = random.Random("test/th3/concentric")
+    with mp.workdps(50):
+        m21 = nu2.random_motion(rng, "II")
+        m23 = None
+        while m23 is None:
+            m23 = nu._second_motion(rng, m21, "swapped")
+        n = m21.n
+        u1 = nu._unit(nu._cross(n, mp.matrix([1, 0, 0])))
+        u2 = nu._unit(nu._cross(n, u1))
+        centres = []
+        for H in (m21.H, m23.H):
+            c = nu.section_centre(H, n)
+            assert abs((n.T * c)[0] - 1) < 1e-40
+            for a, b in ((1, 0), (0, 1), (mp.mpf("0.3"), mp.mpf("-1.7"))):
+                u = a * u1 + b * u2
+                assert abs(mp.norm(H * (c + u))**2 - mp.norm(H * (c - u))**2) < 1e-35
+            centres.append(c)
+        assert mp.norm(centres[0] - centres[1]) > 1e-3
