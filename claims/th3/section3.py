@@ -163,6 +163,18 @@ def _d_positive() -> Evidence:
                     assumptions=S.hypotheses)
 
 
+def _k0_nonzero() -> Evidence:
+    """'k_0 obviously cannot be zero, otherwise (15) would imply that all the object points move to the origin'."""
+    S = sc.four_scene()
+    x = sp.Matrix(sp.symbols("x y z", real=True))
+    to_origin = (sp.Integer(0) * d.A0 * x) == sp.zeros(3, 1)
+    ratio = is_zero(S.substitute(sc.k0 - sc.zps[0] / sc.zs[0]))
+    ok = to_origin and ratio
+    return Evidence(ok, ok, r"k_0 = 0 \Rightarrow x' = k_0 A_0 x = 0; \quad k_0 = z'_0/z_0 \ne 0",
+                    "Proved: with k_0 = 0, (15) x'_i = k_0 A_0 x_i sends every point to the origin; on the model k_0 = z'_0/z_0 "
+                    "(point 0 on the optical axis), non-zero as point 0 is in front at t2.", assumptions=S.hypotheses)
+
+
 def _iii2(key, what):
     def check() -> Evidence:
         r = nu.construction(20)
@@ -386,6 +398,8 @@ CLAIMS = [
     claim("d_positive", "(16) d_i > 0", r"Since the object points must be in front of the camera … [2] shows that k_0 < 0 corresponds to the case that the object points move to the back of the camera … d_{i} > 0 … for i = 1, 2, 3",
           None, lambda: PropertyTarget(check=_d_positive), seed_lines=(1413, 1426),
           transcription="'z_1' > 1 and z_1 > 1' (in front of the image plane at F = 1) is taken as z_i, z'_i > 0 for every point."),
+    claim("k0_nonzero", "(16) k_0 != 0", r"k_0 obviously cannot be zero, otherwise (15) would imply that all the object points move to the origin",
+          None, lambda: PropertyTarget(check=_k0_nonzero), seed_lines=(1413, 1413)),
     claim("lemma1.conclusion", "Lemma I, conclusion", r"We have proved that D in (12) is nonsingular if, and only if, A_0 is nonsingular and no three points among the four are colinear",
           None, lambda: PropertyTarget(check=_lemma1_conclusion), seed_lines=(1428, 1428)),
     claim("lemma2.i_ii", "Lemma II (i)⇔(ii)", r"(i) A is sungular … (ii) The object surface passes through the origin at t_2", None,

@@ -24,6 +24,7 @@ VERDICTS = {
     "th3.eq15.first": "discrepancy",
     "th3.eq16": "confirmed",
     "th3.d_positive": "confirmed",
+    "th3.k0_nonzero": "confirmed",
     "th3.lemma1.conclusion": "confirmed",
     "th3.lemma2.i_ii": "confirmed",
     "th3.lemma2.ii_iii": "confirmed_numerically",
