@@ -119,10 +119,12 @@ def check(claims: list[Claim], path: str, warn=print) -> list[Claim]:
             try:
                 parse(claim.formula, target.namespace)
             except FormulaError as exc:
-                first = str(exc).splitlines()[0]
-                raise GuardError(f"claim {claim.id}: {first} in its formula; the names a formula may use are the "
-                                 f"scene's values (add the symbol and its model expression there) or the target's "
-                                 f"extra_symbols\n{str(exc).partition(chr(10))[2]}".rstrip()) from None
+                first, _, where = str(exc).partition("\n")
+                hint = ""
+                if first.startswith("unknown name"):
+                    hint = ("; the names a formula may use are the scene's values (add the symbol and its model "
+                            "expression there)" + (" or Target(extra_symbols=...)" if isinstance(target, Target) else ""))
+                raise GuardError(f"claim {claim.id}, its formula: {first}{hint}\n{where}".rstrip()) from None
         if isinstance(target, Target) and is_tautology(claim, target):
             warn(f"eqaudit: {path}: claim {claim.id}: the derived statement is literally the transcription, so "
                  f"comparing them proves nothing; the verdict rests on the model alone. Fix: if you typed it from "

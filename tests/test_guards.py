@@ -52,7 +52,7 @@ def test_unknown_name_names_the_claim_and_the_fix(tmp_path, capsys):
     path = module(tmp_path, claim("lambda: Target(derived=sp.Eq(c**2, a**2 + b**2), scene=SCENE)",
                                   formula="c^2 = a^2 + d^2"))
     err = error_of(path, capsys)
-    assert "claim m.c: unknown name 'd'" in err and "scene's values" in err
+    assert "claim m.c, its formula: unknown name 'd'" in err and "scene's values" in err
 
 
 def test_tautology_rests_on_the_model(tmp_path, capsys):
@@ -77,3 +77,10 @@ def test_helper_module_next_to_the_claims_is_importable(tmp_path):
     path = module(tmp_path, "import mymodel\n" + claim(
         "lambda: Target(derived=sp.Eq(c, sp.sqrt(a**2 + b**2)), scene=SCENE)"))
     assert [c.id for c in load_module(path)] == ["m.c"]
+
+
+def test_syntax_error_points_at_the_column(tmp_path, capsys):
+    path = module(tmp_path, claim("lambda: Target(derived=sp.Eq(c**2, a**2 + b**2), scene=SCENE)",
+                                  formula="c^2 = (a^2 + b^2"))
+    err = error_of(path, capsys)
+    assert "claim m.c, its formula: syntax error" in err and "^" in err and "scene's values" not in err
