@@ -12,6 +12,7 @@ import contextlib
 import multiprocessing
 import os
 import signal
+import sys
 import time
 from typing import Iterator
 
@@ -47,11 +48,17 @@ class BudgetExceeded(BaseException):
 def time_limit(seconds: float):
     """Raise :class:`BudgetExceeded` in the main thread once ``seconds`` of wall-clock time have passed.
 
-    The alarm repeats every 0.1 s after it first fires, in case a library catches it anyway.
+    The alarm repeats every 0.1 s after it first fires, in case a library catches it anyway; where
+    Python cannot raise it (in a finaliser or a garbage-collector callback) it is not reported.
     """
     def expire(signum, frame):
         raise BudgetExceeded(seconds)
 
+    def unraisable(info):
+        if not isinstance(info.exc_value, BudgetExceeded):
+            hook(info)
+
+    hook, sys.unraisablehook = sys.unraisablehook, unraisable
     previous = signal.signal(signal.SIGALRM, expire)
     signal.setitimer(signal.ITIMER_REAL, seconds, 0.1)
     try:
@@ -59,6 +66,7 @@ def time_limit(seconds: float):
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+        sys.unraisablehook = hook
 
 
 def default_jobs() -> int:

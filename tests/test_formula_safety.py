@@ -295,3 +295,26 @@ def test_latex_pi_is_the_constant():
 def test_a_long_sum_is_not_deep():
     terms = ["r3", "-r6*Tx", "r9/Ty", "Tz^2"] * 300  # 1200 terms: one level of the depth limit, not 1200
     assert parse("b3 = " + " + ".join(terms), NS)[0].rhs == 300 * (r3 - r6 * Tx + r9 / Ty + Tz ** 2)
+
+
+def test_a_budget_swallowed_by_a_finaliser_is_raised_again_and_not_reported(monkeypatch):
+    """Where Python cannot raise the alarm (a __del__), it is not reported; the repeated alarm ends the work."""
+    import gc
+    import sys
+
+    from eqaudit.run import BudgetExceeded, time_limit
+    reported = []
+    monkeypatch.setattr(sys, "unraisablehook", reported.append)
+
+    class Slow:
+        def __del__(self):
+            t = time.perf_counter()
+            while time.perf_counter() - t < 0.3:  # the first alarm fires in here and is swallowed
+                pass
+
+    with pytest.raises(BudgetExceeded):
+        with time_limit(0.1):
+            Slow()
+            gc.collect()
+            time.sleep(5)
+    assert reported == [] and sys.unraisablehook == reported.append
