@@ -243,6 +243,8 @@ def transcribe(latex: str) -> str | None:
     """A first plain-syntax transcription by SymPy's LaTeX parser, or None where it does not cope."""
     if re.search(r"\\begin|\\left\[|\\quad|\\qquad|\\text|\\mathbf|\\triangle", latex) or latex.count("=") > 1:
         return None
+    if re.search(r"\^\s*\{?\s*(?:\\mathsf\s*\{?\s*)?(?:T|\\top)\b", latex):  # a transpose, which the parser reads as a power
+        return None
     src = latex.strip().rstrip(".,;")
     try:
         from sympy.parsing.latex import parse_latex

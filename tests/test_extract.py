@@ -62,6 +62,7 @@ def test_transcription_where_the_parser_copes():
     assert transcribe(r"x = \tan\frac{\theta}{2}") == "x = tan(theta/2)"
     assert transcribe(r"z_1 a_3 - c_3 = z_2 b_3 - c_3") == "a3*z1 - c3 = b3*z2 - c3"
     assert transcribe(r"R = \begin{bmatrix} 1 \end{bmatrix}") is None
+    assert transcribe(r"P = R^T(Z_k E - T)") is None  # a transpose, not a power
 
 
 def test_write_stubs_that_audit_as_unverifiable(tmp_path, capsys):
@@ -81,7 +82,7 @@ def test_printed_listing(capsys):
     assert main(["extract", str(LZK)]) == 0
     out = capsys.readouterr().out
     assert "(19)" in out and r"printed:     x = \sqrt[3]{" in out
-    assert out.rstrip().endswith("34 numbered displays (16 transcribed by the LaTeX parser), 2 stated results")
+    assert out.rstrip().endswith("34 numbered displays (14 transcribed by the LaTeX parser), 2 stated results")
 
 
 def test_missing_file_is_a_usage_error(capsys):
