@@ -23,6 +23,10 @@ K_POSITIVE = Finding(
     "hidden_assumption",
     assumption="the point of the patch on the optical axis (x = y = 0) is in front of the camera at t1 and t2")
 
+FRAME_TRANSPOSED = Finding(
+    "th2.frame-transposed", "The proof of (30) writes R' = U R V^T; (23) defines R' = U^T R V (both transposes moved); "
+    "det R' = det U det V holds either way.", "misprint")
+
 EQ54_SIGN = Finding(
     "th2.eq54-sign", "(54) prints δ(α + sλ3/λ2) = β; (50) and (51) give δ(sλ3/λ2 - α) = β, which (with (53)) "
     "gives the printed α.", "misprint")

@@ -19,7 +19,7 @@ from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.numeric import evaluate
 
 from .common import ABC, ABC_ROW, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
-from .findings import EQ54_SIGN, EQ63_LAMBDA, EQ68_PRIMES, FRAMES_MIXED, K_POSITIVE, SAME_FACE
+from .findings import EQ54_SIGN, EQ63_LAMBDA, EQ68_PRIMES, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, SAME_FACE
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
 FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"
@@ -381,6 +381,21 @@ def _s_unique() -> Evidence:
                     f"flips of U_i and V_i go together, as the text says.", assumptions=sc.hypotheses)
 
 
+def _circle_perpendicular() -> Evidence:
+    """λ1 = λ2 > λ3: the only plane on which Λ^2 - μ^2 I vanishes is z_n = 0 (μ = λ1), perpendicular to the longest axis."""
+    l1, l3 = d.lam[0], d.lam[2]
+    at_l1 = sp.diag(0, 0, l3**2 - l1**2)          # μ = λ1: vanishes exactly on the plane z_n = 0
+    at_l3 = sp.diag(l1**2 - l3**2, l1**2 - l3**2, 0)  # μ = λ3: definite on every plane
+    v = sp.Matrix(sp.symbols("v1:4", real=True))
+    kernel_l1 = sp.solve((v.T * at_l1 * v)[0], v[2])
+    ok = kernel_l1 == [0] and at_l3[0, 0] != 0 and at_l3.rank() == 2
+    return Evidence(ok, ok, r"\text{the circular sections are the planes } z_n = \text{const}",
+                    f"With λ1 = λ2 > λ3 the section of (18) by a plane is a circle of radius √d/(kμ) iff Λ^2 - μ^2 I vanishes "
+                    f"on it; for μ = λ1 that form is diag(0, 0, λ3^2 - λ1^2), zero exactly where z_n = 0 ({kernel_l1}); for "
+                    f"μ = λ3 it is diag(λ1^2 - λ3^2, λ1^2 - λ3^2, 0), positive on every plane. So the plane is perpendicular "
+                    f"to z_n, the longest axis (semi-axis √d/(kλ3) > √d/(kλ1)), as the text and Fig. 4 say.")
+
+
 def _equal_axes() -> Evidence:
     """(17) has three unit coefficients (a sphere); (18) with λ1 = λ2 has two equal semi-axes √d/(kλ1)."""
     v = fr.scene("I").values
@@ -515,6 +530,8 @@ CLAIMS = [
                    "point, the two sides of (16), on Theorem I's scene."),
     claim("sphere_ellipsoid", "(17)-(18) axes", r"Clearly, (17) defines a sphere in the (x_n', y_n', z_n') space, while (18) defines an ellipsoid in the (x_n, y_n, z_n) space. … Since \lambda_1 = \lambda_2, two of the three principal axes of the ellipsoid are equally long.",
           None, _prop(_equal_axes), seed_lines=(642, 642)),
+    claim("circle_perpendicular", "Theorem I, circular section", r"But the only possibility for a plane to cut a circle out of an ellipsoid with two of the three principal … axes equally long is that the plane be perpendicular to the major axis (the longest one) of the ellipsoid",
+          None, _prop(_circle_perpendicular), seed_lines=(642, 651)),
     claim("lambda_nonzero", "Theorem I, λ1 != 0", r"Note that \lambda_1 (and \lambda_2) can never be zero since were this to be true, the ellipsoid defined by (18) would have degenerated into two parallel planes",
           None, _prop(_rank_at_least_two), seed_lines=(653, 653)),
     claim("eq20", "(20)", r"R + \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} 0 & 0 & w \end{bmatrix} \cdot V^{T} = k U \Lambda V^{T}",
@@ -534,6 +551,7 @@ CLAIMS = [
           try_latex_parser=True, seed_lines=(697, 699)),
     claim("nonzero", "(26) factors", r"\lambda_1 and k cannot be zero since were \lambda_1 or k to be zero, the 1st and 2nd columns of (25) would be zero, which contradicts the fact that R' is orthonormal. Obviously, w cannot vanish either, otherwise, a, b and c would vanish, which contradicts (3).",
           None, _prop(_nonzero_k_lambda_w), seed_lines=(701, 701)),
+    claim("eq26.x", "(26) Δx'", r"Similarly, one can show that \Delta x' = 0", "Deltax' = 0", _on("I", _t1f("dp")), seed_lines=(703, 703)),
     claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I", _t1f("k")),
           transcription="'+1 or -1' transcribed as (k λ1)^2 = 1.", seed_lines=(703, 705)),
     claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1", _on("I", _eq28),
@@ -548,6 +566,13 @@ CLAIMS = [
     claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & & \\ & 1 & & \\ & & s \end{bmatrix}",
           f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _frame_eq("I", _t1f("Rp")),
           transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727)),
+    claim("eq30.frame", "(30) R'", r"Since R' = URV^T",
+          f"{FRAME} = {mat('U')}*{mat('R')}*{mat_t('V')}",
+          _on("I", _t1f("Rp"), prove=False, no_repair=(
+              "the repair, R' = U^T R V as (23) defines it, moves both transposes (two edits; checked in the tests); the "
+              "determinant argument that follows holds either way")),
+          seed_lines=(729, 729), finding=FRAME_TRANSPOSED,
+          transcription="R' is (23)'s U^T R V, the left side written out."),
     claim("eq30.s", "(30) s", r"s = det(U)det(V)", f"s = {det('U')}*{det('V')}", _on("I", _svd("s")), seed_lines=(729, 729)),
     claim("eq31", "(31)", r"\Delta z^{\dagger} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s)", "Deltaz' = (lambda3/lambda1 - s)/w",
           _on("I", _t1f("dp")), transcription="The seed's z^{\\dagger} is read as z' (Δz' of (24)).", seed_lines=(729, 731)),

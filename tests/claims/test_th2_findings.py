@@ -174,3 +174,14 @@ def test_eq2_is_first_order_in_theta(results):
     printed = (-d.n3 * d.theta + model.pb * d.dx) / (1 + model.pc * d.dz)
     second = sp.diff(printed - true, d.theta, 2).subs(d.theta, 0)
     assert sp.simplify(second) != 0   # (2) is only a first-order statement
+
+
+def test_frame_transposed_U_R_Vt_is_not_R_prime():
+    """On Theorem I's scene U^T R V = diag(1, 1, s) exactly (23), (30); the printed U R V^T is not."""
+    sc, v = fr.scene("I"), fr.frame_values("I")
+    p = sc.exact_points(1, "content")[0]
+    U, V, R = (M.xreplace({k: e.xreplace(p) for k, e in v.items()}) for M in (d.U, d.V, d.Rs))
+    s = p[d.s]
+    assert sp.simplify(U.T * R * V - sp.diag(1, 1, s)) == sp.zeros(3, 3)
+    assert sp.simplify(U * R * V.T - sp.diag(1, 1, s)) != sp.zeros(3, 3)
+    assert sp.simplify(U.det() * V.det() - s) == 0      # det R' = det U det V either way
