@@ -1,4 +1,4 @@
-"""Part II, Sections II-III up to the key equation: (1), (5), (6), (9), (10), (13), (14), (16).
+"""Part II, Sections II-III up to the key equation: (1), (2), (5), (6), (9), (10), (13)-(16).
 
 Derivations: :mod:`eqaudit.derivations.th2.theorems` (the model and A),
 :mod:`eqaudit.derivations.th2.frames` (motions drawn in their SVD frame).
