@@ -60,6 +60,10 @@ MULTIPLE = Finding("th3.multiple-singular-values", "After (44)-(45): 'if any equ
                    "by Theorem I' holds for λ1 = λ2 != λ3 only; with λ1 = λ2 = λ3 (Theorem III, Δ21 = 0) every plane "
                    "fits the motion t2 -> t1 and both solutions of t2 -> t3 remain.", "error")
 
+V23_LOST = Finding("th3.eq64-65-V23", "(64)-(65) (and the line before (64)) print [s_1 x_n, s_2 y_n, s_3 z_n]^T = "
+                   "[x, y, z]^T; with (60), (61) the right side is V23^T [x, y, z]^T (as the text after them says: the "
+                   "systems are obtained by rotating with V23).", "misprint")
+
 CENTRES = Finding("th3.circle-centres", "Step (ii)'s geometry after (69) is wrong: the circles a fixed plane cuts from the "
                   "ellipsoids (66) all have one centre, Q^{-1}n/(n^T Q^{-1}n), whatever d_1, so it does not approach the "
                   "z_n axis as d_1 grows, and circles of (66) and (68) with a common centre exist only when the two fixed "

@@ -133,9 +133,10 @@ def _lemma2_ii_iii() -> Evidence:
                     f"{r['n']} random motions made singular (Δ moved along R n until 1 + n·R^TΔ = 0): det A = 0 in "
                     f"{r['singular']}, plane through the origin in {r['through_origin']}, three non-collinear t1 points "
                     f"imaged collinear at t2 in {r['collinear']}; the same motions unmodified: A regular in "
-                    f"{r['generic_regular']}, images non-collinear in {r['generic_noncollinear']}. (ii) ⇒ (iii) is the "
-                    f"plane through the origin meeting the image plane in a line; (iii) ⇒ (ii) as printed argues about "
-                    f"the t1 surface ('z = αx + βy'), i.e. it proves the t1 statement; the t2 statement follows the same way.")
+                    f"{r['generic_regular']}, images non-collinear in {r['generic_noncollinear']}. (iii) ⇒ (ii) is printed with the "
+                    f"t2 coordinates (Y' = αX' + β, αx' − y' + βz' = 0); (ii) ⇒ (iii) is printed with the unprimed t1 ones "
+                    f"('z = αx + βy = αXz + βYz'), the primes lost as elsewhere in the seed: read with them it is the t2 "
+                    f"plane through the origin meeting the image plane in a line.")
 
 
 def _d_positive() -> Evidence:

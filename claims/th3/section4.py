@@ -149,20 +149,28 @@ def _identities23() -> Evidence:
 
 
 def _eq64_65() -> Evidence:
-    """Under (60), V21 = V23 S: V23^T x = S V21^T x = S x_n (S = diag(s1, s2, s3), s_i = ±1)."""
+    """Under (60), V21 = V23 S: V23^T x = S V21^T x = S x_n (S = diag(s1, s2, s3), s_i = ±1), not x as printed."""
     V23 = quaternion_rotation(1, *sp.symbols("v1:4", real=True))
     x = sp.Matrix(sp.symbols("x y z", real=True))
-    cases = []
+    cases, printed = [], []
     for signs in ((1, 1, 1), (1, -1, 1), (-1, 1, -1), (-1, -1, -1)):
         S = sp.diag(*signs)
         xn = (V23 * S).T * x
-        cases.append(all(sp.cancel(e) == 0 for e in V23.T * x - S * xn))
+        cases.append(all(is_zero(e) for e in V23.T * x - S * xn))
+        printed.append(all(is_zero(e) for e in x - S * xn))
+    # the printed S x_n = x at one rotation: the quaternion (1, 1/2, 0, 0), S = I, x = (0, 1, 0)
+    pt = {s_: v for s_, v in zip(sp.symbols("v1:4", real=True), (sp.Rational(1, 2), 0, 0))}
+    xn0 = (V23.T * sp.Matrix([0, 1, 0])).xreplace(pt)
     ok = all(cases)
-    return Evidence(ok, ok, r"V_{23}^T \begin{bmatrix} x \\ y \\ z \end{bmatrix} = \begin{bmatrix} s_1 x_n \\ s_2 y_n \\ s_3 z_n \end{bmatrix}",
+    return Evidence(ok and all(printed), ok, r"V_{23}^T \begin{bmatrix} x \\ y \\ z \end{bmatrix} = \begin{bmatrix} s_1 x_n \\ s_2 y_n \\ s_3 z_n \end{bmatrix}",
                     f"Proved symbolically (V23 the rotation of a symbolic quaternion, sign patterns S): with (60) V21 = V23 S "
-                    f"and (61) x_n = V21^T x, V23^T x = S x_n in {sum(cases)}/{len(cases)}. The printed right sides "
-                    f"[x y z]^T and [x'' y'' z'']^T lost V23^T; the text ('can also be obtained ... by rotating the old "
-                    f"coordinate systems using V23') gives it. The hypothesis (60) does hold in family (a) of th3.threeviews.")
+                    f"and (61) x_n = V21^T x, V23^T x = S x_n in {sum(cases)}/{len(cases)}; the printed S x_n = x holds in "
+                    f"{sum(printed)}/{len(printed)} (e.g. V23 of the quaternion (1, 1/2, 0, 0), S = I, x = (0, 1, 0): "
+                    f"S x_n = {list(xn0)}). (64) and (65) lack V23^T on the right, as does the line before (64); the text "
+                    f"after them ('by rotating the old coordinate systems using V23') states the corrected form. The "
+                    f"hypothesis (60) holds in family (a) of th3.threeviews.",
+                    {"point": {"V23": "rotation of the quaternion (1, 1/2, 0, 0)", "S": "I", "x": "(0, 1, 0)",
+                               "S x_n": str(list(xn0))}}, assumptions=VIEWS_SETUP + ("(60): V21 = V23 S",))
 
 
 def _ellipsoid():
@@ -389,11 +397,9 @@ CLAIMS = [
           None, lambda: PropertyTarget(check=_identities23), seed_lines=(1894, 1903),
           transcription="The seed renders the arrows over d as bars or '1/' and the primes of (58) as '!'; read as d'_1, d'_2 of (48)-(49)."),
     claim("eq64_65", "(64)-(65)", r"\begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x \\ y \\ z \end{bmatrix}; \begin{bmatrix} s_1 & x_n \\ s_2 & y_n \\ s_3 & z_n \end{bmatrix} = \begin{bmatrix} x^n \\ y^n \\ z^n \end{bmatrix}",
-          None, lambda: PropertyTarget(check=_eq64_65), seed_lines=(1905, 1937),
+          None, lambda: PropertyTarget(check=_eq64_65), seed_lines=(1905, 1937), finding=F.V23_LOST,
           transcription="(60) (V21 = V23 diag(±1), the result of step (i)) and (62)-(63) are lost or garbled in the seed; "
-                        "(61) defines x_n = V21^T x. The right sides lost V23^T: the line before (64) prints the product with "
-                        "V23 and the text after it says the systems are obtained 'by rotating the old coordinate systems using "
-                        "V23'. In (65) x^n, y^n, z^n is x'', y'', z'' and the left side the V21 coordinates of the t3 point."),
+                        "(61) defines x_n = V21^T x. In (65) x^n, y^n, z^n is x'', y'', z'' and the left side the V21 coordinates of the t3 point."),
     claim("IV.normals21", "after (61), t2 -> t1", r"V_{21}^{T} w V_{21} \begin{bmatrix} \pm \delta \\ 0 \\ 1 \end{bmatrix} = w' \begin{bmatrix} \pm \delta \\ 0 \\ 1 \end{bmatrix}",
           f"{mat_t('v')}*w*{mat('v')}*Matrix([delta, 0, 1]) = w'*Matrix([delta, 0, 1])", _frame_normal(sc.w_, sc.delta_),
           seed_lines=(1959, 1961), finding=F.W_PRIMED,

@@ -70,7 +70,7 @@ VERDICTS = {
     "th3.eq50_51": "discrepancy",
     "th3.eq52_56": "confirmed_numerically",
     "th3.eq57_59": "confirmed_numerically",
-    "th3.eq64_65": "confirmed",
+    "th3.eq64_65": "discrepancy",
     "th3.IV.normals21": "discrepancy",
     "th3.IV.normals23": "confirmed",
     "th3.eq66_69": "confirmed",

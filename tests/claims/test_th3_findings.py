@@ -294,3 +294,12 @@ def test_circles_of_the_swapped_family_are_not_concentric():
                 assert abs(mp.norm(H * (c + u))**2 - mp.norm(H * (c - u))**2) < 1e-35
             centres.append(c)
         assert mp.norm(centres[0] - centres[1]) > 1e-3
+
+
+def test_eq64_needs_V23_transposed():
+    V23 = d.rotation_q([sp.Rational(1, 2), sp.Rational(-1, 3), sp.Rational(1, 5)])
+    S = sp.diag(1, -1, -1)
+    x = sp.Matrix([sp.Rational(1, 2), 1, -2])
+    V21 = V23 * S                                   # (60)
+    xn = V21.T * x                                  # (61)
+    assert V23.T * V23 == sp.eye(3) and S * xn == V23.T * x and S * xn != x
