@@ -396,6 +396,34 @@ def _circle_perpendicular() -> Evidence:
                     f"to z_n, the longest axis (semi-axis √d/(kλ3) > √d/(kλ1)), as the text and Fig. 4 say.")
 
 
+def _conclusion_unique() -> Evidence:
+    """Two different motions with the same A = diag(1, -1, 1) (three equal singular values, det A < 0).
+
+    In the frame of the SVD A = U I V^T (U = diag(1, -1, 1), V = I, s = -1) every plane normal m gives
+    R' = I - 2 m m^T/|m|^2, Δ' = 2 m/|m|^2 with R' + Δ' m^T = I; m = (0, 0, 1) and m = (1, 0, 1) give two rotations.
+    """
+    Um, A = sp.diag(1, -1, 1), sp.diag(1, -1, 1)
+    sols = []
+    for m in (sp.Matrix([0, 0, 1]), sp.Matrix([1, 0, 1])):
+        sol = d.theorem3_solution(Um=Um, Vm=sp.eye(3), sign=-1, m=m, scale=1)
+        R, t, n = sol["R"], sol["delta"], sol["normal"]
+        H = R + t * n.T
+        ok = R.T * R == sp.eye(3) and R.det() == 1 and H == A and H[2, 2] > 0
+        depths = [((n.T * sp.Matrix([X, 0, 1]))[0], X) for X in (sp.Rational(-1, 2), 0, sp.Rational(1, 2))]
+        front = all(den > 0 and (H * sp.Matrix([X, 0, 1]) / den)[2] > 0 for den, X in depths)
+        sols.append((R, n, ok and front))
+    different = sols[0][0] != sols[1][0]
+    holds = not (all(s_[2] for s_ in sols) and different)
+    return Evidence(holds, True, r"\lambda_1 = \lambda_2 = \lambda_3,\ \det A < 0 \text{: a family of motions, one for every plane}",
+                    f"A = diag(1, -1, 1): the plane z = 1 with R = {sols[0][0].tolist()} and the plane x + z = 1 with R = "
+                    f"{sols[1][0].tolist()} are both rotations with R + Δ n^T = A (k = 1, the points (X, 0, 1)/(n·(X, 0, 1)) in "
+                    f"front at t1 and t2: {[s_[2] for s_ in sols]}). Three equal singular values do not make the motion unique "
+                    f"when det A < 0.",
+                    {"point": {"A": "diag(1,-1,1)", "plane 1": "z = 1", "plane 2": "x + z = 1"},
+                     "symbols": {"lambda1": "1", "lambda2": "1", "lambda3": "1", "s": "-1"}},
+                    assumptions=IN_FRONT)
+
+
 def _equal_axes() -> Evidence:
     """(17) has three unit coefficients (a sphere); (18) with λ1 = λ2 has two equal semi-axes √d/(kλ1)."""
     v = fr.scene("I").values
@@ -755,4 +783,6 @@ CLAIMS = [
                 "scene k λ1 = 1 always, which would let 'drop the bracket' pass as a repair)."),
     claim("eq68.coefficients", "(68) coefficients", r"Since (68) is true for all x_n^i, y_n^i and z_n^i, by equating the coefficients of all powers of x_n^{\dagger}, y_n^{\dagger} and z_n^{\dagger} to zero, we have, \Delta x^{\dagger} = \Delta y^{\dagger} = \Delta z^{\dagger} = 0",
           None, _prop(_coefficients_step), seed_lines=(1082, 1086), finding=SAME_FACE),
+    claim("conclusions.unique", "IV, uniqueness", "The motion parameters are unique aside from a scale factor for the translation parameters if the singular values of the 3 x 3 matrix consisting of the 8 pure parameters are not all distinct",
+          None, _prop(_conclusion_unique), seed_lines=(1120, 1120), section="IV Conclusions", finding=SAME_FACE),
 ]

@@ -110,6 +110,7 @@ VERDICTS = {
     "th2.eq67": "discrepancy",
     "th2.eq68": "discrepancy",
     "th2.eq68.coefficients": "discrepancy",
+    "th2.conclusions.unique": "discrepancy",
 }
 
 test_verdict, test_every_claim_is_pinned = pinned("th2", VERDICTS)

@@ -185,3 +185,24 @@ def test_frame_transposed_U_R_Vt_is_not_R_prime():
     assert sp.simplify(U.T * R * V - sp.diag(1, 1, s)) == sp.zeros(3, 3)
     assert sp.simplify(U * R * V.T - sp.diag(1, 1, s)) != sp.zeros(3, 3)
     assert sp.simplify(U.det() * V.det() - s) == 0      # det R' = det U det V either way
+
+
+def test_same_face_two_motions_give_the_same_images():
+    """A = diag(1, -1, 1): the plane z = 1 moved by R1 and the plane x + z = 1 moved by R2 map every image point alike."""
+    motions = []
+    for m in (sp.Matrix([0, 0, 1]), sp.Matrix([1, 0, 1])):
+        sol = d.theorem3_solution(Um=sp.diag(1, -1, 1), Vm=sp.eye(3), sign=-1, m=m, scale=1)
+        motions.append(tuple(_mp(M) for M in (sol["R"], sol["delta"], sol["normal"])))
+    assert mp.norm(motions[0][0] - motions[1][0]) > 1                 # two different rotations
+    for R, t, n in motions:
+        assert mp.norm(R.T * R - mp.eye(3)) == 0 and mp.det(R) == 1
+    for X, Y in PATCH[:3]:
+        images = []
+        for R, t, n in motions:                                       # the forward model, image by image
+            ray = mp.matrix([mp.mpf(X), mp.mpf(Y), 1])
+            x = ray / (n.T * ray)[0]
+            xp = R * x + t
+            assert x[2] > 0 and xp[2] > 0                               # in front at t1 and t2
+            images.append((xp[0] / xp[2], xp[1] / xp[2]))
+        assert mp.almosteq(images[0][0], images[1][0], mp.mpf(10) ** -45)
+        assert mp.almosteq(images[0][1], images[1][1], mp.mpf(10) ** -45)
