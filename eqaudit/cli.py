@@ -105,8 +105,9 @@ def _table(rows: list[tuple[str, ...]], caps: tuple[int, ...]) -> list[list[str]
 
 
 def _summary_table(results, findings=()) -> str:
-    """The findings (by cause, each with its claims), then every claim: id, label, verdict, summary,
-    in Unicode (r₈, not ``$r_{8}$``)."""
+    """The count of findings by cause and of claims by verdict, each finding with its claims, then
+    every claim: id, label, verdict, summary, in Unicode (r₈, not ``$r_{8}$``)."""
+    from .report import counts
     from .unicodemath import latex_to_unicode, text_to_unicode
     from .webpage import CAUSE_LABEL
     lines = []
@@ -115,6 +116,7 @@ def _summary_table(results, findings=()) -> str:
         for f in findings:
             by_cause[f["cause"]] = by_cause.get(f["cause"], 0) + 1
         lines.append(f"{len(findings)} findings: " + ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in by_cause.items()))
+        lines.append(f"{len(results)} claims: " + ", ".join(f"{n} {v}" for v, n in counts(results).items() if n))
         rows = [(f["id"], CAUSE_LABEL.get(f["cause"], f["cause"]), text_to_unicode(f["summary"])) for f in findings]
         for f, row in zip(findings, _table(rows, (28, 18))):
             lines += row

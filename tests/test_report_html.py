@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
+from collections import Counter
 
 import pytest
 
@@ -10,6 +11,7 @@ from eqaudit import mathml
 from eqaudit.cli import WIDTH, _summary_table, main
 from eqaudit.mathml import Converter
 from eqaudit.report import INLINE_MAX, md_text, to_markdown
+from eqaudit.result import VERDICTS
 from eqaudit.unicodemath import latex_to_unicode, text_to_unicode
 from eqaudit.webpage import to_html
 
@@ -123,7 +125,10 @@ def test_summary_leads_with_findings_fits_100_columns(sample):
                  "assumption": "", "claims": ["lzk.def.b3"]}]
     text = _summary_table(sample, findings)
     lines = text.splitlines()
-    assert lines[0] == "1 findings: 1 misprint" and "r₉" in lines[1] and "lzk.def.b3" in lines[2]
+    by_verdict = Counter(r.verdict for r in sample)
+    assert lines[0] == "1 findings: 1 misprint"
+    assert lines[1] == f"{len(sample)} claims: " + ", ".join(f"{by_verdict[v]} {v}" for v in VERDICTS if by_verdict[v])
+    assert "r₉" in lines[2] and "lzk.def.b3" in lines[3]
     assert all(len(line) <= WIDTH for line in lines) and "$" not in text
     at = next(i for i, line in enumerate(lines) if line.startswith("lzk.def.b3 "))
     column = lines[at].index("Disagrees")
