@@ -63,6 +63,8 @@ def values_at(statement: Statement, target: Target, point: dict, arith: Arithmet
                 for m, p in pairs(statement, target)]
     except (NotReal, ZeroDivisionError, ValueError) as exc:
         return f"not defined at this point ({exc})"
+    except KeyError as exc:  # a name of the claim's namespace that the scene gives no value
+        return f"not defined at this point ({exc.args[0]})"
 
 
 def _cached(expr: sp.Basic, point: dict, pt: dict, arith: Arithmetic, cache: dict):
@@ -71,7 +73,7 @@ def _cached(expr: sp.Basic, point: dict, pt: dict, arith: Arithmetic, cache: dic
     if key not in cache:
         try:
             cache[key] = evaluate(expr, pt, arith)
-        except (NotReal, ZeroDivisionError, ValueError) as exc:
+        except (NotReal, ZeroDivisionError, ValueError, KeyError) as exc:
             cache[key] = exc
     value = cache[key]
     if isinstance(value, Exception):

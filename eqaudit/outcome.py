@@ -28,11 +28,12 @@ def nice(v) -> str:
     return fmt(v, 15)
 
 
-def point_text(point: dict, params, claim_symbols) -> dict:
-    """A counterexample's location: the model's parameters and the claim's own symbols (by alias)."""
+def point_text(point: dict, params, claim_symbols, exact: dict | None = None) -> dict:
+    """A counterexample's location: the model's parameters (exact rationals when ``exact`` holds
+    them, so the point can be re-evaluated at any precision) and the claim's own symbols (by alias)."""
     params = tuple(params)
     own = sorted((s for s in claim_symbols if s in point and s not in params), key=lambda s: alias(s.name))
-    return {"point": {s.name: fmt(point[s], 20) for s in params},
+    return {"point": {s.name: str(exact[s]) if exact and s in exact else fmt(point[s], 20) for s in params},
             "symbols": {alias(s.name): fmt(point[s], 20) for s in own}}
 
 

@@ -34,7 +34,7 @@ def counterexample(statement: Statement, target: Target, comp: compare.Compariso
     i = differ[0] if differ else undefined[0]
     p, v = points[i], comp.values[i]
     used = set().union(*(e.free_symbols for e in statement.equations()))
-    out = point_text(p, target.scene.params, used)
+    out = point_text(p, target.scene.params, used, target.scene.exact_points(len(points))[i])
     if target.scene.hypotheses:
         out["assumptions"] = list(target.scene.hypotheses)
     if undefined:
