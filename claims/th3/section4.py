@@ -318,7 +318,8 @@ def _eq83_printed() -> Evidence:
                     f"true in {right}/20 random instances with V21 = V23 S, Λ21 = g Λ23. The later lines of (83) end in "
                     f"U23^T instead: U23 S g^{{-1}} U23^T = A13 in {good}/20 (largest difference {worst}). The conclusion "
                     f"Λ13 = g^{{-1}} I holds either way (th3.eq84_87).",
-                    {"point": {"family": "random U23, U21, V23, S = diag(±1), g, Λ23", "largest |A13 - U23 S U23^T/g|": worst}})
+                    {"point": {"family": "random U23, U21, V23, S = diag(±1), g, Λ23", "largest |A13 - U23 S U23^T/g|": worst}},
+                    assumptions=VIEWS_SETUP + ("(60): V21 = V23 S", "(80): Λ21 = g Λ23"))
 
 
 def _eq84_87() -> Evidence:
