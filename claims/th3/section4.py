@@ -279,7 +279,8 @@ def _centres() -> Evidence:
                     f"(α/λ1²)/(α²/λ1² + γ²/λ3²), e.g. {cx} for λ = (2, 1, 1/2), α = 1/2, γ = 1, k21 = 1, for every d_1. "
                     f"(The centres are on the x_n z_n plane, as stated.)",
                     {"point": {"lambda": "(2, 1, 1/2)", "alpha": "1/2", "gamma": "1", "k21": "1", "distance": str(cx)}},
-                    assumptions=VIEWS_SETUP + ("the plane's normal ⊥ y_n (β = 0), as (46)-(49) give it",))
+                    assumptions=("(66) in the V21 frame: x^T Q x = d_1, Q = k21² diag(λ1², λ2², λ3²), λ_j, k21 > 0",
+                                 "the plane (70) with β = 0 (its normal ⊥ y_n, as (46)-(49) give it), α != 0"))
 
 
 def _concentric() -> Evidence:
@@ -319,7 +320,8 @@ def _eq83_printed() -> Evidence:
                     f"U23^T instead: U23 S g^{{-1}} U23^T = A13 in {good}/20 (largest difference {worst}). The conclusion "
                     f"Λ13 = g^{{-1}} I holds either way (th3.eq84_87).",
                     {"point": {"family": "random U23, U21, V23, S = diag(±1), g, Λ23", "largest |A13 - U23 S U23^T/g|": worst}},
-                    assumptions=VIEWS_SETUP + ("(60): V21 = V23 S", "(80): Λ21 = g Λ23"))
+                    assumptions=("U21, U23, V23 rotations, Λ23 > 0 diagonal, g > 0", "(60): V21 = V23 S",
+                                 "(80): Λ21 = g Λ23"))
 
 
 def _eq84_87() -> Evidence:
