@@ -170,7 +170,8 @@ def _eq64_65() -> Evidence:
                     f"after them ('by rotating the old coordinate systems using V23') states the corrected form. The "
                     f"hypothesis (60) holds in family (a) of th3.threeviews.",
                     {"point": {"V23": "rotation of the quaternion (1, 1/2, 0, 0)", "S": "I", "x": "(0, 1, 0)",
-                               "S x_n": str(list(xn0))}}, assumptions=VIEWS_SETUP + ("(60): V21 = V23 S",))
+                               "S x_n": str(list(xn0))}},
+                    assumptions=("V23 a rotation, S = diag(±1)", "(60): V21 = V23 S", "(61): x_n = V21^T x"))
 
 
 def _ellipsoid():
