@@ -103,6 +103,19 @@ def _lemma1_conclusion() -> Evidence:
                     f"(th3.d_positive), D is singular iff A_0 is or three of the four points are collinear.")
 
 
+def _reduced():
+    """(12) from the model: each equation (5) of point i multiplied by its denominator d_i, with (9) for a_3, a_6."""
+    u = sp.Matrix([d.a_[0], d.a_[1], d.a_[3], d.a_[4], -d.a_[6], -d.a_[7]])
+    b = sp.Matrix([d.e_[i] - d.d_[i] * d.a_[2] for i in range(3)] + [d.f_[i] - d.d_[i] * d.a_[5] for i in range(3)])
+    return lambda: Target(derived=sp.Eq(d.D_matrix() * u, b), scene=sc.reduced_scene())
+
+
+def _printed_D() -> str:
+    rows = [f"[X{i}*d{i}, Y{i}*d{i}, 0, 0, X{i}*e{i}, Y{i}*e{i}]" for i in (1, 2, 3)]
+    rows += [f"[0, 0, X{i}*d{i}, Y{i}*d{i}, X{i}*f{i}, Y{i}*f{i}]" for i in (1, 2, 3)]
+    return "Matrix([" + ", ".join(rows) + "])"
+
+
 def _printed_M() -> str:
     rows = []
     for i in range(1, 5):
@@ -356,6 +369,12 @@ CLAIMS = [
     claim("eq9", "(9)", r"X_0' = a_3 = a_3^{(0)}, Y_0' = a_6 = a_6^{(0)}", "Matrix([X0', Y0']) = Matrix([a3, a6])",
           _four(forms.origin_image), seed_lines=(1323, 1328),
           transcription="a_i and a_i^(0) are the same model values (the reference parameters solve (5))."),
+    claim("eq12", "(12)", r"Substituting (9), (10) and (11) into (5) gives … \begin{bmatrix} a_1 \\ a_2 \\ a_4 \\ a_5 \\ a_7 \\ a_8 \end{bmatrix} = B",
+          f"{_printed_D()}*Matrix([a1, a2, a4, a5, -a7, -a8]) = Matrix([e1 - d1*a3, e2 - d2*a3, e3 - d3*a3, f1 - d1*a6, f2 - d2*a6, f3 - d3*a6])",
+          _reduced(), seed_lines=(1338, 1346),
+          transcription="(11), (13) and D are lost in the seed (only '[a_1 ... a_8]^T = B' survives, B 'does not contain the "
+                        "unknowns'). Reconstructed as D u = b: the X' and Y' equations (5) of points 1-3 multiplied by d_i, "
+                        "X'_i = e_i/d_i, a_3, a_6 from (9), with the column order and signs of the cofactor printed in Lemma I's proof."),
     claim("lemma1", "Lemma I", r"\det(D) = d_1 d_2 d_3 \det(Ao) \det(H) (X_1 Y_2 - X_2 Y_1) (X_2 Y_3 - X_3 Y_2) (X_3 Y_1 - X_1 Y_3)",
           "detD = d1*d2*d3*detA0*detH*(X1*Y2 - X2*Y1)*(X2*Y3 - X3*Y2)*(X3*Y1 - X1*Y3)", _lemma(forms.lemma1_det),
           seed_lines=(1348, 1359),

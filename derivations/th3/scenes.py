@@ -294,3 +294,15 @@ def origin_scene() -> Scene:
         return p
     return Scene("th3.origin", free, vals, draw,
                  hypotheses=("U, V rotations", "λ3 = 0 (A_0 singular)", "J = t V_3: the point moved to the origin at t2"))
+
+
+@lru_cache(maxsize=None)
+def reduced_scene() -> Scene:
+    """(12): the four-point scene with (e_i, f_i, d_i) = A_0 (X_i, Y_i, 1)^T, the columns of G = A_0 H (10)."""
+    S = four_scene()
+    vals = dict(S.values)
+    G = (d.A0 * d.H_matrix()).xreplace({a: S.values[a] for a in d.a_})
+    vals.update({d.e_[i]: G[0, i] for i in range(3)})
+    vals.update({d.f_[i]: G[1, i] for i in range(3)})
+    vals.update({d.d_[i]: G[2, i] for i in range(3)})
+    return Scene("th3.reduced", S.params, vals, S.draw, hypotheses=S.hypotheses)

@@ -15,6 +15,7 @@ VERDICTS = {
     "th3.eq3": "discrepancy",
     "th3.eq5": "confirmed",
     "th3.eq9": "confirmed",
+    "th3.eq12": "confirmed",
     "th3.lemma1": "confirmed",
     "th3.lemma1.cof1": "discrepancy",
     "th3.lemma1.cof2": "discrepancy",
