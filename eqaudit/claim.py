@@ -76,7 +76,8 @@ class Target:
     condition ``X != 0`` or an equation ``= 0``, ``"sign"`` for a quantity whose sign the
     paper leaves open.  Anything else that differs by a factor or a sign is a discrepancy.
     ``conventions`` are alternative conventions the paper leaves open (a sign that
-    contradicts another equation of the same paper is not one).
+    contradicts another equation of the same paper is not one); ``note`` is appended to a
+    discrepancy's summary (what the numbers alone do not say).
     """
 
     derived: sp.Basic | list

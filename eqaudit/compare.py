@@ -14,6 +14,7 @@ POINTS = 24      # random admissible points per claim (>= 20, see the brief)
 DPS = 50         # working precision of the numeric check
 DIGITS = 35      # digits that must agree
 MODEL_PROOF_OPS = 1500  # larger substituted residuals are left to the numeric check (keeps the audit fast)
+CLAIM_PROOF_OPS = 6000  # the same cap for residuals in the claim's own symbols
 
 
 @dataclass(frozen=True)
@@ -223,13 +224,14 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
         return p - c * m if c is not None else None
 
     # 1. in the claim's own symbols: the same equation as the derived one (either orientation)
-    if relation == "equal" and len(derived_pairs) == len(prs):
+    if relation == "equal" and len(derived_pairs) == len(prs) and \
+            all(sp.count_ops((l - r) - (dl - dr)) <= CLAIM_PROOF_OPS for (l, r), (dl, dr) in zip(prs, derived_pairs)):
         if all(is_zero((l - r) - (dl - dr)) or is_zero((l - r) + (dl - dr))
                for (l, r), (dl, dr) in zip(prs, derived_pairs)):
             return "published − derived cancels to 0 by polynomial arithmetic in the claim's symbols"
     if _derived_is_quantity(target):
         exprs = [rel(m, p) for m, p in prs]
-        if all(e is not None for e in exprs) and all(is_zero(e) for e in exprs):
+        if all(e is not None and sp.count_ops(e) <= CLAIM_PROOF_OPS for e in exprs) and all(is_zero(e) for e in exprs):
             return "published − derived cancels to 0 by rational-function arithmetic"
     # 2. on the forward model, in its free parameters
     if target.prove_on_model:

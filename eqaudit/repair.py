@@ -167,7 +167,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
                     yield Edit(template, objects, where, st)
 
 
-SINGLE_LIMIT = 20000   # single edits tried at most
+SINGLE_LIMIT = 8000    # single edits tried at most (a count, so the result never depends on the machine)
 PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pair search starts from
 PAIR_LIMIT = 1200      # pairs of edits the pair search may try per statement
 
@@ -179,14 +179,14 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Stat
     ``mismatch(statement, n)`` is how far the statement is from the derivation (0 = agrees):
     with ``n > 0`` a cheap screen at ``n`` points, with ``n = 0`` the decisive check at every
     point at full precision.  Returns the confirmed edits, the number of single edits tried, and a
-    sentence on the pair search (empty when it did not run).
+    sentence on the pair search or on the budget of single edits running out (else empty).
     """
     found, partial, tried = [], [], 0
     base = mismatch(statement, 1)
     for edit in candidates(statement, pool, factors):
+        if tried == limit:
+            return found, tried, f" The budget of {limit} single edits ran out before every edit was tried."
         tried += 1
-        if tried > limit:
-            break
         m = mismatch(edit.statement, 1)
         if m == 0:
             if mismatch(edit.statement, 3) == 0 and mismatch(edit.statement, 0) == 0:

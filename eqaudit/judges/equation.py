@@ -81,11 +81,15 @@ def judge_statement(claim: Claim, target: Target, statement: Statement, parser: 
         with mpmath.workdps(compare.DPS):
             factors = [1 / comp.factor] if comp.relation == "scale" else []
         edits, tried, pairs = find_repairs(statement, target, points, factors)
-        if pairs or not edits:
+        if pairs.startswith(" The budget"):
+            fix = (f" Single-edit repairs: {'; '.join(e.description for e in edits)}." if edits
+                   else f" None of the first {tried} single edits repairs it.") + pairs
+        elif pairs or not edits:
             fix = f" None of {tried} single edits repairs it." + pairs
         else:
             fix = f" Single-edit repair: {edits[0].description}." if len(edits) == 1 else f" {len(edits)} single edits repair it."
-    return base_result(claim, "discrepancy", summary="Disagrees with the derivation." + found + fix,
+    note = f" {target.note}" if target.note else ""
+    return base_result(claim, "discrepancy", summary="Disagrees with the derivation." + found + fix + note,
                        repairs=[e.description for e in edits], repairs_tried=tried,
                        counterexample=counterexample(statement, target, comp, points), **common), edits
 
