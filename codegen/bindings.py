@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import simd
 from .generate import GENERATED, LIB
 from .solvers import SOLVERS
 
@@ -31,19 +32,31 @@ class BuildError(RuntimeError):
 def build(src: Path = GENERATED, out: Path | None = None, cc: str = "gcc") -> Path:
     """The shared library for the sources in ``src``, compiled if not built yet."""
     out = out or src / "build"
-    c, h = src / f"{LIB}.c", src / f"{LIB}.h"
-    digest = hashlib.sha256(c.read_bytes() + h.read_bytes() + " ".join(CFLAGS).encode()).hexdigest()[:12]
+    c, h, b = src / f"{LIB}.c", src / f"{LIB}.h", src / f"{simd.BATCH}.c"
+    variants = simd.variants()
+    flags = " ".join(CFLAGS) + "".join(f" {v}: {' '.join(simd.VARIANTS[v])}" for v in variants)
+    digest = hashlib.sha256(c.read_bytes() + h.read_bytes() + b.read_bytes() + flags.encode()).hexdigest()[:12]
     lib = out / f"lib{LIB}-{digest}.so"
     if lib.exists():
         return lib
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / f".{lib.name}.{os.getpid()}"
-    proc = subprocess.run([cc, *CFLAGS, "-fPIC", "-shared", "-o", str(tmp), str(c), "-lm"],
-                          capture_output=True, text=True)
-    if proc.returncode:
-        raise BuildError(proc.stderr)
+    objs = [tmp.with_name(f"{tmp.name}.{v}.o") for v in variants]
+    try:
+        for v, o in zip(variants, objs):  # the vector batch kernels, once per variant (codegen/simd.py)
+            _gcc([cc, *CFLAGS, *simd.VARIANTS[v], f"-DEQ_ISA_NAME={v}", "-fPIC", "-c", "-o", str(o), str(b)])
+        _gcc([cc, *CFLAGS, "-fPIC", "-shared", "-o", str(tmp), str(c), *map(str, objs), "-lm"])
+    finally:
+        for o in objs:
+            o.unlink(missing_ok=True)
     os.replace(tmp, lib)
     return lib
+
+
+def _gcc(cmd: list[str]) -> None:
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode:
+        raise BuildError(proc.stderr)
 
 
 _P = ctypes.c_void_p
@@ -107,6 +120,13 @@ class Library:
             fn = getattr(self.dll, name)
             fn.argtypes, fn.restype = args, ctypes.c_int
             setattr(self, name, fn)
+        self.eq_batch_isa = self.dll.eq_batch_isa
+        self.eq_batch_isa.argtypes, self.eq_batch_isa.restype = [], ctypes.c_int
+        for name, args in {"eq_svd3_batch_isa": [ctypes.c_int, ctypes.c_size_t] + [_P] * 5,
+                           "eq_planar_motion_batch_isa": [ctypes.c_int, ctypes.c_size_t, ctypes.c_int] + [_P] * 3}.items():
+            fn = getattr(self.dll, name)
+            fn.argtypes, fn.restype = args, None
+            setattr(self, name, fn)
         self.eq_real_roots_batch = self.dll.eq_real_roots_batch
         self.eq_real_roots_batch.argtypes = [ctypes.c_size_t, ctypes.c_int, _P, _P, _P]
         self.eq_real_roots_batch.restype = None
@@ -117,6 +137,23 @@ class Library:
         U, s, V = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
         rc = self.eq_svd3(A.ctypes.data, U.ctypes.data, s.ctypes.data, V.ctypes.data)
         return U, s, V, rc
+
+    def svd3_batch(self, A, isa: int | None = None):
+        """(U, s, V, status) from eq_svd3_batch_isa for A of shape (n, 3, 3); isa None: eq_batch_isa()."""
+        A = np.ascontiguousarray(A, dtype=np.float64).reshape(-1, 9)
+        n = len(A)
+        U, s, V, st = np.empty((n, 3, 3)), np.empty((n, 3)), np.empty((n, 3, 3)), np.empty(n, dtype=np.intc)
+        self.eq_svd3_batch_isa(self.eq_batch_isa() if isa is None else isa, n, _addr(A), _addr(U), _addr(s),
+                               _addr(V), _addr(st))
+        return U, s, V, st
+
+    def planar_motion_isa(self, isa: int, X, npts: int):
+        """(out, status) of eq_planar_motion_batch_isa: the batch in variant isa (EQ_ISA_*), X (n, 10 + 2 npts)."""
+        X = np.ascontiguousarray(X, dtype=np.float64)
+        out, st = np.empty((len(X), 32)), np.empty(len(X), dtype=np.intc)
+        self.eq_planar_motion_batch_isa(isa, len(X), npts, _addr(X), _addr(out), _addr(st))
+        out[st < 0] = np.nan
+        return out, st
 
     def real_roots(self, coef):
         """From eq_real_roots, coef[..., i] multiplying x^i: for one polynomial (shape (d + 1,)) the

@@ -12,6 +12,7 @@ import tempfile
 from importlib import resources
 from pathlib import Path
 
+from . import simd
 from .printing import c_lines, numpy_lines
 from .solvers import SOLVERS
 from .spec import Solver
@@ -111,12 +112,18 @@ def render() -> dict[str, str]:
     py = [_banner(f"{LIB}.py", sources, "py"), template("numpy/kernels.py")]
     for s in SOLVERS:
         c.append(f"\n/* ===== {s.title} ===== */\n\n")
-        c.append(fill(template(f"c/{s.name}.c"), _blocks(s, c_lines, _c_unpack)))
+        blocks = _blocks(s, c_lines, _c_unpack)
+        if s.name == "planar_motion":  # the vector batch path (codegen/simd.py)
+            blocks["simd"] = template("c/batch_simd.c").rstrip("\n").split("\n")
+            batch = _banner(f"{simd.BATCH}.c", [f"{src} (Theorem II)" for src in s.sources], "c") + simd.kernels(
+                template, fill, blocks)
+        c.append(fill(template(f"c/{s.name}.c"), blocks))
         if not s.own_batch:
             c.append("\n" + _batch(s))
         py.append("\n\n" + fill(template(f"numpy/{s.name}.py"), _blocks(s, numpy_lines, _py_unpack)))
     files = {f"{LIB}.h": "".join(h), f"{LIB}.c": "".join(c), f"{LIB}.py": "".join(py)}
-    files["Makefile"] = template("c/Makefile")
+    files[f"{simd.BATCH}.c"] = batch
+    files["Makefile"] = fill(template("c/Makefile"), {"variants": simd.makefile_lines()})
     files["example.c"] = _banner("example.c", sources, "c") + template("c/example.c")
     return files
 

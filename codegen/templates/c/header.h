@@ -60,3 +60,37 @@ int eq_real_roots(int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRIC
  * n x max(degree, 1)); status[i] is the return value for polynomial i. */
 void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots,
                          int *EQ_RESTRICT status);
+
+/* The batch entry points eq_svd3_batch and eq_planar_motion_batch run structure-of-arrays
+ * blocks of EQ_SIMD_W instances in vector registers (eqaudit_batch.c, built once per variant;
+ * the best variant linked that this CPU runs: AVX-512F, AVX2 on x86-64, else the portable C99
+ * loops; the single-call code when eqaudit_batch.c is not linked).  A lane the block cannot
+ * serve exactly as the single call would (non-finite input, max |A| outside [2^-100, 2^100],
+ * sv3 <= EQ_SIMD_RANK_RTOL sv1, rank <= 1, the sweeps not converged, a singular-value gap
+ * within tol or Theorem I's fold that needs refinement, each decided with a margin of
+ * EQ_SIMD_MARGIN lambda1) is solved by the single-call code, bit for bit; the other lanes
+ * agree with it within the error bounds above. */
+#define EQ_SIMD_W 8                 /* instances per block: one AVX-512 vector of doubles */
+#define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps (3 leave errors ~1e-6) */
+#define EQ_SIMD_RANK_RTOL 0x1p-20   /* sv3 at or below this * sv1: the lane takes eq_svd3 */
+#define EQ_SIMD_MARGIN 1e-10        /* relative to lambda1: decisions this close to a threshold take the scalar code */
+/* The variants, for tests and benchmarks: */
+#define EQ_ISA_NONE     (-1) /* every lane by the single-call code */
+#define EQ_ISA_PORTABLE 0    /* the vector loops in plain C99 */
+#define EQ_ISA_AVX2     1
+#define EQ_ISA_AVX512   2
+
+/* The variant the batch entry points use: the best this CPU runs. */
+int eq_batch_isa(void);
+
+/* eq_svd3 over n matrices (A, U, V: n x 9, sv: n x 3); status[i] is the return value for
+ * matrix i.  eq_svd3_batch_isa runs variant isa (EQ_ISA_NONE .. eq_batch_isa(); any other
+ * gives EQ_ERR_ARGUMENT for every matrix). */
+void eq_svd3_batch(size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv,
+                   double *EQ_RESTRICT V, int *EQ_RESTRICT status);
+void eq_svd3_batch_isa(int isa, size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv,
+                       double *EQ_RESTRICT V, int *EQ_RESTRICT status);
+
+/* eq_planar_motion_batch in the variant isa (as eq_svd3_batch_isa). */
+void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
+                                int *EQ_RESTRICT status);

@@ -107,6 +107,23 @@ static void eq_planar_signed(const double *A, int npts, const double *pts, doubl
         Ak[i] = sgn * A[i];
 }
 
+/* The nsol solutions sol (16 values each) that pass eq_planar_keep and are finite, refined by
+ * eq_planar_refine if refine, into out; their number, or EQ_ERR_NO_SOLUTION. */
+static int eq_planar_kept(const double *Ak, int nsol, int refine, int npts, const double *pts, double *sol,
+                          double *out)
+{
+    int i, kept = 0;
+    for (i = 0; i < nsol; ++i) {
+        if (eq_planar_keep(npts, pts, sol + 16 * i) && eq_finite(sol + 16 * i, 16)) {
+            if (refine)
+                eq_planar_refine(Ak, sol + 16 * i);
+            memcpy(out + 16 * kept, sol + 16 * i, 16 * sizeof(double));
+            ++kept;
+        }
+    }
+    return kept ? kept : EQ_ERR_NO_SOLUTION;
+}
+
 /* The solutions from the SVD Um diag(lam) Vm^T of k A (Theorems I-III), normalised and tested
  * against the points. */
 static int eq_planar_motion_svd(const double *Ak, const double *Um, const double *lam, const double *Vm, double tol,
@@ -116,7 +133,7 @@ static int eq_planar_motion_svd(const double *Ak, const double *Um, const double
     const double gap = lam[0] - lam[1] < lam[1] - lam[2] ? lam[0] - lam[1] : lam[1] - lam[2];
     const double estimate = EQ_EPS * lam[1]; /* times 1 / sqrt(gap (lambda1 - lambda3)), compared squared */
     const int refine = estimate * estimate > EQ_REFINE_ERROR * EQ_REFINE_ERROR * gap * (lam[0] - lam[2]);
-    int nsol, i, kept = 0;
+    int nsol, i;
     if (!(lam[1] > EQ_DEGENERATE_RTOL * lam[0]))
         return EQ_ERR_DEGENERATE; /* rank <= 1: no motion has A = k (R + t n^T) with k = lambda2 = 0 */
     {
@@ -163,15 +180,7 @@ static int eq_planar_motion_svd(const double *Ak, const double *Um, const double
             nsol = 2;
         }
     }
-    for (i = 0; i < nsol; ++i) {
-        if (eq_planar_keep(npts, pts, sol + 16 * i) && eq_finite(sol + 16 * i, 16)) {
-            if (nsol == 2 && refine)
-                eq_planar_refine(Ak, sol + 16 * i);
-            memcpy(out + 16 * kept, sol + 16 * i, 16 * sizeof(double));
-            ++kept;
-        }
-    }
-    return kept ? kept : EQ_ERR_NO_SOLUTION;
+    return eq_planar_kept(Ak, nsol, nsol == 2 && refine, npts, pts, sol, out);
 }
 
 /* eq_planar_motion with A, tol and the points passed separately (inputs already checked). */
@@ -200,9 +209,10 @@ int eq_planar_motion(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT
     return rc ? rc : eq_planar_motion_core(in, in[9], npts, in + 10, out);
 }
 
-/* The batch takes EQ_LANES instances at a time, their SVDs interleaved (eq_svd3_lanes). */
-void eq_planar_motion_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
-                            int *EQ_RESTRICT status)
+/* The scalar batch (EQ_ISA_NONE, and the lanes after the last full vector block): EQ_LANES
+ * instances at a time, their SVDs interleaved (eq_svd3_lanes); each result is the single call's. */
+static void eq_planar_motion_lanes(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
+                                   int *EQ_RESTRICT status)
 {
     const size_t w = 10 + 2 * (size_t)(npts > 0 ? npts : 0);
     size_t i;
@@ -227,3 +237,5 @@ void eq_planar_motion_batch(size_t n, int npts, const double *EQ_RESTRICT in, do
         }
     }
 }
+
+/*@simd@*/

@@ -1,0 +1,169 @@
+/* ----- The vector batch path (eq_svd3_batch, eq_planar_motion_batch): structure-of-arrays
+ * blocks of EQ_SIMD_W instances, branch-free arithmetic, EQ_SIMD_SWEEPS fixed Jacobi sweeps,
+ * compiled once per instruction set and chosen at run time (eq_batch_isa).  A lane that the
+ * block cannot serve exactly as the single call would (see eq_svd3_soa_* and eq_motion_soa_*)
+ * is flagged and solved by the scalar code, so its result is the single call's, bit for bit. */
+
+/* The kernels of eqaudit_batch.c, one pair per variant (weak: a build without that file, or
+ * without a variant, leaves them null and the batch takes the scalar code). */
+#if defined(__GNUC__) || defined(__clang__)
+#define EQ_SOA_DECLARE(isa) \
+    void eq_svd3_soa_##isa(const double *EQ_RESTRICT A, double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], \
+                           double v[9][EQ_SIMD_W], int ok[EQ_SIMD_W]) __attribute__((weak)); \
+    void eq_motion_soa_##isa(double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], double v[9][EQ_SIMD_W], \
+                             double sol[32][EQ_SIMD_W]) __attribute__((weak));
+EQ_SOA_DECLARE(portable)
+EQ_SOA_DECLARE(avx2)
+EQ_SOA_DECLARE(avx512)
+#define EQ_SOA_LINKED 1
+#endif
+
+typedef void (*eq_svd3_soa_fn)(const double *EQ_RESTRICT, double[9][EQ_SIMD_W], double[3][EQ_SIMD_W],
+                               double[9][EQ_SIMD_W], int[EQ_SIMD_W]);
+typedef void (*eq_motion_soa_fn)(double[9][EQ_SIMD_W], double[3][EQ_SIMD_W], double[9][EQ_SIMD_W],
+                                 double[32][EQ_SIMD_W]);
+
+/* The kernels of variant isa, null where that variant is not linked or does not run here. */
+static void eq_soa_kernels(int isa, eq_svd3_soa_fn *svd, eq_motion_soa_fn *motion)
+{
+    *svd = 0;
+    *motion = 0;
+#ifdef EQ_SOA_LINKED
+    if (isa == EQ_ISA_PORTABLE) {
+        *svd = eq_svd3_soa_portable;
+        *motion = eq_motion_soa_portable;
+    }
+#if defined(__x86_64__)
+    if (isa == EQ_ISA_AVX2 && __builtin_cpu_supports("avx2")) {
+        *svd = eq_svd3_soa_avx2;
+        *motion = eq_motion_soa_avx2;
+    }
+    if (isa == EQ_ISA_AVX512 && __builtin_cpu_supports("avx512f")) {
+        *svd = eq_svd3_soa_avx512;
+        *motion = eq_motion_soa_avx512;
+    }
+#endif
+    if (!*svd || !*motion)
+        *svd = 0, *motion = 0;
+#else
+    (void)isa;
+#endif
+}
+
+int eq_batch_isa(void)
+{
+    int isa;
+    for (isa = EQ_ISA_AVX512; isa > EQ_ISA_NONE; --isa) {
+        eq_svd3_soa_fn svd;
+        eq_motion_soa_fn motion;
+        eq_soa_kernels(isa, &svd, &motion);
+        if (svd)
+            return isa;
+    }
+    return EQ_ISA_NONE;
+}
+
+/* The kernels of variant isa into *svd, *motion (null for EQ_ISA_NONE); 0 if it cannot run here. */
+static int eq_isa_runs(int isa, eq_svd3_soa_fn *svd, eq_motion_soa_fn *motion)
+{
+    eq_soa_kernels(isa, svd, motion);
+    return isa == EQ_ISA_NONE || *svd;
+}
+void eq_svd3_batch_isa(int isa, size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv,
+                       double *EQ_RESTRICT V, int *EQ_RESTRICT status)
+{
+    eq_svd3_soa_fn svd;
+    eq_motion_soa_fn motion;
+    size_t i = 0;
+    int l, k;
+    if (!eq_isa_runs(isa, &svd, &motion)) {
+        for (; i < n; ++i)
+            status[i] = EQ_ERR_ARGUMENT;
+        return;
+    }
+    for (; svd && i + EQ_SIMD_W <= n; i += EQ_SIMD_W) {
+        double u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W];
+        int ok[EQ_SIMD_W];
+        svd(A + 9 * i, u, s, v, ok);
+        for (l = 0; l < EQ_SIMD_W; ++l) {
+            const size_t j = i + (size_t)l;
+            if (!ok[l]) {
+                status[j] = eq_svd3(A + 9 * j, U + 9 * j, sv + 3 * j, V + 9 * j);
+                continue;
+            }
+            for (k = 0; k < 9; ++k) {
+                U[9 * j + (size_t)k] = u[k][l];
+                V[9 * j + (size_t)k] = v[k][l];
+            }
+            for (k = 0; k < 3; ++k)
+                sv[3 * j + (size_t)k] = s[k][l];
+            status[j] = 0;
+        }
+    }
+    for (; i < n; ++i)
+        status[i] = eq_svd3(A + 9 * i, U + 9 * i, sv + 3 * i, V + 9 * i);
+}
+
+void eq_svd3_batch(size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv,
+                   double *EQ_RESTRICT V, int *EQ_RESTRICT status)
+{
+    eq_svd3_batch_isa(eq_batch_isa(), n, A, U, sv, V, status);
+}
+
+/* 1 if the single call, from singular values within EQ_SIMD_MARGIN lambda1 of these, would take
+ * Theorem II without refinement (eq_planar_motion_svd's tests, each with that margin). */
+static int eq_planar_plain_theorem2(double l1, double l2, double l3, double tol)
+{
+    const double gap = l1 - l2 < l2 - l3 ? l1 - l2 : l2 - l3, margin = EQ_SIMD_MARGIN * l1;
+    const double estimate = EQ_EPS * l2, wide = gap - margin;
+    return gap > tol * l1 + margin && l2 > EQ_DEGENERATE_RTOL * l1 + margin &&
+           !(estimate * estimate > EQ_REFINE_ERROR * EQ_REFINE_ERROR * wide * (l1 - l3 - margin));
+}
+
+void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
+                                int *EQ_RESTRICT status)
+{
+    const size_t w = 10 + 2 * (size_t)(npts > 0 ? npts : 0);
+    eq_svd3_soa_fn svd;
+    eq_motion_soa_fn motion;
+    size_t i = 0;
+    int l, k;
+    if (!eq_isa_runs(isa, &svd, &motion) || npts < 0) {
+        for (; i < n; ++i)
+            status[i] = EQ_ERR_ARGUMENT;
+        return;
+    }
+    for (; svd && i + EQ_SIMD_W <= n; i += EQ_SIMD_W) {
+        double Ak[9 * EQ_SIMD_W], u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W], sol[32][EQ_SIMD_W], tol[EQ_SIMD_W];
+        int ok[EQ_SIMD_W];
+        for (l = 0; l < EQ_SIMD_W; ++l) {
+            const double *x = in + w * (i + (size_t)l);
+            status[i + (size_t)l] = eq_planar_motion_check(npts, x);
+            eq_planar_signed(x, status[i + (size_t)l] ? 0 : npts, x + 10, Ak + 9 * l);
+            tol[l] = status[i + (size_t)l] ? 0.0 : x[9];
+        }
+        svd(Ak, u, s, v, ok);
+        motion(u, s, v, sol);
+        for (l = 0; l < EQ_SIMD_W; ++l) {
+            const size_t j = i + (size_t)l;
+            const double *x = in + w * j;
+            double o[32];
+            if (status[j])
+                continue;
+            if (!ok[l] || !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], tol[l])) {
+                status[j] = eq_planar_motion_core(x, x[9], npts, x + 10, out + 32 * j);
+                continue;
+            }
+            for (k = 0; k < 32; ++k)
+                o[k] = sol[k][l];
+            status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
+        }
+    }
+    eq_planar_motion_lanes(n - i, npts, in + w * i, out + 32 * i, status + i);
+}
+
+void eq_planar_motion_batch(size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
+                            int *EQ_RESTRICT status)
+{
+    eq_planar_motion_batch_isa(eq_batch_isa(), n, npts, in, out, status);
+}

@@ -1,0 +1,124 @@
+"""The vector batch path (codegen/simd.py, templates/c/batch_simd*.c): every variant that runs
+here returns the same bits, the lanes it serves agree with the single call within the error
+bounds, the lanes it flags are the single call's bit for bit, and eq_svd3_batch keeps
+eq_svd3's guarantees (header: |A - U S V^T|, |U^T U - I|, |V^T V - I| <= EQ_SVD_RTOL)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from eqaudit.codegen import simd
+from eqaudit.codegen.bindings import library
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+from instances import motions  # noqa: E402
+
+NONE = -1
+EQ_SVD_RTOL = 1e-14
+
+
+@pytest.fixture(scope="module")
+def lib():
+    return library()
+
+
+@pytest.fixture(scope="module")
+def cases():
+    """Random valid motions (bench/instances.py), with lanes the blocks must flag mixed in:
+    a NaN, an infinity, rank 1, a repeated singular value (Theorem I), a pure rotation
+    (Theorem III), entries beyond 2^100, a tolerance outside [0, 1)."""
+    m = motions(2000, seed=15)
+    X = np.c_[m.A.reshape(-1, 9), np.full(len(m.A), 1e-12)]
+    R = m.R[0]
+    special = [np.r_[np.nan, X[0, 1:]], np.r_[np.inf, X[0, 1:]],
+               np.r_[np.outer([1.0, 2.0, 3.0], [1.0, -1.0, 0.5]).ravel(), 1e-12],
+               np.r_[R.ravel(), 1e-12],
+               np.r_[(R @ np.diag([2.0, 2.0, 1.0])).ravel(), 1e-12],
+               np.r_[X[1, :9] * 2.0**120, 1e-12], np.r_[X[2, :9], 1.5]]
+    for k, row in enumerate(special):
+        X[97 * k + 3] = row
+    return m, X
+
+
+def _bits(out, st):
+    """The returned values as integers (solutions beyond the count and failed rows zeroed)."""
+    live = np.arange(out.shape[1])[None, :] < 16 * np.maximum(st, 0)[:, None]
+    return np.where(live, out, 0.0).view(np.int64)
+
+
+def _isas(lib):
+    return list(range(lib.eq_batch_isa() + 1))
+
+
+def test_variants_built_and_dispatched(lib):
+    """Every variant built here is linked; the dispatcher picks one that runs (the best)."""
+    assert 0 <= lib.eq_batch_isa() <= len(simd.variants()) - 1
+
+
+@pytest.mark.parametrize("npts", [0, 1])
+def test_batch_statuses_and_bits(lib, cases, npts):
+    m, X = cases
+    if npts:  # one point in front of the camera: (X, Y) = (0, 0) lies on the plane's optical axis point
+        X = np.c_[X, np.zeros((len(X), 2))]
+    single = [lib.planar_motion(x, npts) for x in X]
+    ref = np.array([o for o, _ in single])
+    st0 = np.array([s for _, s in single])
+    none, st_none = lib.planar_motion_isa(NONE, X, npts)
+    assert np.array_equal(st_none, st0) and np.array_equal(_bits(none, st0), _bits(ref, st0))
+    first = None
+    for isa in _isas(lib):
+        out, st = lib.planar_motion_isa(isa, X, npts)
+        assert np.array_equal(st, st0), isa
+        live = st0 > 0
+        cols = np.arange(32)[None, :] < 16 * st0[:, None]
+        err = np.where(live[:, None] & cols, np.abs(out - ref) / np.maximum(1.0, np.abs(ref)), 0.0)
+        assert err.max() <= 1e-12, (isa, err.max())
+        # the flagged lanes (statuses other than Theorem II's 2 solutions) are the single call's, bit for bit
+        flagged = st0 != 2
+        assert flagged.sum() >= 5
+        assert np.array_equal(_bits(out, st0)[flagged], _bits(ref, st0)[flagged])
+        if first is None:
+            first = out
+        assert np.array_equal(_bits(out, st0), _bits(first, st0)), isa
+
+
+def test_batch_finds_truth(lib, cases):
+    m, X = cases
+    out, st = lib.planar_motion(X, 0)
+    truth = np.c_[m.R.reshape(-1, 9), m.t, m.n]
+    ok = np.isfinite(X).all(axis=1) & (np.abs(X[:, :9]).max(axis=1) < 2.0**100) & (X[:, 9] < 1.0)
+    ok[[97 * k + 3 for k in range(7)]] = False
+    sols = out.reshape(-1, 2, 16)[:, :, :15]
+    err = np.nan_to_num(np.abs(sols - truth[:, None, :]).max(axis=-1), nan=np.inf).min(axis=1)
+    assert np.all(err[ok] < 1e-8) and np.median(err[ok]) < 1e-14
+
+
+def test_unknown_variant_is_an_argument_error(lib, cases):
+    _, X = cases
+    _, st = lib.planar_motion_isa(lib.eq_batch_isa() + 1, X[:20], 0)
+    assert np.all(st == -4)
+    _, _, _, st = lib.svd3_batch(X[:20, :9].reshape(-1, 3, 3), isa=7)
+    assert np.all(st == -4)
+
+
+def test_svd3_batch_guarantees(lib, cases):
+    m, X = cases
+    rng = np.random.default_rng(15)
+    A = np.concatenate([m.A, rng.standard_normal((800, 3, 3)),
+                        rng.standard_normal((80, 3, 3)) * np.array([1.0, 1e-3, 1e-9])[None, None, :]])
+    for isa in [NONE, *_isas(lib)]:
+        U, s, V, st = lib.svd3_batch(A, isa)
+        assert np.all(st == 0)
+        scale = np.abs(A).max(axis=(1, 2))
+        rec = np.abs(A - np.einsum("nij,nj,nkj->nik", U, s, V)).max(axis=(1, 2)) / scale
+        I = np.eye(3)
+        assert rec.max() <= EQ_SVD_RTOL, (isa, rec.max())
+        assert np.abs(np.einsum("nji,njk->nik", U, U) - I).max() <= EQ_SVD_RTOL
+        assert np.abs(np.einsum("nji,njk->nik", V, V) - I).max() <= EQ_SVD_RTOL
+        assert np.all(np.diff(s, axis=1) <= 0)
+        single = [lib.svd3(a) for a in A]
+        ref_s = np.array([x[1] for x in single])
+        assert np.abs(s - ref_s).max() <= 4 * EQ_SVD_RTOL * scale.max()
