@@ -14,7 +14,7 @@
  * The harness aborts (a crash libFuzzer records) when
  *   - a return value is neither a documented error code nor a count in [0, max solutions];
  *   - a size argument out of range does not give EQ_ERR_ARGUMENT, a non-finite input does not
- *     give EQ_ERR_NONFINITE;
+ *     give EQ_ERR_NONFINITE, or a finite one does;
  *   - a solution the return value calls valid contains NaN or infinity;
  *   - an answer is wrong (the oracles, computed in long double from the inputs):
  *       svd3      |A - U diag(s) V^T| <= EQ_SVD_RTOL |A|, U, V orthogonal to EQ_SVD_RTOL, s sorted
@@ -380,6 +380,8 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
         if (rc != EQ_ERR_ARGUMENT) fail("npts below the minimum without EQ_ERR_ARGUMENT", rc);
     } else if (!all_finite(in, n_in) && rc != EQ_ERR_NONFINITE) {
         fail("non-finite input without EQ_ERR_NONFINITE", rc);
+    } else if (all_finite(in, n_in) && rc == EQ_ERR_NONFINITE) {
+        fail("EQ_ERR_NONFINITE for a finite input", rc);
     }
     if (rc > 0 && !all_finite(out, rc * t->per_solution)) fail("NaN or inf in a valid solution", rc);
     if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);

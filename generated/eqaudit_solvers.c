@@ -931,6 +931,8 @@ int eq_planar_pure4(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
         b[2 * i + 1] = -r2[8];
     }
     i = eq_solve(8, M, b, out);
+    if (i == EQ_ERR_NONFINITE)
+        return EQ_ERR_DEGENERATE; /* finite points whose products overflow: no representable system */
     return i ? i : 1;
 }
 
@@ -1006,7 +1008,7 @@ int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRI
     }
     rc = eq_sym_eig(9, S, w, V);
     if (rc)
-        return rc;
+        return rc == EQ_ERR_NONFINITE ? EQ_ERR_DEGENERATE : rc; /* the normal matrix overflowed */
     if (!(w[1] > EQ_PIVOT_RTOL * w[8]))
         return EQ_ERR_DEGENERATE;
     for (j = 0; j < 9; ++j)

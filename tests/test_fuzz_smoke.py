@@ -5,8 +5,10 @@ AddressSanitizer and UndefinedBehaviorSanitizer and run for RUNS executions from
 corpus (fuzz/seeds.py); without it, the same harness is linked with the plain driver
 fuzz/driver.c under gcc (with the sanitizers when gcc has them) and fed RUNS random and
 mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer report, a NaN in
-a valid solution, a wrong error code or a batch/single mismatch, and the test fails.  The
-committed reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, since fixed) are replayed.
+a valid solution, a wrong error code, a wrong answer (its oracles: the SVD reconstructs A,
+roots bracket sign changes, motions decompose A, ...) or a batch/single mismatch, and the test
+fails.  The committed reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, since
+fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
 from __future__ import annotations
@@ -26,8 +28,13 @@ ROOT = Path(__file__).resolve().parents[1]
 FUZZ, GEN = ROOT / "fuzz", ROOT / "generated"
 RUNS = 20000
 TARGETS = re.findall(r'\{"([a-z_0-9]+)"', (FUZZ / "harness.c").read_text().split("TARGETS[] = {")[1].split("};")[0])
-REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",  # bench/FINDINGS.md F1
-               "real_roots-not-ascending": "real_roots"}                      # bench/FINDINGS.md F2
+REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # bench/FINDINGS.md F1
+               "real_roots-not-ascending": "real_roots",                       # F2
+               "svd3-small-singular-value": "svd3",                            # F7
+               "real_roots-overflow-fullrange": "real_roots",                  # F8
+               "real_roots-missed-tiny-roots-fullrange": "real_roots",         # F8
+               "real_roots-monic-underflow-fullrange": "real_roots",           # F8
+               "sym_eig-overflow-fullrange": "sym_eig"}                        # F9
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:
@@ -56,12 +63,14 @@ def toolchain() -> tuple[str, list[str]]:
     return "driver", cmd
 
 
-def build(target: str, tmp: Path) -> tuple[str, Path]:
+def build(target: str, tmp: Path, max_exp: int = 64) -> tuple[str, Path]:
+    """The harness of ``target``, inputs reduced to 2^+-max_exp (0: every double)."""
     kind, cmd = toolchain()
     exe = tmp / target
     srcs = [FUZZ / "harness.c", GEN / "eqaudit_solvers.c"] + ([] if kind == "libfuzzer" else [FUZZ / "driver.c"])
-    subprocess.run([*cmd, "-Wall", "-Wextra", "-Werror", f"-DEQ_FUZZ_TARGET={TARGETS.index(target)}",
-                    "-DEQ_FUZZ_MAX_EXP=64", f"-I{GEN}", *map(str, srcs), "-lm", "-o", str(exe)], check=True)
+    exp = [f"-DEQ_FUZZ_MAX_EXP={max_exp}"] if max_exp else []
+    subprocess.run([*cmd, "-Wall", "-Wextra", "-Werror", f"-DEQ_FUZZ_TARGET={TARGETS.index(target)}", *exp,
+                    f"-I{GEN}", *map(str, srcs), "-lm", "-o", str(exe)], check=True)
     return kind, exe
 
 
@@ -90,18 +99,26 @@ def test_every_entry_point_has_a_harness():
     assert entries == set(TARGETS), entries ^ set(TARGETS)
 
 
+# the targets whose answers the harness checks (its oracle summary names them at exit)
+ORACLES = {"svd3", "sym_eig", "solve", "real_roots", "planar_motion", "planar_three_views", "planar_pure4",
+           "planar_small_motion"}
+
+
+@pytest.mark.parametrize("max_exp", [64, 0], ids=["2^+-64", "full-range"])
 @pytest.mark.parametrize("target", TARGETS)
-def test_short_fuzz_run(target, corpus, tmp_path):
-    kind, exe = build(target, tmp_path)
+def test_short_fuzz_run(target, max_exp, corpus, tmp_path):
+    kind, exe = build(target, tmp_path, max_exp)
     seeds = [corpus / target] if kind == "libfuzzer" else sorted((corpus / target).iterdir())[:64]
-    proc = run(kind, exe, seeds, RUNS, tmp_path)
+    proc = run(kind, exe, seeds, RUNS if max_exp else RUNS // 4, tmp_path)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-4000:]
     assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
+    if target in ORACLES:
+        assert re.search(rf"{target}: oracle .*: [1-9][0-9]* checks", proc.stdout), proc.stdout[-2000:]
 
 
 @pytest.mark.parametrize("name", sorted(REGRESSIONS))
 def test_regression_input(name, tmp_path):
     target = REGRESSIONS[name]
-    kind, exe = build(target, tmp_path)
+    kind, exe = build(target, tmp_path, 0 if name.endswith("-fullrange") else 64)
     proc = run(kind, exe, [FUZZ / "regressions" / name], 0, tmp_path)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]

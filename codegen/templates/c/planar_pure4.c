@@ -15,5 +15,7 @@ int eq_planar_pure4(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
         b[2 * i + 1] = -r2[8];
     }
     i = eq_solve(8, M, b, out);
+    if (i == EQ_ERR_NONFINITE)
+        return EQ_ERR_DEGENERATE; /* finite points whose products overflow: no representable system */
     return i ? i : 1;
 }

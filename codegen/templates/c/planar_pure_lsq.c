@@ -43,7 +43,7 @@ int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRI
     }
     rc = eq_sym_eig(9, S, w, V);
     if (rc)
-        return rc;
+        return rc == EQ_ERR_NONFINITE ? EQ_ERR_DEGENERATE : rc; /* the normal matrix overflowed */
     if (!(w[1] > EQ_PIVOT_RTOL * w[8]))
         return EQ_ERR_DEGENERATE;
     for (j = 0; j < 9; ++j)

@@ -1,0 +1,91 @@
+"""The C library and the NumPy module agree (issue 12): the same inputs, valid (the verification
+cases of :mod:`eqaudit.codegen.verify`), degenerate (constructed) and drawn over the whole
+double range, give the same status, and where the status is a solution count the same
+solutions, to AGREE relative to max(1, |value|) (both are accurate to ~1e-12 on the valid
+cases, README verification table)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from eqaudit.codegen import verify
+
+AGREE = 1e-9
+N = 300
+
+
+def full_range(rng: np.random.Generator, n: int, width: int) -> np.ndarray:
+    """n x width doubles with random signs and binary exponents uniform in [-1000, 1000], some 0."""
+    x = rng.choice([-1.0, 1.0], (n, width)) * np.ldexp(rng.uniform(0.5, 1.0, (n, width)),
+                                                        rng.integers(-1000, 1001, (n, width)))
+    x[rng.random((n, width)) < 0.1] = 0.0
+    return x
+
+
+def agree(c, py, per_solution=0):
+    """Status equal everywhere; where it is a count k, each of the k solutions of C (per_solution
+    values each; 0: one solution, the whole row) equals one of NumPy's (their order may differ:
+    the SVDs' sign conventions differ)."""
+    (c_out, c_st), (p_out, p_st) = c, py
+    assert np.array_equal(c_st, p_st), np.flatnonzero(c_st != p_st)[:10]
+    per = per_solution or c_out.shape[1]
+    for i in np.flatnonzero(c_st > 0):
+        k = int(c_st[i])
+        a, b = c_out[i, :k * per].reshape(k, per), p_out[i, :k * per].reshape(k, per)
+        diff = np.abs(a[:, None, :] - b[None, :, :]) / np.maximum(1.0, np.abs(a[:, None, :]))
+        assert diff.max(axis=2).min(axis=1).max() <= AGREE, (i, a, b)
+
+
+def rank_one_and_friends(rng: np.random.Generator) -> np.ndarray:
+    """planar_motion inputs (npts = 0, tol 1e-12) that must be EQ_ERR_DEGENERATE or decompose alike:
+    rank 1 (issue 12's example among them), rank 0, c R (Theorem III) and -c R (degenerate)."""
+    rows = [[.5, .5, .5, .25, .25, .25, .25, .25, .25]]
+    for _ in range(40):
+        rows.append(np.outer(rng.standard_normal(3), rng.standard_normal(3)).ravel())
+        R, _ = np.linalg.qr(rng.standard_normal((3, 3)))
+        R *= np.sign(np.linalg.det(R))
+        rows += [2.5 * R.ravel(), -2.5 * R.ravel()]
+    rows.append(np.zeros(9))
+    return np.c_[np.array(rows), np.full(len(rows), 1e-12)]
+
+
+@pytest.mark.parametrize("name", ["planar_motion", "planar_translation", "planar_pure4", "planar_three_views",
+                                  "lzk_angle", "lzk_depth", "planar_small_motion"])
+def test_valid_inputs_agree(lib, npm, name):
+    cases = verify.CASES[name](N, "differential")
+    agree(getattr(lib, name)(cases.inputs, *cases.args), getattr(npm, name)(cases.inputs, *cases.args),
+          cases.per_solution)
+
+
+def test_degenerate_planar_motion_agrees(lib, npm):
+    x = rank_one_and_friends(np.random.default_rng(12))
+    c, py = lib.planar_motion(x, 0), npm.planar_motion(x, 0)
+    agree(c, py, 16)
+    assert c[1][0] == -2  # EQ_ERR_DEGENERATE for the rank-1 A of issue 12 (was EQ_ERR_NO_SOLUTION in C)
+    assert set(c[1][1::3]) == {-2}  # every rank-1 A
+
+
+@pytest.mark.parametrize("tol", [1.0, 1.5, -1e-300])
+def test_tolerance_outside_0_1_is_an_argument_error(lib, npm, tol):
+    x = verify.CASES["planar_motion"](4, "differential").inputs.copy()
+    x[:, 9] = tol
+    for solver in (lib, npm):
+        assert set(solver.planar_motion(x, 1)[1]) == {-4}
+
+
+@pytest.mark.parametrize("name, width, args", [("planar_translation", 9, ()), ("planar_pure4", 16, ()),
+                                               ("lzk_angle", 9, ())])
+def test_full_range_inputs_agree(lib, npm, name, width, args):
+    """Every double: the statuses agree and so do the solutions (where the C solver calls them valid)."""
+    x = full_range(np.random.default_rng(sum(map(ord, name))), 3000, width)
+    agree(getattr(lib, name)(x, *args), getattr(npm, name)(x, *args))
+
+
+def test_full_range_planar_motion_agrees(lib, npm):
+    """planar_motion at every scale: valid A times 2^e, e uniform in [-1000, 1000] (both scale A
+    exactly by a power of two first), and rank-1 A at every scale; bench/FINDINGS.md F10 for the
+    entry-wise full-range inputs, where the two still differ."""
+    rng = np.random.default_rng(10)
+    x = np.r_[verify.CASES["planar_motion"](300, "differential").inputs[:, :10], rank_one_and_friends(rng)]
+    x[:, :9] = np.ldexp(x[:, :9], rng.integers(-1000, 1001, len(x))[:, None])
+    agree(lib.planar_motion(x, 0), npm.planar_motion(x, 0), 16)
