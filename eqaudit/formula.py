@@ -31,8 +31,9 @@ class RealCbrt(sp.Function):
 
     nargs = 1
 
-    def _latex(self, printer):
-        return r"\sqrt[3]{%s}" % printer._print(self.args[0])
+    def _latex(self, printer, exp=None):
+        root = r"\sqrt[3]{%s}" % printer._print(self.args[0])
+        return root if exp is None else r"\left(%s\right)^{%s}" % (root, exp)  # exp: SymPy prints a power of it
 
     def _eval_evalf(self, prec):
         v = self.args[0]._eval_evalf(prec)

@@ -318,3 +318,9 @@ def test_a_budget_swallowed_by_a_finaliser_is_raised_again_and_not_reported(monk
             gc.collect()
             time.sleep(5)
     assert reported == [] and sys.unraisablehook == reported.append
+
+
+def test_a_power_of_the_real_cube_root_prints(capsys):
+    assert sp.latex(RealCbrt(r3) ** 2) == r"\left(\sqrt[3]{r_{3}}\right)^{2}"  # found by the fuzz: was a TypeError
+    rc, out, err = check(capsys, "lzk.def.b3", "b3 = cbrt(r3)^2")
+    assert rc == 0 and "discrepancy" in out.splitlines()[0]
