@@ -1,8 +1,9 @@
 """The ``eqaudit`` command: ``audit``, ``check``, ``list``, ``show``, ``codegen``.
 
 Exit status: 0 when the command ran (discrepancies are findings, not failures); 1 with
-``--strict`` when a discrepancy was found or a ``--check`` found drift; 2 on a usage
-error (bad formula, unknown claim, unreadable module); 3 on an internal error.
+``--strict`` when a discrepancy or an unreadable claim (verdict ``error``) was found or a
+``--check`` found drift; 2 on a usage error (bad formula, a limit or the ``check`` budget
+exceeded, unknown claim, unreadable module, ``--out`` not writable); 3 on an internal error.
 """
 from __future__ import annotations
 
