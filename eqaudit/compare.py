@@ -205,15 +205,19 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
     In the claim's own symbols, symbols the model defines by the same expression are identified
     first (a proof that uses the model only for those identities); then, on the forward model.
     """
-    defs = {**dict(target.definitions), **_model_aliases(target)}
+    defs, aliases = dict(target.definitions), _model_aliases(target)
+
+    def own(e):  # the paper's abbreviations expanded first, then the symbols the model identifies
+        return e.xreplace(defs).xreplace(aliases)
+
     try:
-        prs = [(m.xreplace(defs), p.xreplace(defs)) for m, p in pairs(statement, target, expanded=True)]
+        prs = [(own(m), own(p)) for m, p in pairs(statement, target, expanded=True)]
     except ValueError:
         return ""
     derived_pairs = []
     if not _derived_is_quantity(target):
         for d in (target.derived if isinstance(target.derived, list) else [target.derived]):
-            derived_pairs += [(l.xreplace(defs), r.xreplace(defs)) for l, r in Statement(d).pairs()]
+            derived_pairs += [(own(l), own(r)) for l, r in Statement(d).pairs()]
 
     def rel(m, p):
         if relation == "equal":
