@@ -143,12 +143,12 @@ static void eq_gram_jacobi(int lanes, double g[3][3][EQ_LANES], double V[9][EQ_L
 }
 
 /* One-sided (Hestenes) Jacobi on the columns of W (row-major 3x3), the same rotations applied to
- * V, until every pair of columns is orthogonal to working precision relative to their norms
- * (|w_p . w_q| <= 8 eps |w_p| |w_q|: the rounding of the dot product is up to 3.3 eps |w_p| |w_q|;
- * the dot products are formed from the columns themselves, so small
- * singular values keep their accuracy; Demmel and Veselic 1992).  A pair with a column below
- * 2^-300 |W|_F is left alone: that column is below eps^5 |A| (and its square may be subnormal).  Returns 0,
- * or EQ_ERR_DEGENERATE when EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
+ * V, until every pair of columns is orthogonal to working precision relative to their norms,
+ * |w_p . w_q| <= 8 eps |w_p| |w_q| (the dot product's own rounding is up to 3.3 eps |w_p| |w_q|).
+ * The dot products are formed from the columns themselves, so small singular values keep their
+ * accuracy (Demmel and Veselic 1992).  A pair with a column below 2^-300 |W|_F is left alone:
+ * that column is below eps^5 |A| (and its square may be subnormal).  Returns 0, or
+ * EQ_ERR_DEGENERATE when EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
 static int eq_hestenes(double W[9], double V[9])
 {
     static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
@@ -1425,7 +1425,7 @@ static void eq_planar_motion_lanes(size_t n, int npts, const double *EQ_RESTRICT
     void eq_svd3_soa_##isa(const double *EQ_RESTRICT A, double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], \
                            double v[9][EQ_SIMD_W], int ok[EQ_SIMD_W]) __attribute__((weak)); \
     void eq_motion_soa_##isa(double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], double v[9][EQ_SIMD_W], \
-                             double sol[32][EQ_SIMD_W]) __attribute__((weak));
+                             int normalise, double sol[32][EQ_SIMD_W], int done[EQ_SIMD_W]) __attribute__((weak));
 EQ_SOA_DECLARE(portable)
 EQ_SOA_DECLARE(avx2)
 EQ_SOA_DECLARE(avx512)
@@ -1434,8 +1434,8 @@ EQ_SOA_DECLARE(avx512)
 
 typedef void (*eq_svd3_soa_fn)(const double *EQ_RESTRICT, double[9][EQ_SIMD_W], double[3][EQ_SIMD_W],
                                double[9][EQ_SIMD_W], int[EQ_SIMD_W]);
-typedef void (*eq_motion_soa_fn)(double[9][EQ_SIMD_W], double[3][EQ_SIMD_W], double[9][EQ_SIMD_W],
-                                 double[32][EQ_SIMD_W]);
+typedef void (*eq_motion_soa_fn)(double[9][EQ_SIMD_W], double[3][EQ_SIMD_W], double[9][EQ_SIMD_W], int,
+                                 double[32][EQ_SIMD_W], int[EQ_SIMD_W]);
 
 /* The kernels of variant isa, null where that variant is not linked or does not run here. */
 static void eq_soa_kernels(int isa, eq_svd3_soa_fn *svd, eq_motion_soa_fn *motion)
@@ -1549,7 +1549,7 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
     }
     for (; svd && i + EQ_SIMD_W <= n; i += EQ_SIMD_W) {
         double Ak[9 * EQ_SIMD_W], u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W], sol[32][EQ_SIMD_W], tol[EQ_SIMD_W];
-        int ok[EQ_SIMD_W];
+        int ok[EQ_SIMD_W], done[EQ_SIMD_W];
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const double *x = in + w * (i + (size_t)l);
             status[i + (size_t)l] = eq_planar_motion_check(npts, x);
@@ -1557,7 +1557,7 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
             tol[l] = status[i + (size_t)l] ? 0.0 : x[9];
         }
         svd(Ak, u, s, v, ok);
-        motion(u, s, v, sol);
+        motion(u, s, v, npts == 0, sol, done);
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const size_t j = i + (size_t)l;
             const double *x = in + w * j;
@@ -1570,7 +1570,12 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
             }
             for (k = 0; k < 32; ++k)
                 o[k] = sol[k][l];
-            status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
+            if (done[l]) { /* npts = 0: normalised, both finite */
+                memcpy(out + 32 * j, o, sizeof o);
+                status[j] = 2;
+            } else {
+                status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
+            }
         }
     }
     eq_planar_motion_lanes(n - i, npts, in + w * i, out + 32 * i, status + i);

@@ -132,12 +132,12 @@ static void eq_gram_jacobi(int lanes, double g[3][3][EQ_LANES], double V[9][EQ_L
 }
 
 /* One-sided (Hestenes) Jacobi on the columns of W (row-major 3x3), the same rotations applied to
- * V, until every pair of columns is orthogonal to working precision relative to their norms
- * (|w_p . w_q| <= 8 eps |w_p| |w_q|: the rounding of the dot product is up to 3.3 eps |w_p| |w_q|;
- * the dot products are formed from the columns themselves, so small
- * singular values keep their accuracy; Demmel and Veselic 1992).  A pair with a column below
- * 2^-300 |W|_F is left alone: that column is below eps^5 |A| (and its square may be subnormal).  Returns 0,
- * or EQ_ERR_DEGENERATE when EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
+ * V, until every pair of columns is orthogonal to working precision relative to their norms,
+ * |w_p . w_q| <= 8 eps |w_p| |w_q| (the dot product's own rounding is up to 3.3 eps |w_p| |w_q|).
+ * The dot products are formed from the columns themselves, so small singular values keep their
+ * accuracy (Demmel and Veselic 1992).  A pair with a column below 2^-300 |W|_F is left alone:
+ * that column is below eps^5 |A| (and its square may be subnormal).  Returns 0, or
+ * EQ_ERR_DEGENERATE when EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
 static int eq_hestenes(double W[9], double V[9])
 {
     static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
