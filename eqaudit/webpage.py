@@ -229,7 +229,8 @@ class _Page:
                 f'data-cause="{_e(cause)}"><header><h4>{_e(f["id"])}</h4> '
                 f'<span class="badge c-{_e(cause)}">{_e(CAUSE_LABEL.get(cause, cause))}</span> '
                 f'<span class="n">{len(f.get("claims", []))} claim(s)</span></header>'
-                f'<p class="summary">{self.inline(f.get("summary", ""))}</p>{extra}<ul class="claims">{claims}</ul></article>')
+                f'<div><p class="summary">{self.inline(f.get("summary", ""))}</p>{extra}</div>'
+                f'<ul class="claims">{claims}</ul></article>')
 
 
 def _edit(text: str) -> tuple[str, str | None] | None:
