@@ -25,8 +25,10 @@ def counts(results: list[Result]) -> dict[str, int]:
     return {v: c.get(v, 0) for v in VERDICTS}
 
 
-def to_json(results: list[Result]) -> str:
-    doc = {"format": "eqaudit-report/1", "counts": counts(results), "claims": [r.to_json() for r in results]}
+def to_json(results: list[Result], findings: list[dict] = ()) -> str:
+    from .findings import counts_by_cause
+    doc = {"format": "eqaudit-report/2", "counts": counts(results), "counts_by_cause": counts_by_cause(list(findings)),
+           "findings": list(findings), "claims": [r.to_json() for r in results]}
     return json.dumps(doc, indent=2, ensure_ascii=False, sort_keys=False) + "\n"
 
 
@@ -144,7 +146,7 @@ def write(results: list[Result], folder: Path, findings: list[dict] = (), memo: 
     folder.mkdir(parents=True, exist_ok=True)
     md, js = folder / "audit.md", folder / "audit.json"
     md.write_text(to_markdown(results, findings), encoding="utf-8")
-    js.write_text(to_json(results), encoding="utf-8")
+    js.write_text(to_json(results, findings), encoding="utf-8")
     write_html(results, folder, findings, memo)
     return md, js
 
