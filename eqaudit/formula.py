@@ -175,7 +175,14 @@ def power(base, exp):
         if isinstance(base, sp.Rational) and isinstance(exp, sp.Integer) and base != 0:
             if abs(int(exp)) * max(math.log10(abs(base.p)), math.log10(base.q)) + 1 > MAX_DIGITS:
                 raise _Refused(f"formula too large: a number with more than {MAX_DIGITS} digits (limit 'digits')")
-    return base ** exp
+    return _real(base ** exp)
+
+
+def _real(v):
+    """``v``, unless it holds the imaginary unit (a power or function of a negative number: ``sqrt(-1)``, ``log(-2)``)."""
+    if isinstance(v, sp.Basic) and v.has(sp.I):
+        raise _Refused("the value is not real (a root or logarithm of a negative number?)")
+    return v
 
 
 _OPS = {ast.Add: (lambda a, b: a + b, "+"), ast.Sub: (lambda a, b: a - b, "-"), ast.Mult: (lambda a, b: a * b, "*"),
@@ -375,7 +382,7 @@ class _Reader:
         for a, v in zip(node.args, args):
             if isinstance(v, sp.MatrixBase):
                 raise self.fail(f"{fname}() of a matrix", a)
-        return self.compute(lambda: FUNCTIONS[fname](*args), node, f"{fname}()")
+        return self.compute(lambda: _real(FUNCTIONS[fname](*args)), node, f"{fname}()")
 
     def matrix(self, node: ast.Call) -> sp.Matrix:
         if len(node.args) != 1 or not isinstance(node.args[0], ast.List) or not node.args[0].elts:
@@ -561,7 +568,7 @@ def _rebuild(expr: sp.Basic, text: str, names: dict) -> sp.Basic:
         args = [_rebuild(a, text, names) for a in expr.args]
         if expr.func is sp.Pow:
             return power(*args)
-        v = expr.func(*args, evaluate=False) if expr.func is sp.Eq else expr.func(*args)
+        v = expr.func(*args, evaluate=False) if expr.func is sp.Eq else _real(expr.func(*args))
         _check_result(v)
         return v
     except _Refused as exc:

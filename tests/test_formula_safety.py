@@ -288,6 +288,11 @@ def test_an_infinite_value_is_an_error(text):
     assert "infinite or undefined" in str(error(text))
 
 
+@pytest.mark.parametrize("text", ["b3 = sqrt(-1)", "b3 = log(-25577, 1019)", "b3 = (-4)^(1/2) + r3", r"b_3 = \sqrt{-4}"])
+def test_a_constant_that_is_not_real_is_an_error(text):
+    assert "not real" in str(error(text))  # found by the fuzz: the imaginary unit was an internal error
+
+
 def test_latex_pi_is_the_constant():
     assert parse(r"b_3 = \pi r_3", NS) == [sp.Eq(b3, sp.pi * r3)]
 
