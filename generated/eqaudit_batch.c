@@ -141,11 +141,15 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, double u[EQ_RESTRICT 9][EQ
 }
 
 /* Theorem II's two solutions (the generated formulas of planar_motion) for the lanes of one
- * block from their SVDs, into sol[16 m + k][l] (solution m, value k, before normalisation). */
+ * block from their SVDs, into sol[16 m + k][l] (solution m, value k).  With normalise (npts = 0)
+ * they are normalised as eq_planar_keep does without points (|n| = 1, n_3 >= 0; the same
+ * operations, so the same bits), and done[l] = 1 where both are then finite with n != 0: the
+ * lane's result is complete (else done[l] = 0 and the caller finishes it). */
 void EQ_SOA(eq_motion_soa)(double u[EQ_RESTRICT 9][EQ_SIMD_W], double sv[EQ_RESTRICT 3][EQ_SIMD_W],
-                           double v[EQ_RESTRICT 9][EQ_SIMD_W], double sol[EQ_RESTRICT 32][EQ_SIMD_W])
+                           double v[EQ_RESTRICT 9][EQ_SIMD_W], int normalise, double sol[EQ_RESTRICT 32][EQ_SIMD_W],
+                           int done[EQ_RESTRICT EQ_SIMD_W])
 {
-    int l;
+    int l, m, k;
     for (l = 0; l < EQ_SIMD_W; ++l) {
         const double U11 = u[0][l], U12 = u[1][l], U13 = u[2][l], U21 = u[3][l], U22 = u[4][l], U23 = u[5][l];
         const double U31 = u[6][l], U32 = u[7][l], U33 = u[8][l];
@@ -248,4 +252,19 @@ void EQ_SOA(eq_motion_soa)(double u[EQ_RESTRICT 9][EQ_SIMD_W], double sv[EQ_REST
         sol[24][l] = b_R33; sol[25][l] = b_t1; sol[26][l] = b_t2; sol[27][l] = b_t3;
         sol[28][l] = b_n1; sol[29][l] = b_n2; sol[30][l] = b_n3; sol[31][l] = 2.0;
     }
+    for (l = 0; l < EQ_SIMD_W; ++l)
+        done[l] = normalise;
+    for (m = 0; normalise && m < 32; m += 16)
+        for (l = 0; l < EQ_SIMD_W; ++l) {
+            const double nn = sqrt(sol[m + 12][l] * sol[m + 12][l] + sol[m + 13][l] * sol[m + 13][l] +
+                                   sol[m + 14][l] * sol[m + 14][l]);
+            const double sgn = sol[m + 14][l] >= 0.0 ? 1.0 : -1.0, ft = sgn * nn, fn = sgn / nn;
+            double fin = 0.0; /* NaN if a value is not finite */
+            for (k = 0; k < 15; ++k) {
+                const double x = sol[m + k][l] * (k < 9 ? 1.0 : k < 12 ? ft : fn);
+                sol[m + k][l] = x;
+                fin += x - x;
+            }
+            done[l] &= (fin == 0.0) & (nn > 0.0);
+        }
 }

@@ -1564,16 +1564,17 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
             double o[32];
             if (status[j])
                 continue;
-            if (!ok[l] || !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], tol[l])) {
+            if (!ok[l] || !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], tol[l]) || (npts == 0 && !done[l])) {
                 status[j] = eq_planar_motion_core(x, x[9], npts, x + 10, out + 32 * j);
                 continue;
             }
-            for (k = 0; k < 32; ++k)
-                o[k] = sol[k][l];
-            if (done[l]) { /* npts = 0: normalised, both finite */
-                memcpy(out + 32 * j, o, sizeof o);
+            if (npts == 0) { /* normalised, both finite: the single call keeps both */
+                for (k = 0; k < 32; ++k)
+                    out[32 * j + (size_t)k] = sol[k][l];
                 status[j] = 2;
             } else {
+                for (k = 0; k < 32; ++k)
+                    o[k] = sol[k][l];
                 status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
             }
         }

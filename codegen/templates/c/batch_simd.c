@@ -11,7 +11,7 @@
     void eq_svd3_soa_##isa(const double *EQ_RESTRICT A, double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], \
                            double v[9][EQ_SIMD_W], int ok[EQ_SIMD_W]) __attribute__((weak)); \
     void eq_motion_soa_##isa(double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], double v[9][EQ_SIMD_W], \
-                             double sol[32][EQ_SIMD_W]) __attribute__((weak));
+                             int normalise, double sol[32][EQ_SIMD_W], int done[EQ_SIMD_W]) __attribute__((weak));
 EQ_SOA_DECLARE(portable)
 EQ_SOA_DECLARE(avx2)
 EQ_SOA_DECLARE(avx512)
@@ -20,8 +20,8 @@ EQ_SOA_DECLARE(avx512)
 
 typedef void (*eq_svd3_soa_fn)(const double *EQ_RESTRICT, double[9][EQ_SIMD_W], double[3][EQ_SIMD_W],
                                double[9][EQ_SIMD_W], int[EQ_SIMD_W]);
-typedef void (*eq_motion_soa_fn)(double[9][EQ_SIMD_W], double[3][EQ_SIMD_W], double[9][EQ_SIMD_W],
-                                 double[32][EQ_SIMD_W]);
+typedef void (*eq_motion_soa_fn)(double[9][EQ_SIMD_W], double[3][EQ_SIMD_W], double[9][EQ_SIMD_W], int,
+                                 double[32][EQ_SIMD_W], int[EQ_SIMD_W]);
 
 /* The kernels of variant isa, null where that variant is not linked or does not run here. */
 static void eq_soa_kernels(int isa, eq_svd3_soa_fn *svd, eq_motion_soa_fn *motion)
@@ -135,7 +135,7 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
     }
     for (; svd && i + EQ_SIMD_W <= n; i += EQ_SIMD_W) {
         double Ak[9 * EQ_SIMD_W], u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W], sol[32][EQ_SIMD_W], tol[EQ_SIMD_W];
-        int ok[EQ_SIMD_W];
+        int ok[EQ_SIMD_W], done[EQ_SIMD_W];
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const double *x = in + w * (i + (size_t)l);
             status[i + (size_t)l] = eq_planar_motion_check(npts, x);
@@ -143,20 +143,26 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
             tol[l] = status[i + (size_t)l] ? 0.0 : x[9];
         }
         svd(Ak, u, s, v, ok);
-        motion(u, s, v, sol);
+        motion(u, s, v, npts == 0, sol, done);
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const size_t j = i + (size_t)l;
             const double *x = in + w * j;
             double o[32];
             if (status[j])
                 continue;
-            if (!ok[l] || !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], tol[l])) {
+            if (!ok[l] || !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], tol[l]) || (npts == 0 && !done[l])) {
                 status[j] = eq_planar_motion_core(x, x[9], npts, x + 10, out + 32 * j);
                 continue;
             }
-            for (k = 0; k < 32; ++k)
-                o[k] = sol[k][l];
-            status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
+            if (npts == 0) { /* normalised, both finite: the single call keeps both */
+                for (k = 0; k < 32; ++k)
+                    out[32 * j + (size_t)k] = sol[k][l];
+                status[j] = 2;
+            } else {
+                for (k = 0; k < 32; ++k)
+                    o[k] = sol[k][l];
+                status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
+            }
         }
     }
     eq_planar_motion_lanes(n - i, npts, in + w * i, out + 32 * i, status + i);
