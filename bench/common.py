@@ -103,20 +103,24 @@ def write(name: str, payload: dict) -> Path:
     return path
 
 
-def c_ns(mode: str, inputs: np.ndarray, *args: int, repeat: int = 5) -> float | None:
+def c_ns(mode: str, inputs: np.ndarray, *args: int, repeat: int = 5, isa: int | None = None) -> float | None:
     """ns per instance of a kernel timed in C (bench/c/kernel_time.c, no Python in the loop):
-    ``mode`` "roots" (args: degree), "motion" or "svd" (eq_svd3 of the same A alone);
+    ``mode`` "roots" (args: degree), "motion" (eq_planar_motion_batch_isa in variant ``isa``,
+    default the dispatcher's) or "svd" (eq_svd3 of the same A alone);
     None if gcc is missing."""
-    from eqaudit.codegen.bindings import CFLAGS
-    exe = ROOT / "bench" / "c" / "build" / "kernel_time"
-    src = [ROOT / "bench" / "c" / "kernel_time.c", ROOT / "generated" / "eqaudit_solvers.c"]
+    from eqaudit.codegen.bindings import CFLAGS, BuildError, library
     try:
+        so = library().path  # the library with its vector batch variants (codegen/simd.py)
+        exe = ROOT / "bench" / "c" / "build" / f"kernel_time-{so.stem}"
+        src = ROOT / "bench" / "c" / "kernel_time.c"
         exe.parent.mkdir(exist_ok=True)
-        if not exe.exists() or any(s.stat().st_mtime > exe.stat().st_mtime for s in src):
-            subprocess.run(["gcc", *CFLAGS, f"-I{ROOT / 'generated'}", "-o", str(exe), *map(str, src), "-lm"], check=True)
-    except (OSError, subprocess.CalledProcessError):
+        if not exe.exists() or src.stat().st_mtime > exe.stat().st_mtime:
+            subprocess.run(["gcc", *CFLAGS, f"-I{ROOT / 'generated'}", "-o", str(exe), str(src), str(so),
+                            f"-Wl,-rpath,{so.parent}", "-lm"], check=True)
+    except (OSError, subprocess.CalledProcessError, BuildError):
         return None
     data = np.ascontiguousarray(inputs, dtype=np.float64)
-    out = subprocess.run([str(exe), mode, *map(str, args), str(len(data)), str(repeat)], input=data.tobytes(),
+    extra = [] if isa is None else [str(isa)]
+    out = subprocess.run([str(exe), mode, *map(str, args), str(len(data)), str(repeat), *extra], input=data.tobytes(),
                          capture_output=True, check=True).stdout
     return float(out.split()[0])

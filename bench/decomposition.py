@@ -4,6 +4,11 @@ np.linalg.svd alone, on the same random physically valid instances (bench/instan
 
     python bench/decomposition.py [-n 20000] [--repeat 5]
 
+The C batch is timed in each variant of its vector path that runs on this CPU (codegen/simd.py:
+portable C99, AVX2, AVX-512F; EQ_ISA_NONE = every lane by the single-call code) and the run
+reports the hardware bound: the bytes a batch moves per matrix (in, out, status) over the copy
+bandwidth measured in the same run.
+
 Per solver: ns per matrix, the speed-up against batched np.linalg.svd and against PoseLib's
 per-call Python function (ratios > 1: faster than that peer), and the accuracy against the
 ground truth: the error of an instance is the smallest over the returned solutions of
@@ -14,10 +19,13 @@ camera at t1 and t2), truth found (error < 1e-8).  Writes bench/results/decompos
 from __future__ import annotations
 
 import argparse
+import os
+import time
 
 import numpy as np
 
 from common import c_ns, distribution, per_item_ns, peers, table, write
+from eqaudit.codegen import simd
 from eqaudit.codegen.bindings import library, numpy_solvers
 from eqaudit.codegen.verify import FOUND
 from instances import Motions, motions
@@ -25,11 +33,21 @@ from instances import Motions, motions
 TOL = 1e-12  # planar_motion's multiplicity tolerance (the header's suggested default)
 
 
-def ours(m: Motions, lang: str, batch: bool = True, tol: float = TOL):
-    """(solutions (N, 2, 15) as R, t, n; counts (N,)) from planar_motion with npts = 0."""
+ISA_NONE = -1
+
+
+def isa_name(isa: int) -> str:
+    return "single-call code" if isa == ISA_NONE else f"{list(simd.VARIANTS)[isa]} variant"
+
+
+def ours(m: Motions, lang: str, batch: bool = True, tol: float = TOL, isa: int | None = None):
+    """(solutions (N, 2, 15) as R, t, n; counts (N,)) from planar_motion with npts = 0 (the C batch
+    in variant ``isa`` if given)."""
     X = np.c_[m.A.reshape(-1, 9), np.full(len(m.A), tol)]
     mod = library() if lang == "C" else numpy_solvers()
-    if batch:
+    if isa is not None:
+        out, st = mod.planar_motion_isa(isa, X, 0)
+    elif batch:
         out, st = mod.planar_motion(X, 0)
     else:
         res = [mod.planar_motion(x, 0) for x in X]
@@ -103,6 +121,23 @@ def floor(m: Motions, dps: int = 30) -> tuple[np.ndarray, np.ndarray]:
     return out, np.full(len(m.A), 2)
 
 
+def copy_bound(n: int, repeat: int) -> dict:
+    """The memory bound of a batch: bytes per matrix (10 doubles in, 32 out, a 4-byte status) over
+    the copy bandwidth (read + write) of a buffer of that size, measured now."""
+    per = (10 + 32) * 8 + 4
+    src = np.ones(per * n // 8)
+    dst = np.empty_like(src)
+    best = min(_timed(lambda: np.copyto(dst, src)) for _ in range(repeat))
+    bandwidth = 2 * src.nbytes / best
+    return {"bytes_per_matrix": per, "copy_GBps": bandwidth / 1e9, "ns": per / bandwidth * 1e9}
+
+
+def _timed(f) -> float:
+    t = time.perf_counter()
+    f()
+    return time.perf_counter() - t
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("-n", type=int, default=20000)
@@ -121,6 +156,12 @@ def main() -> None:
     }
     solutions = {"eqaudit C batch": ours(m, "C"), "eqaudit C single call": ours(m, "C", batch=False),
                  "eqaudit NumPy batch": ours(m, "NumPy")}
+    best = lib.eq_batch_isa()
+    isas = [ISA_NONE, *range(best + 1)]
+    for isa in isas:
+        k = f"eqaudit C batch, {isa_name(isa)}"
+        timers[k] = lambda isa=isa: lib.planar_motion_isa(isa, X, 0)
+        solutions[k] = ours(m, "C", isa=isa)
     print(f"the floor: the exact decomposition of each float64 A at 30 digits ({a.n} SVDs in mpmath) ...")
     solutions["floor: exact decomposition of the float64 A"] = floor(m)
     if "cv2" in p:
@@ -134,6 +175,8 @@ def main() -> None:
     in_c = c_ns("motion", X, repeat=a.repeat)
     if in_c is not None:
         ns["eqaudit C batch (timed in C, no Python)"] = in_c
+        for isa in isas:
+            ns[f"eqaudit C batch, {isa_name(isa)}, timed in C"] = c_ns("motion", X, repeat=a.repeat, isa=isa)
         ns["eq_svd3 alone, one call per matrix (timed in C)"] = c_ns("svd", X, repeat=a.repeat)
     svd, pl = ns["np.linalg.svd batch (N,3,3)"], ns.get("poselib.motion_from_homography")
     rows = []
@@ -144,12 +187,21 @@ def main() -> None:
         rows.append(r)
     k = "floor: exact decomposition of the float64 A"
     rows.append({"solver": k, "ns": None, "x_svd": None, "x_poselib": None, **accuracy(m, *solutions[k])})
+    bound = copy_bound(a.n, a.repeat)
+    rows.append({"solver": f"hardware bound: {bound['bytes_per_matrix']} B per matrix / copy bandwidth "
+                           f"{bound['copy_GBps']:.1f} GB/s", "ns": bound["ns"], "x_svd": svd / bound["ns"],
+                 "x_poselib": pl / bound["ns"] if pl else None})
     print(table(rows, [("solver", "solver", ""), ("x_svd", "× svd batch", ".2f"), ("x_poselib", "× PoseLib", ".2f"),
                        ("ns", "ns/matrix", ".0f"), ("median", "err median", ".1e"), ("p99", "err p99", ".1e"),
                        ("max", "err max", ".1e"), ("solutions", "sols", ".2f"), ("valid", "valid", ".2f"),
                        ("found", "found", ".4f")],
                 title=f"planar motion from A, {a.n} instances (speed-ups > 1: faster than that peer)"))
-    print("written to", write("decomposition", {"n": a.n, "tol": TOL, "rows": rows}))
+    load = os.getloadavg()[0]
+    print(f"vector variants run: {', '.join(isa_name(i) for i in isas)} (dispatcher: {isa_name(best)}); "
+          f"load average {load:.1f} on {os.cpu_count()} cores")
+    print("written to", write("decomposition", {"n": a.n, "tol": TOL, "rows": rows, "hardware_bound": bound,
+                                                "variants_run": [isa_name(i) for i in isas],
+                                                "dispatched": isa_name(best), "load_average": load}))
 
 
 if __name__ == "__main__":

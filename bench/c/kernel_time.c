@@ -1,9 +1,9 @@
 /* Time eq_real_roots and eq_planar_motion_batch in C, without Python's call overhead.
  *   kernel_time roots DEGREE N REPEAT < coefficients   (N x (DEGREE + 1) float64, coef[i] of x^i)
- *   kernel_time motion N REPEAT < inputs               (N x 10 float64: A, tol; npts = 0)
+ *   kernel_time motion N REPEAT [ISA] < inputs         (N x 10 float64: A, tol; npts = 0; ISA: EQ_ISA_* variant)
  *   kernel_time svd N REPEAT < inputs                  (the same inputs: eq_svd3 of each A alone)
  * prints the best time over REPEAT passes in ns per instance.  Built by bench/sextic_roots.py
- * with the library's flags (gcc -std=c99 -O2). */
+ * with the library's flags (gcc -std=c99 -O2), linked with the library built by eqaudit.codegen.bindings. */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +25,7 @@ int main(int argc, char **argv)
     int degree = roots && argc > 2 ? atoi(argv[2]) : 0;
     long n = argc > 2 + roots ? atol(argv[2 + roots]) : 0, i;
     int repeat = argc > 3 + roots ? atoi(argv[3 + roots]) : 5, r;
+    const int isa = argc > 4 + roots ? atoi(argv[4 + roots]) : eq_batch_isa();
     size_t width = roots ? (size_t)degree + 1 : 10;
     double *in = malloc((size_t)n * width * sizeof(double)), *out = malloc((size_t)n * 32 * sizeof(double));
     int *status = malloc((size_t)n * sizeof(int));
@@ -42,7 +43,7 @@ int main(int argc, char **argv)
             for (i = 0; i < n; ++i)
                 sink += eq_svd3(in + (size_t)i * width, out, out + 9, out + 12);
         } else {
-            eq_planar_motion_batch((size_t)n, 0, in, out, status);
+            eq_planar_motion_batch_isa(isa, (size_t)n, 0, in, out, status);
             sink += status[0];
         }
         t = now() - t;
