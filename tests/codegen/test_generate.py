@@ -62,3 +62,21 @@ def test_header_documents_every_error_code_and_no_allocation(rendered):
     assert "alloc" not in src
     globals_ = [ln for ln in src.splitlines() if ln[:1].isalpha() and "(" not in ln and ln.rstrip().endswith(";")]
     assert globals_ == [], globals_      # file-scope variables (no function declarator)
+
+
+@pytest.mark.parametrize("flag", ["-ffast-math", "-ffinite-math-only", "-fassociative-math"])
+def test_refuses_to_compile_without_ieee_arithmetic(flag, tmp_path):
+    """The NaN tests and error-free sums need IEEE 754 semantics: #error instead of silent wrong answers."""
+    extra = ["-fno-signed-zeros", "-fno-trapping-math"] if flag == "-fassociative-math" else []
+    proc = subprocess.run(["gcc", "-std=c99", "-O2", flag, *extra, "-c", str(GENERATED / f"{LIB}.c"),
+                           "-o", str(tmp_path / "x.o")], capture_output=True, text=True)
+    assert proc.returncode != 0 and "needs IEEE 754 arithmetic" in proc.stderr
+
+
+def test_entry_points_are_restrict_qualified(rendered):
+    """Arrays passed to one call must not overlap, and the prototypes say so (issue 12)."""
+    header = rendered[f"{LIB}.h"]
+    protos = [ln for ln in header.splitlines()
+              if ln.startswith(("int eq_", "void eq_")) and "*" in ln and "eq_finite" not in ln]
+    assert protos and all("EQ_RESTRICT" in ln for ln in protos)
+    assert "must not overlap" in header
