@@ -33,6 +33,7 @@ extern "C" {
 #define EQ_SVD_RTOL 1e-14           /* the accuracy eq_svd3 guarantees (below) */
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
+#define EQ_ROOT_MAX_STEPS 400       /* steps of one root search: 3 (11 + 53) halvings, and room */
 
 /* 1 if all n values are finite, else 0. */
 int eq_finite(const double *x, size_t n);
@@ -62,9 +63,12 @@ int eq_solve(int n, const double *EQ_RESTRICT A, const double *EQ_RESTRICT b, do
  * the same way), safeguarded Halley steps inside each sign-changing bracket, signs decided by
  * Horner's rule with a running error bound and, where that is inconclusive, by the compensated
  * (twice-the-precision) Horner scheme, so close pairs are resolved and roots are accurate to a
- * few ulps; a critical point where p vanishes even then is kept as a multiple root.  Returns
- * their number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for
- * the zero polynomial or one too badly scaled to normalise. */
+ * few ulps (4 eps |x|) at any magnitude (the evaluation is rescaled by powers of two where it
+ * would over- or underflow); a critical point where p vanishes even then is kept as a multiple
+ * root.  Returns their number (at most the degree; roots[] must hold degree values; every root
+ * finite), EQ_ERR_ARGUMENT (degree out of range), EQ_ERR_NONFINITE, EQ_ERR_DEGENERATE for the
+ * zero polynomial, one whose roots may exceed the double range (root bound above 2^1023), or a
+ * root search that does not converge in EQ_ROOT_MAX_STEPS steps. */
 int eq_real_roots(int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots);
 
 /* eq_real_roots over n polynomials of the same degree (coef: n x (degree + 1), roots:

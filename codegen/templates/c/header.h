@@ -22,6 +22,7 @@
 #define EQ_SVD_RTOL 1e-14           /* the accuracy eq_svd3 guarantees (below) */
 #define EQ_MAX_N 9                  /* largest system eq_solve / eq_sym_eig accept */
 #define EQ_MAX_DEGREE 8             /* largest degree eq_real_roots accepts */
+#define EQ_ROOT_MAX_STEPS 400       /* steps of one root search: 3 (11 + 53) halvings, and room */
 
 /* 1 if all n values are finite, else 0. */
 int eq_finite(const double *x, size_t n);
@@ -51,9 +52,12 @@ int eq_solve(int n, const double *EQ_RESTRICT A, const double *EQ_RESTRICT b, do
  * the same way), safeguarded Halley steps inside each sign-changing bracket, signs decided by
  * Horner's rule with a running error bound and, where that is inconclusive, by the compensated
  * (twice-the-precision) Horner scheme, so close pairs are resolved and roots are accurate to a
- * few ulps; a critical point where p vanishes even then is kept as a multiple root.  Returns
- * their number (at most the degree; roots[] must hold degree values), EQ_ERR_DEGENERATE for
- * the zero polynomial or one too badly scaled to normalise. */
+ * few ulps (4 eps |x|) at any magnitude (the evaluation is rescaled by powers of two where it
+ * would over- or underflow); a critical point where p vanishes even then is kept as a multiple
+ * root.  Returns their number (at most the degree; roots[] must hold degree values; every root
+ * finite), EQ_ERR_ARGUMENT (degree out of range), EQ_ERR_NONFINITE, EQ_ERR_DEGENERATE for the
+ * zero polynomial, one whose roots may exceed the double range (root bound above 2^1023), or a
+ * root search that does not converge in EQ_ROOT_MAX_STEPS steps. */
 int eq_real_roots(int degree, const double *EQ_RESTRICT coef, double *EQ_RESTRICT roots);
 
 /* eq_real_roots over n polynomials of the same degree (coef: n x (degree + 1), roots:
@@ -71,7 +75,7 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
  * EQ_SIMD_MARGIN lambda1) is solved by the single-call code, bit for bit; the other lanes
  * agree with it within the error bounds above. */
 #define EQ_SIMD_W 8                 /* instances per block: one AVX-512 vector of doubles */
-#define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps (3 leave errors ~1e-6) */
+#define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps: every random motion converges in 4 (in 3: 56 %) */
 #define EQ_SIMD_RANK_RTOL 0x1p-20   /* sv3 at or below this * sv1: the lane takes eq_svd3 */
 #define EQ_SIMD_MARGIN 1e-10        /* relative to lambda1: decisions this close to a threshold take the scalar code */
 /* The variants, for tests and benchmarks: */

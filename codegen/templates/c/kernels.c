@@ -481,8 +481,6 @@ static int eq_sign_value(int d, const double *c, double x, int precise, double *
     return !(fabs(v->f) > v->err);
 }
 
-#define EQ_ROOT_MAX_STEPS 400 /* 3 (11 + 53) halvings and the compensated phase, with room */
-
 /* A point inside the bracket (lo, hi) that halves it in the floating-point sense: 0 when it
  * straddles 0, the power of two halfway between the ends' exponents when they are more than a
  * factor 4 apart (an end may be 0), else the midpoint; a bracket of any width, (-DBL_MAX, DBL_MAX)
