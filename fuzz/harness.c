@@ -37,8 +37,10 @@
  *       planar_small_motion  every solution satisfies Part I eq. (12) to the caller's tol, has
  *                 1 + c_bar > 0, and the solutions are in increasing dx'';
  *   - the batch entry point, given five different instances (the input and four rotations of
- *     its values, so the interleaved 4-lane path of planar_motion sees different lanes),
- *     disagrees with the single calls, bit for bit;
+ *     its values, so the interleaved lanes of planar_motion see different instances), disagrees
+ *     with the single calls: bit for bit, or, for eq_planar_motion_batch and eq_svd3_batch (and
+ *     every variant eq_*_batch_isa up to eq_batch_isa(), whose vector lanes agree within the
+ *     error bounds), the same status and answers that pass the same oracles;
  * and AddressSanitizer sees every read past the documented input and write past the
  * documented output, since both are allocated to exactly their documented sizes.
  * eq_fuzz_report() prints, per oracle, the largest measured error as a fraction of its bound. */
@@ -372,7 +374,8 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     const int n_out = t->per_solution * t->max_solutions;
     double *in = decode(data, size, n_in), *ins = malloc(BATCH * (size_t)n_in * sizeof(double) + 1);
     double *out = malloc((size_t)n_out * sizeof(double)), *outs = malloc(BATCH * (size_t)n_out * sizeof(double));
-    int st[BATCH], rc, b, i;
+    const int simd = !strcmp(t->name, "planar_motion"); /* eq_planar_motion_batch may run vector lanes */
+    int st[BATCH], rc, b, i, isa;
     set_current(in, n_in, npts);
     rc = t->single(npts, in, out);
     if (rc < EQ_ERR_ARGUMENT || rc > t->max_solutions) fail("return value out of range", rc);
@@ -387,12 +390,22 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);
     for (b = 0; b < BATCH; ++b) /* instance b: the values rotated by b places */
         for (i = 0; i < n_in; ++i) ins[(size_t)n_in * b + i] = in[(i + b) % n_in];
-    t->batch(BATCH, npts, ins, outs, st);
-    for (b = 0; b < BATCH; ++b) {
-        const int rb = b ? t->single(npts, ins + (size_t)n_in * b, out) : t->single(npts, in, out);
-        if (st[b] != rb) fail("batch status differs from the single call", rb);
-        if (rb > 0 && memcmp(outs + (size_t)n_out * b, out, (size_t)rb * t->per_solution * sizeof(double)))
-            fail("batch solutions differ from the single call", rb);
+    for (isa = EQ_ISA_NONE - 1; isa <= (simd ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {
+        if (isa < EQ_ISA_NONE) t->batch(BATCH, npts, ins, outs, st); /* the default entry point */
+        else eq_planar_motion_batch_isa(isa, BATCH, npts, ins, outs, st);
+        for (b = 0; b < BATCH; ++b) {
+            const double *xb = ins + (size_t)n_in * b, *ob = outs + (size_t)n_out * b;
+            const int rb = t->single(npts, xb, out);
+            if (st[b] != rb) fail("batch status differs from the single call", rb);
+            if (rb > 0 && simd) { /* the vector lanes agree within the error bounds: the oracle */
+                if (!all_finite(ob, rb * t->per_solution)) fail("NaN or inf in a valid batch solution", rb);
+                set_current(xb, n_in, npts);
+                t->oracle(npts, xb, ob, rb);
+                set_current(in, n_in, npts);
+            } else if (rb > 0 && memcmp(ob, out, (size_t)rb * t->per_solution * sizeof(double))) {
+                fail("batch solutions differ from the single call", rb);
+            }
+        }
     }
     free(in); free(ins); free(out); free(outs);
 }
@@ -558,11 +571,23 @@ static void check_kernel(const target *t, const uint8_t *data, size_t size)
     /* n / degree in [min - 1, max + 1]: one invalid value either side */
     const int k = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % (t->npts_max - t->npts_min + 3) : 0) + t->npts_min - 1;
     int rc, b;
-    if (!strcmp(t->name, "svd3")) {
-        double *A = decode(data, size, 9), U[9], s[3], V[9];
+    if (!strcmp(t->name, "svd3")) { /* eq_svd3, then eq_svd3_batch and its variants on five matrices */
+        double *A = decode(data, size, 9), U[9], s[3], V[9], As[9 * BATCH], Us[9 * BATCH], ss[3 * BATCH], Vs[9 * BATCH];
+        int st[BATCH], isa, i;
         set_current(A, 9, 0);
         rc = eq_svd3(A, U, s, V);
         check_svd3(A, rc, U, s, V);
+        for (b = 0; b < BATCH; ++b)
+            for (i = 0; i < 9; ++i) As[9 * b + i] = A[(i + b) % 9];
+        for (isa = EQ_ISA_NONE - 1; isa <= eq_batch_isa(); ++isa) {
+            if (isa < EQ_ISA_NONE) eq_svd3_batch(BATCH, As, Us, ss, Vs, st);
+            else eq_svd3_batch_isa(isa, BATCH, As, Us, ss, Vs, st);
+            for (b = 0; b < BATCH; ++b) {
+                if (st[b] != eq_svd3(As + 9 * b, U, s, V)) fail("batch status differs from the single call", st[b]);
+                set_current(As + 9 * b, 9, 0);
+                check_svd3(As + 9 * b, st[b], Us + 9 * b, ss + 3 * b, Vs + 9 * b);
+            }
+        }
         free(A);
     } else if (!strcmp(t->name, "sym_eig") || !strcmp(t->name, "solve")) {
         const int n = k, valid = n >= 1 && n <= EQ_MAX_N, m = valid ? n * n + n : 0;

@@ -95,7 +95,8 @@ def run(kind: str, exe: Path, files: list[Path], runs: int, tmp: Path) -> subpro
 def test_every_entry_point_has_a_harness():
     header = (GEN / "eqaudit_solvers.h").read_text()
     entries = set(re.findall(r"^(?:int|void) eq_([a-z_0-9]+)\(", header, re.M))
-    entries -= {f"{t}_batch" for t in TARGETS} | {"finite"}  # batches are checked with their solver
+    entries -= {f"{t}_batch" for t in TARGETS} | {f"{t}_batch_isa" for t in TARGETS}  # with their solver
+    entries -= {"finite", "batch_isa"}  # no input
     assert entries == set(TARGETS), entries ^ set(TARGETS)
 
 
