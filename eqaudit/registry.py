@@ -63,10 +63,10 @@ def find(claims: list[Claim], claim_id: str) -> Claim:
     common = max((len(os.path.commonprefix([claim_id, i])) for i in ids), default=0)
     prefixed = [i for i in ids if common and i.startswith(claim_id[:common])][:5]
     msg = f"unknown claim id: {claim_id}"
+    if spelled:
+        msg += "; nearest: " + ", ".join(spelled)
     if prefixed:
         msg += "; by prefix: " + ", ".join(prefixed)
-    if spelled:
-        msg += "; by spelling: " + ", ".join(spelled)
     if not (prefixed or spelled):
         papers = dict.fromkeys(i.split(".", 1)[0] + "." for i in ids)
         msg += "; claim ids start with " + ", ".join(papers) + " (eqaudit list shows them all)"

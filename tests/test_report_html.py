@@ -148,7 +148,7 @@ def test_version_and_list_columns(capsys):
 
 @pytest.mark.parametrize("query, hint", [
     ("lzk.def.b9", "by prefix: lzk.def.b1, lzk.def.b2, lzk.def.b3"),
-    ("lzk.deff.b3", "by spelling: lzk.def.b3"),
+    ("lzk.deff.b3", "nearest: lzk.def.b3"),
     ("zzz", "claim ids start with lzk., th1., th2., th3."),
 ])
 def test_unknown_id_names_the_nearest(query, hint, capsys):
