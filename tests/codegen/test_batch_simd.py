@@ -4,6 +4,7 @@ bounds, the lanes it flags are the single call's bit for bit, and eq_svd3_batch 
 eq_svd3's guarantees (header: |A - U S V^T|, |U^T U - I|, |V^T V - I| <= EQ_SVD_RTOL)."""
 from __future__ import annotations
 
+import ctypes
 import sys
 from pathlib import Path
 
@@ -30,7 +31,7 @@ def cases():
     """Random valid motions (bench/instances.py), with lanes the blocks must flag mixed in:
     a NaN, an infinity, rank 1, a repeated singular value (Theorem I), a pure rotation
     (Theorem III), entries beyond 2^100, a tolerance outside [0, 1)."""
-    m = motions(2000, seed=15)
+    m = motions(2003, seed=15)  # not a multiple of EQ_SIMD_W: the last lanes take the scalar batch
     X = np.c_[m.A.reshape(-1, 9), np.full(len(m.A), 1e-12)]
     R = m.R[0]
     special = [np.r_[np.nan, X[0, 1:]], np.r_[np.inf, X[0, 1:]],
@@ -122,3 +123,17 @@ def test_svd3_batch_guarantees(lib, cases):
         single = [lib.svd3(a) for a in A]
         ref_s = np.array([x[1] for x in single])
         assert np.abs(s - ref_s).max() <= 4 * EQ_SVD_RTOL * scale.max()
+
+
+def test_fixed_sweeps_converge(lib):
+    """EQ_SIMD_SWEEPS = 4 suffices: every lane of 20,000 random motions meets eq_svd3's convergence
+    test (|g_pq| <= EQ_EPS sqrt(g_pp g_qq)) after the fixed sweeps, so none falls back for that."""
+    A = np.ascontiguousarray(motions(20000, seed=16).A.reshape(-1, 9))
+    kernel = lib.dll.eq_svd3_soa_portable
+    kernel.argtypes = [ctypes.c_void_p] * 5
+    ok = []
+    for i in range(0, len(A), 8):
+        u, s, v, flag = np.empty((9, 8)), np.empty((3, 8)), np.empty((9, 8)), np.empty(8, dtype=np.intc)
+        kernel(A[i:].ctypes.data, u.ctypes.data, s.ctypes.data, v.ctypes.data, flag.ctypes.data)
+        ok.append(flag)
+    assert np.concatenate(ok).all()

@@ -84,13 +84,14 @@ def test_error_codes(solve, lib):
 
 @pytest.mark.parametrize("npts", [0, 1])
 def test_batch_matches_single_calls(lib, npts):
-    """The batch interleaves the SVDs of EQ_LANES instances: the same answers as one call each,
-    for a count that is not a multiple of the lanes and with error rows among good ones."""
+    """The batch in the single-call code (EQ_ISA_NONE) interleaves the SVDs of EQ_LANES instances:
+    the same answers as one call each, for a count that is not a multiple of the lanes and with
+    error rows among good ones (the vector variants: tests/codegen/test_batch_simd.py)."""
     rows = planar_motion_cases(23, "tests").inputs[:, :10 + 2 * npts].astype(float)
     rows[4, 2] = np.nan
     rows[9, 9] = -1.0
     rows[10, :9] = 0.0
-    out, st = lib.planar_motion(rows, npts)
+    out, st = lib.planar_motion_isa(-1, rows, npts)
     for row, o, s in zip(rows, out, st):
         o1, s1 = lib.planar_motion(row, npts)
         assert s1 == s and np.array_equal(o1[: 16 * max(s1, 0)], o[: 16 * max(s, 0)])
