@@ -116,7 +116,8 @@ def _summary_table(results, findings=()) -> str:
         by_cause = {}
         for f in findings:
             by_cause[f["cause"]] = by_cause.get(f["cause"], 0) + 1
-        lines.append(f"{len(findings)} findings: " + ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in by_cause.items()))
+        lines.append(f"{len(findings)} findings: " +
+                     ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in by_cause.items()))
         lines.append(f"{len(results)} claims: " + ", ".join(f"{n} {v}" for v, n in counts(results).items() if n))
         rows = [(f["id"], CAUSE_LABEL.get(f["cause"], f["cause"]), text_to_unicode(f["summary"])) for f in findings]
         for f, row in zip(findings, _table(rows, (28, 18))):

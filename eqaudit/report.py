@@ -70,13 +70,14 @@ def to_markdown(results: list[Result], findings: list[dict] = ()) -> str:
     out.append(f"**{len(findings)} finding(s)**" + (": " if causes else ".") +
                ", ".join(f"{n} {CAUSE_LABEL.get(k, k)}" for k, n in causes.items()) + ("." if causes else ""))
     out.append("")
-    out.append(f"**{len(results)} claims**: " + ", ".join(f"{n} {v.replace('_', ' ')}" for v, n in c.items() if n) + ".")
+    out.append(f"**{len(results)} claims**: " +
+               ", ".join(f"{n} {v.replace('_', ' ')}" for v, n in c.items() if n) + ".")
     if findings:
         out += ["", "## Findings", ""]
         for f in findings:
             links = ", ".join(f"[`{cid}`](#{_anchor(cid)})" for cid in f["claims"])
-            out.append(f"- **{f['id']}** ({CAUSE_LABEL.get(f['cause'], f['cause'])}): {md_text(f['summary'], cell=True)} "
-                       f"Claims: {links}")
+            out.append(f"- **{f['id']}** ({CAUSE_LABEL.get(f['cause'], f['cause'])}): "
+                       f"{md_text(f['summary'], cell=True)} Claims: {links}")
     out += ["", "## Claims", "", "| claim | printed as | verdict | summary |", "|---|---|---|---|"]
     for r in results:
         out.append(f"| [`{r.id}`](#{_anchor(r.id)}) | {_cell(r.equation)} | {BADGE[r.verdict]} | "
@@ -99,8 +100,8 @@ def _anchor(claim_id: str) -> str:
 def _claim_md(r: Result) -> list[str]:
     out = ["", f'<a id="{_anchor(r.id)}"></a>', f"#### `{r.id}` {r.equation} — {BADGE[r.verdict]}" +
            (f" {r.up_to}" if r.up_to else ""), "", md_text(r.summary)]
-    for title, latex in (("printed", r.printed), ("published (as transcribed)", r.published if r.published != r.printed else ""),
-                         ("derived", r.derived)):
+    transcribed = r.published if r.published != r.printed else ""
+    for title, latex in (("printed", r.printed), ("published (as transcribed)", transcribed), ("derived", r.derived)):
         if latex:
             out += ["", f"**{title}**", ""] + md_formula(latex)
     cx = r.counterexample

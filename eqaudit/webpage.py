@@ -154,9 +154,9 @@ class _Page:
             out.append(self.counterexample(r.counterexample))
         out.append(self.facts(r))
         for reading in r.readings:
+            verdict = _e(reading.get("verdict", ""))
             out.append(f'<p class="reading">reading <b>{_e(reading.get("name", ""))}</b>: '
-                       f'<span class="badge v-{_e(reading.get("verdict", ""))}">{_e(reading.get("verdict", ""))}</span> '
-                       f'{self.inline(reading.get("summary", ""))}</p>')
+                       f'<span class="badge v-{verdict}">{verdict}</span> {self.inline(reading.get("summary", ""))}</p>')
         out.append(self.seed(r, seeds))
         out.append("</article>")
         return "\n".join(out)
@@ -221,10 +221,12 @@ class _Page:
     # -- the findings ---------------------------------------------------------------------
     def finding(self, f: dict, by_id: dict[str, Result]) -> str:
         claims = "".join(
-            f'<li><a href="#{_e(c)}"><code>{_e(c)}</code></a> {_e(latex_to_unicode(by_id[c].equation)) if c in by_id else ""}</li>'
+            f'<li><a href="#{_e(c)}"><code>{_e(c)}</code></a> '
+            f'{_e(latex_to_unicode(by_id[c].equation)) if c in by_id else ""}</li>'
             for c in f.get("claims", []))
         cause = f.get("cause", "")
-        extra = f'<p class="assumption">unstated assumption: {self.inline(f["assumption"])}</p>' if f.get("assumption") else ""
+        extra = (f'<p class="assumption">unstated assumption: {self.inline(f["assumption"])}</p>'
+                 if f.get("assumption") else "")
         return (f'<article id="finding-{_e(f["id"])}" class="card finding" data-paper="{_e(paper(f["id"]))}" '
                 f'data-cause="{_e(cause)}"><header><h4>{_e(f["id"])}</h4> '
                 f'<span class="badge c-{_e(cause)}">{_e(CAUSE_LABEL.get(cause, cause))}</span> '
@@ -298,7 +300,8 @@ def to_html(results: list[Result], findings: list[dict], conv: Converter, jobs: 
                    if not mathml.is_prose(x)], jobs)
     by_id = {r.id: r for r in results}
     verdicts, causes = Counter(r.verdict for r in results), Counter(f.get("cause", "") for f in findings)
-    head = ", ".join(f'<span class="badge c-{k}">{n} {_e(CAUSE_LABEL.get(k, k))}</span>' for k, n in causes.items() if n)
+    head = ", ".join(f'<span class="badge c-{k}">{n} {_e(CAUSE_LABEL.get(k, k))}</span>'
+                     for k, n in causes.items() if n)
     vhead = ", ".join(f'<span class="badge v-{v}">{verdicts[v]} {_e(VERDICT_LABEL[v])}</span>'
                       for v in VERDICTS if verdicts[v])
     filters = ('<form id="filters" hidden>' +

@@ -107,7 +107,8 @@ class Browser:
         """A PNG of the element ``selector`` names (its first ``max_height`` pixels)."""
         box = self.js(f"""(() => {{ const e = document.querySelector({json.dumps(selector)});
             e.scrollIntoView(); const r = e.getBoundingClientRect();
-            return {{x: r.left + window.scrollX, y: r.top + window.scrollY, width: r.width, height: r.height}}; }})()""")
+            return {{x: r.left + window.scrollX, y: r.top + window.scrollY,
+                     width: r.width, height: r.height}}; }})()""")
         shot = self.call("Page.captureScreenshot", session=True, format="png", captureBeyondViewport=True,
                          clip={**box, "height": min(box["height"], max_height), "scale": 1})
         path.parent.mkdir(parents=True, exist_ok=True)
