@@ -79,7 +79,7 @@ def _audit(args) -> int:
     cnt = counts(results)
     print("\n" + ", ".join(f"{n} {v}" for v, n in cnt.items() if n) +
           f" — {len(results)} claims in {time.perf_counter() - t0:.1f} s" + (f" ({hits} from the cache)" if hits else ""))
-    print(f"report: {md}  {js}")
+    print(f"report: {md.with_name('index.html')}  {md}  {js}")
     return 1 if (args.strict and (cnt["discrepancy"] or cnt["error"])) else 0
 
 
@@ -231,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="eqaudit", description="Audit published formulas against first-principles derivations.")
     p.add_argument("--version", action="version", version=f"eqaudit {_version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    a = sub.add_parser("audit", help="run every claim and write report/audit.md and report/audit.json")
+    a = sub.add_parser("audit", help="run every claim and write report/index.html, audit.md and audit.json")
     a.add_argument("modules", nargs="*", help="claim modules to audit instead of the built-in papers")
     a.add_argument("--out", default="report", help="report folder (default: report)")
     a.add_argument("--only", action="append", metavar="PREFIX", help="only claims whose id starts with PREFIX")
