@@ -34,7 +34,8 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "real_roots-overflow-fullrange": "real_roots",                  # F8
                "real_roots-missed-tiny-roots-fullrange": "real_roots",         # F8
                "real_roots-monic-underflow-fullrange": "real_roots",           # F8
-               "sym_eig-overflow-fullrange": "sym_eig"}                        # F9
+               "sym_eig-overflow-fullrange": "sym_eig",                        # F9
+               "planar_small_motion-nonfinite-sextic": "planar_small_motion"}  # F11
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:

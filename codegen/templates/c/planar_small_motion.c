@@ -12,8 +12,8 @@ int eq_planar_small_motion(const double *EQ_RESTRICT in, double *EQ_RESTRICT out
         /*@sextic@*/
         const double coef[7] = {d0, d1, d2, d3, d4, d5, d6};
         nroots = eq_real_roots(6, coef, roots);
-        if (nroots < 0)
-            return nroots;
+        if (nroots < 0) /* a coefficient of the sextic overflowed, or F = 0: no sextic */
+            return nroots == EQ_ERR_NONFINITE ? EQ_ERR_DEGENERATE : nroots;
     }
     for (i = 0; i < nroots; ++i) {
         const double dxpp = roots[i];
