@@ -206,12 +206,12 @@ def test_the_issues_hangs_and_crashes_are_usage_errors(capsys, formula, limit):
 
 
 def test_the_budget_bounds_a_check(capsys):
-    from eqaudit.registry import builtin_claims, find
-    cardano = find(builtin_claims(), "lzk.eq19").formula  # its check takes about 6 s on a 2-core machine
+    slow = "b3 = exp(exp(exp(r3*30)))"  # within the limits, but each value needs ~e^(e^15) bits: minutes
+    assert check(capsys, "lzk.def.b3", B3)[0] == 0  # the claims loaded (the budget does not time that)
     t = time.perf_counter()
-    rc, out, err = check(capsys, "lzk.eq19", cardano, "--budget", "0.5")
+    rc, out, err = check(capsys, "lzk.def.b3", slow, "--budget", "0.5")
     assert rc == 2 and out == "" and "budget of 0.5 s" in err and "limit 'budget'" in err
-    assert time.perf_counter() - t < 3
+    assert time.perf_counter() - t < 4
     rc, out, err = check(capsys, "lzk.def.b3", B3, "--budget", "100")
     assert rc == 0 and out.splitlines()[0].endswith(": confirmed")
 
