@@ -1413,8 +1413,9 @@ static void eq_planar_motion_lanes(size_t n, int npts, const double *EQ_RESTRICT
 /* ----- The vector batch path (eq_svd3_batch, eq_planar_motion_batch): structure-of-arrays
  * blocks of EQ_SIMD_W instances, branch-free arithmetic, EQ_SIMD_SWEEPS fixed Jacobi sweeps,
  * compiled once per instruction set and chosen at run time (eq_batch_isa).  A lane that the
- * block cannot serve exactly as the single call would (see eq_svd3_soa_* and eq_motion_soa_*)
- * is flagged and solved by the scalar code, so its result is the single call's, bit for bit. */
+ * block cannot serve exactly as the single call would (the header lists the cases: flagged by
+ * eq_svd3_soa_*, eq_motion_soa_* and eq_planar_plain_theorem2) is solved by the single-call
+ * code, so its result is that call's, bit for bit. */
 
 /* The kernels of eqaudit_batch.c, one pair per variant (weak: a build without that file, or
  * without a variant, leaves them null and the batch takes the scalar code). */
