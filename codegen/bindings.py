@@ -1,6 +1,7 @@
 """Python access to the generated solvers: the C library through ctypes, and the NumPy module.
 
-:func:`library` compiles ``generated/eqaudit_solvers.c`` with gcc into ``generated/build/``
+:func:`library` compiles ``generated/eqaudit_solvers.c`` with gcc, linked with
+``generated/eqaudit_batch.c`` once per vector variant (codegen/simd.py), into ``generated/build/``
 on first use (the file name carries a hash of the sources, so a stale library is never
 loaded) and returns a :class:`Library` whose attributes call each solver with prebuilt
 argtypes: ``lib.lzk_angle(x)`` takes x of shape (n_in,) (one call) or (n, n_in) (the batch
