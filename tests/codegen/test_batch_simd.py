@@ -108,7 +108,7 @@ def test_unknown_variant_is_an_argument_error(lib, cases):
 def test_svd3_batch_guarantees(lib, cases):
     m, X = cases
     rng = np.random.default_rng(15)
-    A = np.concatenate([m.A, rng.standard_normal((800, 3, 3)),
+    A = np.concatenate([m.A, rng.standard_normal((800, 3, 3)), np.tile(np.eye(3), (8, 1, 1)),
                         rng.standard_normal((80, 3, 3)) * np.array([1.0, 1e-3, 1e-9])[None, None, :]])
     for isa in [NONE, *_isas(lib)]:
         U, s, V, st = lib.svd3_batch(A, isa)

@@ -28,7 +28,7 @@
     for (l = 0; l < EQ_SIMD_W; ++l) { \
         const double gam = gpq[l], d = gqq[l] - gpp[l], rr = sqrt(d * d + 4.0 * gam * gam), ww = fabs(d) + rr; \
         const int idle = ww == 0.0; \
-        const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, wq = idle ? 1.0 : ww, qq = sqrt(2.0 * rr * wq); \
+        const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, wq = idle ? 1.0 : ww, qq = idle ? 1.0 : sqrt(2.0 * rr * ww); \
         const double t = g2 / wq, c = idle ? 1.0 : ww / qq, s = g2 / qq, xp = gop[l], xq = goq[l]; \
         gpp[l] -= t * gam; \
         gqq[l] += t * gam; \
