@@ -21,9 +21,10 @@ def _svd_cases():
         Q2, _ = np.linalg.qr(rng.normal(size=(3, 3)))
         yield Q1 @ np.diag([2.0, 1.0 + gap, 1.0]) @ Q2.T
         yield Q1 @ np.diag([1.0 + gap, 1.0, 0.3]) @ Q2.T
+    own = np.random.default_rng(7)  # (the module's rng keeps its draws for the tests below)
     for ratio in (1e-4, 1e-6, 1e-8, 1e-10, 1e-12):  # small singular values (F7: |A - U S V^T| was ~eps / ratio)
-        Q1, _ = np.linalg.qr(rng.normal(size=(3, 3)))
-        Q2, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+        Q1, _ = np.linalg.qr(own.normal(size=(3, 3)))
+        Q2, _ = np.linalg.qr(own.normal(size=(3, 3)))
         yield Q1 @ np.diag([1.0, 0.5, ratio]) @ Q2.T
         yield Q1 @ np.diag([1.0, ratio, 0.1 * ratio]) @ Q2.T
     yield np.outer([1.0, 2.0, 3.0], [0.5, -1.0, 2.0])       # rank 1
