@@ -109,7 +109,7 @@ def render() -> dict[str, str]:
     h.append("\n#ifdef __cplusplus\n}\n#endif\n#endif\n")
     c = [_banner(f"{LIB}.c", sources, "c"), f'#include "{LIB}.h"\n\n#include <float.h>\n#include <math.h>\n#include <string.h>\n\n',
          template("c/kernels.c")]
-    py = [_banner(f"{LIB}.py", sources, "py"), template("numpy/kernels.py")]
+    py = [_banner(f"{LIB}.py", sources, "py"), template("numpy/kernels.py"), template("numpy/batch_svd.py")]
     for s in SOLVERS:
         c.append(f"\n/* ===== {s.title} ===== */\n\n")
         blocks = _blocks(s, c_lines, _c_unpack)

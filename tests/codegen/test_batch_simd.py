@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from eqaudit.codegen import simd
-from eqaudit.codegen.bindings import library
+from eqaudit.codegen.bindings import library, numpy_solvers
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
 from instances import motions  # noqa: E402
@@ -137,3 +137,38 @@ def test_fixed_sweeps_converge(lib):
         kernel(A[i:].ctypes.data, u.ctypes.data, s.ctypes.data, v.ctypes.data, flag.ctypes.data)
         ok.append(flag)
     assert np.concatenate(ok).all()
+
+
+def test_numpy_jacobi_svd(lib, cases):
+    """The NumPy batch's SVD (svd3_jacobi, no LAPACK call per matrix) keeps eq_svd3's guarantees,
+    agrees with the C blocks, and hands the rows the C blocks flag to svd3 (LAPACK)."""
+    npm = numpy_solvers()
+    m, X = cases
+    assert (npm.SIMD_SWEEPS, npm.SIMD_RANK_RTOL) == (4, 2.0 ** -20)   # the header's EQ_SIMD_SWEEPS, EQ_SIMD_RANK_RTOL
+    rng = np.random.default_rng(17)
+    A = np.concatenate([m.A, rng.standard_normal((500, 3, 3)), np.tile(np.eye(3), (4, 1, 1)),
+                        rng.standard_normal((40, 3, 3)) * np.array([1.0, 1e-3, 1e-9])[None, None, :],
+                        rng.standard_normal((4, 3, 3)) * 2.0 ** 300])
+    U, s, V = npm.svd3_jacobi(A)
+    scale = np.abs(A).max(axis=(1, 2))
+    assert (np.abs(A - np.einsum("nij,nj,nkj->nik", U, s, V)).max(axis=(1, 2)) / scale).max() <= EQ_SVD_RTOL
+    for Q in (U, V):
+        assert np.abs(np.einsum("nji,njk->nik", Q, Q) - np.eye(3)).max() <= EQ_SVD_RTOL
+    _, s_c, _, st = lib.svd3_batch(A)
+    assert np.all(st == 0) and np.all(np.abs(s - s_c).max(axis=1) <= 4 * EQ_SVD_RTOL * scale)
+    flagged = slice(len(A) - 44, len(A))   # rank-deficient and out-of-range rows: LAPACK's answer
+    U2, s2, V2 = npm.svd3(A[flagged])
+    assert np.array_equal(s[flagged], s2) and np.array_equal(U[flagged], U2) and np.array_equal(V[flagged], V2)
+
+
+def test_numpy_batch_statuses_match_c(lib, cases):
+    """The NumPy batch on svd3_jacobi: the C batch's statuses and solutions (in either order)."""
+    _, X = cases
+    out, st = numpy_solvers().planar_motion(X, 0)
+    out_c, st_c = lib.planar_motion(X, 0)
+    assert np.array_equal(st, st_c)
+    live = np.arange(32)[None, :] < 16 * np.maximum(st, 0)[:, None]
+    swapped = np.where(st[:, None] == 2, np.roll(out_c, 16, axis=1), out_c)   # the two solutions in either order
+    diff = np.minimum(np.abs(np.where(live, out - out_c, 0.0)).max(axis=1),
+                      np.abs(np.where(live, out - swapped, 0.0)).max(axis=1))
+    assert diff.max() <= 1e-12
