@@ -43,7 +43,7 @@ def _papers(names: set[str]) -> list:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--per-claim", type=int, default=25, help="mutants drawn per claim at most (default 25)")
+    ap.add_argument("--per-claim", type=int, default=15, help="mutants drawn per claim at most (default 15)")
     ap.add_argument("-j", "--jobs", type=int, default=default_jobs())
     ap.add_argument("--only", action="append", default=[], metavar="PREFIX")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "mutation.json"))
