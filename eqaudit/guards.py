@@ -107,7 +107,8 @@ def _without_symbolic_step(claim: Claim) -> Claim:
 
 
 def check(claims: list[Claim], path: str, warn=print) -> list[Claim]:
-    """The module's claims, checked; a tautological derivation is reported and rests on the model alone."""
+    """The module's claims, checked; a tautological derivation is reported and rests on the model alone,
+    and a formula that cannot be read is reported here and judged ``error`` by the audit."""
     out, scenes = [], set()
     for claim in claims:
         target = _target(claim)
@@ -115,17 +116,20 @@ def check(claims: list[Claim], path: str, warn=print) -> list[Claim]:
         if scene is not None and id(scene) not in scenes:
             check_scene(scene, path)
             scenes.add(id(scene))
+        readable = True
         if isinstance(target, (Target, PolynomialTarget)) and claim.formula:
             try:
                 parse(claim.formula, target.namespace)
             except FormulaError as exc:
+                readable = False
                 first, _, where = str(exc).partition("\n")
                 hint = ""
                 if first.startswith("unknown name"):
                     hint = ("; the names a formula may use are the scene's values (add the symbol and its model "
                             "expression there)" + (" or Target(extra_symbols=...)" if isinstance(target, Target) else ""))
-                raise GuardError(f"claim {claim.id}, its formula: {first}{hint}\n{where}".rstrip()) from None
-        if isinstance(target, Target) and is_tautology(claim, target):
+                # not fatal: the audit reports the claim with verdict `error` and this message, and counts it
+                warn(f"eqaudit: {path}: claim {claim.id}, its formula: {first}{hint}\n{where}".rstrip(), file=sys.stderr)
+        if readable and isinstance(target, Target) and is_tautology(claim, target):
             warn(f"eqaudit: {path}: claim {claim.id}: the derived statement is literally the transcription, so "
                  f"comparing them proves nothing; the verdict rests on the model alone. Fix: if you typed it from "
                  f"the paper, derive it from the model (e.g. from the scene's expressions) instead",

@@ -38,6 +38,10 @@ def _judge_one(index: int) -> tuple[int, Result, float]:
         return index, judge(_CLAIMS[index]), time.perf_counter() - t
     except FormulaError as exc:
         return index, unreadable(_CLAIMS[index], exc), time.perf_counter() - t
+    except (MemoryError, OverflowError) as exc:  # e.g. exp(exp(exp(exp(x)))) in a user's transcription
+        too_large = FormulaError(f"its values are too large to compute at the model's points "
+                                 f"({type(exc).__name__}; limit 'memory')")
+        return index, unreadable(_CLAIMS[index], too_large), time.perf_counter() - t
 
 
 class BudgetExceeded(BaseException):

@@ -35,6 +35,17 @@ def error_of(path, capsys) -> str:
     return capsys.readouterr().err
 
 
+def unreadable_of(path, tmp_path, capsys) -> str:
+    """A formula that cannot be read: named at load time with its fix, then in the report as an `error` claim
+    that counts (and fails `--strict`)."""
+    import json
+    out = tmp_path / "report"
+    assert main(["audit", path, "--out", str(out), "-q", "--no-cache", "-j", "1", "--strict"]) == 1
+    doc = json.loads((out / "audit.json").read_text())
+    assert [c["verdict"] for c in doc["claims"]] == ["error"] and doc["counts"]["error"] == 1
+    return capsys.readouterr().err
+
+
 def test_scene_missing_a_parameter(tmp_path, capsys):
     path = module(tmp_path, claim("lambda: Target(derived=sp.Eq(c**2, a**2 + b**2), scene=SCENE)"),
                   scene="SCENE = Scene('s', (a, b), {c: sp.sqrt(a**2 + b**2)}, draw)\n")
@@ -51,7 +62,7 @@ def test_target_that_is_not_a_function(tmp_path, capsys):
 def test_unknown_name_names_the_claim_and_the_fix(tmp_path, capsys):
     path = module(tmp_path, claim("lambda: Target(derived=sp.Eq(c**2, a**2 + b**2), scene=SCENE)",
                                   formula="c^2 = a^2 + d^2"))
-    err = error_of(path, capsys)
+    err = unreadable_of(path, tmp_path, capsys)
     assert "claim m.c, its formula: unknown name 'd'" in err and "scene's values" in err
 
 
@@ -82,5 +93,5 @@ def test_helper_module_next_to_the_claims_is_importable(tmp_path):
 def test_syntax_error_points_at_the_column(tmp_path, capsys):
     path = module(tmp_path, claim("lambda: Target(derived=sp.Eq(c**2, a**2 + b**2), scene=SCENE)",
                                   formula="c^2 = (a^2 + b^2"))
-    err = error_of(path, capsys)
+    err = unreadable_of(path, tmp_path, capsys)
     assert "claim m.c, its formula: syntax error" in err and "^" in err and "scene's values" not in err
