@@ -7,10 +7,12 @@ the discrepancy claims they explain.
 """
 from __future__ import annotations
 
+import dataclasses
 import re
 
 import pytest
 
+from eqaudit.claim import PropertyTarget
 from eqaudit.findings import collect
 from eqaudit.registry import builtin_claims
 
@@ -25,7 +27,9 @@ def audited(results):
 
 @pytest.fixture(scope="module")
 def findings(audited):
-    return collect(audited, CLAIMS)
+    """The findings, collected on copies (collect sets each discrepancy's root finding on the results it gets,
+    and the session's results are shared with the per-paper tests)."""
+    return collect([dataclasses.replace(r) for r in audited], CLAIMS)
 
 
 def test_every_discrepancy_names_its_root_cause(audited, claims):
@@ -46,14 +50,16 @@ def test_inherited_claims_follow_another_discrepancy(audited, claims):
     assert bad == []
 
 
-def test_each_cause_is_supported_by_its_evidence(findings, results):
+def test_each_cause_is_supported_by_its_evidence(findings, results, claims):
     unsupported = []
     for f in findings:
         rs = [results[i] for i in f["claims"]]
         # a misprint has the engine's repair, or its summary says why the search cannot express the edit
-        # (an inverse, a symbol inside a matrix product, prose); the paper's content tests then assert the fix
+        # (an inverse, a symbol inside a matrix product), or it is a statement in prose or numbers (no formula
+        # to edit: its details state the correction); the paper's content tests then assert the fix
         if f["cause"] == "misprint" and not any(r.repairs or any(rd["repairs"] for rd in r.readings)
-                                                or re.search(r"\bedits?\b", r.summary) for r in rs):
+                                                or re.search(r"\bedits?\b", r.summary)
+                                                or isinstance(claims[r.id].target(), PropertyTarget) for r in rs):
             unsupported.append((f["id"], "misprint without a repair or a reason"))
         if f["cause"] == "error" and not any(r.counterexample for r in rs):
             unsupported.append((f["id"], "error without a counterexample"))
