@@ -433,7 +433,9 @@ static void check_svd3(const double *A, int rc, const double *U, const double *s
                            (ld)U[3 * i + 2] * s[2] * V[3 * j + 2];
             if (fabsl(usv - A[3 * i + j]) > err) err = fabsl(usv - A[3 * i + j]);
         }
-    check(O_RECON, err, EQ_SVD_RTOL * amax, "A != U diag(s) V^T", rc);
+    /* relative to |A|, plus the absolute floor of subnormal arithmetic (F12: an A of subnormal entries
+     * cannot be reconstructed to 1e-14 |A| when |A| itself is below 1e-308; 0x1p-1074 is the smallest subnormal) */
+    check(O_RECON, err, EQ_SVD_RTOL * amax + 256.0L * 0x1p-1074L, "A != U diag(s) V^T", rc);
     check(O_ORTHO, orthogonality(3, U), EQ_SVD_RTOL, "U is not orthogonal", rc);
     check(O_ORTHO, orthogonality(3, V), EQ_SVD_RTOL, "V is not orthogonal", rc);
 }
