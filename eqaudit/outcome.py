@@ -28,13 +28,16 @@ def nice(v) -> str:
     return fmt(v, 15)
 
 
-def point_text(point: dict, params, claim_symbols, exact: dict | None = None) -> dict:
-    """A counterexample's location: the model's parameters (exact rationals when ``exact`` holds
-    them, so the point can be re-evaluated at any precision) and the claim's own symbols (by alias)."""
-    params = tuple(params)
-    own = sorted((s for s in claim_symbols if s in point and s not in params), key=lambda s: alias(s.name))
-    return {"point": {s.name: str(exact[s]) if exact and s in exact else fmt(point[s], 20) for s in params},
-            "symbols": {alias(s.name): fmt(point[s], 20) for s in own}}
+def location(scene, points: list[dict], index: int, claim_symbols) -> dict:
+    """Where a counterexample is: the model's parameters as the exact rationals drawn (so the point can be
+    re-evaluated at any precision), the claim's own symbols (by alias), and the scene's standing assumptions."""
+    point, exact = points[index], scene.exact_points(len(points))[index]
+    own = sorted((s for s in claim_symbols if s in point and s not in scene.params), key=lambda s: alias(s.name))
+    out = {"point": {s.name: str(exact[s]) for s in scene.params},
+           "symbols": {alias(s.name): fmt(point[s], 20) for s in own}}
+    if scene.hypotheses:
+        out["assumptions"] = list(scene.hypotheses)
+    return out
 
 
 def base_result(claim: Claim, verdict: str, published: str = "", derived: str = "", summary: str = "", **kw) -> Result:

@@ -10,7 +10,7 @@ import sympy as sp
 from eqaudit import Evidence, PolynomialTarget, PropertyTarget, Reading, Target, compare
 from eqaudit.judges.root_formula import F, G, H, audit_root_formula, monic_coefficients
 from eqaudit.numeric import NotReal, close, evaluate
-from eqaudit.outcome import fmt, point_text
+from eqaudit.outcome import fmt, location
 from eqaudit.derivations.lzk import section3 as d
 
 from .common import claim
@@ -97,7 +97,7 @@ def _root_formula() -> Evidence:
     cex = None
     if bad:
         p = points[bad[0]]
-        cex = {**point_text(p, d.SCENE.params, {d.x}), "model": fmt(p[d.x]),
+        cex = {**location(d.SCENE, points, bad[0], {d.x}), "model": fmt(p[d.x]),
                "published": "not real" if values[bad[0]] is None else fmt(values[bad[0]])}
     return Evidence(
         holds=not bad, proved=False, derived=cardano.derived, counterexample=cex, assumptions=d.SCENE.hypotheses,

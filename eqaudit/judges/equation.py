@@ -15,7 +15,7 @@ import sympy as sp
 from .. import compare, repair
 from ..claim import Claim, Target
 from ..numeric import FLOAT, close
-from ..outcome import base_result, fmt, nice, point_text
+from ..outcome import base_result, fmt, location, nice
 from ..published import latex_parser_status, published_statement
 from ..result import Result
 from ..statement import Statement
@@ -32,11 +32,9 @@ def counterexample(statement: Statement, target: Target, comp: compare.Compariso
     differ = [i for i, v in enumerate(comp.values) if not isinstance(v, str)
               and not all(close(m, p, compare.DIGITS) for m, p in v)]
     i = differ[0] if differ else undefined[0]
-    p, v = points[i], comp.values[i]
+    v = comp.values[i]
     used = set().union(*(e.free_symbols for e in statement.equations()))
-    out = point_text(p, target.scene.params, used, target.scene.exact_points(len(points))[i])
-    if target.scene.hypotheses:
-        out["assumptions"] = list(target.scene.hypotheses)
+    out = location(target.scene, points, i, used)
     if undefined:
         out["note"] = f"the published formula is not defined at {len(undefined)} of {len(points)} points ({comp.values[undefined[0]]})"
     if not isinstance(v, str):

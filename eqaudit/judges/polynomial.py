@@ -13,7 +13,7 @@ import sympy as sp
 from .. import compare
 from ..claim import Claim, PolynomialTarget, Target
 from ..numeric import NotReal, close, evaluate
-from ..outcome import base_result as _base, fmt, point_text
+from ..outcome import base_result as _base, fmt, location
 from ..published import latex_parser_status, published_statement
 from ..result import Result
 from ..statement import Statement
@@ -126,10 +126,8 @@ def judge_polynomial(claim: Claim, target: PolynomialTarget, formula: str | None
             with mpmath.workdps(compare.DPS):
                 p = points[0]
                 try:
-                    cex = {**point_text(p, target.scene.params, a.free_symbols | ref.free_symbols),
+                    cex = {**location(target.scene, points, 0, a.free_symbols | ref.free_symbols),
                            "coefficient": label, "model": fmt(evaluate(ref, p)), "published": fmt(evaluate(a, p))}
-                    if target.scene.hypotheses:
-                        cex["assumptions"] = list(target.scene.hypotheses)
                 except (NotReal, ZeroDivisionError):
                     cex = None
         edits, n, _ = find_repairs(st, sub, points)
