@@ -17,7 +17,7 @@
  *     give EQ_ERR_NONFINITE, or a finite one does;
  *   - a solution the return value calls valid contains NaN or infinity;
  *   - an answer is wrong (the oracles, computed in long double from the inputs):
- *       svd3      |A - U diag(s) V^T| <= EQ_SVD_RTOL |A|, U, V orthogonal to EQ_SVD_RTOL, s sorted
+ *       svd3      |A - U diag(s) V^T| <= EQ_SVD_RTOL |A| + 2^-1074, U, V orthogonal to EQ_SVD_RTOL, s sorted
  *                 and >= 0; EQ_ERR_DEGENERATE only for A = 0 or |A|_F beyond DBL_MAX / 2;
  *       sym_eig   |S V - V diag(w)| <= n EQ_SVD_RTOL |S|, V orthogonal, w ascending;
  *                 EQ_ERR_DEGENERATE only for |S|_F beyond DBL_MAX / 2;
@@ -433,9 +433,10 @@ static void check_svd3(const double *A, int rc, const double *U, const double *s
                            (ld)U[3 * i + 2] * s[2] * V[3 * j + 2];
             if (fabsl(usv - A[3 * i + j]) > err) err = fabsl(usv - A[3 * i + j]);
         }
-    /* relative to |A|, plus the absolute floor of subnormal arithmetic (F12: an A of subnormal entries
-     * cannot be reconstructed to 1e-14 |A| when |A| itself is below 1e-308; 0x1p-1074 is the smallest subnormal) */
-    check(O_RECON, err, EQ_SVD_RTOL * amax + 256.0L * 0x1p-1074L, "A != U diag(s) V^T", rc);
+    /* relative to |A|, plus the header's floor 2^-1074 (F12): the kernel works on 2^-e A (exact), and
+     * only a singular value rounded back below the normal range errs by up to 2^-1075 absolutely;
+     * sum_k |U_ik| |V_jk| <= 1 (unit rows) keeps its share of an entry of U diag(s) V^T below that */
+    check(O_RECON, err, EQ_SVD_RTOL * amax + 0x1p-1074L, "A != U diag(s) V^T", rc);
     check(O_ORTHO, orthogonality(3, U), EQ_SVD_RTOL, "U is not orthogonal", rc);
     check(O_ORTHO, orthogonality(3, V), EQ_SVD_RTOL, "V is not orthogonal", rc);
 }

@@ -447,8 +447,8 @@ static void eq_horner(int d, const double *c, double x, double *cs, eq_value *v)
     mu = eq_horner_pass(d, v);
     if (x == 0.0)
         v->err = 0.0; /* p(0) = c_0 exactly */
-    if (x == 0.0 || (mu < 0x1p1000 && (mu > 0x1p-900 || mu == 0.0)))
-        return;
+    if (x == 0.0 || (mu < 0x1p1000 && mu > 0x1p-900))
+        return; /* mu = 0 at x != 0 is an underflow (c_d != 0 makes the exact sum positive, F12) */
     v->k = ilogb(x);
     for (i = 0; i <= d; ++i)
         if (c[i] != 0.0 && ilogb(c[i]) + v->k * i > top)

@@ -46,6 +46,20 @@ def test_svd3_against_mpmath(lib, A):
     assert np.abs(U.T @ U - np.eye(3)).max() <= 1e-14 and np.abs(V.T @ V - np.eye(3)).max() <= 1e-14
 
 
+def test_svd3_at_subnormal_scale(lib):
+    """F12: A with entries near 2^-1060 reconstructs to EQ_SVD_RTOL |A| + 2^-1074 (the header's
+    floor: a singular value below the normal range is rounded to the subnormal grid)."""
+    own = np.random.default_rng(12)
+    for _ in range(200):
+        A = np.ldexp(own.normal(size=(3, 3)), int(own.integers(-1066, -1000)))
+        U, s, V, rc = lib.svd3(A)
+        assert rc == 0
+        L = np.longdouble
+        err = np.abs((U.astype(L) * s.astype(L)) @ V.T.astype(L) - A.astype(L)).max()
+        assert err <= L(1e-14) * np.abs(A).max() + np.ldexp(L(1), -1074), (A, err)
+        assert np.abs(U.T @ U - np.eye(3)).max() <= 1e-14 and np.abs(V.T @ V - np.eye(3)).max() <= 1e-14
+
+
 def test_svd3_error_codes(lib):
     assert lib.svd3(np.zeros((3, 3)))[3] == ERR_DEGENERATE
     assert lib.svd3(np.full((3, 3), 1.5e308))[3] == ERR_DEGENERATE  # singular value 4.5e308: beyond double
@@ -158,6 +172,17 @@ def test_real_roots_double_root_and_degree_drop(lib):
     assert lib.real_roots(np.array([1.0, 0.0, 1.0]))[1] == 0    # x^2 + 1
     assert lib.real_roots(np.zeros(4))[1] == ERR_DEGENERATE
     assert lib.real_roots(np.array([1.0, np.nan, 1.0]))[1] == ERR_NONFINITE
+
+
+@pytest.mark.parametrize("c1, c2", [(1.1439804132375081e-311, 4.1806084859872282e-178),
+                                     (1.7827473305682119e-307, 1.8595626855765613e-265)])
+def test_finding_f12_tiny_linear_term(lib, c1, c2):
+    """F12: x (c2 x + c1) with a subnormal or tiny c1: Horner's running bound underflowed to 0 at
+    the critical point -c1 / (2 c2), which was then taken for a double root (rc 1, half the root)."""
+    got, rc = lib.real_roots(np.array([0.0, c1, c2]))
+    exact = float(-mpmath.mpf(c1) / mpmath.mpf(c2))
+    assert rc == 2 and got[1] == 0.0
+    assert abs(got[0] - exact) <= 4 * np.spacing(abs(exact)), (got, exact)
 
 
 def test_numpy_real_roots_matches(npm):

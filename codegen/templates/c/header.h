@@ -30,8 +30,9 @@ int eq_finite(const double *x, size_t n);
 /* SVD of the row-major 3x3 A: A = U diag(sv) V^T with sv[0] >= sv[1] >= sv[2] >= 0, U and V
  * orthogonal (row-major; det may be -1).  Cyclic Jacobi on the Gram matrix A^T A gives V fast;
  * one-sided (Hestenes) Jacobi on the columns of A V then orthogonalises them from their own dot
- * products, so the result is accurate for every rank: |A - U diag(sv) V^T| <= EQ_SVD_RTOL |A|,
- * |U^T U - I| and |V^T V - I| <= EQ_SVD_RTOL (max-entry norms; |A| the largest entry).
+ * products, so the result is accurate for every rank: |A - U diag(sv) V^T| <= EQ_SVD_RTOL |A|
+ * + 2^-1074 (the rounding of a singular value below the normal range), |U^T U - I| and
+ * |V^T V - I| <= EQ_SVD_RTOL (max-entry norms; |A| the largest entry).
  * Returns 0, EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE for A = 0, a singular value beyond the
  * double range, or no convergence in EQ_JACOBI_MAX_SWEEPS sweeps. */
 int eq_svd3(const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTRICT sv, double *EQ_RESTRICT V);
