@@ -175,6 +175,9 @@ void eq_fuzz_report(void);
 void eq_fuzz_report(void)
 {
     int i;
+    if (!strcmp(TARGETS[EQ_FUZZ_TARGET].name, "planar_motion") || !strcmp(TARGETS[EQ_FUZZ_TARGET].name, "svd3"))
+        printf("%s: batch variants checked: EQ_ISA_NONE .. %d (eq_batch_isa(); -1: the vector unit is not linked)\n",
+               TARGETS[EQ_FUZZ_TARGET].name, eq_batch_isa());
     for (i = 0; i < N_ORACLES; ++i)
         if (checked[i])
             printf("%s: oracle %s: %ld checks, largest error %.3g of its bound\n", TARGETS[EQ_FUZZ_TARGET].name,

@@ -4,9 +4,11 @@
 #   fuzz/run.sh [RUNS | SECONDSs] [TARGET ...]
 #
 # RUNS (default 20000) executions per target, or a duration such as 600s (libFuzzer only).
-# Targets default to all of them (fuzz/harness.c lists them).  Environment: DRIVER (libfuzzer,
-# the default: clang's libFuzzer with AddressSanitizer and UndefinedBehaviorSanitizer; gcc: the
-# plain driver fuzz/driver.c under gcc -O2, random and mutated-seed inputs, no sanitizers unless
+# Targets default to all of them (fuzz/harness.c lists them).  Each build links the vector batch
+# unit generated/eqaudit_batch.c once per variant (as generated/Makefile), so the batch checks of
+# planar_motion and svd3 run the vector lanes of every variant eq_batch_isa() allows here.
+# Environment: DRIVER (libfuzzer, the default: clang's libFuzzer with AddressSanitizer and
+# UndefinedBehaviorSanitizer; gcc: the plain driver fuzz/driver.c under gcc -O2, random and mutated-seed inputs, no sanitizers unless
 # SANITIZE=1; COVERAGE=1 builds with -O0 --coverage and prints the line coverage by gcov of each
 # function of generated/eqaudit_solvers.c that the target reached),
 # CLANG (default clang-14, else clang), JOBS (parallel targets, default 1), EQ_FUZZ_MAX_EXP
@@ -44,6 +46,21 @@ case $LIMIT in
     *) FLAGS="-runs=$LIMIT" ;;
 esac
 [ "${KEEP_GOING:-0}" = 1 ] && FLAGS="$FLAGS -fork=1 -ignore_crashes=1"
+# The vector batch unit generated/eqaudit_batch.c, compiled once per variant with the flags of
+# generated/Makefile (the x86 variants on x86-64 only), so that eq_planar_motion_batch, eq_svd3_batch
+# and their _isa variants run their vector lanes: batch_objects COMPILER DIR FLAGS... prints the objects.
+batch_objects() {
+    cc=$1; dir=$2; shift 2
+    variants=portable; [ "$(uname -m)" = x86_64 ] && variants="portable avx2 avx512"
+    for v in $variants; do
+        vflags=$(sed -n "s/^FLAGS_$v = //p" "$ROOT/generated/Makefile")
+        [ -n "$vflags" ] || { echo "fuzz/run.sh: no FLAGS_$v in generated/Makefile" >&2; exit 2; }
+        # shellcheck disable=SC2086
+        "$cc" "$@" $vflags -DEQ_ISA_NAME=$v -I"$ROOT/generated" -c "$ROOT/generated/eqaudit_batch.c" \
+            -o "$dir/eqaudit_batch_$v.o" || exit 2
+        printf '%s ' "$dir/eqaudit_batch_$v.o"
+    done
+}
 index() { # the position of a target in fuzz/harness.c's TARGETS table
     sed -n '/^static const target TARGETS/,/^};/p' "$HERE/harness.c" | grep -o '{"[a-z_0-9]*"' | tr -d '{"' \
         | grep -nx "$1" | cut -d: -f1
@@ -57,9 +74,13 @@ run_one() {
     bin="$OUT/bin/$t"
     EXP_FLAG=""; [ "$MAX_EXP" -gt 0 ] && EXP_FLAG="-DEQ_FUZZ_MAX_EXP=$MAX_EXP"
     if [ "$DRIVER" = libfuzzer ]; then
+        mkdir -p "$OUT/bin/batch-$t"
+        BATCH=$(batch_objects "$CLANG" "$OUT/bin/batch-$t" -std=c99 -g -Wall -Wextra -Werror \
+            -fsanitize=address,undefined -fno-sanitize-recover=all) || exit 2
+        # shellcheck disable=SC2086
         "$CLANG" -std=c99 -O1 -g -Wall -Wextra -Werror -fsanitize=fuzzer,address,undefined \
             -fno-sanitize-recover=all -DEQ_FUZZ_TARGET=$i $EXP_FLAG -I"$ROOT/generated" \
-            "$HERE/harness.c" "$ROOT/generated/eqaudit_solvers.c" -lm -o "$bin"
+            "$HERE/harness.c" "$ROOT/generated/eqaudit_solvers.c" $BATCH -lm -o "$bin"
         mkdir -p "$OUT/work/$t"
         set -- "$bin" $FLAGS -max_len=512 -print_final_stats=1 -artifact_prefix="$OUT/crash-$t-" \
             "$OUT/work/$t" "$OUT/corpus/$t"
@@ -69,14 +90,18 @@ run_one() {
         OPT=-O2; [ "${COVERAGE:-0}" = 1 ] && EXTRA="$EXTRA --coverage" && OPT=-O0
         mkdir -p "$OUT/gcc-$t"
         bin="$OUT/gcc-$t/$t"
-        (cd "$OUT/gcc-$t" && rm -f ./*.gcda && gcc -std=c99 $OPT -g -Wall -Wextra -Werror $EXTRA \
+        rm -f "$OUT/gcc-$t"/*.gcda
+        # shellcheck disable=SC2086
+        BATCH=$(batch_objects gcc "$OUT/gcc-$t" -std=c99 -g -Wall -Wextra -Werror $EXTRA) || exit 2
+        # shellcheck disable=SC2086
+        (cd "$OUT/gcc-$t" && gcc -std=c99 $OPT -g -Wall -Wextra -Werror $EXTRA \
             -DEQ_FUZZ_TARGET=$i $EXP_FLAG -I"$ROOT/generated" "$HERE/harness.c" "$HERE/driver.c" \
-            "$ROOT/generated/eqaudit_solvers.c" -lm -o "$bin")
+            "$ROOT/generated/eqaudit_solvers.c" $BATCH -lm -o "$bin")
         set -- "$bin" "$LIMIT" "$OUT/corpus/$t"/*
     fi
     if (cd "$OUT/gcc-$t" 2>/dev/null || cd "$OUT"; nice -n 10 "$@") >"$OUT/$t.log" 2>&1; then
         echo "$t: ok, $(executions "$OUT/$t.log") executions"
-        grep "oracle" "$OUT/$t.log" || true
+        grep "oracle\|batch variants" "$OUT/$t.log" || true
         if [ "${COVERAGE:-0}" = 1 ] && [ "$DRIVER" != libfuzzer ]; then
             (cd "$OUT/gcc-$t" && gcov -n -f ./*-eqaudit_solvers.gcda 2>/dev/null |
                 grep -A1 "^Function 'eq_" | grep -v "^--" | paste - - |

@@ -24,6 +24,8 @@ from pathlib import Path
 
 import pytest
 
+from eqaudit.codegen import simd
+
 ROOT = Path(__file__).resolve().parents[1]
 FUZZ, GEN = ROOT / "fuzz", ROOT / "generated"
 RUNS = 20000
@@ -66,11 +68,26 @@ def toolchain() -> tuple[str, list[str]]:
     return "driver", cmd
 
 
+@lru_cache(maxsize=None)
+def batch_objects() -> tuple[Path, ...]:
+    """generated/eqaudit_batch.c compiled once per variant (codegen/simd.py's flags), as fuzz/run.sh does."""
+    cmd, tmp, objs = toolchain()[1], Path(tempfile.mkdtemp(prefix="eqaudit-fuzz-batch-")), []
+    for v in simd.variants():
+        obj = tmp / f"eqaudit_batch_{v}.o"
+        flags = [c.replace("-fsanitize=fuzzer,", "-fsanitize=") for c in cmd]  # instrumented, no main
+        subprocess.run([*flags, "-Wall", "-Wextra", "-Werror", *simd.VARIANTS[v], f"-DEQ_ISA_NAME={v}", f"-I{GEN}",
+                        "-c", str(GEN / "eqaudit_batch.c"), "-o", str(obj)], check=True)
+        objs.append(obj)
+    return tuple(objs)
+
+
 def build(target: str, tmp: Path, max_exp: int = 64) -> tuple[str, Path]:
-    """The harness of ``target``, inputs reduced to 2^+-max_exp (0: every double)."""
+    """The harness of ``target`` linked with the vector batch unit, inputs reduced to 2^+-max_exp
+    (0: every double)."""
     kind, cmd = toolchain()
     exe = tmp / target
-    srcs = [FUZZ / "harness.c", GEN / "eqaudit_solvers.c"] + ([] if kind == "libfuzzer" else [FUZZ / "driver.c"])
+    srcs = [FUZZ / "harness.c", GEN / "eqaudit_solvers.c", *batch_objects()]
+    srcs += [] if kind == "libfuzzer" else [FUZZ / "driver.c"]
     exp = [f"-DEQ_FUZZ_MAX_EXP={max_exp}"] if max_exp else []
     subprocess.run([*cmd, "-Wall", "-Wextra", "-Werror", f"-DEQ_FUZZ_TARGET={TARGETS.index(target)}", *exp,
                     f"-I{GEN}", *map(str, srcs), "-lm", "-o", str(exe)], check=True)
@@ -118,6 +135,8 @@ def test_short_fuzz_run(target, max_exp, corpus, tmp_path):
     assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
     if target in ORACLES:
         assert re.search(rf"{target}: oracle .*: [1-9][0-9]* checks", proc.stdout), proc.stdout[-2000:]
+    if target in ("planar_motion", "svd3"):  # the vector lanes ran: eq_batch_isa() found the linked kernels
+        assert re.search(rf"{target}: batch variants checked: EQ_ISA_NONE \.\. [0-9]", proc.stdout), proc.stdout[-2000:]
 
 
 @pytest.mark.parametrize("name", sorted(REGRESSIONS))

@@ -57,7 +57,7 @@ out = up to 2 solutions of 16 values: {R (3x3 row-major), t (3), n (3), case}, w
       scale convention |n| = 1: the plane is n . x = d at t1 and t = Delta / d, so that
       k A = R + t n^T (eq. (9)); case is 1, 2 or 3 (the theorem that applied).
       The sign of (t, n) is fixed by n_3 > 0 when npts = 0 (the plane crosses the optical
-      axis in front of the camera); when npts > 0 by the points lying in front of the
+      axis in front of the camera; an n_3 zero to rounding leaves it to rounding); when npts > 0 by the points lying in front of the
       camera at t1, and a solution is kept only if every point is in front at t1 and t2.
       The pure parameters fix A only up to sign (k may be negative): with npts > 0 the
       sign is chosen so that the first point has positive depth at t2, (k A m)_3 > 0;

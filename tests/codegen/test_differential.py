@@ -83,9 +83,52 @@ def test_full_range_inputs_agree(lib, npm, name, width, args):
 
 def test_full_range_planar_motion_agrees(lib, npm):
     """planar_motion at every scale: valid A times 2^e, e uniform in [-1000, 1000] (both scale A
-    exactly by a power of two first), and rank-1 A at every scale; bench/FINDINGS.md F10 for the
-    entry-wise full-range inputs, where the two still differ."""
+    exactly by a power of two into [2^-100, 2^100] first), and rank-1 A at every scale; every valid A
+    keeps its two solutions (bench/FINDINGS.md F13: beyond that range they overflowed or lost accuracy)."""
     rng = np.random.default_rng(10)
     x = np.r_[verify.CASES["planar_motion"](300, "differential").inputs[:, :10], rank_one_and_friends(rng)]
     x[:, :9] = np.ldexp(x[:, :9], rng.integers(-1000, 1001, len(x))[:, None])
-    agree(lib.planar_motion(x, 0), npm.planar_motion(x, 0), 16)
+    c = lib.planar_motion(x, 0)
+    agree(c, npm.planar_motion(x, 0), 16)
+    assert (c[1][:300] == 2).all(), np.flatnonzero(c[1][:300] != 2)
+
+
+def _sign_fixed_by_n3(out, status, n3_floor):
+    """out with (t, n) of each solution whose |n_3| <= n3_floor replaced by the sign making the
+    first of n_2, n_1 that exceeds it positive (without points the convention n_3 >= 0 decides
+    (t, n) versus (-t, -n), and an n_3 zero to rounding decides it by rounding)."""
+    out = out.copy()
+    for i in np.flatnonzero(status > 0):
+        for j in range(int(status[i])):
+            o = out[i, 16 * j:16 * j + 16]
+            if abs(o[14]) <= n3_floor:
+                lead = o[13] if abs(o[13]) > n3_floor else o[12]
+                o[9:15] *= -1.0 if lead < 0.0 else 1.0
+    return out
+
+
+def test_entrywise_full_range_planar_motion_agrees(lib, npm):
+    """F10: entries with exponents in [-1000, 1000] (10 % exact zeros): the statuses agree on every
+    input (11 of 3000 differed before F13's scaling), and so do the solutions, up to the sign of
+    (t, n) where n_3 is zero to rounding (the exact zeros of A make n_3 = 0), to AGREE except near
+    equal singular values (13 of 253 here), where both solutions still decompose A."""
+    x = np.c_[full_range(np.random.default_rng(10), 3000, 9), np.full(3000, 1e-12)]
+    (c_out, c_st), (p_out, p_st) = lib.planar_motion(x, 0), npm.planar_motion(x, 0)
+    assert np.array_equal(c_st, p_st), np.flatnonzero(c_st != p_st)
+    assert (c_st > 0).sum() > 200  # the draw reaches the solutions, not only the degenerate codes
+    c_out, p_out = _sign_fixed_by_n3(c_out, c_st, 1e-12), _sign_fixed_by_n3(p_out, p_st, 1e-12)
+    close = 0
+    for i in np.flatnonzero(c_st > 0):
+        k = int(c_st[i])
+        a, b = c_out[i, :16 * k].reshape(k, 16), p_out[i, :16 * k].reshape(k, 16)
+        diff = (np.abs(a[:, None, :] - b[None, :, :]) / np.maximum(1.0, np.abs(a[:, None, :]))).max(axis=2)
+        if diff.min(axis=1).max() <= AGREE:
+            close += 1
+        else:  # Theorem II near equal singular values (error ~ sqrt(eps / gap)): both must still decompose A
+            A = x[i, :9].reshape(3, 3) / np.abs(x[i, :9]).max()
+            for o in np.r_[a, b]:
+                R, H = o[:9].reshape(3, 3), o[:9].reshape(3, 3) + np.outer(o[9:12], o[12:15])
+                assert np.abs(R.T @ R - np.eye(3)).max() <= 1e-9, (i, o)
+                kk = (H * A).sum() / (A * A).sum()
+                assert np.abs(H - kk * A).max() <= 1e-6 * np.abs(H).max(), (i, o)
+    assert close >= 0.9 * (c_st > 0).sum(), close  # 240 of 253 here

@@ -97,14 +97,17 @@ static void eq_planar_refine(const double *A, double *o)
     memcpy(o, next, sizeof next);
 }
 
-/* k A with k = +-1 and (k A m)_3 > 0 at the first point, if any (the pure parameters fix A only
- * up to sign; the depth at t2 has the sign of (k A m)_3). */
+/* k A with k = +-2^-e and (k A m)_3 > 0 at the first point, if any (the pure parameters fix A only
+ * up to sign; the depth at t2 has the sign of (k A m)_3); 2^-e brings max |A_ij| into [1/2, 1) when
+ * it lies outside [2^-100, 2^100] (eq_range_exponent), so that the squared singular values of
+ * Theorem II neither under- nor overflow (bench/FINDINGS.md F13); the solutions do not depend on k > 0. */
 static void eq_planar_signed(const double *A, int npts, const double *pts, double *Ak)
 {
     const double sgn = npts > 0 && A[6] * pts[0] + A[7] * pts[1] + A[8] < 0.0 ? -1.0 : 1.0;
+    const int e = eq_range_exponent(A, 9);
     int i;
     for (i = 0; i < 9; ++i)
-        Ak[i] = sgn * A[i];
+        Ak[i] = e ? eq_scale2(sgn * A[i], -e) : sgn * A[i];
 }
 
 /* The nsol solutions sol (16 values each) that pass eq_planar_keep and are finite, refined by
