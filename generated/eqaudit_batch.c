@@ -22,23 +22,26 @@
 #define EQ_SOA_(f, isa) EQ_SOA__(f, isa)
 #define EQ_SOA(f) EQ_SOA_(f, EQ_ISA_NAME) /* eq_svd3_soa -> eq_svd3_soa_avx2 */
 
-/* The SVD of EQ_SIMD_W matrices (A: row-major 3x3 each, consecutive) in EQ_SIMD_SWEEPS fixed
+/* The SVD of EQ_SIMD_W matrices (A: row-major 3x3 each, stride doubles apart) in EQ_SIMD_SWEEPS fixed
  * cyclic Jacobi sweeps on the Gram matrix A^T A, sorted, then U from A V by Gram-Schmidt and a
  * cross product (as eq_svd3).  ok[l] = 0 where the lane must take eq_svd3 instead: a non-finite
  * entry, max |A| outside [2^-100, 2^100] (eq_svd3 prescales those), the sweeps not converged
  * (|g_pq| > EQ_EPS sqrt(g_pp g_qq), eq_svd3's own test), or sv3 <= EQ_SIMD_RANK_RTOL sv1 (rank
  * <= 1 and the small singular values that eq_svd3 orthogonalises by one-sided Jacobi). */
-/* One Jacobi rotation of every lane in the plane (p, q) of the Gram matrices, o the third index
- * (eq_jacobi_rotation's formulas; c = 1, s = t = 0 where g_pq = g_qq - g_pp = 0): gpp, gqq, gpq,
- * gop, goq are the entries (p, p), (q, q), (p, q), (o, p), (o, q), vp, vq the columns p, q of V. */
+/* One Jacobi rotation of every lane in the plane (p, q) of the Gram matrices, o the third index:
+ * eq_jacobi_rotation's angle with one division instead of three (c = ww / q, s = g2 / q with
+ * 1 / q computed once, q = sqrt(2 rr ww), and t gam = sign(d) rr s^2, since s^2 = 2 gam^2 / (rr ww));
+ * c = 1, s = 0 where g_pq = g_qq - g_pp = 0.  gpp, gqq, gpq, gop, goq are the entries (p, p),
+ * (q, q), (p, q), (o, p), (o, q), vp, vq the columns p, q of V. */
 #define EQ_SOA_ROTATE(gpp, gqq, gpq, gop, goq, vp, vq) \
     for (l = 0; l < EQ_SIMD_W; ++l) { \
         const double gam = gpq[l], d = gqq[l] - gpp[l], rr = sqrt(d * d + 4.0 * gam * gam), ww = fabs(d) + rr; \
         const int idle = ww == 0.0; \
-        const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, wq = idle ? 1.0 : ww, qq = idle ? 1.0 : sqrt(2.0 * rr * ww); \
-        const double t = g2 / wq, c = idle ? 1.0 : ww / qq, s = g2 / qq, xp = gop[l], xq = goq[l]; \
-        gpp[l] -= t * gam; \
-        gqq[l] += t * gam; \
+        const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, iq = 1.0 / (idle ? 1.0 : sqrt(2.0 * rr * ww)); \
+        const double c = idle ? 1.0 : ww * iq, s = g2 * iq, tg = (d >= 0.0 ? rr : -rr) * (s * s); \
+        const double xp = gop[l], xq = goq[l]; \
+        gpp[l] -= tg; \
+        gqq[l] += tg; \
         gpq[l] = 0.0; \
         gop[l] = c * xp - s * xq; \
         goq[l] = s * xp + c * xq; \
@@ -65,7 +68,7 @@
         } \
     }
 
-void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, double u[EQ_RESTRICT 9][EQ_SIMD_W],
+void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, size_t stride, double u[EQ_RESTRICT 9][EQ_SIMD_W],
                          double sv[EQ_RESTRICT 3][EQ_SIMD_W], double v[EQ_RESTRICT 9][EQ_SIMD_W],
                          int ok[EQ_RESTRICT EQ_SIMD_W])
 {
@@ -75,7 +78,7 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, double u[EQ_RESTRICT 9][EQ
     int i, j, r, l, sweep;
     for (i = 0; i < 9; ++i)
         for (l = 0; l < EQ_SIMD_W; ++l)
-            a[i][l] = A[9 * l + i];
+            a[i][l] = A[stride * (size_t)l + (size_t)i];
     for (l = 0; l < EQ_SIMD_W; ++l)
         big[l] = 0.0;
     for (i = 0; i < 9; ++i)

@@ -1424,7 +1424,7 @@ static void eq_planar_motion_lanes(size_t n, int npts, const double *EQ_RESTRICT
  * without a variant, leaves them null and the batch takes the scalar code). */
 #if defined(__GNUC__) || defined(__clang__)
 #define EQ_SOA_DECLARE(isa) \
-    void eq_svd3_soa_##isa(const double *EQ_RESTRICT A, double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], \
+    void eq_svd3_soa_##isa(const double *EQ_RESTRICT A, size_t stride, double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], \
                            double v[9][EQ_SIMD_W], int ok[EQ_SIMD_W]) __attribute__((weak)); \
     void eq_motion_soa_##isa(double u[9][EQ_SIMD_W], double sv[3][EQ_SIMD_W], double v[9][EQ_SIMD_W], \
                              int normalise, double sol[32][EQ_SIMD_W], int done[EQ_SIMD_W]) __attribute__((weak));
@@ -1434,7 +1434,7 @@ EQ_SOA_DECLARE(avx512)
 #define EQ_SOA_LINKED 1
 #endif
 
-typedef void (*eq_svd3_soa_fn)(const double *EQ_RESTRICT, double[9][EQ_SIMD_W], double[3][EQ_SIMD_W],
+typedef void (*eq_svd3_soa_fn)(const double *EQ_RESTRICT, size_t, double[9][EQ_SIMD_W], double[3][EQ_SIMD_W],
                                double[9][EQ_SIMD_W], int[EQ_SIMD_W]);
 typedef void (*eq_motion_soa_fn)(double[9][EQ_SIMD_W], double[3][EQ_SIMD_W], double[9][EQ_SIMD_W], int,
                                  double[32][EQ_SIMD_W], int[EQ_SIMD_W]);
@@ -1500,7 +1500,7 @@ void eq_svd3_batch_isa(int isa, size_t n, const double *EQ_RESTRICT A, double *E
     for (; svd && i + EQ_SIMD_W <= n; i += EQ_SIMD_W) {
         double u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W];
         int ok[EQ_SIMD_W];
-        svd(A + 9 * i, u, s, v, ok);
+        svd(A + 9 * i, 9, u, s, v, ok);
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const size_t j = i + (size_t)l;
             if (!ok[l]) {
@@ -1550,24 +1550,23 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
         return;
     }
     for (; svd && i + EQ_SIMD_W <= n; i += EQ_SIMD_W) {
-        double Ak[9 * EQ_SIMD_W], u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W], sol[32][EQ_SIMD_W], tol[EQ_SIMD_W];
+        double Ak[9 * EQ_SIMD_W], u[9][EQ_SIMD_W], s[3][EQ_SIMD_W], v[9][EQ_SIMD_W], sol[32][EQ_SIMD_W];
         int ok[EQ_SIMD_W], done[EQ_SIMD_W];
-        for (l = 0; l < EQ_SIMD_W; ++l) {
-            const double *x = in + w * (i + (size_t)l);
-            status[i + (size_t)l] = eq_planar_motion_check(npts, x);
-            eq_planar_signed(x, status[i + (size_t)l] ? 0 : npts, x + 10, Ak + 9 * l);
-            tol[l] = status[i + (size_t)l] ? 0.0 : x[9];
-        }
-        svd(Ak, u, s, v, ok);
+        for (l = 0; npts > 0 && l < EQ_SIMD_W; ++l)
+            eq_planar_signed(in + w * (i + (size_t)l), npts, in + w * (i + (size_t)l) + 10, Ak + 9 * l);
+        if (npts > 0)
+            svd(Ak, 9, u, s, v, ok);
+        else /* k = 1: the SVD of A itself, read in place */
+            svd(in + w * i, w, u, s, v, ok);
         motion(u, s, v, npts == 0, sol, done);
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const size_t j = i + (size_t)l;
             const double *x = in + w * j;
             double o[32];
-            if (status[j])
-                continue;
-            if (!ok[l] || !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], tol[l]) || (npts == 0 && !done[l])) {
-                status[j] = eq_planar_motion_core(x, x[9], npts, x + 10, out + 32 * j);
+            /* ok: A finite (and in range); with tol in [0, 1) and finite points, eq_planar_motion_check passes */
+            if (!ok[l] || !(x[9] >= 0.0 && x[9] < 1.0) || (npts > 0 && !eq_finite(x + 10, 2 * (size_t)npts)) ||
+                !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], x[9]) || (npts == 0 && !done[l])) {
+                status[j] = eq_planar_motion(npts, x, out + 32 * j);
                 continue;
             }
             if (npts == 0) { /* normalised, both finite: the single call keeps both */

@@ -5,6 +5,7 @@ eq_svd3's guarantees (header: |A - U S V^T|, |U^T U - I|, |V^T V - I| <= EQ_SVD_
 from __future__ import annotations
 
 import ctypes
+import re
 import sys
 from pathlib import Path
 
@@ -13,12 +14,14 @@ import pytest
 
 from eqaudit.codegen import simd
 from eqaudit.codegen.bindings import library, numpy_solvers
+from eqaudit.codegen.generate import GENERATED
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
 from instances import motions  # noqa: E402
 
 NONE = -1
 EQ_SVD_RTOL = 1e-14
+SIMD_W = int(re.search(r"#define EQ_SIMD_W (\d+)", (GENERATED / "eqaudit_solvers.h").read_text()).group(1))
 
 
 @pytest.fixture(scope="module")
@@ -130,11 +133,12 @@ def test_fixed_sweeps_converge(lib):
     test (|g_pq| <= EQ_EPS sqrt(g_pp g_qq)) after the fixed sweeps, so none falls back for that."""
     A = np.ascontiguousarray(motions(20000, seed=16).A.reshape(-1, 9))
     kernel = lib.dll.eq_svd3_soa_portable
-    kernel.argtypes = [ctypes.c_void_p] * 5
+    kernel.argtypes = [ctypes.c_void_p, ctypes.c_size_t] + [ctypes.c_void_p] * 4
+    w = SIMD_W
     ok = []
-    for i in range(0, len(A), 8):
-        u, s, v, flag = np.empty((9, 8)), np.empty((3, 8)), np.empty((9, 8)), np.empty(8, dtype=np.intc)
-        kernel(A[i:].ctypes.data, u.ctypes.data, s.ctypes.data, v.ctypes.data, flag.ctypes.data)
+    for i in range(0, len(A) - w + 1, w):
+        u, s, v, flag = np.empty((9, w)), np.empty((3, w)), np.empty((9, w)), np.empty(w, dtype=np.intc)
+        kernel(A[i:].ctypes.data, 9, u.ctypes.data, s.ctypes.data, v.ctypes.data, flag.ctypes.data)
         ok.append(flag)
     assert np.concatenate(ok).all()
 

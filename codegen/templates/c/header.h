@@ -75,7 +75,7 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
  * within tol or Theorem I's fold that needs refinement, each decided with a margin of
  * EQ_SIMD_MARGIN lambda1) is solved by the single-call code, bit for bit; the other lanes
  * agree with it within the error bounds above. */
-#define EQ_SIMD_W 8                 /* instances per block: one AVX-512 vector of doubles */
+#define EQ_SIMD_W 32                /* instances per block: four AVX-512 vectors, their chains overlapping */
 #define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps: every random motion converges in 4 (in 3: 56 %) */
 #define EQ_SIMD_RANK_RTOL 0x1p-20   /* sv3 at or below this * sv1: the lane takes eq_svd3 */
 #define EQ_SIMD_MARGIN 1e-10        /* relative to lambda1: decisions this close to a threshold take the scalar code */

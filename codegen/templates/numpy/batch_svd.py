@@ -5,53 +5,119 @@ SIMD_RANK_RTOL = 2.0 ** -20    # EQ_SIMD_RANK_RTOL
 _JACOBI_PLANES = ((0, 1, 2), (0, 2, 1), (1, 2, 0))   # (p, q, the third index o)
 
 
+def _jacobi_rotate(g, V, p, q, o, t):
+    """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices g (entries (N,),
+    keyed (i, j), i <= j), updating the columns p, q of V (3, 3, N): the operations of the C blocks'
+    EQ_SOA_ROTATE in the same order, in place, t holding six preallocated (N,) temporaries."""
+    gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
+    d, rr, ww, sg, c, s = t
+    op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
+    numpy.subtract(gqq, gpp, out=d)
+    numpy.multiply(4.0, gam, out=ww)
+    ww *= gam
+    numpy.multiply(d, d, out=rr)
+    rr += ww
+    numpy.sqrt(rr, out=rr)                                   # rr = sqrt(d^2 + 4 gam^2)
+    numpy.abs(d, out=ww)
+    ww += rr                                                 # ww = |d| + rr
+    numpy.greater_equal(d, 0.0, out=c, casting="unsafe")
+    numpy.multiply(c, 2.0, out=sg)
+    sg -= 1.0                                                # sign(d), +1 at d = 0
+    idle = ww == 0.0                                         # g_pq = 0 = g_qq - g_pp: the identity
+    numpy.multiply(2.0, rr, out=d)
+    d *= ww
+    numpy.sqrt(d, out=d)
+    d[idle] = 1.0
+    numpy.divide(1.0, d, out=d)                              # 1 / q, q = sqrt(2 rr ww)
+    numpy.multiply(ww, d, out=c)
+    c[idle] = 1.0
+    numpy.multiply(2.0, gam, out=s)
+    s *= sg
+    s *= d                                                   # s = g2 / q
+    numpy.multiply(sg, rr, out=d)
+    numpy.multiply(s, s, out=ww)
+    d *= ww                                                  # t gam = sign(d) rr s^2
+    gpp -= d
+    gqq += d
+    gam.fill(0.0)
+    numpy.multiply(c, op, out=d)
+    numpy.multiply(s, oq, out=ww)
+    numpy.multiply(s, op, out=rr)
+    numpy.subtract(d, ww, out=op)
+    oq *= c
+    oq += rr
+    vp, vq = V[:, p], V[:, q]
+    cp = vp.copy()
+    vp *= c
+    vp -= s * vq
+    vq *= c
+    vq += s * cp
+
+
+def _order(nrm, W, V, p, q):
+    """Columns p < q of W and V (and their norms nrm) exchanged where the norm of q is larger."""
+    swap = nrm[q] > nrm[p]
+    for X in (nrm, W, V):
+        xp = X[..., p, :] if X is not nrm else X[p]
+        xq = X[..., q, :] if X is not nrm else X[q]
+        keep = xp.copy()
+        numpy.copyto(xp, xq, where=swap)
+        numpy.copyto(xq, keep, where=swap)
+
+
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
 def svd3_jacobi(A):
     """svd3 without a LAPACK call per matrix: the C batch path's SVD (EQ_SIMD_SWEEPS fixed cyclic
-    Jacobi sweeps on A^T A, one NumPy operation over all matrices per arithmetic step, the
-    columns sorted, U from A V by Gram-Schmidt and a cross product; codegen/README.md, "Batch
-    path").  The rows the C blocks flag (a non-finite entry, max |A| outside [2^-100, 2^100], the
-    sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are recomputed by svd3."""
+    Jacobi sweeps on A^T A, the columns sorted, U from A V by Gram-Schmidt and a cross product;
+    codegen/README.md, "Batch path"), one NumPy operation over all matrices per arithmetic step
+    on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
+    outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are
+    recomputed by svd3."""
     a = A.reshape(-1, 9)
-    col = [a[:, k::3].T for k in range(3)]   # columns of each A, shape (3, N)
-    g = {(i, j): (col[i] * col[j]).sum(axis=0) for i in range(3) for j in range(i, 3)}
-    V = numpy.zeros((3, 3, len(a)))
+    n = len(a)
+    x = numpy.ascontiguousarray(a.T).reshape(3, 3, n)        # x[r, k]: entry (r, k) of every A
+    g = {}
+    for i in range(3):
+        for j in range(i, 3):
+            gij = numpy.multiply(x[0, i], x[0, j])
+            gij += x[1, i] * x[1, j]
+            gij += x[2, i] * x[2, j]
+            g[i, j] = gij
+    V = numpy.zeros((3, 3, n))
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
+    t = numpy.empty((6, n))
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
-            gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
-            d = gqq - gpp
-            rr = numpy.sqrt(d * d + 4.0 * gam * gam)
-            ww = numpy.abs(d) + rr
-            idle = ww == 0.0   # g_pq = 0 = g_qq - g_pp: the identity
-            wq = numpy.where(idle, 1.0, ww)
-            qq = numpy.where(idle, 1.0, numpy.sqrt(2.0 * rr * wq))
-            g2 = numpy.where(d >= 0.0, 2.0 * gam, -2.0 * gam)
-            t, c, s = g2 / wq, numpy.where(idle, 1.0, ww / qq), g2 / qq
-            op, oq = (min(o, p), max(o, p)), (min(o, q), max(o, q))
-            xp, xq = g[op], g[oq]
-            g[p, p], g[q, q], g[p, q] = gpp - t * gam, gqq + t * gam, 0.0 * gam
-            g[op], g[oq] = c * xp - s * xq, s * xp + c * xq
-            vp, vq = V[:, p].copy(), V[:, q].copy()
-            V[:, p], V[:, q] = c * vp - s * vq, s * vp + c * vq
-    converged = numpy.ones(len(a), dtype=bool)
+            _jacobi_rotate(g, V, p, q, o, t)
+    e2 = EPS * EPS
+    converged = numpy.ones(n, dtype=bool)
     for p, q, _ in _JACOBI_PLANES:
-        converged &= g[p, q] ** 2 <= EPS ** 2 * numpy.abs(g[p, p] * g[q, q])
-    W = numpy.einsum("nrk,kjn->rjn", a.reshape(-1, 3, 3), V)
-    norm = numpy.sqrt((W * W).sum(axis=0))
-    order = numpy.argsort(-norm, axis=0, kind="stable")
-    W, V = numpy.take_along_axis(W, order[None], axis=1), numpy.take_along_axis(V, order[None], axis=1)
-    norm = numpy.take_along_axis(norm, order, axis=0)
-    u1 = W[:, 0] / numpy.where(norm[0] > 0.0, norm[0], 1.0)
-    u2 = W[:, 1] - (u1 * W[:, 1]).sum(axis=0) * u1
-    n2 = numpy.sqrt((u2 * u2).sum(axis=0))
-    u2 = u2 / numpy.where(n2 > 0.0, n2, 1.0)
-    u3 = numpy.cross(u1, u2, axis=0)
-    u3 = u3 * numpy.where((u3 * W[:, 2]).sum(axis=0) < 0.0, -1.0, 1.0)
-    U, sv, V = numpy.stack([u1, u2, u3], axis=1).transpose(2, 0, 1), norm.T.copy(), V.transpose(2, 0, 1)
+        converged &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
+    W = numpy.empty((3, 3, n))                               # W = A V
+    for r in range(3):
+        for j in range(3):
+            w = numpy.multiply(x[r, 0], V[0, j], out=W[r, j])
+            w += x[r, 1] * V[1, j]
+            w += x[r, 2] * V[2, j]
+    nrm = numpy.sqrt((W[0] * W[0] + W[1] * W[1]) + W[2] * W[2])   # (3, N): the column norms
+    _order(nrm, W, V, 0, 1)                                  # sort by decreasing norm
+    _order(nrm, W, V, 1, 2)
+    _order(nrm, W, V, 0, 1)
+    U = numpy.empty((3, 3, n))
+    u1, u2, u3 = U[:, 0], U[:, 1], U[:, 2]
+    numpy.divide(W[:, 0], numpy.where(nrm[0] > 0.0, nrm[0], 1.0), out=u1)
+    proj = (u1[0] * W[0, 1] + u1[1] * W[1, 1]) + u1[2] * W[2, 1]
+    numpy.subtract(W[:, 1], proj * u1, out=u2)
+    n2 = numpy.sqrt((u2[0] * u2[0] + u2[1] * u2[1]) + u2[2] * u2[2])
+    u2 /= numpy.where(n2 > 0.0, n2, 1.0)
+    for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
+        numpy.subtract(u1[i] * u2[j], u1[j] * u2[i], out=u3[k])
+    side = (u3[0] * W[0, 2] + u3[1] * W[1, 2]) + u3[2] * W[2, 2]
+    u3 *= numpy.where(side < 0.0, -1.0, 1.0)
     big = numpy.abs(a).max(axis=1)
-    redo = ~(numpy.isfinite(a).all(axis=1) & (big >= 2.0 ** -100) & (big <= 2.0 ** 100) & converged
-             & (sv[:, 2] > SIMD_RANK_RTOL * sv[:, 0]))
+    redo = ~(numpy.isfinite(big) & (big >= 2.0 ** -100) & (big <= 2.0 ** 100) & converged
+             & (nrm[2] > SIMD_RANK_RTOL * nrm[0]))
+    U, sv, V = U.transpose(2, 0, 1), nrm.T, V.transpose(2, 0, 1)
     if redo.any():
         U[redo], sv[redo], V[redo] = svd3(a[redo].reshape(-1, 3, 3))
     return U.reshape(A.shape), sv.reshape(A.shape[:-1]), V.reshape(A.shape)
