@@ -88,6 +88,10 @@ static void oracle_pure4(int npts, const double *in, const double *out, int rc);
 static void oracle_motion(int npts, const double *in, const double *out, int rc);
 static void oracle_three_views(int npts, const double *in, const double *out, int rc);
 static void oracle_small_motion(int npts, const double *in, const double *out, int rc);
+static void oracle_translation(int npts, const double *in, const double *out, int rc);
+static void oracle_turntable_angle(int npts, const double *in, const double *out, int rc);
+static void oracle_lzk_depth(int npts, const double *in, const double *out, int rc);
+static void oracle_pure_lsq(int npts, const double *in, const double *out, int rc);
 
 typedef struct {
     const char *name;
@@ -101,14 +105,14 @@ typedef struct {
 } target;
 
 static const target TARGETS[] = {
-    {"lzk_depth", lzk_depth_1, lzk_depth_n, 26, 0, 9, 1, -1, 0, 0},
-    {"lzk_angle", lzk_angle_1, lzk_angle_n, 9, 0, 1, 1, -1, 0, 0},
+    {"lzk_depth", lzk_depth_1, lzk_depth_n, 26, 0, 9, 1, -1, 0, oracle_lzk_depth},
+    {"lzk_angle", lzk_angle_1, lzk_angle_n, 9, 0, 1, 1, -1, 0, oracle_turntable_angle},
     {"planar_pure4", planar_pure4_1, planar_pure4_n, 16, 0, 8, 1, -1, 0, oracle_pure4},
-    {"planar_pure_lsq", planar_pure_lsq_1, planar_pure_lsq_n, 0, 4, 8, 1, 10, 4, 0},
+    {"planar_pure_lsq", planar_pure_lsq_1, planar_pure_lsq_n, 0, 4, 8, 1, 10, 4, oracle_pure_lsq},
     {"planar_motion", planar_motion_1, planar_motion_n, 10, 2, 16, 2, 6, 0, oracle_motion},
     {"planar_three_views", planar_three_views_1, planar_three_views_n, 19, 2, 27, 1, 6, 0, oracle_three_views},
     {"planar_small_motion", planar_small_motion_1, planar_small_motion_n, 10, 0, 8, 6, -1, 0, oracle_small_motion},
-    {"planar_translation", planar_translation_1, planar_translation_n, 9, 0, 5, 1, -1, 0, 0},
+    {"planar_translation", planar_translation_1, planar_translation_n, 9, 0, 5, 1, -1, 0, oracle_translation},
     /* the kernels (n / degree drawn in [min - 1, max + 1]) */
     {"svd3", 0, 0, 9, 0, 0, 0, -1, 0, 0},
     {"sym_eig", 0, 0, 0, 0, 0, 0, EQ_MAX_N, 1, 0},
@@ -153,10 +157,14 @@ static void fail(const char *what, int rc)
 }
 
 /* The oracles' bounds: check() fails when err > bound and keeps the largest err / bound. */
-enum { O_RECON, O_ORTHO, O_RESID, O_SIGN, O_ROOT, O_ROT, O_PROP, O_MODEL, N_ORACLES };
+enum { O_RECON, O_ORTHO, O_RESID, O_SIGN, O_ROOT, O_ROT, O_PROP, O_MODEL, O_TRANS, O_COPLANAR, O_POINT,
+       O_HEIGHT, O_DEPTH, O_ANGLE, O_EIGEN, O_SMALLEST, N_ORACLES };
 static const char *const ORACLE_NAMES[N_ORACLES] = {
     "reconstruction", "orthogonality", "residual", "root: sign change within 16 ulps",
-    "root: backward error (no sign change)", "rotation", "R + t n^T = k A", "eq. (12)"};
+    "root: backward error (no sign change)", "rotation", "R + t n^T = k A", "eq. (12)",
+    "eq. (12) with phi = 0", "det[a, R b, (I - R) c] = 0", "world points on their rays (eqs. (3), (4))",
+    "height Z'_k a'_2 = Z_k a_2", "depth eq. (27)", "rotation angle", "normal equations S h = lambda h",
+    "lambda the smallest eigenvalue (S - (lambda - bound) I positive definite)"};
 static double worst[N_ORACLES];
 static long checked[N_ORACLES];
 
@@ -281,6 +289,38 @@ static void check_motion(const double *R, const double *t, const double *n, cons
     check(O_PROP, sqrtl(res), (MOTION_RTOL + rel) * sqrtl(HH) + slack * tt, "R + t n^T is not proportional to A", rc);
 }
 
+/* ---------------------------------------------------------------- running error bounds */
+
+/* A quantity as the solver computes it in double: v, its value (long double), and e, a bound on
+ * |the solver's double - v| by first-order running error analysis (Higham, Accuracy and Stability
+ * of Numerical Algorithms, 2nd ed., Section 3.3) with the second-order term of products and
+ * quotients kept: each double operation adds u |result| (u = eps / 2, plus the long double
+ * rounding of v) and 2^-1074 (a result below the normal range).  The solvers' generated
+ * expressions associate sums differently from these, so the oracles allow 4 times e. */
+typedef struct { ld v, e; } rv;
+#define RV_MARGIN 4.0L
+
+static ld rv_round(ld v) { return (0.5L * DBL_EPSILON + 4.0L * LDBL_EPSILON) * fabsl(v) + 0x1p-1074L; }
+static rv rv_in(double x) { const rv r = {x, 0.0L}; return r; }
+static rv rv_add(rv a, rv b) { rv r; r.v = a.v + b.v; r.e = a.e + b.e + rv_round(r.v); return r; }
+static rv rv_sub(rv a, rv b) { rv r; r.v = a.v - b.v; r.e = a.e + b.e + rv_round(r.v); return r; }
+static rv rv_mul(rv a, rv b)
+{
+    rv r;
+    r.v = a.v * b.v;
+    r.e = fabsl(a.v) * b.e + fabsl(b.v) * a.e + a.e * b.e + rv_round(r.v);
+    return r;
+}
+static rv rv_div(rv a, rv b) /* |a'/b' - a/b| <= (e_a + |a/b| e_b) / (|b| - e_b) */
+{
+    rv r;
+    r.v = a.v / b.v;
+    r.e = fabsl(b.v) > b.e ? (a.e + fabsl(r.v) * b.e) / (fabsl(b.v) - b.e) + rv_round(r.v) : INFINITY;
+    return r;
+}
+/* x y + z w + c (the solvers' dot products of length 3) */
+static rv rv_dot3(rv x, rv y, rv z, rv w, rv c) { return rv_add(rv_add(rv_mul(x, y), rv_mul(z, w)), c); }
+
 /* ---------------------------------------------------------------- solver oracles */
 
 /* Part III eq. (5): X' (a7 X + a8 Y + 1) = a1 X + a2 Y + a3, Y' (a7 X + a8 Y + 1) = a4 X + a5 Y + a6. */
@@ -365,6 +405,221 @@ static void oracle_small_motion(int npts, const double *in, const double *out, i
                   64 * DBL_EPSILON * (terms[k] * (1 + fabsl(c) / fabsl(1 + c)) + fabsl(in[k])),
                   "eq. (12) not satisfied to tol", rc);
     }
+}
+
+/* Part I eq. (12) with phi = 0: the five of its eight equations that the closed form of pure
+ * translation (eq. (18), corrected) solves, each multiplied by 1 + c_bar:
+ *   a1 (1 + c) = a'' dx'' + 1,  a2 (1 + c) = b'' dx'',  a4 (1 + c) = a'' dy'',  a7 F (1 + c) = a'',  a8 F (1 + c) = b''.
+ * The solver forms 1 + c_bar as 1 - N / D with D = a1 a8 - a2 a7 and N = D - a8 rounded apart, so
+ * it is accurate to about 2 eps kappa relatively, kappa = 1 + (|a1 a8| + |a2 a7|) / |a8|; a'', b'',
+ * dx'', dy'' share the same D and are accurate to a few eps.  Each residual is therefore below
+ * 64 eps kappa times the sum of the magnitudes of its terms, plus, for an output below the
+ * normal range (absolute error 2^-1075), 2^-1070 times the sum of its coefficients. */
+static void oracle_translation(int npts, const double *in, const double *o, int rc)
+{
+    const ld a1 = in[0], a2 = in[1], a4 = in[3], a7 = in[6], a8 = in[7], F = in[8];
+    const ld dx = o[0], dy = o[1], ap = o[2], bp = o[3], u = 1.0L + (ld)o[4];
+    const ld kappa = 1.0L + (fabsl(a1 * a8) + fabsl(a2 * a7)) / fabsl(a8);
+    const ld lhs[5] = {a1 * u, a2 * u, a4 * u, a7 * F * u, a8 * F * u};
+    const ld rhs[5] = {ap * dx + 1.0L, bp * dx, ap * dy, ap, bp};
+    const ld coef[5] = {fabsl(a1) + fabsl(ap) + fabsl(dx), fabsl(a2) + fabsl(bp) + fabsl(dx),
+                        fabsl(a4) + fabsl(ap) + fabsl(dy), fabsl(a7 * F) + 1.0L, fabsl(a8 * F) + 1.0L};
+    int k;
+    (void)npts;
+    for (k = 0; k < 5; ++k) {
+        const ld size = fabsl(lhs[k]) + fabsl(rhs[k] - (k == 0 ? 1.0L : 0.0L)) + (k == 0 ? 1.0L : 0.0L);
+        check(O_TRANS, fabsl(lhs[k] - rhs[k]), 64.0L * DBL_EPSILON * kappa * size + 0x1p-1070L * coef[k],
+              "Part I eq. (12) with phi = 0 not solved", rc);
+    }
+}
+
+static ld norm3(const double *x) { return sqrtl((ld)x[0] * x[0] + (ld)x[1] * x[1] + (ld)x[2] * x[2]); }
+
+#define PI_L 3.14159265358979323846264338327950288L
+
+/* Li, Zang, Klette, Section 3: z1 a - c = R(theta) (z2 b - c), R(theta) about the third axis, has
+ * a solution (z1, z2) exactly when det[a, R(theta) b, (I - R(theta)) c] = 0 (the third entry of
+ * (I - R) c is 0: c3 does not enter).  theta = 2 atan2(num, den) errs by at most
+ * dtheta = 2 E / (hypot(num, den) - E) + 2 pi eps, E = 4 (e_num + e_den) from the running error
+ * bounds of num and den (atan2 to an ulp); |d det / d theta| <= 3 |a| |b| |c_12| for every theta
+ * (Hadamard's inequality), so |det| <= 3 |a| |b| |c_12| dtheta, plus its evaluation in long double. */
+static void oracle_turntable_angle(int npts, const double *in, const double *o, int rc)
+{
+    const rv a1 = rv_in(in[0]), a2 = rv_in(in[1]), a3 = rv_in(in[2]), b1 = rv_in(in[3]), b2 = rv_in(in[4]);
+    const rv b3 = rv_in(in[5]), c1 = rv_in(in[6]), c2 = rv_in(in[7]);
+    /* num = b3 (a1 c1 + a2 c2) - a3 (b1 c1 + b2 c2), den = b3 (a1 c2 - a2 c1) + a3 (b1 c2 - b2 c1),
+     * as sums of products of three, as the solver forms them */
+    const rv num = rv_sub(rv_add(rv_mul(rv_mul(a1, b3), c1), rv_mul(rv_mul(a2, b3), c2)),
+                          rv_add(rv_mul(rv_mul(a3, b1), c1), rv_mul(rv_mul(a3, b2), c2)));
+    const rv den = rv_sub(rv_add(rv_mul(rv_mul(a1, b3), c2), rv_mul(rv_mul(a3, b1), c2)),
+                          rv_add(rv_mul(rv_mul(a2, b3), c1), rv_mul(rv_mul(a3, b2), c1)));
+    const ld h = hypotl(num.v, den.v), E = RV_MARGIN * (num.e + den.e);
+    const ld dtheta = h > E ? 2.0L * E / (h - E) + 2.0L * PI_L * DBL_EPSILON : 2.0L * PI_L;
+    const ld C = cosl((ld)o[0]), S = sinl((ld)o[0]), scale = norm3(in) * norm3(in + 3) * hypotl(in[6], in[7]);
+    const ld Rb[3] = {C * b1.v - S * b2.v, S * b1.v + C * b2.v, b3.v};
+    const ld w[2] = {c1.v - (C * c1.v - S * c2.v), c2.v - (S * c1.v + C * c2.v)}; /* (I - R) c, w3 = 0 */
+    const ld det = a1.v * (-Rb[2] * w[1]) - a2.v * (-Rb[2] * w[0]) + a3.v * (Rb[0] * w[1] - Rb[1] * w[0]);
+    (void)npts;
+    check(O_COPLANAR, fabsl(det), 3.0L * scale * dtheta + 256.0L * LDBL_EPSILON * scale,
+          "det[a, R(theta) b, (I - R(theta)) c] != 0", rc);
+}
+
+/* E = (e1, e2, 1), the ray of the pixel of view `view` (0, 1) through Tsai's camera as the
+ * solver computes it: the inverse pixel map, the radial undistortion, the projection solved for E. */
+static void lzk_ray(const double *in, int view, rv e[2])
+{
+    const rv xb = rv_in(in[2 * view]), yb = rv_in(in[2 * view + 1]), sx = rv_in(in[4]), dxp = rv_in(in[5]);
+    const rv dy = rv_in(in[6]), cx = rv_in(in[7]), cy = rv_in(in[8]), k1 = rv_in(in[9]), k2 = rv_in(in[10]);
+    const rv xv = rv_div(rv_mul(dxp, rv_sub(xb, cx)), sx), yv = rv_mul(dy, rv_sub(yb, cy));
+    const rv r2 = rv_add(rv_mul(xv, xv), rv_mul(yv, yv));
+    const rv g = rv_add(rv_add(rv_mul(k1, r2), rv_mul(k2, rv_mul(r2, r2))), rv_in(1.0));
+    const rv finv = rv_div(rv_in(1.0), rv_in(in[11]));
+    e[0] = rv_mul(finv, rv_mul(g, xv));
+    e[1] = rv_mul(finv, rv_mul(g, yv));
+}
+
+/* Li, Zang, Klette, Section 2, at the solver's depths (every bound RV_MARGIN times the running
+ * error bound of the quantity as the solver evaluates it from the inputs and its own outputs):
+ *   eqs. (3), (4): P = R^T (Z_k E - T) and P' = R^T (Z'_k E' - T), the points on their rays;
+ *   the height (the turntable turns about the world Y axis, Assumption 1): Z'_k a'_2 = Z_k a_2, a = R^T E;
+ *   eq. (27) (|P - T_c| = |P' - T_c| in the XZ plane, the root Z_k = 0 divided out):
+ *     Z_k (k'^2 (a'_1^2 + a'_3^2) - a_1^2 - a_3^2) = 2 (a_1 b_1 + a_3 b_3 - k' (a'_1 b_1 + a'_3 b_3)),
+ *     k' = a_2 / a'_2, b = -R^T T - (X_c, ., Z_c);
+ *   theta turns P - T_c onto the direction of P' - T_c about Y: sin(theta) (u . u') = cos(theta) (u x u')_Y,
+ *     u = (X - X_c, Z - Z_c), u' = (X' - X_c, Z' - Z_c), with cos(theta) (u . u') + sin(theta) (u x u')_Y > 0
+ *     (theta from atan2 to an ulp: 2 pi eps |u . u', u x u'|). */
+static void oracle_lzk_depth(int npts, const double *in, const double *o, int rc)
+{
+    const double *R = in + 12, *T = in + 21;
+    const rv Zk = rv_in(o[0]), Zkp = rv_in(o[1]), Xc = rv_in(in[24]), Zc = rv_in(in[25]);
+    rv e[2], ep[2], a[3], ap[3], b[3], kp, lead, N, s, c;
+    int i;
+    (void)npts;
+    lzk_ray(in, 0, e);
+    lzk_ray(in, 1, ep);
+    for (i = 0; i < 3; ++i) { /* a = R^T E, a' = R^T E', b = -R^T T (R row-major) */
+        a[i] = rv_dot3(e[0], rv_in(R[i]), e[1], rv_in(R[3 + i]), rv_in(R[6 + i]));
+        ap[i] = rv_dot3(ep[0], rv_in(R[i]), ep[1], rv_in(R[3 + i]), rv_in(R[6 + i]));
+        b[i] = rv_sub(rv_in(0.0), rv_dot3(rv_in(T[0]), rv_in(R[i]), rv_in(T[1]), rv_in(R[3 + i]),
+                                          rv_mul(rv_in(T[2]), rv_in(R[6 + i]))));
+    }
+    for (i = 0; i < 3; ++i) { /* eqs. (3), (4) */
+        const rv P = rv_dot3(rv_in(R[i]), rv_sub(rv_mul(Zk, e[0]), rv_in(T[0])), rv_in(R[3 + i]),
+                             rv_sub(rv_mul(Zk, e[1]), rv_in(T[1])), rv_mul(rv_in(R[6 + i]), rv_sub(Zk, rv_in(T[2]))));
+        const rv Pp = rv_dot3(rv_in(R[i]), rv_sub(rv_mul(Zkp, ep[0]), rv_in(T[0])), rv_in(R[3 + i]),
+                              rv_sub(rv_mul(Zkp, ep[1]), rv_in(T[1])), rv_mul(rv_in(R[6 + i]), rv_sub(Zkp, rv_in(T[2]))));
+        check(O_POINT, fabsl(o[2 + i] - P.v), RV_MARGIN * P.e, "P is not on the first ray at depth Z_k", rc);
+        check(O_POINT, fabsl(o[5 + i] - Pp.v), RV_MARGIN * Pp.e, "P' is not on the second ray at depth Z'_k", rc);
+    }
+    check(O_HEIGHT, fabsl(Zkp.v * ap[1].v - Zk.v * a[1].v),
+          RV_MARGIN * (fabsl(Zk.v) * a[1].e + fabsl(Zkp.v) * ap[1].e + 2.0L * rv_round(Zk.v * a[1].v)),
+          "Z'_k a'_2 != Z_k a_2 (P and P' at different heights)", rc);
+    kp = rv_div(a[1], ap[1]);
+    b[0] = rv_sub(b[0], Xc);
+    b[2] = rv_sub(b[2], Zc);
+    lead = rv_sub(rv_mul(rv_mul(kp, kp), rv_add(rv_mul(ap[0], ap[0]), rv_mul(ap[2], ap[2]))),
+                  rv_add(rv_mul(a[0], a[0]), rv_mul(a[2], a[2])));
+    N = rv_sub(rv_add(rv_mul(a[0], b[0]), rv_mul(a[2], b[2])),
+               rv_mul(kp, rv_add(rv_mul(ap[0], b[0]), rv_mul(ap[2], b[2]))));
+    check(O_DEPTH, fabsl(Zk.v * lead.v - 2.0L * N.v),
+          RV_MARGIN * (fabsl(Zk.v) * lead.e + 2.0L * N.e + 2.0L * rv_round(Zk.v * lead.v)), "eq. (27) not solved", rc);
+    {
+        const rv ux = rv_sub(rv_in(o[2]), Xc), uz = rv_sub(rv_in(o[4]), Zc);
+        const rv vx = rv_sub(rv_in(o[5]), Xc), vz = rv_sub(rv_in(o[7]), Zc);
+        const ld C = cosl((ld)o[8]), S = sinl((ld)o[8]);
+        ld h, bound;
+        s = rv_sub(rv_mul(vx, uz), rv_mul(ux, vz));
+        c = rv_add(rv_mul(ux, vx), rv_mul(vz, uz));
+        h = hypotl(s.v, c.v);
+        bound = RV_MARGIN * (s.e + c.e) + 2.0L * PI_L * DBL_EPSILON * h;
+        check(O_ANGLE, fabsl(S * c.v - C * s.v), bound, "theta does not turn P - T_c onto P' - T_c", rc);
+        if (h > 2.0L * bound && !(C * c.v + S * s.v > 0.0L)) fail("theta turns P - T_c away from P' - T_c", rc);
+    }
+}
+
+/* Hartley's normalisation of image `off` (0, 2) in long double: centroid c, scale s = sqrt 2 / mean distance. */
+static void hartley_ld(int npts, const double *in, int off, ld c[2], ld *s)
+{
+    ld md = 0.0L;
+    int i;
+    c[0] = c[1] = 0.0L;
+    for (i = 0; i < npts; ++i) {
+        c[0] += in[4 * i + off];
+        c[1] += in[4 * i + off + 1];
+    }
+    c[0] /= npts;
+    c[1] /= npts;
+    for (i = 0; i < npts; ++i) md += hypotl(in[4 * i + off] - c[0], in[4 * i + off + 1] - c[1]);
+    *s = sqrtl(2.0L) * npts / md;
+}
+
+/* max row sum of T = [[s, 0, -s cx], [0, s, -s cy], [0, 0, 1]] times that of T^-1 (its condition number). */
+static ld hartley_cond(const ld c[2], ld s)
+{
+    const ld m = fabsl(c[0]) > fabsl(c[1]) ? fabsl(c[0]) : fabsl(c[1]), t = s * (1.0L + m), ti = 1.0L / s + m;
+    return (t > 1.0L ? t : 1.0L) * (ti > 1.0L ? ti : 1.0L);
+}
+
+/* The least-squares pure parameters (Part III eq. (5) for npts points after Hartley's
+ * normalisation): h_n = T2 H T1^-1 (H = [[a1, a2, a3], [a4, a5, a6], [a7, a8, 1]], as a unit
+ * vector) solves the normal equations of min |M h_n| / |h_n|, S h_n = lambda h_n with S = M^T M
+ * (residual M h_n orthogonal to the sphere), lambda the smallest eigenvalue.  Bound
+ * (27 EQ_SVD_RTOL + 1024 eps kappa1 kappa2) tr S: eq_sym_eig's residual (9 EQ_SVD_RTOL max |S|
+ * per entry, 27 EQ_SVD_RTOL tr S as a 2-norm), the rounding of S (20 products per entry: 216 eps
+ * tr S as a 2-norm), and of the normalisation and denormalisation of h (kappa_i = cond T_i; 2 |S|
+ * times about 16 eps kappa1 kappa2), with room.  "Smallest": S - (lambda - bound) I is positive
+ * definite (Cholesky in long double). */
+static void oracle_pure_lsq(int npts, const double *in, const double *o, int rc)
+{
+    ld c1[2], c2[2], s1, s2, S[81], M[9], h[9], Sh[9], L[81], nrm = 0.0L, lam = 0.0L, r = 0.0L, tr = 0.0L, bound;
+    int i, j, k;
+    hartley_ld(npts, in, 0, c1, &s1);
+    hartley_ld(npts, in, 2, c2, &s2);
+    for (i = 0; i < 81; ++i) S[i] = 0.0L;
+    for (i = 0; i < npts; ++i) {
+        const ld X = s1 * (in[4 * i] - c1[0]), Y = s1 * (in[4 * i + 1] - c1[1]);
+        const ld Xp = s2 * (in[4 * i + 2] - c2[0]), Yp = s2 * (in[4 * i + 3] - c2[1]);
+        const ld r1[9] = {-X, -Y, -1.0L, 0.0L, 0.0L, 0.0L, Xp * X, Xp * Y, Xp};
+        const ld r2[9] = {0.0L, 0.0L, 0.0L, -X, -Y, -1.0L, Yp * X, Yp * Y, Yp};
+        for (j = 0; j < 9; ++j)
+            for (k = 0; k < 9; ++k) S[9 * j + k] += r1[j] * r1[k] + r2[j] * r2[k];
+    }
+    for (i = 0; i < 3; ++i) { /* M = H T1^-1, T1^-1 = [[1/s1, 0, c1x], [0, 1/s1, c1y], [0, 0, 1]] */
+        const ld Hi0 = o[3 * i], Hi1 = o[3 * i + 1], Hi2 = i < 2 ? o[3 * i + 2] : 1.0L;
+        M[3 * i] = Hi0 / s1;
+        M[3 * i + 1] = Hi1 / s1;
+        M[3 * i + 2] = Hi0 * c1[0] + Hi1 * c1[1] + Hi2;
+    }
+    for (j = 0; j < 3; ++j) { /* h = T2 M */
+        h[j] = s2 * (M[j] - c2[0] * M[6 + j]);
+        h[3 + j] = s2 * (M[3 + j] - c2[1] * M[6 + j]);
+        h[6 + j] = M[6 + j];
+    }
+    for (i = 0; i < 9; ++i) nrm += h[i] * h[i];
+    nrm = sqrtl(nrm);
+    for (i = 0; i < 9; ++i) h[i] /= nrm;
+    for (i = 0; i < 9; ++i) {
+        Sh[i] = 0.0L;
+        for (k = 0; k < 9; ++k) Sh[i] += S[9 * i + k] * h[k];
+        lam += h[i] * Sh[i];
+        tr += S[10 * i];
+    }
+    for (i = 0; i < 9; ++i) r += (Sh[i] - lam * h[i]) * (Sh[i] - lam * h[i]);
+    bound = (27.0L * EQ_SVD_RTOL + 1024.0L * DBL_EPSILON * hartley_cond(c1, s1) * hartley_cond(c2, s2)) * tr;
+    check(O_EIGEN, sqrtl(r), bound, "S h != lambda h (the normal equations)", rc);
+    for (i = 0; i < 81; ++i) L[i] = S[i] - (i % 10 == 0 ? lam - bound : 0.0L);
+    for (j = 0; j < 9; ++j) { /* Cholesky L L^T of S - (lambda - bound) I, in place (lower triangle) */
+        ld d = L[10 * j];
+        for (k = 0; k < j; ++k) d -= L[9 * j + k] * L[9 * j + k];
+        if (!(d > 0.0L)) fail("lambda is not the smallest eigenvalue of S", rc);
+        L[10 * j] = sqrtl(d);
+        for (i = j + 1; i < 9; ++i) {
+            ld v = L[9 * i + j];
+            for (k = 0; k < j; ++k) v -= L[9 * i + k] * L[9 * j + k];
+            L[9 * i + j] = v / L[10 * j];
+        }
+    }
+    check(O_SMALLEST, 0.0L, 1.0L, "", rc);
 }
 
 /* ---------------------------------------------------------------- the solvers */

@@ -7,7 +7,7 @@ fuzz/driver.c under gcc (with the sanitizers when gcc has them) and fed RUNS ran
 mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer report, a NaN in
 a valid solution, a wrong error code, a wrong answer (its oracles: the SVD reconstructs A,
 roots bracket sign changes, motions decompose A, ...) or a batch/single mismatch, and the test
-fails.  The committed reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12,
+fails.  The committed reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14,
 since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
@@ -39,7 +39,8 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "sym_eig-overflow-fullrange": "sym_eig",                        # F9
                "planar_small_motion-nonfinite-sextic": "planar_small_motion",  # F11
                "real_roots-subnormal-linear-term-fullrange": "real_roots",     # F12
-               "real_roots-tiny-linear-term-fullrange": "real_roots"}          # F12
+               "real_roots-tiny-linear-term-fullrange": "real_roots",          # F12
+               "planar_translation-underflow-fullrange": "planar_translation"}  # F14
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:
@@ -121,8 +122,7 @@ def test_every_entry_point_has_a_harness():
 
 
 # the targets whose answers the harness checks (its oracle summary names them at exit)
-ORACLES = {"svd3", "sym_eig", "solve", "real_roots", "planar_motion", "planar_three_views", "planar_pure4",
-           "planar_small_motion"}
+ORACLES = set(TARGETS)  # every target: its answers solve their equations (fuzz/harness.c)
 
 
 @pytest.mark.parametrize("max_exp", [64, 0], ids=["2^+-64", "full-range"])
