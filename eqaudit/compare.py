@@ -6,6 +6,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
+from . import algebra
 from .claim import Target
 from .numeric import MP, Arithmetic, NotReal, close, evaluate
 from .statement import Statement
@@ -171,11 +172,13 @@ def is_zero(expr: sp.Expr) -> bool:
     if not gens:
         return sp.nsimplify(expr) == 0 if expr.has(sp.Float) else expr == 0
     try:
-        value = sp.QQ.frac_field(*gens).from_sympy(expr)
-        if value == 0 or not rels:
-            return value == 0
-        num = value.numer.as_expr()
-    except (sp.polys.polyerrors.CoercionFailed, ValueError, TypeError):
+        num, den, gens = algebra.fraction(expr, tuple(gens))
+        if num.is_zero() or not rels:
+            return num.is_zero()
+        num = algebra.as_expr(num / num.gcd(den), gens)
+    except ZeroDivisionError:  # a denominator identically 0: no proof
+        return False
+    except algebra.NotRational:
         if sp.count_ops(expr) > FALLBACK_OPS:
             return False
         num, _ = sp.fraction(sp.cancel(sp.together(sp.expand(expr))))

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from eqaudit import Evidence, PropertyTarget, Reading, Target
+from eqaudit import Evidence, PropertyTarget, Reading, Target, algebra
 from eqaudit.compare import is_zero
 from eqaudit.models.rigid import quaternion_rotation
 from eqaudit.models import planar as model
@@ -129,10 +129,10 @@ def _lemma2_i_ii() -> Evidence:
     R = quaternion_rotation(1, *sp.symbols("q1:4", real=True))
     H = p2.homography(R, p2.T, p2.N)
     offset = 1 + (p2.N.T * R.T * p2.T)[0]
-    det_ok = sp.cancel(H.det() - offset) == 0
+    det_ok = is_zero(algebra.det(H) - offset)
     x = model.backproject_on_plane(p2.X, p2.Y, p2.N, 1)
     moved = R * x + p2.T
-    plane_ok = sp.cancel(((R * p2.N).T * moved)[0] - offset) == 0
+    plane_ok = is_zero(((R * p2.N).T * moved)[0] - offset)
     return Evidence(det_ok and plane_ok, det_ok and plane_ok, r"\det(kA) = 1 + n^T R^T \Delta",
                     "Proved symbolically (the rotation of the quaternion (1, q1, q2, q3)): det(R + Δ n^T) = 1 + n·R^TΔ, and every moved plane "
                     "point satisfies (R n)·x' = 1 + n·R^TΔ; so A is singular iff the t2 plane passes through the origin.")

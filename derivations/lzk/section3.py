@@ -36,17 +36,27 @@ def model_equations() -> list[sp.Eq]:
     return [sp.Eq(lhs[i], sp.expand(rhs[i])) for i in range(3)]
 
 
+def _solve_linear(residual: sp.Expr, unknown: sp.Symbol) -> sp.Expr:
+    """The root of ``residual``, which the model makes linear in ``unknown``."""
+    poly = sp.Poly(sp.expand(residual), unknown)
+    assert poly.degree() == 1, poly
+    slope, offset = poly.all_coeffs()
+    return -offset / slope
+
+
+@lru_cache(maxsize=None)
 def z2_from_height() -> sp.Expr:
     """z2 from the third (height) equation: rotation about the vertical axis keeps heights."""
     eq = model_equations()[2]
-    return sp.solve(sp.Eq(eq.lhs, eq.rhs), z2)[0]
+    return _solve_linear(eq.lhs - eq.rhs, z2)
 
 
+@lru_cache(maxsize=None)
 def z1_from(component: int) -> sp.Expr:
     """z1 from equation ``component`` (0 or 1) after eliminating z2 -- what (10), (11) must be."""
     eq = model_equations()[component]
     res = (eq.lhs - eq.rhs).subs(z2, z2_from_height())
-    return sp.factor(sp.solve(res, z1)[0])
+    return sp.factor(_solve_linear(res, z1))
 
 
 @lru_cache(maxsize=None)

@@ -11,6 +11,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from eqaudit import algebra
 from eqaudit.derivations.th3 import scenes as sc
 from eqaudit.derivations.th3 import systems as d
 
@@ -48,15 +49,15 @@ def denominator(i: int = 1) -> sp.Eq:
 def lemma1_det() -> sp.Eq:
     """Lemma I: det D factored, with det G = det A_0 det H (G = A_0 H, (10))."""
     G = sp.Matrix([d.e_, d.f_, d.d_])
-    rest = sp.factor(sp.cancel(d.D_matrix().det(method="berkowitz") / G.det()))
+    rest = algebra.factor(algebra.det(d.D_matrix()) / algebra.det(G))
     return sp.Eq(d.detD, rest * d.detA0 * d.detH)
 
 
 @lru_cache(maxsize=None)
 def cofactor(i: int) -> sp.Eq:
     """The cofactor of the entry d_i X_i (row i, column 1) of D, factored."""
-    c = d.D_matrix().minor_submatrix(i - 1, 0).det(method="berkowitz") * (-1) ** (i - 1)
-    return sp.Eq(d.cof[i - 1], sp.factor(c))
+    c = algebra.det(d.D_matrix().minor_submatrix(i - 1, 0)) * (-1) ** (i - 1)
+    return sp.Eq(d.cof[i - 1], algebra.factor(c))
 
 
 def r0_column(j: int) -> sp.Matrix:

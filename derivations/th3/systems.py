@@ -13,7 +13,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from eqaudit import Scene, rational, symbols
+from eqaudit import Scene, algebra, rational, symbols
 from eqaudit.models.rigid import quaternion_rotation
 from eqaudit.derivations.th2 import theorems as p2
 
@@ -143,7 +143,7 @@ def compose(*Hs: sp.Matrix) -> sp.Matrix:
 
 def invert(H: sp.Matrix) -> sp.Matrix:
     """The homography of the reverse motion: H_ji = H_ij^{-1} (x = H^{-1} x' on the moved plane)."""
-    return H.inv()
+    return algebra.inverse(H)
 
 
 def camera_rotation(X0, Y0) -> sp.Matrix:

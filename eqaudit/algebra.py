@@ -1,0 +1,159 @@
+"""Exact arithmetic of rational functions over Q, in FLINT's multivariate polynomials.
+
+SymPy's ``factor``, ``cancel`` and its field of rational functions are pure Python and
+take seconds on the 10- to 15-variable determinants of the seeds (Part III's Lemma I);
+python-flint's ``fmpq_mpoly`` does the same arithmetic in C.  :func:`fraction` writes an
+expression built from symbols, rationals, ``+``, ``×`` and integer powers as a quotient of
+two such polynomials; anything else (a radical, ``cos``, a float) raises
+:class:`NotRational` and the caller keeps SymPy's route.  The answers are SymPy expressions.
+"""
+from __future__ import annotations
+
+import flint
+import sympy as sp
+from sympy.core.mul import _keep_coeff
+
+
+class NotRational(ValueError):
+    """The expression is not a rational function of its symbols with rational coefficients."""
+
+
+def _context(gens: tuple[sp.Symbol, ...]):
+    return flint.fmpq_mpoly_ctx.get([f"x{i}" for i in range(max(1, len(gens)))], "lex")
+
+
+def _constant(ctx, value):
+    return ctx.from_dict({(0,) * ctx.nvars(): value}) if value else ctx.from_dict({})
+
+
+def _build(expr: sp.Expr, ctx, index: dict, memo: dict):
+    """(numerator, denominator) of ``expr`` as fmpq_mpoly, without cancelling common factors."""
+    hit = memo.get(expr)
+    if hit is not None:
+        return hit
+    if expr.is_Symbol:
+        out = (ctx.gens()[index[expr]], _constant(ctx, 1))
+    elif expr.is_Rational:
+        out = (_constant(ctx, flint.fmpq(int(expr.p), int(expr.q))), _constant(ctx, 1))
+    elif expr.is_Add:
+        num, den = _build(expr.args[0], ctx, index, memo)
+        for a in expr.args[1:]:
+            n, d = _build(a, ctx, index, memo)
+            if d == den:
+                num = num + n
+            else:  # over the least common multiple, so that denominators do not grow needlessly
+                g = den.gcd(d)
+                num, den = num * (d / g) + n * (den / g), den * (d / g)
+        out = (num, den)
+    elif expr.is_Mul:
+        num, den = _build(expr.args[0], ctx, index, memo)
+        for a in expr.args[1:]:
+            n, d = _build(a, ctx, index, memo)
+            if not d.is_constant() or not den.is_constant():  # cancel across the product
+                g1, g2 = num.gcd(d), n.gcd(den)
+                num, d, n, den = num / g1, d / g1, n / g2, den / g2
+            num, den = num * n, den * d
+        out = (num, den)
+    elif expr.is_Pow and expr.exp.is_Integer:
+        n, d = _build(expr.base, ctx, index, memo)
+        e = int(expr.exp)
+        if e < 0:
+            if n.is_zero():
+                raise ZeroDivisionError("a negative power of 0")
+            n, d, e = d, n, -e
+        out = (n ** e, d ** e)
+    else:
+        raise NotRational(f"not a rational function: {type(expr).__name__}")
+    memo[expr] = out
+    return out
+
+
+def fraction(expr: sp.Expr, gens: tuple[sp.Symbol, ...] | None = None):
+    """(numerator, denominator, gens) of ``expr`` as FLINT polynomials in ``gens`` (default: its symbols by name)."""
+    expr = sp.sympify(expr)
+    if gens is None:
+        gens = tuple(sorted(expr.free_symbols, key=lambda s: s.name))
+    ctx = _context(gens)
+    num, den = _build(expr, ctx, {g: i for i, g in enumerate(gens)}, {})
+    if den.is_zero():
+        raise ZeroDivisionError("the denominator is identically 0")
+    return num, den, gens
+
+
+def is_zero(expr: sp.Expr) -> bool:
+    """Whether the rational function ``expr`` is identically 0 (raises :class:`NotRational`)."""
+    num, _, _ = fraction(expr)
+    return num.is_zero()
+
+
+def as_expr(p, gens) -> sp.Expr:
+    terms = []
+    for monom, c in p.to_dict().items():
+        term = sp.Rational(int(c.p), int(c.q))
+        for g, k in zip(gens, monom):
+            if k:
+                term *= g ** int(k)
+        terms.append(term)
+    return sp.Add(*terms)
+
+
+def cancel(expr: sp.Expr) -> sp.Expr:
+    """``expr`` as one reduced quotient p/q (numerator and denominator expanded), as :func:`sympy.cancel` gives it."""
+    try:
+        num, den, gens = fraction(expr)
+    except NotRational:
+        return sp.cancel(expr)
+    return _quotient(num, den, gens)
+
+
+def _factored(p, gens) -> sp.Expr:
+    const, factors = p.factor()
+    return _keep_coeff(sp.Rational(int(const.p), int(const.q)), sp.Mul(*[as_expr(f, gens) ** int(k) for f, k in factors]))
+
+
+def factor(expr: sp.Expr) -> sp.Expr:
+    """``expr`` factored into irreducibles over Q (numerator over denominator); SymPy's ``factor`` otherwise."""
+    try:
+        num, den, gens = fraction(expr)
+    except NotRational:
+        return sp.factor(expr)
+    if num.is_zero():
+        return sp.S.Zero
+    g = num.gcd(den)
+    return _factored(num / g, gens) / _factored(den / g, gens)
+
+
+def det(matrix: sp.MatrixBase) -> sp.Expr:
+    """The determinant of a square matrix of rational functions, as one reduced quotient (fraction-free elimination)."""
+    from sympy.polys.matrices import DomainMatrix
+    dm = DomainMatrix.from_Matrix(sp.Matrix(matrix))
+    if dm.domain.is_EX:  # radicals, trigonometric functions: no polynomial domain
+        return sp.cancel(sp.Matrix(matrix).det(method="berkowitz"))
+    return cancel(dm.domain.to_sympy(dm.det()))
+
+
+def _quotient(num, den, gens) -> sp.Expr:
+    g = num.gcd(den)
+    num, den = num / g, den / g
+    lc = den.leading_coefficient()
+    return as_expr(num / lc, gens) / as_expr(den / lc, gens)
+
+
+def inverse(matrix: sp.MatrixBase) -> sp.Matrix:
+    """The inverse of a 3 × 3 matrix of rational functions, each entry one reduced quotient (the adjugate over the determinant)."""
+    M = sp.Matrix(matrix)
+    if M.shape != (3, 3):
+        raise ValueError("inverse: a 3 x 3 matrix is expected")
+    gens = tuple(sorted(M.free_symbols, key=lambda s: s.name))
+    ctx, index, memo = _context(gens), {g: i for i, g in enumerate(gens)}, {}
+    parts = [_build(e, ctx, index, memo) for e in M]
+    common = _constant(ctx, 1)
+    for _, den in parts:
+        common = common * (den / common.gcd(den))
+    P = [num * (common / den) for num, den in parts]  # M = P / common, P polynomial
+    cof = [[P[(r + 1) % 3 * 3 + (c + 1) % 3] * P[(r + 2) % 3 * 3 + (c + 2) % 3]
+            - P[(r + 1) % 3 * 3 + (c + 2) % 3] * P[(r + 2) % 3 * 3 + (c + 1) % 3] for c in range(3)] for r in range(3)]
+    detP = P[0] * cof[0][0] + P[1] * cof[0][1] + P[2] * cof[0][2]
+    if detP.is_zero():
+        raise ZeroDivisionError("the matrix is singular")
+    return sp.Matrix(3, 3, lambda i, j: _quotient(cof[j][i] * common, detP, gens))
