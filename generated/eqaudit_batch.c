@@ -104,16 +104,19 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, size_t stride, double u[EQ
         EQ_SOA_ROTATE(g00, g22, g02, g01, g12, c0, c2)
         EQ_SOA_ROTATE(g11, g22, g12, g01, g02, c1, c2)
     }
+    /* The flags (int) apart from the double arithmetic, in loops of their own: gcc vectorises a loop
+     * that mixes the two only where the instruction set converts masks (not SSE2). */
     for (l = 0; l < EQ_SIMD_W; ++l) { /* in range, and converged by the test eq_gram_rotate skips rotations by */
         const double e2 = EQ_EPS * EQ_EPS;
         ok[l] = (big[l] >= 0x1p-100) & (big[l] <= 0x1p100) & (g01[l] * g01[l] <= e2 * fabs(g00[l] * g11[l])) &
                 (g02[l] * g02[l] <= e2 * fabs(g00[l] * g22[l])) & (g12[l] * g12[l] <= e2 * fabs(g11[l] * g22[l]));
-        for (r = 0; r < 3; ++r) {
+    }
+    for (r = 0; r < 3; ++r)
+        for (l = 0; l < EQ_SIMD_W; ++l) {
             v[3 * r][l] = c0[r][l];
             v[3 * r + 1][l] = c1[r][l];
             v[3 * r + 2][l] = c2[r][l];
         }
-    }
     for (r = 0; r < 3; ++r) /* W = A V */
         for (j = 0; j < 3; ++j)
             for (l = 0; l < EQ_SIMD_W; ++l)
@@ -125,7 +128,6 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, size_t stride, double u[EQ
     EQ_SOA_ORDER(1, 2)
     EQ_SOA_ORDER(0, 1)
     for (l = 0; l < EQ_SIMD_W; ++l) {
-        const int live = nrm[2][l] > EQ_SIMD_RANK_RTOL * nrm[0][l];
         const double n0 = nrm[0][l] > 0.0 ? nrm[0][l] : 1.0;
         const double u1[3] = {w[0][l] / n0, w[3][l] / n0, w[6][l] / n0};
         const double proj = u1[0] * w[1][l] + u1[1] * w[4][l] + u1[2] * w[7][l];
@@ -139,8 +141,9 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, size_t stride, double u[EQ
         u[1][l] = u2[0]; u[4][l] = u2[1]; u[7][l] = u2[2];
         u[2][l] = side * u3[0]; u[5][l] = side * u3[1]; u[8][l] = side * u3[2];
         sv[0][l] = nrm[0][l]; sv[1][l] = nrm[1][l]; sv[2][l] = nrm[2][l];
-        ok[l] &= live;
     }
+    for (l = 0; l < EQ_SIMD_W; ++l)
+        ok[l] &= nrm[2][l] > EQ_SIMD_RANK_RTOL * nrm[0][l];
 }
 
 /* Theorem II's two solutions (the generated formulas of planar_motion) for the lanes of one
@@ -152,6 +155,7 @@ void EQ_SOA(eq_motion_soa)(double u[EQ_RESTRICT 9][EQ_SIMD_W], double sv[EQ_REST
                            double v[EQ_RESTRICT 9][EQ_SIMD_W], int normalise, double sol[EQ_RESTRICT 32][EQ_SIMD_W],
                            int done[EQ_RESTRICT EQ_SIMD_W])
 {
+    double test[2][EQ_SIMD_W];
     int l, m, k;
     for (l = 0; l < EQ_SIMD_W; ++l) {
         const double U11 = u[0][l], U12 = u[1][l], U13 = u[2][l], U21 = u[3][l], U22 = u[4][l], U23 = u[5][l];
@@ -255,8 +259,6 @@ void EQ_SOA(eq_motion_soa)(double u[EQ_RESTRICT 9][EQ_SIMD_W], double sv[EQ_REST
         sol[24][l] = b_R33; sol[25][l] = b_t1; sol[26][l] = b_t2; sol[27][l] = b_t3;
         sol[28][l] = b_n1; sol[29][l] = b_n2; sol[30][l] = b_n3; sol[31][l] = 2.0;
     }
-    for (l = 0; l < EQ_SIMD_W; ++l)
-        done[l] = normalise;
     for (m = 0; normalise && m < 32; m += 16)
         for (l = 0; l < EQ_SIMD_W; ++l) {
             const double nn = sqrt(sol[m + 12][l] * sol[m + 12][l] + sol[m + 13][l] * sol[m + 13][l] +
@@ -268,6 +270,8 @@ void EQ_SOA(eq_motion_soa)(double u[EQ_RESTRICT 9][EQ_SIMD_W], double sv[EQ_REST
                 sol[m + k][l] = x;
                 fin += x - x;
             }
-            done[l] &= (fin == 0.0) & (nn > 0.0);
+            test[m / 16][l] = nn > 0.0 ? fin : -1.0; /* 0 where finite with n != 0 */
         }
+    for (l = 0; l < EQ_SIMD_W; ++l)
+        done[l] = normalise && test[0][l] == 0.0 && test[1][l] == 0.0;
 }

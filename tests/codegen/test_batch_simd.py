@@ -165,6 +165,18 @@ def test_numpy_jacobi_svd(lib, cases):
     assert np.array_equal(s[flagged], s2) and np.array_equal(U[flagged], U2) and np.array_equal(V[flagged], V2)
 
 
+def test_numpy_jacobi_is_the_c_blocks_bit_for_bit(lib):
+    """svd3_jacobi runs the C blocks' operations in the same order (the two copies of the
+    rotation, sort and Gram-Schmidt cannot drift apart): on motions that every block serves
+    (whole blocks, none flagged: test_fixed_sweeps_converge) U, s, V equal every variant's bits."""
+    A = motions(40 * SIMD_W, seed=18).A
+    U, s, V = numpy_solvers().svd3_jacobi(A)
+    for isa in _isas(lib):
+        Uc, sc, Vc, st = lib.svd3_batch(A, isa)
+        assert np.all(st == 0)
+        assert np.array_equal(s, sc) and np.array_equal(U, Uc) and np.array_equal(V, Vc), isa
+
+
 def test_numpy_batch_statuses_match_c(lib, cases):
     """The NumPy batch on svd3_jacobi: the C batch's statuses and solutions (in either order)."""
     _, X = cases
