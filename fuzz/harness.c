@@ -36,6 +36,14 @@
  *                 SOLVE_K eps times the sum of the magnitudes of their terms;
  *       planar_small_motion  every solution satisfies Part I eq. (12) to the caller's tol, has
  *                 1 + c_bar > 0, and the solutions are in increasing dx'';
+ *       planar_translation  the five equations of Part I eq. (12) with phi = 0 that the closed
+ *                 form solves, to 64 eps kappa (the condition of 1 + c_bar) times their terms;
+ *       planar_pure_lsq  the normal equations S h = lambda h of the normalised problem, lambda the
+ *                 smallest eigenvalue, to (27 EQ_SVD_RTOL + 1024 eps cond T1 cond T2) tr S;
+ *       lzk_angle  det[a, R(theta) b, (I - R(theta)) c] = 0 to the running error bound of theta;
+ *       lzk_depth  the points on their rays (eqs. (3), (4)), the height Z'_k a'_2 = Z_k a_2, eq. (27)
+ *                 and the angle from P - T_c to P' - T_c, each to 4 times its running error bound
+ *                 (rv below: first-order running error analysis in long double);
  *   - the batch entry point, given five different instances (the input and four rotations of
  *     its values, so the interleaved lanes of planar_motion see different instances), disagrees
  *     with the single calls: bit for bit, or, for eq_planar_motion_batch and eq_svd3_batch (and

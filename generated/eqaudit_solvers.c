@@ -717,7 +717,11 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
 
 /* ===== Turntable reconstruction from one correspondence (Li, Zang, Klette, Section 2, Theorem 2.1) ===== */
 
-int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
+#include <fenv.h>
+
+/* eq_lzk_depth's formulas into out (9 values) when they give a solution (not inlined: its floating-
+ * point operations must all lie between eq_lzk_depth's feholdexcept and fetestexcept). */
+static __attribute__((noinline)) int eq_lzk_depth_formulas(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const double xb1 = in[0];
     const double yb1 = in[1];
@@ -837,6 +841,21 @@ int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
         }
     }
     return 1;
+}
+
+int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
+{
+    double o[9];
+    fenv_t env;
+    int rc;
+    feholdexcept(&env); /* the caller's flags are kept aside and restored (with ours) below */
+    rc = eq_lzk_depth_formulas(in, o);
+    if (rc == 1 && fetestexcept(FE_UNDERFLOW | FE_OVERFLOW))
+        rc = EQ_ERR_DEGENERATE; /* a step left the normal range: no accurate solution (bench/FINDINGS.md F15) */
+    feupdateenv(&env);
+    if (rc == 1)
+        memcpy(out, o, sizeof o);
+    return rc;
 }
 
 void eq_lzk_depth_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)
@@ -1872,28 +1891,52 @@ void eq_planar_small_motion_batch(size_t n, const double *EQ_RESTRICT in, double
 
 /* ===== Planar patch, pure translation in closed form (Tsai & Huang, Part I, eq. (18) corrected) ===== */
 
-/* Whether o = (dx'', dy'', a'', b'', c_bar) solves, to 32 eps kappa times the magnitude of its terms,
- * the five equations of Part I eq. (12) (phi = 0) that the closed form uses, multiplied by 1 + c_bar:
- * a1 (1 + c) = a'' dx'' + 1, a2 (1 + c) = b'' dx'', a4 (1 + c) = a'' dy'', a7 F (1 + c) = a'',
- * a8 F (1 + c) = b'' (bench/FINDINGS.md F14: a quotient inside the closed form, e.g. F / D, can fall
- * below the normal range and lose its digits while every output is representable).
- * kappa = 1 + (|a1 a8| + |a2 a7|) / |a8| is the condition of 1 + c_bar = a8 / D, D = a1 a8 - a2 a7;
- * 2^-1070 times the coefficients allows outputs below the normal range. */
-static int eq_translation_accurate(const double *in, const double *o)
+/* 1 if the product of every non-empty subset of the n factors 2^e[i] lies within [2^-1018, 2^1018]
+ * (a factor 0, zero[i], makes the product exactly 0): then no association of the product leaves
+ * the normal range. */
+static int eq_products_in_range(const int *e, const int *zero, int n)
 {
-    const double a1 = in[0], a2 = in[1], a4 = in[3], a7 = in[6], a8 = in[7], F = in[8], u = 1.0 + o[4];
-    const double kappa = 1.0 + (fabs(a1 * a8) + fabs(a2 * a7)) / fabs(a8);
-    const double lhs[5] = {a1 * u, a2 * u, a4 * u, a7 * F * u, a8 * F * u};
-    const double rhs[5] = {o[2] * o[0], o[3] * o[0], o[2] * o[1], o[2], o[3]};
-    const double coef[5] = {fabs(a1) + fabs(o[2]) + fabs(o[0]), fabs(a2) + fabs(o[3]) + fabs(o[0]),
-                            fabs(a4) + fabs(o[2]) + fabs(o[1]), fabs(a7 * F) + 1.0, fabs(a8 * F) + 1.0};
-    int k;
-    for (k = 0; k < 5; ++k) {
-        const double one = k == 0 ? 1.0 : 0.0, size = fabs(lhs[k]) + fabs(rhs[k]) + one;
-        if (!(fabs(lhs[k] - rhs[k] - one) <= 32.0 * EQ_EPS * kappa * size + 0x1p-1070 * coef[k]))
+    int mask, i;
+    for (i = 0; i < n; ++i)
+        if (zero[i])
+            return 1;
+    for (mask = 1; mask < 1 << n; ++mask) {
+        int sum = 0;
+        for (i = 0; i < n; ++i)
+            if (mask >> i & 1)
+                sum += e[i];
+        if (sum < -1018 || sum > 1018)
             return 0;
     }
     return 1;
+}
+
+/* Whether every product and quotient inside the closed form stays in the normal range, whatever the
+ * association SymPy's printer chose (bench/FINDINGS.md F14: F / D = 3e-251 / 7e99 underflowed and
+ * a'' came out 0): the terms a1 a8, a2 a7 of D, dx'' = a2 / (F a8), dy'' = a4 / (F a7),
+ * a'' = F a7 a8 / D, b'' = F a8^2 / D and c_bar = -(D - a8) / D, from the binary exponents (ilogb) of
+ * their factors.  Then every output has the accuracy of D and D - a8. */
+static int eq_translation_in_range(const double *in)
+{
+    const double a1 = in[0], a2 = in[1], a4 = in[3], a7 = in[6], a8 = in[7], F = in[8];
+    const double D = a1 * a8 - a2 * a7, N = a1 * a8 - a8 - a2 * a7;
+    const double x[7] = {a1, a2, a4, a7, a8, F, D};
+    int e[7], z[7], i, ok = isfinite(D) && isfinite(N);
+    for (i = 0; i < 7; ++i) {
+        z[i] = x[i] == 0.0;
+        e[i] = z[i] ? 0 : ilogb(x[i]);
+    }
+    {
+        const int s1[2] = {e[0], e[4]}, z1[2] = {z[0], z[4]}, s2[2] = {e[1], e[3]}, z2[2] = {z[1], z[3]};
+        const int s3[3] = {e[1], -e[5] - 1, -e[4] - 1}, z3[3] = {z[1], 0, 0};
+        const int s4[3] = {e[2], -e[5] - 1, -e[3] - 1}, z4[3] = {z[2], 0, 0};
+        const int s5[4] = {e[3], e[4], e[5], -e[6] - 1}, z5[4] = {z[3], 0, 0, 0};
+        const int s6[4] = {e[5], e[4], e[4], -e[6] - 1}, z6[4] = {0, 0, 0, 0};
+        const int s7[2] = {N == 0.0 ? 0 : ilogb(N), -e[6] - 1}, z7[2] = {N == 0.0, 0};
+        return ok && eq_products_in_range(s1, z1, 2) && eq_products_in_range(s2, z2, 2) &&
+               eq_products_in_range(s3, z3, 3) && eq_products_in_range(s4, z4, 3) &&
+               eq_products_in_range(s5, z5, 4) && eq_products_in_range(s6, z6, 4) && eq_products_in_range(s7, z7, 2);
+    }
 }
 
 int eq_planar_translation(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
@@ -1926,8 +1969,8 @@ int eq_planar_translation(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
             return EQ_ERR_DEGENERATE;
         out[0] = dxpp; out[1] = dypp; out[2] = app; out[3] = bpp; out[4] = cbar;
     }
-    /* a quotient overflowed (no representable solution), or one underflowed (no accurate one) */
-    return eq_finite(out, 5) && eq_translation_accurate(in, out) ? 1 : EQ_ERR_DEGENERATE;
+    /* a product or quotient left the normal range: no representable, or no accurate, solution */
+    return eq_finite(out, 5) && eq_translation_in_range(in) ? 1 : EQ_ERR_DEGENERATE;
 }
 
 void eq_planar_translation_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RESTRICT out, int *EQ_RESTRICT status)

@@ -971,23 +971,33 @@ def planar_small_motion(inp):
     return out.reshape(shape + (48,)), status.reshape(shape)
 
 
-def _translation_accurate(x, o):
-    """Vectorised eq_translation_accurate: o solves the five equations of Part I eq. (12) (phi = 0)
-    that the closed form uses to 32 eps kappa (bench/FINDINGS.md F14)."""
+def _products_in_range(factors):
+    """Vectorised eq_products_in_range: factors, a list of (binary exponent, is zero) array pairs."""
+    ok = numpy.ones(factors[0][0].shape, dtype=bool)
+    for mask in range(1, 1 << len(factors)):
+        total = sum(e for i, (e, _) in enumerate(factors) if mask >> i & 1)
+        ok &= (total >= -1018) & (total <= 1018)
+    return ok | numpy.any([z for _, z in factors], axis=0)
+
+
+def _ilogb(x):
+    """(ilogb(x), x == 0) elementwise (exponent 0 for x = 0)."""
+    zero = x == 0.0
+    return numpy.where(zero, 0, numpy.frexp(x)[1] - 1), zero
+
+
+def _translation_in_range(x):
+    """Vectorised eq_translation_in_range: no product or quotient of the closed form leaves the
+    normal range (bench/FINDINGS.md F14)."""
     a1, a2, a4, a7, a8, F = (x[..., k] for k in (0, 1, 3, 6, 7, 8))
-    u = 1.0 + o[..., 4]
-    kappa = 1.0 + (numpy.abs(a1 * a8) + numpy.abs(a2 * a7)) / numpy.abs(a8)
-    lhs = (a1 * u, a2 * u, a4 * u, a7 * F * u, a8 * F * u)
-    rhs = (o[..., 2] * o[..., 0], o[..., 3] * o[..., 0], o[..., 2] * o[..., 1], o[..., 2], o[..., 3])
-    coef = (numpy.abs(a1) + numpy.abs(o[..., 2]) + numpy.abs(o[..., 0]),
-            numpy.abs(a2) + numpy.abs(o[..., 3]) + numpy.abs(o[..., 0]),
-            numpy.abs(a4) + numpy.abs(o[..., 2]) + numpy.abs(o[..., 1]), numpy.abs(a7 * F) + 1.0, numpy.abs(a8 * F) + 1.0)
-    ok = numpy.ones(u.shape, dtype=bool)
-    for k in range(5):
-        one = 1.0 if k == 0 else 0.0
-        size = numpy.abs(lhs[k]) + numpy.abs(rhs[k]) + one
-        ok &= numpy.abs(lhs[k] - rhs[k] - one) <= 32.0 * EPS * kappa * size + 2.0 ** -1070 * coef[k]
-    return ok
+    D, N = a1 * a8 - a2 * a7, a1 * a8 - a8 - a2 * a7
+    f1, f2, f4, f7, f8, fF, fD, fN = map(_ilogb, (a1, a2, a4, a7, a8, F, D, N))
+    inv = [(-f[0] - 1, numpy.zeros_like(f[1])) for f in (fF, f8, f7, fD)]   # 1/F, 1/a8, 1/a7, 1/D
+    return (numpy.isfinite(D) & numpy.isfinite(N) & _products_in_range([f1, f8]) & _products_in_range([f2, f7])
+            & _products_in_range([f2, inv[0], inv[1]]) & _products_in_range([f4, inv[0], inv[2]])
+            & _products_in_range([f7, (f8[0], inv[3][1]), (fF[0], inv[3][1]), inv[3]])
+            & _products_in_range([(fF[0], inv[3][1]), (f8[0], inv[3][1]), (f8[0], inv[3][1]), inv[3]])
+            & _products_in_range([fN, inv[3]]))
 
 
 def planar_translation(inp):
@@ -1016,7 +1026,7 @@ def planar_translation(inp):
         bpp = a8**2*translation0_7
         cbar = -translation0_6*(a1*a8 - a8 - translation0_3)
         out = _stack(dxpp, dypp, app, bpp, cbar)
-        # a quotient overflowed (no representable solution), or one underflowed (no accurate one)
-        ok = ok & numpy.isfinite(out).all(axis=-1) & _translation_accurate(x, out)
+        # a product or quotient left the normal range: no representable, or no accurate, solution
+        ok = ok & numpy.isfinite(out).all(axis=-1) & _translation_in_range(x)
     status = numpy.where(~finite, ERR_NONFINITE, numpy.where(ok, 1, ERR_DEGENERATE))
     return _finish(out, status)

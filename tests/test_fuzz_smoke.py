@@ -7,7 +7,7 @@ fuzz/driver.c under gcc (with the sanitizers when gcc has them) and fed RUNS ran
 mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer report, a NaN in
 a valid solution, a wrong error code, a wrong answer (its oracles: the SVD reconstructs A,
 roots bracket sign changes, motions decompose A, ...) or a batch/single mismatch, and the test
-fails.  The committed reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14,
+fails.  The reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14, F15,
 since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
@@ -40,7 +40,9 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "planar_small_motion-nonfinite-sextic": "planar_small_motion",  # F11
                "real_roots-subnormal-linear-term-fullrange": "real_roots",     # F12
                "real_roots-tiny-linear-term-fullrange": "real_roots",          # F12
-               "planar_translation-underflow-fullrange": "planar_translation"}  # F14
+               "planar_translation-underflow-fullrange": "planar_translation",  # F14
+               "planar_translation-subnormal-quotient-fullrange": "planar_translation",  # F14
+               "lzk_depth-underflow-fullrange": "lzk_depth"}                    # F15
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:

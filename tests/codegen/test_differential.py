@@ -135,13 +135,13 @@ def test_entrywise_full_range_planar_motion_agrees(lib, npm):
 
 
 def test_finding_f14_translation_underflow_is_degenerate(lib, npm):
-    """F14: F / D = 3.3e-251 / 7.2e99 underflows inside the closed form, so a'' came out 0 with
-    status 1; both now check the five equations they solve and report EQ_ERR_DEGENERATE."""
+    """F14: F / D = 3.3e-251 / 7.3e99 underflows inside the closed form, so a'' came out 0 with
+    status 1; both now check that every product and quotient stays normal, else EQ_ERR_DEGENERATE."""
     x = np.array([[7082670919338.3848, 2.7829949494973888e-25, -1.0791115928154289e+273, 9.7992437888667363e-301,
                    -1.3783832888720603e+104, -6.3258545155751353e+187, 3.5094077882634719e+61,
                    1.0244062620555568e+87, 3.3221115759934065e-251]])
     for solver in (lib, npm):
         assert solver.planar_translation(x)[1][0] == -2
     y = x.copy()
-    y[0, 8] = 1.0  # the same parameters with F = 1: nothing underflows, and the answer is kept
+    y[0, [3, 8]] = 1.0  # a4 = F = 1: every product and quotient is normal, and the answer is kept
     assert lib.planar_translation(y)[1][0] == npm.planar_translation(y)[1][0] == 1

@@ -1,4 +1,8 @@
-int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
+#include <fenv.h>
+
+/* eq_lzk_depth's formulas into out (9 values) when they give a solution (not inlined: its floating-
+ * point operations must all lie between eq_lzk_depth's feholdexcept and fetestexcept). */
+static __attribute__((noinline)) int eq_lzk_depth_formulas(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     /*@inputs@*/
     if (!eq_finite(in, 26))
@@ -25,4 +29,19 @@ int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
         }
     }
     return 1;
+}
+
+int eq_lzk_depth(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
+{
+    double o[9];
+    fenv_t env;
+    int rc;
+    feholdexcept(&env); /* the caller's flags are kept aside and restored (with ours) below */
+    rc = eq_lzk_depth_formulas(in, o);
+    if (rc == 1 && fetestexcept(FE_UNDERFLOW | FE_OVERFLOW))
+        rc = EQ_ERR_DEGENERATE; /* a step left the normal range: no accurate solution (bench/FINDINGS.md F15) */
+    feupdateenv(&env);
+    if (rc == 1)
+        memcpy(out, o, sizeof o);
+    return rc;
 }
