@@ -157,3 +157,38 @@ def inverse(matrix: sp.MatrixBase) -> sp.Matrix:
     if detP.is_zero():
         raise ZeroDivisionError("the matrix is singular")
     return sp.Matrix(3, 3, lambda i, j: _quotient(cof[j][i] * common, detP, gens))
+
+
+def _leading_sign(p: sp.Expr, gens: tuple) -> int:
+    return 1 if sp.Poly(p, *gens).LC() > 0 else -1
+
+
+def factor_list(expr: sp.Expr, *gens: sp.Symbol) -> tuple[sp.Expr, list[tuple[sp.Expr, int]]]:
+    """:func:`sympy.factor_list` of a polynomial with rational coefficients, by FLINT (the same
+    coefficient and factors; their order is SymPy's sort key, not necessarily SymPy's order).
+
+    As in SymPy, with ``gens`` the factors free of them go into the coefficient and each factor
+    is written collected in ``gens``; every factor is primitive with a positive leading
+    coefficient (``gens`` first, the other symbols after them in SymPy's order).
+    """
+    expr = sp.sympify(expr)
+    try:
+        num, den, syms = fraction(expr)
+    except NotRational:
+        return sp.factor_list(expr, *gens)
+    if not den.is_constant() or not syms:
+        return sp.factor_list(expr, *gens)
+    order = tuple(gens) + tuple(sorted(set(syms) - set(gens), key=sp.default_sort_key))
+    const, factors = num.factor()
+    lc = den.leading_coefficient()
+    coeff = sp.Rational(int(const.p), int(const.q)) / sp.Rational(int(lc.p), int(lc.q))
+    out = []
+    for f, k in factors:
+        e = as_expr(f, syms)
+        if _leading_sign(e, order) < 0:
+            e, coeff = -e, -coeff if k % 2 else coeff
+        if gens and not e.has(*gens):
+            coeff *= e ** int(k)
+        else:
+            out.append((sp.Poly(e, *gens).as_expr() if gens else e, int(k)))
+    return coeff, sorted(out, key=lambda fk: sp.default_sort_key(fk[0]))

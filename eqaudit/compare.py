@@ -70,11 +70,12 @@ def values_at(statement: Statement, target: Target, point: dict, arith: Arithmet
 
 
 def _cached(expr: sp.Basic, point: dict, pt: dict, arith: Arithmetic, cache: dict):
-    """The value of one entry, kept per point: candidates one edit apart share every other entry."""
+    """The value of one entry, kept per point: candidates one edit apart share every other entry,
+    and within an edited entry every node the edit did not touch."""
     key = (id(point), expr)
     if key not in cache:
         try:
-            cache[key] = evaluate(expr, pt, arith)
+            cache[key] = evaluate(expr, pt, arith, cache.setdefault(("nodes", id(point)), {}))
         except (NotReal, ZeroDivisionError, ValueError, KeyError) as exc:
             cache[key] = exc
     value = cache[key]

@@ -54,8 +54,22 @@ FLOAT = Arithmetic(float, math.fsum, {
 }, lambda: math.pi, lambda: math.e)
 
 
-def evaluate(expr: sp.Basic, point: dict, arith: Arithmetic = MP):
-    """Value of ``expr`` at ``point`` (symbol -> number) in ``arith`` (default: mpmath at its precision)."""
+def evaluate(expr: sp.Basic, point: dict, arith: Arithmetic = MP, memo: dict | None = None):
+    """Value of ``expr`` at ``point`` (symbol -> number) in ``arith`` (default: mpmath at its precision).
+
+    ``memo`` (optional, one per point and arithmetic) keeps the value of every compound node, so
+    trees that share most of their nodes (the repair search's edits) evaluate only what differs.
+    """
+    if memo is None or expr.is_Atom:
+        return _node(expr, point, arith, memo)
+    try:
+        return memo[expr]
+    except KeyError:
+        value = memo[expr] = _node(expr, point, arith, memo)
+        return value
+
+
+def _node(expr: sp.Basic, point: dict, arith: Arithmetic, memo: dict | None):
     if expr.is_Symbol:
         try:
             return point[expr]
@@ -74,14 +88,14 @@ def evaluate(expr: sp.Basic, point: dict, arith: Arithmetic = MP):
     if expr is sp.E:
         return arith.e()
     if expr.is_Add:
-        return arith.fsum(evaluate(a, point, arith) for a in expr.args)
+        return arith.fsum(evaluate(a, point, arith, memo) for a in expr.args)
     if expr.is_Mul:
         out = arith.num(1)
         for a in expr.args:
-            out *= evaluate(a, point, arith)
+            out *= evaluate(a, point, arith, memo)
         return out
     if expr.is_Pow:
-        base = evaluate(expr.base, point, arith)
+        base = evaluate(expr.base, point, arith, memo)
         e = expr.exp
         if e.is_Integer:
             if base == 0 and e < 0:
@@ -89,14 +103,14 @@ def evaluate(expr: sp.Basic, point: dict, arith: Arithmetic = MP):
             return base ** int(e)
         if base < 0:
             raise NotReal("a negative number under a fractional power")
-        ev = evaluate(e, point, arith)
+        ev = evaluate(e, point, arith, memo)
         if base == 0 and ev < 0:
             raise ZeroDivisionError("division by zero")
         return base ** ev
     f = arith.funcs.get(expr.func)
     if f is not None:
         try:
-            return f(*(evaluate(a, point, arith) for a in expr.args))
+            return f(*(evaluate(a, point, arith, memo) for a in expr.args))
         except (ValueError, OverflowError) as exc:  # math domain errors in FLOAT
             raise NotReal(str(exc)) from None
     raise TypeError(f"cannot evaluate {expr.func.__name__} numerically")

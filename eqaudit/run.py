@@ -16,11 +16,14 @@ import sys
 import time
 from typing import Iterator
 
+from sympy.core import random as sympy_random
+
 from .cache import ResultCache
 from .claim import Claim
 from .formula import FormulaError
 from .outcome import base_result
 from .result import Result
+from .scene import seed_of
 from .verdict import judge
 
 _CLAIMS: list[Claim] = []  # set before the workers fork; read by _judge_one
@@ -34,6 +37,7 @@ def unreadable(claim: Claim, exc: FormulaError) -> Result:
 
 def _judge_one(index: int) -> tuple[int, Result, float]:
     t = time.perf_counter()
+    sympy_random.seed(seed_of(_CLAIMS[index].id))  # SymPy's random choices (e.g. in factor) repeat, and so does the time
     try:
         return index, judge(_CLAIMS[index]), time.perf_counter() - t
     except FormulaError as exc:

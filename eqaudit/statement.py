@@ -13,7 +13,7 @@ from .numeric import MP, Arithmetic, evaluate
 def _sides(eq: sp.Eq) -> list[tuple[sp.Expr, sp.Expr]]:
     lhs, rhs = eq.lhs, eq.rhs
     if isinstance(lhs, sp.MatrixBase) or isinstance(rhs, sp.MatrixBase):
-        lhs, rhs = sp.ImmutableMatrix(lhs), sp.ImmutableMatrix(rhs)
+        lhs, rhs = (m if isinstance(m, sp.ImmutableMatrix) else sp.ImmutableMatrix(m) for m in (lhs, rhs))
         if lhs.shape != rhs.shape:
             raise ValueError(f"the two sides have shapes {lhs.shape} and {rhs.shape}")
         return list(zip(lhs, rhs))

@@ -53,3 +53,14 @@ def test_determinant_and_inverse_of_a_rational_rotation_homography():
     assert Hi.xreplace(p) == H.xreplace(p).inv()
     with pytest.raises(ZeroDivisionError):
         algebra.inverse(sp.Matrix([[x, y, 1], [2 * x, 2 * y, 2], [1, z, 3]]))
+
+
+def test_factor_list_is_sympys_normal_form():
+    a, b = sp.symbols("a b")
+    cases = [(2 * (y + 1) * (x + y) * (x - 1) * (-3 * x**2 + y), (x,)), (-(x - y) ** 2 * (y - 2) / 6, ()),
+             ((a * x**2 - b) * (x + a * b) ** 3 * (a - b), (x,)), ((x**2 + 1) * (a * x - b), (x,))]
+    for e, gens in cases:
+        coeff, factors = sp.factor_list(e, *gens)
+        mine = algebra.factor_list(e, *gens)
+        assert mine[0] == coeff
+        assert mine[1] == sorted(factors, key=lambda fk: sp.default_sort_key(fk[0]))

@@ -15,7 +15,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from eqaudit import symbols
+from eqaudit import algebra, symbols
 from eqaudit.models.rigid import rodrigues
 from eqaudit.models import planar as model
 from eqaudit.models.planar import F
@@ -113,7 +113,7 @@ def to_h(expr: sp.Expr) -> sp.Expr:
 def eliminant_factors() -> tuple[tuple[sp.Expr, int], ...]:
     """Irreducible factors (with multiplicity) of the eliminant in Δx'' that involve Δx'', in h2, h3, h6, a10, a50
     (the eliminant is rewritten by :func:`to_h` first, which is exact and makes the factorisation cheap)."""
-    _, fl = sp.factor_list(to_h(elimination()["eliminant"]), dxpp)
+    _, fl = algebra.factor_list(to_h(elimination()["eliminant"]), dxpp)
     return tuple((f, m) for f, m in fl if f.has(dxpp))
 
 
