@@ -19,7 +19,7 @@
  *   - an answer is wrong (the oracles, computed in long double from the inputs):
  *       svd3      |A - U diag(s) V^T| <= EQ_SVD_RTOL |A| + 2^-1074, U, V orthogonal to EQ_SVD_RTOL, s sorted
  *                 and >= 0; EQ_ERR_DEGENERATE only for A = 0 or |A|_F beyond DBL_MAX / 2;
- *       sym_eig   |S V - V diag(w)| <= n EQ_SVD_RTOL |S|, V orthogonal, w ascending;
+ *       sym_eig   |S V - V diag(w)| <= n EQ_SVD_RTOL |S| + 2^-1074, V orthogonal, w ascending;
  *                 EQ_ERR_DEGENERATE only for |S|_F beyond DBL_MAX / 2;
  *       solve     |A x - b| <= SOLVE_K eps (|A| |x| + |b|) (the backward error of pivoted elimination);
  *       real_roots  p changes sign within 16 ulps of every root, or the root has a backward
@@ -725,7 +725,9 @@ static void check_sym_eig(int n, const double *S, int rc, const double *w, const
             for (k = 0; k < n; ++k) r += (ld)S[n * i + k] * V[n * k + j];
             if (fabsl(r) > err) err = fabsl(r);
         }
-    check(O_RESID, err, n * EQ_SVD_RTOL * max_abs(S, n * n), "S V != V diag(w)", rc);
+    /* plus the header's floor 2^-1074 (F12): the kernel works on 2^-e S, and an eigenvalue rounded back
+     * below the normal range errs by up to 2^-1075, times |V_ij| <= 1 in V diag(w) */
+    check(O_RESID, err, n * EQ_SVD_RTOL * max_abs(S, n * n) + 0x1p-1074L, "S V != V diag(w)", rc);
     check(O_ORTHO, orthogonality(n, V), n * EQ_SVD_RTOL, "V is not orthogonal", rc);
 }
 

@@ -50,9 +50,10 @@ int eq_svd3(const double *EQ_RESTRICT A, double *EQ_RESTRICT U, double *EQ_RESTR
 
 /* Cyclic Jacobi eigen-decomposition of the symmetric row-major n x n S (n <= EQ_MAX_N):
  * eigenvalues w ascending, eigenvectors the columns of V, |S V - V diag(w)| <= n EQ_SVD_RTOL |S|
- * and |V^T V - I| <= n EQ_SVD_RTOL (max-entry norms).  Returns 0, EQ_ERR_ARGUMENT (n out of
- * range), EQ_ERR_NONFINITE, or EQ_ERR_DEGENERATE when an eigenvalue is beyond the double range
- * or EQ_JACOBI_MAX_SWEEPS sweeps do not converge. */
+ * + 2^-1074 (the rounding of an eigenvalue below the normal range) and |V^T V - I| <= n EQ_SVD_RTOL
+ * (max-entry norms).  Returns 0, EQ_ERR_ARGUMENT (n out of range), EQ_ERR_NONFINITE, or
+ * EQ_ERR_DEGENERATE when an eigenvalue is beyond the double range or EQ_JACOBI_MAX_SWEEPS sweeps
+ * do not converge. */
 int eq_sym_eig(int n, const double *EQ_RESTRICT S, double *EQ_RESTRICT w, double *EQ_RESTRICT V);
 
 /* Solve A x = b (row-major n x n, n <= EQ_MAX_N) by Gaussian elimination with partial

@@ -42,7 +42,8 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "real_roots-tiny-linear-term-fullrange": "real_roots",          # F12
                "planar_translation-underflow-fullrange": "planar_translation",  # F14
                "planar_translation-subnormal-quotient-fullrange": "planar_translation",  # F14
-               "lzk_depth-underflow-fullrange": "lzk_depth"}                    # F15
+               "lzk_depth-underflow-fullrange": "lzk_depth",                    # F15
+               "sym_eig-subnormal-fullrange": "sym_eig"}                        # F12
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:
