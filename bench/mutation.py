@@ -50,7 +50,7 @@ def main() -> int:
     a = ap.parse_args()
     t0 = time.perf_counter()
     claims = [c for c in _papers({p.split(".")[0] for p in a.only}) if not a.only or c.id.startswith(tuple(a.only))]
-    verdicts = {c.id: r.verdict for (_, r, _, _), c in zip(audit(claims, ResultCache(source_hash()), a.jobs), claims)}
+    verdicts = {c.id: r.verdict for (_, r, _, _, _), c in zip(audit(claims, ResultCache(source_hash()), a.jobs), claims)}
     chosen = [c for c in claims if verdicts[c.id] == "confirmed" and isinstance(c.target(), Target)]
     global _MUTANTS
     _MUTANTS = [m for c in chosen for m in mutants(c, a.per_claim)]

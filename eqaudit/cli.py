@@ -60,21 +60,23 @@ def _audit(args) -> int:
             print(f"eqaudit: no claim id starts with {', '.join(args.only)}", file=sys.stderr)
             return USAGE
     from .cache import ResultCache, source_hash
+    from .report import prepare
     from .run import audit
     cache = None if args.no_cache else ResultCache(source_hash(args.modules))
     t0 = time.perf_counter()
-    results, hits = [], 0
+    results, hits, formulas = [], 0, {}
     width = len(str(len(claims)))
-    for i, r, seconds, from_cache in audit(claims, cache, args.jobs):
+    for i, r, seconds, from_cache, converted in audit(claims, cache, args.jobs, prepare):
         head = f"[{i + 1:>{width}}/{len(claims)}] {claims[i].id}"
         hits += from_cache
         results.append(r)
+        formulas.update(converted or {})
         if not args.quiet:
             print(f"{head:<{width * 2 + 38}} {r.verdict:<22} " + ("cached" if from_cache else f"{seconds:5.2f} s"),
                   file=sys.stderr, flush=True)
     from .findings import collect
     findings = collect(results, claims)
-    md, js = write(results, out, findings, memo=not args.no_cache)
+    md, js = write(results, out, findings, memo=not args.no_cache, formulas=formulas)
     print(_summary_table(results, findings))
     cnt = counts(results)
     print("\n" + ", ".join(f"{n} {v}" for v, n in cnt.items() if n) +

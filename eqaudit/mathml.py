@@ -113,6 +113,10 @@ class Converter:
         root.set("display", "block" if display else "inline")
         return root
 
+    def converted(self, latexes) -> dict[str, list]:
+        """The memo entries of ``latexes`` (converted now where missing), to merge into another memo."""
+        return {x: self._entry(x) for x in latexes}
+
     def prefetch(self, latexes, jobs: int) -> None:
         """Convert the strings not yet in the memo, in ``jobs`` forked processes when there are many."""
         todo = sorted({x for x in latexes if x and x not in self.memo})

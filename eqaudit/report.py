@@ -143,21 +143,35 @@ def _claim_md(r: Result) -> list[str]:
     return out
 
 
-def write(results: list[Result], folder: Path, findings: list[dict] = (), memo: bool = True) -> tuple[Path, Path]:
+def write(results: list[Result], folder: Path, findings: list[dict] = (), memo: bool = True,
+          formulas: dict | None = None) -> tuple[Path, Path]:
     folder.mkdir(parents=True, exist_ok=True)
     md, js = folder / "audit.md", folder / "audit.json"
     md.write_text(to_markdown(results, findings), encoding="utf-8")
     js.write_text(to_json(results, findings), encoding="utf-8")
-    write_html(results, folder, findings, memo)
+    write_html(results, folder, findings, memo, formulas)
     return md, js
 
 
-def write_html(results: list[Result], folder: Path, findings: list[dict] = (), memo: bool = True) -> Path:
-    """``folder/index.html``; with ``memo`` the MathML conversions are kept next to the result cache."""
+def prepare(result: Result) -> dict:
+    """The MathML of the formulas the web page shows for ``result`` (the audit's workers run this
+    as they finish a claim, so the page's conversions happen in parallel with the judging)."""
+    from .mathml import Converter
+    from .webpage import formulas
+    return Converter(None).converted(formulas(result))
+
+
+def write_html(results: list[Result], folder: Path, findings: list[dict] = (), memo: bool = True,
+               formulas: dict | None = None) -> Path:
+    """``folder/index.html``; with ``memo`` the MathML conversions are kept next to the result cache;
+    ``formulas`` are conversions done already (by :func:`prepare`)."""
     from .cache import ResultCache
     from .mathml import Converter
     from .webpage import to_html
     conv = Converter(ResultCache(Converter.memo_name()).folder if memo else None)
+    if formulas:
+        conv.memo.update(formulas)
+        conv.dirty.add("formulas")
     page = folder / "index.html"
     from .run import default_jobs
     page.write_text(to_html(results, list(findings), conv, default_jobs()), encoding="utf-8")

@@ -14,7 +14,7 @@ import os
 import signal
 import sys
 import time
-from typing import Iterator
+from typing import Callable, Iterator
 
 from sympy.core import random as sympy_random
 
@@ -27,6 +27,7 @@ from .scene import seed_of
 from .verdict import judge
 
 _CLAIMS: list[Claim] = []  # set before the workers fork; read by _judge_one
+_PREPARE: Callable[[Result], object] | None = None  # likewise
 
 
 def unreadable(claim: Claim, exc: FormulaError) -> Result:
@@ -35,17 +36,23 @@ def unreadable(claim: Claim, exc: FormulaError) -> Result:
     return base_result(claim, "error", claim.formula or "", "", f"Cannot read the formula: {str(exc).splitlines()[0]}{where}.")
 
 
-def _judge_one(index: int) -> tuple[int, Result, float]:
-    t = time.perf_counter()
-    sympy_random.seed(seed_of(_CLAIMS[index].id))  # SymPy's random choices (e.g. in factor) repeat, and so does the time
+def _judge(claim: Claim) -> Result:
+    sympy_random.seed(seed_of(claim.id))  # SymPy's random choices (e.g. in factor) repeat, and so does the time
     try:
-        return index, judge(_CLAIMS[index]), time.perf_counter() - t
+        return judge(claim)
     except FormulaError as exc:
-        return index, unreadable(_CLAIMS[index], exc), time.perf_counter() - t
+        return unreadable(claim, exc)
     except (MemoryError, OverflowError) as exc:  # e.g. exp(exp(exp(exp(x)))) in a user's transcription
         too_large = FormulaError(f"its values are too large to compute at the model's points "
                                  f"({type(exc).__name__}; limit 'memory')")
-        return index, unreadable(_CLAIMS[index], too_large), time.perf_counter() - t
+        return unreadable(claim, too_large)
+
+
+def _judge_one(index: int) -> tuple[int, Result, float, object]:
+    t = time.perf_counter()
+    result = _judge(_CLAIMS[index])
+    seconds = time.perf_counter() - t
+    return index, result, seconds, _PREPARE(result) if _PREPARE is not None else None
 
 
 class BudgetExceeded(BaseException):
@@ -81,12 +88,15 @@ def default_jobs() -> int:
     return max(1, min(len(os.sched_getaffinity(0)), 8))
 
 
-def audit(claims: list[Claim], cache: ResultCache | None, jobs: int) -> Iterator[tuple[int, Result, float, bool]]:
-    """(index, result, seconds, from cache) for every claim, in order (an unreadable claim: verdict ``error``)."""
-    global _CLAIMS
+def audit(claims: list[Claim], cache: ResultCache | None, jobs: int,
+          prepare: Callable[[Result], object] | None = None) -> Iterator[tuple[int, Result, float, bool, object]]:
+    """(index, result, seconds, from cache, prepared) for every claim, in order (an unreadable claim:
+    verdict ``error``); ``prepared`` is ``prepare(result)`` computed by the worker that judged the
+    claim (None for a cached result), e.g. the report's rendering of it, so that it runs in parallel."""
+    global _CLAIMS, _PREPARE
     cached = {i: cache.get(c.id) for i, c in enumerate(claims)} if cache else {}
     todo = [i for i in range(len(claims)) if cached.get(i) is None]
-    _CLAIMS = claims
+    _CLAIMS, _PREPARE = claims, prepare
     if jobs > 1 and len(todo) > 1:
         pool = multiprocessing.get_context("fork").Pool(min(jobs, len(todo)))
         fresh = pool.imap(_judge_one, todo)
@@ -95,13 +105,13 @@ def audit(claims: list[Claim], cache: ResultCache | None, jobs: int) -> Iterator
     try:
         for i in range(len(claims)):
             if cached.get(i) is not None:
-                yield i, cached[i], 0.0, True
+                yield i, cached[i], 0.0, True, None
                 continue
-            index, result, seconds = next(fresh)
+            index, result, seconds, prepared = next(fresh)
             assert index == i
             if cache:
                 cache.put(result)
-            yield i, result, seconds, False
+            yield i, result, seconds, False, prepared
     finally:
         if pool is not None:
             pool.terminate()

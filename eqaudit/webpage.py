@@ -290,14 +290,19 @@ def _options(name: str, values: list[str], label=lambda v: v) -> str:
     return f'<label>{name} <select data-filter="{name}"><option value="">all</option>{opts}</select></label>'
 
 
+def formulas(r: Result) -> list[str]:
+    """The LaTeX strings of ``r`` that the page shows as MathML (the printed, the derived, and the
+    published transcription where the two are diffed)."""
+    return [x for x in (r.printed, r.derived, r.published if r.verdict in _MARKED else "")
+            if x and not mathml.is_prose(x)]
+
+
 def to_html(results: list[Result], findings: list[dict], conv: Converter, jobs: int = 1) -> str:
     """The page (``jobs`` processes convert the formulas the memo does not hold yet)."""
     page = _Page(conv)
     seeds = _seeds(results)
     keys = {r.id: _hash([repr(r), _quote(r, seeds)]) for r in results}  # repr: every field, cheaply
-    conv.prefetch([x for r in results if keys[r.id] not in conv.fragments
-                   for x in (r.printed, r.derived, r.published if r.verdict in _MARKED else "")
-                   if not mathml.is_prose(x)], jobs)
+    conv.prefetch([x for r in results if keys[r.id] not in conv.fragments for x in formulas(r)], jobs)
     by_id = {r.id: r for r in results}
     verdicts, causes = Counter(r.verdict for r in results), Counter(f.get("cause", "") for f in findings)
     head = ", ".join(f'<span class="badge c-{k}">{n} {_e(CAUSE_LABEL.get(k, k))}</span>'
