@@ -58,11 +58,8 @@ def _order(nrm, W, V, p, q):
     """Columns p < q of W and V (and their norms nrm) exchanged where the norm of q is larger."""
     swap = nrm[q] > nrm[p]
     for X in (nrm, W, V):
-        xp = X[..., p, :] if X is not nrm else X[p]
-        xq = X[..., q, :] if X is not nrm else X[q]
-        keep = xp.copy()
-        numpy.copyto(xp, xq, where=swap)
-        numpy.copyto(xq, keep, where=swap)
+        xp, xq = (X[p], X[q]) if X is nrm else (X[:, p], X[:, q])
+        xp[...], xq[...] = numpy.where(swap, xq, xp), numpy.where(swap, xp, xq)
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed

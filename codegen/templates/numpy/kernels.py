@@ -35,7 +35,7 @@ def _finish(out, status):
 
 def _stack(*cols):
     """Columns (arrays or scalars, broadcast together) -> an array with a last axis of outputs."""
-    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1).astype(numpy.float64)
+    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1).astype(numpy.float64, copy=False)
 
 
 def svd3(A):
