@@ -192,3 +192,25 @@ def factor_list(expr: sp.Expr, *gens: sp.Symbol) -> tuple[sp.Expr, list[tuple[sp
         else:
             out.append((sp.Poly(e, *gens).as_expr() if gens else e, int(k)))
     return coeff, sorted(out, key=lambda fk: sp.default_sort_key(fk[0]))
+
+
+class Evaluator:
+    """Exact values of fixed rational functions at many rational points (each written once in FLINT;
+    :meth:`sympy.Basic.xreplace` rebuilds the whole tree at every point)."""
+
+    def __init__(self, exprs):
+        self.exprs = [sp.sympify(e) for e in exprs]
+        self.gens = tuple(sorted(set().union(*(e.free_symbols for e in self.exprs)), key=lambda s: s.name))
+        self.parts = [fraction(e, self.gens)[:2] for e in self.exprs]
+
+    def __call__(self, point: dict) -> list[sp.Rational]:
+        """The values at ``point`` (symbol -> rational; every symbol of the expressions)."""
+        args = [flint.fmpq(int(point[g].p), int(point[g].q)) for g in self.gens] or [flint.fmpq(0)]
+        out = []
+        for num, den in self.parts:
+            d = den(*args)
+            if d == 0:
+                raise ZeroDivisionError("division by zero")
+            v = num(*args) / d
+            out.append(sp.Rational(int(v.p), int(v.q)))
+        return out

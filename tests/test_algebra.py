@@ -64,3 +64,16 @@ def test_factor_list_is_sympys_normal_form():
         mine = algebra.factor_list(e, *gens)
         assert mine[0] == coeff
         assert mine[1] == sorted(factors, key=lambda fk: sp.default_sort_key(fk[0]))
+
+
+def test_evaluator_gives_the_exact_values_that_substitution_gives():
+    e = [(x**2 - y) / (3 * z + 1), x * y * z - sp.Rational(5, 7), sp.Integer(4)]
+    f = algebra.Evaluator(e)
+    rng = random.Random(11)
+    for _ in range(20):
+        p = {s: sp.Rational(rng.randint(-50, 50), rng.randint(1, 30)) for s in (x, y, z)}
+        if 3 * p[z] + 1 == 0:
+            continue
+        assert f(p) == [v.xreplace(p) for v in e]
+    with pytest.raises(ZeroDivisionError):
+        f({x: 1, y: 1, z: sp.Rational(-1, 3)})

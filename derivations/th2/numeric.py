@@ -194,7 +194,8 @@ def derived_solutions(case: str, lam, U, V, s, normal=None):
         pt.update({mi: mv[i] for i, mi in enumerate(_M)})
     sols = _symbolic(case)
     lk = lam[1] if case == "II" else lam[0]
-    return [tuple(mp.matrix([[evaluate(e, pt) for e in sol[key].tolist()[r]] for r in range(sol[key].rows)])
+    memo = {}  # the solutions share most of their subexpressions
+    return [tuple(mp.matrix([[evaluate(e, pt, memo=memo) for e in sol[key].tolist()[r]] for r in range(sol[key].rows)])
                   for key in ("R", "delta", "normal")) + (lk,) for sol in sols]
 
 

@@ -11,7 +11,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from eqaudit import Scene, rational, symbols
+from eqaudit import Scene, algebra, rational, symbols
 from eqaudit.models import planar as model
 from eqaudit.derivations.th2 import theorems as p2
 from eqaudit.derivations.th3 import systems as d
@@ -38,9 +38,19 @@ def _point_values(H, i, X, Y, n=N) -> dict:
             zs[i]: p[2], zps[i]: qpt[2]}
 
 
+_EVALUATORS: dict = {}  # (id of a scene's values, keys) -> algebra.Evaluator
+
+
+def _exact(vals: dict, p: dict, keys) -> list[sp.Rational]:
+    """The exact values of ``vals[k]`` for ``keys`` at the parameter point ``p``."""
+    key = (id(vals), tuple(keys))
+    if key not in _EVALUATORS:
+        _EVALUATORS[key] = (vals, algebra.Evaluator([vals[k] for k in keys]))  # vals kept alive: its id stays unique
+    return _EVALUATORS[key][1](p)
+
+
 def _ok(vals: dict, p: dict, keys) -> bool:
-    f = [sp.Rational(vals[k].xreplace(p)) for k in keys]
-    return all(v > sp.Rational(1, 20) for v in f)
+    return all(v > sp.Rational(1, 20) for v in _exact(vals, p, keys))
 
 
 @lru_cache(maxsize=None)
@@ -159,7 +169,7 @@ def views_scene() -> Scene:
             p = {v: rational(rng, -0.7, 0.7) for v in q21 + q23 + t21 + t23}
             p.update({pa: rational(rng, -0.3, 0.3), pb: rational(rng, -0.3, 0.3), pc: rational(rng, 0.3, 0.8),
                       X: rational(rng, -0.5, 0.5), Y: rational(rng, -0.5, 0.5)})
-            if _ok(vals, p, keys) and all(sp.Rational(vals[KS[ij]].xreplace(p)) != 0 for ij in VIEWS):
+            if _ok(vals, p, keys) and all(v != 0 for v in _exact(vals, p, [KS[ij] for ij in VIEWS])):
                 return p
     return Scene("th3.views", params, vals, draw,
                  hypotheses=("one point in front in all three views", "k_21, k_23 > 0", "F = 1"))
