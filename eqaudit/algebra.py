@@ -205,7 +205,8 @@ class Evaluator:
 
     def __call__(self, point: dict) -> list[sp.Rational]:
         """The values at ``point`` (symbol -> rational; every symbol of the expressions)."""
-        args = [flint.fmpq(int(point[g].p), int(point[g].q)) for g in self.gens] or [flint.fmpq(0)]
+        vals = [sp.Rational(point[g]) for g in self.gens]
+        args = [flint.fmpq(int(v.p), int(v.q)) for v in vals] or [flint.fmpq(0)]
         out = []
         for num, den in self.parts:
             d = den(*args)
