@@ -520,6 +520,32 @@ def _latex_error(exc: Exception, latex: str) -> FormulaError:
     return FormulaError(f"LaTeX parser: {lines[0] if lines else type(exc).__name__}", latex, pos)
 
 
+def _two_stage(latex: str):
+    """SymPy's ``parse_latex`` in ANTLR's two-stage mode, first stage: SLL prediction (several
+    times faster than the LL prediction SymPy uses).  A parse by SLL that reads the whole text
+    without a syntax error is the tree LL gives; otherwise (None) SymPy's own call decides, with
+    its errors and messages."""
+    try:
+        import antlr4
+        from antlr4.atn.PredictionMode import PredictionMode
+        from sympy.parsing.latex import _parse_latex_antlr as impl
+        text = latex.strip()
+        listener = impl.MathErrorListener(text)
+        lexer = impl.LaTeXLexer(antlr4.InputStream(text))
+        lexer.removeErrorListeners()
+        lexer.addErrorListener(listener)
+        parser = impl.LaTeXParser(antlr4.CommonTokenStream(lexer))
+        parser.removeErrorListeners()
+        parser.addErrorListener(listener)
+        parser._interp.predictionMode = PredictionMode.SLL
+        relation = parser.math().relation()
+        if relation.start.start == 0 and relation.stop.stop == len(text) - 1:
+            return impl.convert_relation(relation)
+    except Exception:  # a syntax error, a construct the converter rejects, another SymPy: the second stage decides
+        pass
+    return None
+
+
 def parse_latex_statement(latex: str, namespace: Namespace, strict: bool = False) -> sp.Eq:
     """Parse one printed LaTeX statement with SymPy's LaTeX parser (ANTLR backend).
 
@@ -531,9 +557,11 @@ def parse_latex_statement(latex: str, namespace: Namespace, strict: bool = False
     except ImportError as exc:  # pragma: no cover - depends on the install
         raise FormulaError(f"SymPy's LaTeX parser is unavailable: {exc}") from None
     try:
-        expr = parse_latex(latex)
-        if strict:
-            parse_latex(latex, strict=True)
+        expr = _two_stage(latex)
+        if expr is None:
+            expr = parse_latex(latex)
+            if strict:
+                parse_latex(latex, strict=True)
     except Exception as exc:  # the parser raises its own LaTeXParsingError, or ImportError for antlr
         if strict and str(exc).strip() == "Invalid LaTeX":
             raise FormulaError("LaTeX parser: the text does not parse as a whole (it stops before the end)",

@@ -329,3 +329,25 @@ def test_a_power_of_the_real_cube_root_prints(capsys):
     assert sp.latex(RealCbrt(r3) ** 2) == r"\left(\sqrt[3]{r_{3}}\right)^{2}"  # found by the fuzz: was a TypeError
     rc, out, err = check(capsys, "lzk.def.b3", "b3 = cbrt(r3)^2")
     assert rc == 0 and "discrepancy" in out.splitlines()[0]
+
+
+def test_the_fast_latex_parse_is_sympys_parse():
+    """SLL prediction first (eqaudit.formula._two_stage), SymPy's LL parse where SLL does not read
+    the whole text: the same trees as ``parse_latex`` for every claim whose print is parsed."""
+    from sympy.parsing.latex import parse_latex
+
+    from eqaudit.formula import _two_stage
+    from eqaudit.registry import builtin_claims
+    texts = [c.latex for c in builtin_claims() if c.latex and c.try_latex_parser]
+    texts += [r"Z_k' = k' Z_k", r"x = a +* b", r"\frac{a}{b} c = d", r"a_{1} \cdot b'_{2}"]
+    fast = 0
+    for text in texts:
+        first = _two_stage(text)
+        fast += first is not None
+        try:
+            full = parse_latex(text)
+        except Exception:
+            assert first is None  # SymPy's parser refuses it: so does the first stage
+            continue
+        assert first is None or first == full, text
+    assert fast > len(texts) // 2  # the first stage decides most of them
