@@ -28,18 +28,15 @@
  * entry, max |A| outside [2^-100, 2^100] (eq_svd3 prescales those), the sweeps not converged
  * (|g_pq| > EQ_EPS sqrt(g_pp g_qq), eq_svd3's own test), or sv3 <= EQ_SIMD_RANK_RTOL sv1 (rank
  * <= 1 and the small singular values that eq_svd3 orthogonalises by one-sided Jacobi). */
-/* One Jacobi rotation of every lane in the plane (p, q) of the Gram matrices, o the third index:
- * eq_jacobi_rotation's angle with one division instead of three (c = ww / q, s = g2 / q with
- * 1 / q computed once, q = sqrt(2 rr ww), and t gam = sign(d) rr s^2, since s^2 = 2 gam^2 / (rr ww));
- * c = 1, s = 0 where g_pq = g_qq - g_pp = 0.  gpp, gqq, gpq, gop, goq are the entries (p, p),
- * (q, q), (p, q), (o, p), (o, q), vp, vq the columns p, q of V. */
+/* One Jacobi rotation of every lane in the plane (p, q) of the Gram matrices, o the third index
+ * (eq_jacobi_rotation's formulas; c = 1, s = t = 0 where g_pq = g_qq - g_pp = 0): gpp, gqq, gpq,
+ * gop, goq are the entries (p, p), (q, q), (p, q), (o, p), (o, q), vp, vq the columns p, q of V. */
 #define EQ_SOA_ROTATE(gpp, gqq, gpq, gop, goq, vp, vq) \
     for (l = 0; l < EQ_SIMD_W; ++l) { \
         const double gam = gpq[l], d = gqq[l] - gpp[l], rr = sqrt(d * d + 4.0 * gam * gam), ww = fabs(d) + rr; \
         const int idle = ww == 0.0; \
-        const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, iq = 1.0 / (idle ? 1.0 : sqrt(2.0 * rr * ww)); \
-        const double c = idle ? 1.0 : ww * iq, s = g2 * iq, tg = (d >= 0.0 ? rr : -rr) * (s * s); \
-        const double xp = gop[l], xq = goq[l]; \
+        const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, wq = idle ? 1.0 : ww, qq = idle ? 1.0 : sqrt(2.0 * rr * ww); \
+        const double t = g2 / wq, c = idle ? 1.0 : ww / qq, s = g2 / qq, tg = t * gam, xp = gop[l], xq = goq[l]; \
         gpp[l] -= tg; \
         gqq[l] += tg; \
         gpq[l] = 0.0; \

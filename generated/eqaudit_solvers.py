@@ -158,16 +158,15 @@ def _jacobi_rotate(g, V, p, q, o, t):
     numpy.multiply(2.0, rr, out=d)
     d *= ww
     numpy.sqrt(d, out=d)
-    d[idle] = 1.0
-    numpy.divide(1.0, d, out=d)                              # 1 / q, q = sqrt(2 rr ww)
-    numpy.multiply(ww, d, out=c)
-    c[idle] = 1.0
+    d[idle] = 1.0                                            # q = sqrt(2 rr ww)
     numpy.multiply(2.0, gam, out=s)
-    s *= sg
-    s *= d                                                   # s = g2 / q
-    numpy.multiply(sg, rr, out=d)
-    numpy.multiply(s, s, out=ww)
-    d *= ww                                                  # t gam = sign(d) rr s^2
+    s *= sg                                                  # g2 = sign(d) 2 gam
+    numpy.divide(ww, d, out=c)
+    c[idle] = 1.0                                            # c = ww / q
+    ww[idle] = 1.0
+    numpy.divide(s, ww, out=ww)                              # t = g2 / ww
+    numpy.divide(s, d, out=s)                                # s = g2 / q
+    numpy.multiply(ww, gam, out=d)                           # t gam
     gpp -= d
     gqq += d
     gam.fill(0.0)
