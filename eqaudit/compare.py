@@ -60,7 +60,8 @@ def values_at(statement: Statement, target: Target, point: dict, arith: Arithmet
     try:
         pt = statement.with_definitions(point, arith, cache)
         if cache is None or statement.definitions:
-            return [(evaluate(m, pt, arith), evaluate(p, pt, arith)) for m, p in pairs(statement, target)]
+            memo = {}  # matrix products repeat their partial products in every entry
+            return [(evaluate(m, pt, arith, memo), evaluate(p, pt, arith, memo)) for m, p in pairs(statement, target)]
         return [(_cached(m, point, pt, arith, cache), _cached(p, point, pt, arith, cache))
                 for m, p in pairs(statement, target)]
     except (NotReal, ZeroDivisionError, ValueError) as exc:

@@ -106,7 +106,9 @@ class Statement:
         return r",\quad ".join(parts)
 
 
+@lru_cache(maxsize=1024)
 def _latex_eq(eq: sp.Eq) -> str:
+    """LaTeX of one equation, memoised (a claim's statement is printed for several fields)."""
     if eq.rhs == 0 and not isinstance(eq.lhs, sp.MatrixBase):
         return sp.latex(eq.lhs) + " = 0"
     return f"{sp.latex(eq.lhs)} = {sp.latex(eq.rhs)}"
