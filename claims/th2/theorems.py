@@ -10,7 +10,7 @@ from __future__ import annotations
 import mpmath as mp
 import sympy as sp
 
-from eqaudit import Convention, Evidence, PropertyTarget, Reading, Target
+from eqaudit import Convention, Evidence, PropertyTarget, Reading, Target, algebra
 from eqaudit.models.rigid import quaternion_rotation
 from eqaudit.derivations.th2 import theorems as d
 from eqaudit.derivations.th2 import frames as fr
@@ -104,7 +104,7 @@ def _theorem1_condition() -> Evidence:
     # necessity: on Theorem I's scene, Δ × R (a, b, c) cancels to 0
     sc = fr.scene("I")
     cr = (d.T.cross(d.Rs * d.N)).xreplace({k_: v for k_, v in sc.values.items() if k_ not in sc.params})
-    necessary = all(sp.cancel(sp.together(e)) == 0 for e in cr)
+    necessary = all(algebra.is_zero(e) for e in cr)
     # sufficiency: Δ = q R n gives R + Δ n^T = R (I + q n n^T), so A^T A ∝ (I + q n n^T)^2
     q = sp.Symbol("q", real=True)
     Rm, nn = quaternion_rotation(*sp.symbols("q0:4", real=True)), d.N
@@ -156,7 +156,7 @@ def _beta_sign() -> Evidence:
     l1, l2, l3 = d.lam
     prod = sp.factor(Rp[0, 2] * d.delta)
     expected = -d.delta**2 * (l1 - d.s * l3) / (l2 * (1 + d.delta**2))
-    proved = sp.cancel(prod - expected) == 0
+    proved = algebra.is_zero(prod - expected)
     t = nu.tally("II", 30)
     return Evidence(proved and t.consistent_counts == (2,), proved, sp.latex(prod),
                     f"Derived: β δ = {prod}; with λ1 > λ3 >= 0 and s = ±1, λ1 - s λ3 > 0, so β δ < 0 whenever δ != 0. "
@@ -189,7 +189,7 @@ def _theorem3_condition() -> Evidence:
     # sufficiency: Δ = 0 gives R + 0 n^T = R, orthogonal: A^T A = I/k^2
     Rm = quaternion_rotation(*sp.symbols("q0:4", real=True))
     H0 = d.homography(Rm, sp.zeros(3, 1))
-    suff = all(sp.cancel(e) == 0 for e in H0.T * H0 - sp.eye(3))
+    suff = all(algebra.is_zero(e) for e in H0.T * H0 - sp.eye(3))
     return Evidence(False, suff, "λ1 = λ2 = λ3 ⇔ Δ = 0, or Δ = -2 R n/|n|^2 (det A < 0)",
                     f"Sufficiency proved (Δ = 0: (R + 0)^T (R + 0) = I, {suff}). Necessity fails: R = diag(1,-1,-1), "
                     f"Δ = (0, 0, 2), plane z = 1 moves every point (x, y, 1) to (x, -y, 1) (in front at t1 and t2, k = 1) "
@@ -242,8 +242,8 @@ def _eq37_unique() -> Evidence:
     e3 = sp.Matrix([0, 0, 1])
     svd_ok, same = [], []
     for _, GU, GV in _svd_orbit():
-        svd_ok.append(all(sp.cancel(e) == 0 for e in GU * Lam * GV.T - Lam))
-        same.append(all(sp.cancel(e) == 0 for e in GU.det() * GU * e3 * (GV.det() * GV * e3).T - e3 * e3.T))
+        svd_ok.append(all(algebra.is_zero(e) for e in GU * Lam * GV.T - Lam))
+        same.append(all(algebra.is_zero(e) for e in GU.det() * GU * e3 * (GV.det() * GV * e3).T - e3 * e3.T))
     ok = all(svd_ok) and all(same)
     return Evidence(ok, ok, r"\det(U') U'_3 \det(V') V_3'^T = \det(U) U_3 \det(V) V_3^T \text{ for every SVD } A = U' \Lambda V'^T",
                     f"Proved symbolically for λ1 = λ2 = λ, λ3 = 0, in the frame of one SVD A = U Λ V^T: every SVD of A is "
@@ -314,8 +314,8 @@ def _surface_anywhere() -> Evidence:
     for sign in (1, -1):
         sol = d.theorem3_solution(Um=sp.eye(3), Vm=sp.eye(3), sign=sign, m=m, scale=1)
         R = sol["R"]
-        ok.append(all(sp.cancel(e) == 0 for e in R.T * R - sp.eye(3)) and sp.cancel(R.det() - sign) == 0
-                  and all(sp.cancel(e) == 0 for e in R + sol["delta"] * sol["normal"].T - sp.eye(3)))
+        ok.append(all(algebra.is_zero(e) for e in R.T * R - sp.eye(3)) and algebra.is_zero(R.det() - sign)
+                  and all(algebra.is_zero(e) for e in R + sol["delta"] * sol["normal"].T - sp.eye(3)))
     good = all(ok)
     return Evidence(good, good, r"D = I = R' + \Delta' m^T \text{ has an orthogonal solution } R' \text{ for every } m",
                     f"With λ1 = λ2 = λ3 (D = kΛ = I) the frame solution R' = I - (1 - s) m m^T/|m|^2, Δ' = (1 - s) m/|m|^2 is "
@@ -427,7 +427,7 @@ def _conclusion_unique() -> Evidence:
 def _equal_axes() -> Evidence:
     """(17) has three unit coefficients (a sphere); (18) with λ1 = λ2 has two equal semi-axes √d/(kλ1)."""
     v = fr.scene("I").values
-    equal = sp.cancel(v[d.lam[0]] - v[d.lam[1]]) == 0
+    equal = algebra.is_zero(v[d.lam[0]] - v[d.lam[1]])
     lhs = fa.norms().lhs
     sphere = all(sp.diff(lhs, q, 2) == 2 for q in d.xnp)
     ok = equal and sphere

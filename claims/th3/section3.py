@@ -286,9 +286,9 @@ def _an_unique() -> Evidence:
         G = sp.diag(Q, 1)
         An1, _ = d.pure(M)
         An2, _ = d.pure(G.T * M * G)
-        same.append(all(sp.cancel(e) == 0 for e in G.T * G - sp.eye(3)) and sp.cancel((G.T * M * G)[2, 2] - M[2, 2]) == 0
-                    and all(sp.cancel(e) == 0 for e in G * An2 * G.T - An1))
-        differs.append(any(sp.cancel(e) != 0 for e in An1 - An2))
+        same.append(all(algebra.is_zero(e) for e in G.T * G - sp.eye(3)) and algebra.is_zero((G.T * M * G)[2, 2] - M[2, 2])
+                    and all(algebra.is_zero(e) for e in G * An2 * G.T - An1))
+        differs.append(any(not algebra.is_zero(e) for e in An1 - An2))
     ok = all(same) and all(differs)
     return Evidence(ok, ok, r"A = R_0 A_n R_0^T / (R_0 A_n R_0^T)_{33} \text{ for every admissible } R_0",
                     f"Proved symbolically (M = R0^T A R0 a generic matrix): every R0 with third column the unit ray of (X0, Y0) "

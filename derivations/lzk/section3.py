@@ -63,8 +63,8 @@ def z1_from(component: int) -> sp.Expr:
 def angle_polynomial() -> sp.Expr:
     """The polynomial in x = tan(θ/2) whose roots are the angles consistent with both equations.
 
-    z1 is eliminated from the two horizontal equations (a resultant of two linear
-    polynomials in z1), then cos θ, sin θ are replaced by the half-angle parametrisation
+    z1 is eliminated from the two horizontal equations (the resultant a0 b1 - b0 a1 of the two
+    linear polynomials a0 z1 + b0, a1 z1 + b1), then cos θ, sin θ are replaced by the half-angle parametrisation
     and the denominators cleared.  The factor x (θ = 0: no rotation, z1 = 0 is the
     camera centre) and the content in the coefficient ring (a constant in x) are
     divided out; nothing else is assumed about the form.
@@ -72,7 +72,8 @@ def angle_polynomial() -> sp.Expr:
     e0, e1 = model_equations()[:2]
     r0 = sp.expand((e0.lhs - e0.rhs).subs(z2, z2_from_height()) * b3)
     r1 = sp.expand((e1.lhs - e1.rhs).subs(z2, z2_from_height()) * b3)
-    res = sp.resultant(r0, r1, z1)
+    (a0, b0), (a1, b1) = (sp.Poly(r, z1).all_coeffs() for r in (r0, r1))
+    res = a0 * b1 - b0 * a1
     cs, sn = half_angle(x)
     num = sp.numer(sp.together(res.subs({sp.cos(theta): cs, sp.sin(theta): sn})))
     poly = sp.Poly(sp.expand(num), x)
