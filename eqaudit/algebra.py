@@ -87,6 +87,7 @@ def is_zero(expr: sp.Expr) -> bool:
 
 
 def as_expr(p, gens) -> sp.Expr:
+    """The FLINT polynomial ``p`` in ``gens`` as an (expanded) SymPy expression."""
     terms = []
     for monom, c in p.to_dict().items():
         term = sp.Rational(int(c.p), int(c.q))
