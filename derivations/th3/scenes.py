@@ -38,19 +38,9 @@ def _point_values(H, i, X, Y, n=N) -> dict:
             zs[i]: p[2], zps[i]: qpt[2]}
 
 
-_EVALUATORS: dict = {}  # (id of a scene's values, keys) -> algebra.Evaluator
-
-
-def _exact(vals: dict, p: dict, keys) -> list[sp.Rational]:
-    """The exact values of ``vals[k]`` for ``keys`` at the parameter point ``p``."""
-    key = (id(vals), tuple(keys))
-    if key not in _EVALUATORS:
-        _EVALUATORS[key] = (vals, algebra.Evaluator([vals[k] for k in keys]))  # vals kept alive: its id stays unique
-    return _EVALUATORS[key][1](p)
-
-
-def _ok(vals: dict, p: dict, keys) -> bool:
-    return all(v > sp.Rational(1, 20) for v in _exact(vals, p, keys))
+def _ok(values) -> bool:
+    """The hypotheses' depths (exact values at a drawn point) all clearly positive."""
+    return all(v > sp.Rational(1, 20) for v in values)
 
 
 @lru_cache(maxsize=None)
@@ -66,13 +56,14 @@ def four_scene() -> Scene:
         vals.update(_point_values(H, i, X, Y))
     params = tuple(q) + tuple(tv) + (pa, pb, pc) + tuple(d.Xs[1:]) + tuple(d.Ys[1:])
     keys = [zs[i] for i in range(5)] + [zps[i] for i in range(5)]  # k_0 = z'_0/z_0 > 0 follows
+    depths = algebra.Evaluator([vals[k] for k in keys])
 
     def draw(rng: random.Random) -> dict:
         while True:
             p = {v: rational(rng, -1, 1) for v in q + tv}
             p.update({pa: rational(rng, -0.3, 0.3), pb: rational(rng, -0.3, 0.3), pc: rational(rng, 0.3, 0.8)})
             p.update({v: rational(rng, -0.6, 0.6) for v in d.Xs[1:] + d.Ys[1:]})
-            if _ok(vals, p, keys):
+            if _ok(depths(p)):
                 return p
     return Scene("th3.four", params, vals, draw,
                  hypotheses=("point 0 at the image origin (X_0 = Y_0 = 0, on the optical axis) is an object point",
@@ -115,13 +106,14 @@ def camera_scene() -> Scene:
     vals.update({p2.k: k, kn: knv})
     params = tuple(q) + tuple(tv) + (pa, pb, pc, X0, Y0, X1, Y1)
     keys = [zs[0], zs[1], zps[0], zps[1]]
+    depths = algebra.Evaluator([vals[k] for k in keys])
 
     def draw(rng: random.Random) -> dict:
         while True:
             p = {v: rational(rng, -1, 1) for v in q + tv}
             p.update({pa: rational(rng, -0.3, 0.3), pb: rational(rng, -0.3, 0.3), pc: rational(rng, 0.3, 0.8)})
             p.update({v: rational(rng, -0.6, 0.6) for v in (X0, Y0, X1, Y1)})
-            if _ok(vals, p, keys):
+            if _ok(depths(p)):
                 return p
     return Scene("th3.camera", params, vals, draw,
                  hypotheses=("points 0 and i in front at t1 and t2", "R0 = [unit(e2 × R03), R03 × R01, R03]", "F = 1"))
@@ -163,13 +155,14 @@ def views_scene() -> Scene:
         vals.update({P[v][m]: pt[m] for m in range(3)})
     params = tuple(q21) + tuple(t21) + tuple(q23) + tuple(t23) + (pa, pb, pc, X, Y)
     keys = [KS[ij] for ij in ("21", "23")] + [P[v][2] for v in "123"]
+    depths, scales = algebra.Evaluator([vals[k] for k in keys]), algebra.Evaluator([vals[KS[ij]] for ij in VIEWS])
 
     def draw(rng: random.Random) -> dict:
         while True:
             p = {v: rational(rng, -0.7, 0.7) for v in q21 + q23 + t21 + t23}
             p.update({pa: rational(rng, -0.3, 0.3), pb: rational(rng, -0.3, 0.3), pc: rational(rng, 0.3, 0.8),
                       X: rational(rng, -0.5, 0.5), Y: rational(rng, -0.5, 0.5)})
-            if _ok(vals, p, keys) and all(v != 0 for v in _exact(vals, p, [KS[ij] for ij in VIEWS])):
+            if _ok(depths(p)) and all(v != 0 for v in scales(p)):
                 return p
     return Scene("th3.views", params, vals, draw,
                  hypotheses=("one point in front in all three views", "k_21, k_23 > 0", "F = 1"))
