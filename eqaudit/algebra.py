@@ -80,6 +80,15 @@ def fraction(expr: sp.Expr, gens: tuple[sp.Symbol, ...] | None = None):
     return num, den, gens
 
 
+def solve_linear(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:
+    """The root -c0/c1 of ``expr`` = c1 var + c0, which the model makes linear in ``var`` (else AssertionError)."""
+    p = sp.Poly(expr, var)
+    if p.degree() != 1:
+        raise AssertionError(f"{expr} is not linear in {var}")
+    c1, c0 = p.all_coeffs()
+    return -c0 / c1
+
+
 def is_zero(expr: sp.Expr) -> bool:
     """Whether the rational function ``expr`` is identically 0 (raises :class:`NotRational`)."""
     num, _, _ = fraction(expr)

@@ -13,7 +13,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from eqaudit import Scene, rational, symbols
+from eqaudit import Scene, algebra, rational, symbols
 from eqaudit.formula import RealCbrt
 from eqaudit.judges.root_formula import F, depressed
 from eqaudit.models.rigid import half_angle
@@ -36,19 +36,11 @@ def model_equations() -> list[sp.Eq]:
     return [sp.Eq(lhs[i], sp.expand(rhs[i])) for i in range(3)]
 
 
-def _solve_linear(residual: sp.Expr, unknown: sp.Symbol) -> sp.Expr:
-    """The root of ``residual``, which the model makes linear in ``unknown``."""
-    poly = sp.Poly(sp.expand(residual), unknown)
-    assert poly.degree() == 1, poly
-    slope, offset = poly.all_coeffs()
-    return -offset / slope
-
-
 @lru_cache(maxsize=None)
 def z2_from_height() -> sp.Expr:
     """z2 from the third (height) equation: rotation about the vertical axis keeps heights."""
     eq = model_equations()[2]
-    return _solve_linear(eq.lhs - eq.rhs, z2)
+    return algebra.solve_linear(eq.lhs - eq.rhs, z2)
 
 
 @lru_cache(maxsize=None)
@@ -56,7 +48,7 @@ def z1_from(component: int) -> sp.Expr:
     """z1 from equation ``component`` (0 or 1) after eliminating z2 -- what (10), (11) must be."""
     eq = model_equations()[component]
     res = (eq.lhs - eq.rhs).subs(z2, z2_from_height())
-    return sp.factor(_solve_linear(res, z1))
+    return sp.factor(algebra.solve_linear(res, z1))
 
 
 @lru_cache(maxsize=None)

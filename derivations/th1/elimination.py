@@ -140,11 +140,7 @@ def sextic() -> tuple[sp.Symbol, list[sp.Expr]]:
 
 
 def _solve_linear(poly: sp.Expr, var: sp.Symbol) -> sp.Expr:
-    p = sp.Poly(poly, var)
-    if p.degree() != 1:
-        raise AssertionError(f"{poly} is not linear in {var}")
-    c1, c0 = p.all_coeffs()
-    return sp.factor(-c0 / c1)
+    return sp.factor(algebra.solve_linear(poly, var))
 
 
 def solve_step(name: str, unknown: sp.Symbol) -> sp.Expr:
