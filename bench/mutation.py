@@ -21,17 +21,18 @@ from collections import defaultdict
 from pathlib import Path
 
 from eqaudit.cache import ResultCache, source_hash
-from eqaudit.claim import Target
-from eqaudit.mutants import Mutant, judge_mutant, mutants
+from eqaudit.claim import Claim, Target
+from eqaudit.mutants import judge_mutant, mutants
 from eqaudit.registry import builtin_claims
 from eqaudit.run import audit, default_jobs
 
 ROOT = Path(__file__).resolve().parents[1]
-_MUTANTS: list[Mutant] = []  # set before the workers fork
 
 
-def _one(i: int) -> dict:
-    return judge_mutant(_MUTANTS[i])
+def _rows(job: tuple[Claim, int]) -> list[dict]:
+    """Plant the mutants of one claim and judge them (in a worker: claims share no work)."""
+    claim, per_claim = job
+    return [judge_mutant(m) for m in mutants(claim, per_claim)]
 
 
 def _papers(names: set[str]) -> list:
@@ -52,15 +53,14 @@ def main() -> int:
     claims = [c for c in _papers({p.split(".")[0] for p in a.only}) if not a.only or c.id.startswith(tuple(a.only))]
     verdicts = {c.id: r.verdict for (_, r, _, _, _), c in zip(audit(claims, ResultCache(source_hash()), a.jobs), claims)}
     chosen = [c for c in claims if verdicts[c.id] == "confirmed" and isinstance(c.target(), Target)]
-    global _MUTANTS
-    _MUTANTS = [m for c in chosen for m in mutants(c, a.per_claim)]
-    print(f"{len(_MUTANTS)} mutants of {len(chosen)} confirmed equation claims", file=sys.stderr)
+    print(f"mutants of {len(chosen)} confirmed equation claims, up to {a.per_claim} each", file=sys.stderr)
     with multiprocessing.get_context("fork").Pool(a.jobs) as pool:
         rows = []
-        for k, row in enumerate(pool.imap(_one, range(len(_MUTANTS)), chunksize=4), 1):
-            rows.append(row)
-            if k % 100 == 0 or k == len(_MUTANTS):
-                print(f"[{k}/{len(_MUTANTS)}] {time.perf_counter() - t0:6.1f} s", file=sys.stderr, flush=True)
+        for k, claim_rows in enumerate(pool.imap(_rows, [(c, a.per_claim) for c in chosen]), 1):
+            rows += claim_rows
+            if k % 10 == 0 or k == len(chosen):
+                print(f"[{k}/{len(chosen)} claims, {len(rows)} mutants] {time.perf_counter() - t0:6.1f} s",
+                      file=sys.stderr, flush=True)
     by_kind = defaultdict(lambda: {"mutants": 0, "equivalent": 0, "detected": 0, "exact_repair": 0})
     for r in rows:
         for key in ("all", r["kind"]):

@@ -28,7 +28,7 @@ class Comparison:
     values: list                   # per point: list of (model, published) pairs, or an error string
 
 
-def _derived_is_quantity(target: Target) -> bool:
+def derived_is_quantity(target: Target) -> bool:
     return isinstance(target.derived, sp.MatrixBase) or (
         isinstance(target.derived, sp.Basic) and not isinstance(target.derived, sp.Eq))
 
@@ -42,12 +42,27 @@ def pairs(statement: Statement, target: Target, expanded: bool = False) -> list[
     (``expr`` or ``lhs - rhs``) is compared with it entry by entry.
     """
     prs = statement.expanded() if expanded else statement.pairs()
-    if not _derived_is_quantity(target):
+    if not derived_is_quantity(target):
         return prs
+    return [(d, l - r) for d, (l, r) in zip(derived_entries(target, len(prs)), prs)]
+
+
+def derived_entries(target: Target, n: int) -> list[sp.Expr]:
+    """The entries of a derived quantity, checked against the published statement's ``n``."""
     derived = list(target.derived) if isinstance(target.derived, sp.MatrixBase) else [target.derived]
-    if len(derived) != len(prs):
-        raise ValueError(f"the published statement has {len(prs)} entries, the derived one {len(derived)}")
-    return [(d, l - r) for d, (l, r) in zip(derived, prs)]
+    if len(derived) != n:
+        raise ValueError(f"the published statement has {n} entries, the derived one {len(derived)}")
+    return derived
+
+
+def as_pairs(sides: list, target: Target, model: list | None) -> list:
+    """:func:`pairs`' values from the values of the published sides, ``[(left, right), ...]``, and for
+    a derived quantity the values ``model`` of its entries."""
+    if not derived_is_quantity(target):
+        return list(sides)
+    if len(model) != len(sides):
+        raise ValueError(f"the published statement has {len(sides)} entries, the derived one {len(model)}")
+    return [(m, l - r) for m, (l, r) in zip(model, sides)]
 
 
 def values_at(statement: Statement, target: Target, point: dict, arith: Arithmetic = MP, cache: dict | None = None):
@@ -88,7 +103,11 @@ def _cached(expr: sp.Basic, point: dict, pt: dict, arith: Arithmetic, cache: dic
 def numeric(statement: Statement, target: Target, points: list[dict], digits: int = DIGITS,
             arith: Arithmetic = MP, cache: dict | None = None) -> Comparison:
     """Find the relation (equal / sign / scale) that holds at every point, if any."""
-    vals = [values_at(statement, target, p, arith, cache) for p in points]
+    return relation([values_at(statement, target, p, arith, cache) for p in points], digits, arith)
+
+
+def relation(vals: list, digits: int = DIGITS, arith: Arithmetic = MP) -> Comparison:
+    """The relation that holds at every point, from the (model, published) values per point."""
     first_bad = None
     for i, v in enumerate(vals):
         if isinstance(v, str) or not all(close(m, p, digits) for m, p in v):
@@ -220,7 +239,7 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
     except ValueError:
         return ""
     derived_pairs = []
-    if not _derived_is_quantity(target):
+    if not derived_is_quantity(target):
         for d in (target.derived if isinstance(target.derived, list) else [target.derived]):
             derived_pairs += [(own(l), own(r)) for l, r in Statement(d).pairs()]
 
@@ -238,7 +257,7 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
         if all(is_zero((l - r) - (dl - dr)) or is_zero((l - r) + (dl - dr))
                for (l, r), (dl, dr) in zip(prs, derived_pairs)):
             return "published − derived cancels to 0 by polynomial arithmetic in the claim's symbols"
-    if _derived_is_quantity(target):
+    if derived_is_quantity(target):
         exprs = [rel(m, p) for m, p in prs]
         if all(e is not None and sp.count_ops(e) <= CLAIM_PROOF_OPS for e in exprs) and all(is_zero(e) for e in exprs):
             return "published − derived cancels to 0 by rational-function arithmetic"

@@ -54,10 +54,10 @@ def mutants(claim: Claim, per_claim: int, seed: int = 0) -> list[Mutant]:
     target = claim.target()
     original = published_statement(claim, target.namespace)
     pool = repair_pool(original, target)
-    out = [Mutant(claim, target, k, e.description, e.statement, original)
-           for e in repair.candidates(original, pool) if (k := kind(e)) is not None]
+    planted = [(e, k) for e in repair.candidates(original, pool) if (k := kind(e)) is not None]
     rng = random.Random(f"{seed}/{claim.id}")
-    return out if len(out) <= per_claim else rng.sample(out, per_claim)
+    chosen = planted if len(planted) <= per_claim else rng.sample(planted, per_claim)
+    return [Mutant(claim, target, k, e.description, e.statement, original) for e, k in chosen]
 
 
 def _same(a: Statement, b: Statement) -> bool:

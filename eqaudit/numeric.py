@@ -88,25 +88,12 @@ def _node(expr: sp.Basic, point: dict, arith: Arithmetic, memo: dict | None):
     if expr is sp.E:
         return arith.e()
     if expr.is_Add:
-        return arith.fsum(evaluate(a, point, arith, memo) for a in expr.args)
+        return add([evaluate(a, point, arith, memo) for a in expr.args], arith)
     if expr.is_Mul:
-        out = arith.num(1)
-        for a in expr.args:
-            out *= evaluate(a, point, arith, memo)
-        return out
+        return mul([evaluate(a, point, arith, memo) for a in expr.args], arith)
     if expr.is_Pow:
-        base = evaluate(expr.base, point, arith, memo)
-        e = expr.exp
-        if e.is_Integer:
-            if base == 0 and e < 0:
-                raise ZeroDivisionError("division by zero")
-            return base ** int(e)
-        if base < 0:
-            raise NotReal("a negative number under a fractional power")
-        ev = evaluate(e, point, arith, memo)
-        if base == 0 and ev < 0:
-            raise ZeroDivisionError("division by zero")
-        return base ** ev
+        return power(evaluate(expr.base, point, arith, memo), expr.exp,
+                     lambda: evaluate(expr.exp, point, arith, memo))
     f = arith.funcs.get(expr.func)
     if f is not None:
         try:
@@ -114,6 +101,34 @@ def _node(expr: sp.Basic, point: dict, arith: Arithmetic, memo: dict | None):
         except (ValueError, OverflowError) as exc:  # math domain errors in FLOAT
             raise NotReal(str(exc)) from None
     raise TypeError(f"cannot evaluate {expr.func.__name__} numerically")
+
+
+def add(values: list, arith: Arithmetic):
+    """Value of a sum whose terms have ``values``."""
+    return arith.fsum(values)
+
+
+def mul(values: list, arith: Arithmetic):
+    """Value of a product whose factors have ``values``, multiplied left to right."""
+    out = arith.num(1)
+    for v in values:
+        out *= v
+    return out
+
+
+def power(base, exp: sp.Basic, exponent: Callable[[], object]):
+    """Value of ``base_node ** exp`` whose base has the value ``base``; ``exponent()`` gives the
+    exponent's value (asked only when ``exp`` is not an integer)."""
+    if exp.is_Integer:
+        if base == 0 and exp < 0:
+            raise ZeroDivisionError("division by zero")
+        return base ** int(exp)
+    if base < 0:
+        raise NotReal("a negative number under a fractional power")
+    ev = exponent()
+    if base == 0 and ev < 0:
+        raise ZeroDivisionError("division by zero")
+    return base ** ev
 
 
 def close(a, b, digits: int) -> bool:

@@ -13,7 +13,7 @@ from the single edits that come closest.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from functools import lru_cache
 from typing import Callable, Iterator
 
 import sympy as sp
@@ -24,14 +24,33 @@ from .statement import Statement
 Path = tuple[int, ...]
 
 
-@dataclass(frozen=True)
 class Edit:
-    """One candidate: the edited statement and what was edited (rendered only when asked)."""
+    """One candidate: what was edited (rendered only when asked) and the edited statement (built
+    only when asked).
 
-    template: str          # e.g. "replace {} by {}"; each {} is one of ``objects`` in LaTeX
-    objects: tuple
-    where: str
-    statement: Statement
+    ``site`` = (equation index, side, path, new node) when the edit replaces one node of ``base``,
+    so that a screen can value it without building it (:mod:`eqaudit.screen`); ``values`` keeps
+    the screen's values.
+    """
+
+    __slots__ = ("template", "objects", "where", "base", "site", "_statement", "values")
+
+    def __init__(self, template: str, objects: tuple, where: str, statement: Statement | None = None,
+                 base: Statement | None = None, site: tuple | None = None):
+        self.template = template  # e.g. "replace {} by {}"; each {} is one of ``objects`` in LaTeX
+        self.objects, self.where = objects, where
+        self.base, self.site, self._statement = base, site, statement
+        self.values = None
+
+    @property
+    def statement(self) -> Statement:
+        if self._statement is None:
+            k, side, path, new = self.site
+            eq = self.base.equations()[k]
+            edited = _replace(eq.lhs if side == "lhs" else eq.rhs, path, new)
+            neq = sp.Eq(edited, eq.rhs, evaluate=False) if side == "lhs" else sp.Eq(eq.lhs, edited, evaluate=False)
+            self._statement = self.base.replace(k, neq)
+        return self._statement
 
     @property
     def description(self) -> str:
@@ -71,13 +90,32 @@ def _replace(expr: sp.Basic, path: Path, new: sp.Basic) -> sp.Basic:
 
 
 def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol],
-                factors: tuple = ()) -> Iterator[tuple[str, tuple, sp.Basic]]:
-    """(template, objects, replacement) for every single edit of one node."""
+                factors: tuple = ()) -> tuple[tuple[str, tuple, sp.Basic], ...]:
+    """(template, objects, replacement) for every single edit of one node.
+
+    They depend on the parent only through whether ``node`` is a whole side, a base or exponent,
+    or may take a factor, and are kept for the nodes seen last (the pair search and planted
+    typos edit statements that share most of their nodes)."""
+    side = parent is None or isinstance(parent, sp.Eq)  # a whole side of the equation
+    context = (side, parent is not None and parent.is_Pow,
+               side or parent.is_Add or parent.is_Pow or parent.is_Function)
+    if isinstance(node, sp.MatrixBase) and not isinstance(node, sp.ImmutableMatrix):  # not hashable
+        return tuple(_edits(node, *context, tuple(pool), tuple(factors)))
+    return _kept_edits(node, *context, tuple(pool), tuple(factors))
+
+
+@lru_cache(maxsize=4096)
+def _kept_edits(node: sp.Basic, side: bool, in_power: bool, scalable: bool, pool: tuple, factors: tuple) -> tuple:
+    return tuple(_edits(node, side, in_power, scalable, pool, factors))
+
+
+def _edits(node: sp.Basic, side: bool, in_power: bool, scalable: bool, pool: tuple,
+           factors: tuple) -> Iterator[tuple[str, tuple, sp.Basic]]:
     if node.is_Symbol:
         for t in pool:
             if t != node and family(t) == family(node):
                 yield "replace {} by {}", (node, t), t
-        if not (parent is not None and parent.is_Pow):
+        if not in_power:
             yield "square {}", (node,), node ** 2
     if node.is_Pow and node.exp.is_Integer:
         for d in (1, -1):
@@ -102,8 +140,7 @@ def _node_edits(node: sp.Basic, parent: sp.Basic | None, pool: list[sp.Symbol],
                 yield "drop the factor {} from {}", (a, node), sp.Mul(*(node.args[:i] + node.args[i + 1:]))
     if node.is_Number:
         return
-    side = parent is None or isinstance(parent, sp.Eq)  # a whole side of the equation
-    if not isinstance(node, sp.MatrixBase) and (side or parent.is_Add or parent.is_Pow or parent.is_Function):
+    if not isinstance(node, sp.MatrixBase) and scalable:
         for s in list(pool) + [sp.Integer(2)]:
             yield "multiply {} by {}", (node, s), node * s
             yield "divide {} by {}", (node, s), node / s
@@ -137,11 +174,65 @@ def _swaps(statement: Statement, pool: list[sp.Symbol]) -> Iterator[tuple[str, t
                 yield "swap {} and {} everywhere", (a, b), Statement(eqs[0], tuple(eqs[1:]))
 
 
+def _rebuilt_safely(expr: sp.Basic, path: Path, new: sp.Basic) -> bool:
+    """Whether ``_replace`` rebuilds every ancestor of ``path`` as it was, without evaluating (a sum,
+    product or power, or a matrix of scalars): the edit can then be built later without raising,
+    and its tree differs from ``expr`` only below ``path``."""
+    if path and isinstance(new, sp.MatrixBase):
+        return False
+    node = expr
+    for i in path:
+        if not (isinstance(node, sp.ImmutableMatrix) or node.is_Add or node.is_Mul or node.is_Pow):
+            return False
+        node = node[i] if isinstance(node, sp.MatrixBase) else node.args[i]
+    return True
+
+
+def _children(node: sp.Basic) -> tuple:
+    return tuple(node) if isinstance(node, sp.MatrixBase) else node.args
+
+
+def _descend(old: sp.Basic, new: sp.Basic, path: Path) -> tuple:
+    """(path, subtree) of the smallest subtree outside which ``new`` (at ``path``) equals ``old``;
+    () when they are equal."""
+    while True:
+        if old == new:
+            return ()
+        a, b = _children(old), _children(new)
+        if type(old) is not type(new) or not a or len(a) != len(b) or getattr(old, "shape", None) != getattr(new, "shape", None):
+            return path, new
+        differ = [j for j, (x, y) in enumerate(zip(a, b)) if x != y]
+        if len(differ) != 1:
+            return path, new
+        path, old, new = path + (differ[0],), a[differ[0]], b[differ[0]]
+
+
+def difference(base: Statement, edited: Statement) -> tuple:
+    """Where ``edited`` differs from ``base``: (equation, side, path, subtree) when the differences lie
+    in one subtree, else the edited equations; () when they are equal.  Equal statements, and only
+    those, have equal differences, and finding it compares a few nodes instead of whole trees."""
+    ks = [k for k, (a, b) in enumerate(zip(base.equations(), edited.equations())) if a != b]
+    if not ks:
+        return ()
+    a, b = base.equations()[ks[0]], edited.equations()[ks[0]]
+    sides = [side for side, x, y in (("lhs", a.lhs, b.lhs), ("rhs", a.rhs, b.rhs)) if x != y]
+    if len(ks) > 1 or len(sides) > 1:
+        return tuple(edited.equations())
+    old, new = (a.lhs, b.lhs) if sides[0] == "lhs" else (a.rhs, b.rhs)
+    where = _descend(old, new, ())
+    return (ks[0], sides[0]) + where
+
+
 def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ()) -> Iterator[Edit]:
-    """Every single edit of every equation of ``statement`` (duplicates removed)."""
-    seen = {tuple(statement.equations())}  # structural equality of SymPy trees (hashable), cheaper than srepr
+    """Every single edit of every equation of ``statement``, duplicates (equal edited statements) removed.
+
+    An edit that replaces one node below sums, products, powers and matrices is not built: its
+    tree differs from ``statement`` only below that node, so its :func:`difference` is found from
+    the node alone.
+    """
+    seen = {()}  # the differences of the statements yielded, and of ``statement`` itself
     for template, objects, st in _swaps(statement, pool):
-        key = tuple(st.equations())
+        key = difference(statement, st)
         if key not in seen:
             seen.add(key)
             yield Edit(template, objects, "", st)
@@ -153,18 +244,20 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
                 parent = parents.get(path[:-1]) if path else eq
                 parents[path] = node
                 for template, objects, new in _node_edits(node, parent, pool, factors):
-                    try:
-                        edited = _replace(expr, path, new)
-                    except (TypeError, ValueError):
-                        continue
-                    neq = sp.Eq(edited, eq.rhs, evaluate=False) if side == "lhs" else sp.Eq(eq.lhs, edited, evaluate=False)
-                    st = statement.replace(k, neq)
-                    key = tuple(st.equations())
+                    edit = Edit(template, objects, "", base=statement, site=(k, side, path, new))
+                    if _rebuilt_safely(expr, path, new):
+                        where = _descend(node, new, path)
+                        key = (k, side) + where if where else ()
+                    else:
+                        try:
+                            key = difference(statement, edit.statement)
+                        except (TypeError, ValueError):
+                            continue
                     if key in seen:
                         continue
                     seen.add(key)
-                    where = _entry(expr, path) + ("" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)")
-                    yield Edit(template, objects, where, st)
+                    edit.where = _entry(expr, path) + ("" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)")
+                    yield edit
 
 
 SINGLE_LIMIT = 8000    # single edits tried at most (a count, so the result never depends on the machine)
@@ -172,24 +265,30 @@ PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pa
 PAIR_LIMIT = 1200      # pairs of edits the pair search may try per statement
 
 
-def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Statement, int], float],
+def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit, int], float],
            factors: tuple = (), limit: int = SINGLE_LIMIT, pair_limit: int = PAIR_LIMIT) -> tuple[list[Edit], int, str]:
     """Edits whose statement agrees with the derivation.
 
-    ``mismatch(statement, n)`` is how far the statement is from the derivation (0 = agrees):
+    ``mismatch(edit, n)`` is how far the edited statement is from the derivation (0 = agrees):
     with ``n > 0`` a cheap screen at ``n`` points, with ``n = 0`` the decisive check at every
     point at full precision.  Returns the confirmed edits, the number of single edits tried, and a
     sentence on the pair search or on the budget of single edits running out (else empty).
     """
+    def edits_of(st: Statement) -> Iterator[Edit]:
+        return candidates(st, pool, factors)
+
+    def agrees(edit: Edit) -> bool:
+        return mismatch(edit, 1) == 0 and mismatch(edit, 3) == 0 and mismatch(edit, 0) == 0
+
     found, partial, tried = [], [], 0
-    base = mismatch(statement, 1)
-    for edit in candidates(statement, pool, factors):
+    base = mismatch(Edit("", (), "", statement), 1)
+    for edit in edits_of(statement):
         if tried == limit:
             return found, tried, f" The budget of {limit} single edits ran out before every edit was tried."
         tried += 1
-        m = mismatch(edit.statement, 1)
+        m = mismatch(edit, 1)
         if m == 0:
-            if mismatch(edit.statement, 3) == 0 and mismatch(edit.statement, 0) == 0:
+            if agrees(edit):
                 found.append(edit)
         elif m < base:
             partial.append((m, tried, edit))
@@ -198,13 +297,12 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Stat
     partial.sort(key=lambda x: (x[0], x[1]))
     pairs, complete = 0, True
     for _, _, first in partial[:PAIR_SEEDS]:
-        for second in candidates(first.statement, pool, factors):
+        for second in edits_of(first.statement):
             if pairs >= pair_limit:
                 complete = False
                 break
             pairs += 1
-            if mismatch(second.statement, 1) == 0 and mismatch(second.statement, 3) == 0 \
-                    and mismatch(second.statement, 0) == 0:
+            if agrees(second):
                 both = f"{first.description}, and {second.description}".replace("{", "{{").replace("}", "}}")
                 found.append(Edit(both, (), "", second.statement))
         if not complete:

@@ -18,6 +18,7 @@ from ..numeric import FLOAT, close
 from ..outcome import base_result, fmt, location, nice
 from ..published import latex_parser_status, published_statement
 from ..result import Result
+from ..screen import Screen
 from ..statement import Statement
 
 
@@ -134,9 +135,9 @@ def repair_pool(statement: Statement, target: Target) -> list[sp.Symbol]:
 def find_repairs(statement: Statement, target: Target, points: list[dict], factors=()):
     """Edits of ``statement`` that make it agree with ``target`` (see :mod:`eqaudit.repair`).
 
-    Candidates are screened in floating point at three points (9 digits), then confirmed
-    at every point at full precision; a relation the target allows (its ``defined_up_to``)
-    counts as agreement.  ``factors`` are constants to try as overall factors (the inverse
+    Candidates are screened in floating point at one point without being built
+    (:mod:`eqaudit.screen`), then at three (9 digits), then confirmed at every point at full
+    precision; a relation the target allows (its ``defined_up_to``) counts as agreement.  ``factors`` are constants to try as overall factors (the inverse
     of a factor the comparison found).  Returns (edits, single edits tried, a sentence on
     the pair search when it ran).
     """
@@ -144,12 +145,22 @@ def find_repairs(statement: Statement, target: Target, points: list[dict], facto
     screen = [{k: float(v) for k, v in p.items()} for p in points[:3]]
     cache_float, cache_mp = {}, {}
 
-    def mismatch(st: Statement, n: int) -> float:
+    screens: dict[Statement, Screen] = {}  # per statement edited: the original and the pair search's seeds
+
+    def mismatch(edit: repair.Edit, n: int) -> float:
         """:func:`eqaudit.compare.distance` at the first ``n`` screening points (every point when 0)."""
-        if n:
-            c = compare.numeric(st, target, screen[:n], 9, FLOAT, cache_float)
+        if n == 1 and edit.base is not None:
+            if edit.values is None:
+                if edit.base not in screens:
+                    screens[edit.base] = Screen(edit.base, target, screen[0])
+                edit.values = screens[edit.base].values(edit)
+            if target.defined_up_to not in ("sign", "scale"):  # only equality counts: 0 exactly when equal
+                return compare.distance(compare.Comparison(None, None, None, [edit.values]), 9)
+            c = compare.relation([edit.values], 9, FLOAT)
+        elif n:
+            c = compare.numeric(edit.statement, target, screen[:n], 9, FLOAT, cache_float)
         else:
-            c = compare.numeric(st, target, points, compare.DIGITS, cache=cache_mp)
+            c = compare.numeric(edit.statement, target, points, compare.DIGITS, cache=cache_mp)
         if c.relation == "equal" or (c.relation in ("sign", "scale") and _allowed(target, c.relation)):
             return 0
         return compare.distance(c, 9 if n else compare.DIGITS)
