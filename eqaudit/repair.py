@@ -161,15 +161,40 @@ def _entry(expr: sp.Basic, path: Path) -> str:
     return ""
 
 
+def _symbols_below(expr: sp.Basic, out: dict) -> frozenset:
+    """The symbols in ``expr``, recorded in ``out`` for every compound node below it."""
+    if expr in out:
+        return out[expr]
+    if expr.is_Symbol:
+        return frozenset((expr,))
+    parts = expr if isinstance(expr, sp.MatrixBase) else expr.args
+    found = out[expr] = frozenset().union(*(_symbols_below(a, out) for a in parts if isinstance(a, sp.Basic)))
+    return found
+
+
+def _exchanged(expr: sp.Basic, rule: dict, below: dict) -> sp.Basic:
+    """``expr.xreplace(rule)``, skipping the subtrees that hold none of the symbols exchanged."""
+    if expr in rule:
+        return rule[expr]
+    if expr.is_Atom or not (below.get(expr, frozenset()) & rule.keys()):
+        return expr
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(lambda e: _exchanged(e, rule, below))
+    args = tuple(_exchanged(a, rule, below) if isinstance(a, sp.Basic) else a for a in expr.args)
+    return expr.func(*args) if any(x is not y for x, y in zip(args, expr.args)) else expr
+
+
 def _swaps(statement: Statement, pool: list[sp.Symbol]) -> Iterator[tuple[str, tuple, Statement]]:
     """Two symbols of one family exchanged everywhere (e.g. r_{ij} and r_{ji}), both in the statement."""
-    present = set().union(*(e.free_symbols for e in statement.equations()))
+    below: dict = {}
+    present = frozenset().union(*(_symbols_below(side, below) for e in statement.equations() for side in e.args))
     defined = {d.lhs for d in statement.definitions}
     pool = [s for s in pool if s not in defined]
     for i, a in enumerate(pool):
         for b in pool[i + 1:]:
             if family(a) == family(b) and a in present and b in present:
-                eqs = [sp.Eq(e.lhs.xreplace({a: b, b: a}), e.rhs.xreplace({a: b, b: a}), evaluate=False)
+                rule = {a: b, b: a}
+                eqs = [sp.Eq(_exchanged(e.lhs, rule, below), _exchanged(e.rhs, rule, below), evaluate=False)
                        for e in statement.equations()]
                 yield "swap {} and {} everywhere", (a, b), Statement(eqs[0], tuple(eqs[1:]))
 

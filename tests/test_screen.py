@@ -27,8 +27,16 @@ def _setup(claim_id: str):
 
 
 def _every_edit(statement: Statement, pool: list) -> list[tuple[str, Statement]]:
-    """Every single edit, built whole, in the search's order (swaps first), before removing duplicates."""
-    out = [(repair.Edit(t, o, "", st).description, st) for t, o, st in repair._swaps(statement, pool)]
+    """Every single edit, built whole by SymPy, in the search's order (swaps first), before removing duplicates."""
+    present = set().union(*(e.free_symbols for e in statement.equations()))
+    free = [s for s in pool if s not in {d.lhs for d in statement.definitions}]
+    out = []
+    for i, a in enumerate(free):
+        for b in free[i + 1:]:
+            if repair.family(a) == repair.family(b) and a in present and b in present:
+                eqs = [sp.Eq(e.lhs.xreplace({a: b, b: a}), e.rhs.xreplace({a: b, b: a}), evaluate=False)
+                       for e in statement.equations()]
+                out.append((f"swap ${sp.latex(a)}$ and ${sp.latex(b)}$ everywhere", Statement.from_eqs(eqs)))
     for k, eq in enumerate(statement.equations()):
         sides = [("rhs", eq.rhs)] + ([] if (eq.lhs.is_Symbol and k > 0) else [("lhs", eq.lhs)])
         for side, expr in sides:
