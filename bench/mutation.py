@@ -29,10 +29,13 @@ from eqaudit.run import audit, default_jobs
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _rows(job: tuple[Claim, int]) -> list[dict]:
+_CHOSEN: list[Claim] = []  # set before the workers fork (claims hold functions: not picklable)
+
+
+def _rows(job: tuple[int, int]) -> list[dict]:
     """Plant the mutants of one claim and judge them (in a worker: claims share no work)."""
-    claim, per_claim = job
-    return [judge_mutant(m) for m in mutants(claim, per_claim)]
+    i, per_claim = job
+    return [judge_mutant(m) for m in mutants(_CHOSEN[i], per_claim)]
 
 
 def _papers(names: set[str]) -> list:
@@ -54,9 +57,10 @@ def main() -> int:
     verdicts = {c.id: r.verdict for (_, r, _, _, _), c in zip(audit(claims, ResultCache(source_hash()), a.jobs), claims)}
     chosen = [c for c in claims if verdicts[c.id] == "confirmed" and isinstance(c.target(), Target)]
     print(f"mutants of {len(chosen)} confirmed equation claims, up to {a.per_claim} each", file=sys.stderr)
+    _CHOSEN[:] = chosen
     with multiprocessing.get_context("fork").Pool(a.jobs) as pool:
         rows = []
-        for k, claim_rows in enumerate(pool.imap(_rows, [(c, a.per_claim) for c in chosen]), 1):
+        for k, claim_rows in enumerate(pool.imap(_rows, [(i, a.per_claim) for i in range(len(chosen))]), 1):
             rows += claim_rows
             if k % 10 == 0 or k == len(chosen):
                 print(f"[{k}/{len(chosen)} claims, {len(rows)} mutants] {time.perf_counter() - t0:6.1f} s",
