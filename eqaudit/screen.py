@@ -4,8 +4,9 @@ Most edits (:class:`eqaudit.repair.Edit`) replace one node of the main equation 
 that are sums, products, powers or a matrix.  Their value at the screening point is the new
 node's value carried up through those ancestors, whose other children keep the values they have
 in the statement edited (one node memo per point, as in :func:`eqaudit.numeric.evaluate`), so
-the thousands of edited trees are built only when they pass the screen.  The values are those
-the whole edited tree evaluates to, bit for bit.  Any other edit (in a definition, a swap
+the thousands of edited trees are built only when they pass the screen.  The sides' values are
+those the whole edited tree evaluates to, bit for bit (a derived quantity is compared with their
+difference, as :func:`eqaudit.compare.pairs` does).  Any other edit (in a definition, a swap
 everywhere, below a function) is built and evaluated whole.
 """
 from __future__ import annotations

@@ -137,8 +137,9 @@ def find_repairs(statement: Statement, target: Target, points: list[dict], facto
 
     Candidates are screened in floating point at one point without being built
     (:mod:`eqaudit.screen`), then at three (9 digits), then confirmed at every point at full
-    precision; a relation the target allows (its ``defined_up_to``) counts as agreement.  ``factors`` are constants to try as overall factors (the inverse
-    of a factor the comparison found).  Returns (edits, single edits tried, a sentence on
+    precision; a relation the target allows (its ``defined_up_to``) counts as agreement.
+    ``factors`` are constants to try as overall factors (the inverse of a factor the comparison
+    found).  Returns (edits, single edits tried, a sentence on
     the pair search when it ran).
     """
     pool = repair_pool(statement, target)
