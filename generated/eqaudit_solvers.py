@@ -40,7 +40,8 @@ def _finish(out, status):
 
 def _stack(*cols):
     """Columns (arrays or scalars, broadcast together) -> an array with a last axis of outputs."""
-    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1).astype(numpy.float64, copy=False)
+    out = numpy.stack(numpy.broadcast_arrays(*cols)).astype(numpy.float64, copy=False)   # outputs first:
+    return numpy.moveaxis(out, 0, -1)   # contiguous writes, and a column of the view is contiguous
 
 
 def svd3(A):
@@ -76,17 +77,51 @@ def dot2(x, y, c=0.0):
     return s + e
 
 
+def _range_exponent(x):
+    """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
+    [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
+    big = numpy.abs(x).max(axis=-1)
+    return numpy.where((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)), numpy.frexp(big)[1], 0)
+
+
+def _scale2(x, e):
+    """Vectorised eq_scale2: x 2^e in two exact steps (e, an integer array, broadcast against x)."""
+    h = numpy.fix(e / 2.0).astype(int)
+    return x * numpy.ldexp(1.0, h) * numpy.ldexp(1.0, e - h)
+
+
+@numpy.errstate(all="ignore")   # the rows found singular are flagged, not warned about
 def solve(A, b):
-    """x with A x = b over a batch; ok[i] False where the pivoted elimination finds A singular."""
-    A = numpy.asarray(A, dtype=numpy.float64)
-    n = A.shape[-1]
-    cond_ok = numpy.isfinite(A).all(axis=(-1, -2)) & numpy.isfinite(b).all(axis=-1)
-    safe = numpy.where(cond_ok[..., None, None], A, numpy.eye(n))
-    sv = numpy.linalg.svd(safe, compute_uv=False)
-    ok = cond_ok & (sv[..., -1] > PIVOT_RTOL * sv[..., 0])
-    safe = numpy.where(ok[..., None, None], safe, numpy.eye(n))
-    x = numpy.linalg.solve(safe, numpy.where(ok[..., None], b, 0.0)[..., None])[..., 0]
-    return x, ok
+    """x with A x = b over a batch by eq_solve's algorithm, operation for operation: A and b scaled
+    by powers of two into range, elimination with partial pivoting, a pivot <= PIVOT_RTOL max |A|
+    found singular; ok[i] False there, for a non-finite input, and where x leaves the double range."""
+    A, b = numpy.asarray(A, dtype=numpy.float64), numpy.asarray(b, dtype=numpy.float64)
+    shape, n = A.shape[:-2], A.shape[-1]
+    A, b = A.reshape(-1, n, n), b.reshape(-1, n)
+    ok = numpy.isfinite(A).all(axis=(1, 2)) & numpy.isfinite(b).all(axis=1)
+    ea, eb = _range_exponent(A.reshape(len(A), -1)), _range_exponent(b)
+    m = numpy.empty((len(A), n, n + 1))
+    m[:, :, :n] = numpy.where(ok[:, None, None], _scale2(A, -ea[:, None, None]), numpy.eye(n))
+    m[:, :, n] = numpy.where(ok[:, None], _scale2(b, -eb[:, None]), 0.0)
+    big = numpy.abs(m[:, :, :n]).max(axis=(1, 2))
+    rows = numpy.arange(len(A))
+    for k in range(n):
+        piv = k + numpy.argmax(numpy.abs(m[:, k:, k]), axis=1)   # the first largest, as eq_solve
+        ok &= numpy.abs(m[rows, piv, k]) > PIVOT_RTOL * big
+        mk = m[rows, k].copy()
+        m[rows, k] = m[rows, piv]
+        m[rows, piv] = mk
+        f = m[:, k + 1:, k] / m[:, k, k, None]
+        m[:, k + 1:, k + 1:] -= f[:, :, None] * m[:, k, None, k + 1:]
+    x = numpy.empty((len(A), n))
+    for i in range(n - 1, -1, -1):
+        s = m[:, i, n].copy()
+        for j in range(i + 1, n):
+            s -= m[:, i, j] * x[:, j]
+        x[:, i] = s / m[:, i, i]
+    x = numpy.where((ea != eb)[:, None], _scale2(x, (eb - ea)[:, None]), x)
+    ok &= numpy.isfinite(x).all(axis=1)
+    return x.reshape(shape + (n,)), ok.reshape(shape)
 
 
 def real_roots(coef):
@@ -559,61 +594,7 @@ def planar_motion(inp, npts=0):
         equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
         # s = det U det V (Part II, Theorem I)
         s = (U11*U22*U33 - U11*U23*U32 - U12*U21*U33 + U12*U23*U31 + U13*U21*U32 - U13*U22*U31)*(V11*V22*V33 - V11*V23*V32 - V12*V21*V33 + V12*V23*V31 + V13*V21*V32 - V13*V22*V31)
-        # eqaudit.derivations.th2.theorems.theorem3_solution (s = +1)
-        a_R11 = U11*V11 + U12*V12 + U13*V13
-        a_R12 = U11*V21 + U12*V22 + U13*V23
-        a_R13 = U11*V31 + U12*V32 + U13*V33
-        a_R21 = U21*V11 + U22*V12 + U23*V13
-        a_R22 = U21*V21 + U22*V22 + U23*V23
-        a_R23 = U21*V31 + U22*V32 + U23*V33
-        a_R31 = U31*V11 + U32*V12 + U33*V13
-        a_R32 = U31*V21 + U32*V22 + U33*V23
-        a_R33 = U31*V31 + U32*V32 + U33*V33
-        sol3 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1)
-        # eqaudit.derivations.th2.theorems.theorem1_solution
-        theorem10_0 = U13*s
-        theorem10_1 = U23*s
-        theorem10_2 = U33*s
-        theorem10_3 = -s + l3/l1
-        a_R11 = U11*V11 + U12*V12 + V13*theorem10_0
-        a_R12 = U11*V21 + U12*V22 + V23*theorem10_0
-        a_R13 = U11*V31 + U12*V32 + V33*theorem10_0
-        a_R21 = U21*V11 + U22*V12 + V13*theorem10_1
-        a_R22 = U21*V21 + U22*V22 + V23*theorem10_1
-        a_R23 = U21*V31 + U22*V32 + V33*theorem10_1
-        a_R31 = U31*V11 + U32*V12 + V13*theorem10_2
-        a_R32 = U31*V21 + U32*V22 + V23*theorem10_2
-        a_R33 = U31*V31 + U32*V32 + V33*theorem10_2
-        a_t1 = U13*theorem10_3
-        a_t2 = U23*theorem10_3
-        a_t3 = U33*theorem10_3
-        a_n1 = V13
-        a_n2 = V23
-        a_n3 = V33
-        sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                      a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
-        # eqaudit.derivations.th2.theorems.theorem1_solution (columns reversed: λ1 != λ2 = λ3)
-        theorem1_mirror0_0 = U11*s
-        theorem1_mirror0_1 = U21*s
-        theorem1_mirror0_2 = U31*s
-        theorem1_mirror0_3 = l1/l3 - s
-        a_R11 = U12*V12 + U13*V13 + V11*theorem1_mirror0_0
-        a_R12 = U12*V22 + U13*V23 + V21*theorem1_mirror0_0
-        a_R13 = U12*V32 + U13*V33 + V31*theorem1_mirror0_0
-        a_R21 = U22*V12 + U23*V13 + V11*theorem1_mirror0_1
-        a_R22 = U22*V22 + U23*V23 + V21*theorem1_mirror0_1
-        a_R23 = U22*V32 + U23*V33 + V31*theorem1_mirror0_1
-        a_R31 = U32*V12 + U33*V13 + V11*theorem1_mirror0_2
-        a_R32 = U32*V22 + U33*V23 + V21*theorem1_mirror0_2
-        a_R33 = U32*V32 + U33*V33 + V31*theorem1_mirror0_2
-        a_t1 = U11*theorem1_mirror0_3
-        a_t2 = U21*theorem1_mirror0_3
-        a_t3 = U31*theorem1_mirror0_3
-        a_n1 = V11
-        a_n2 = V21
-        a_n3 = V31
-        sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+        case3, case1 = equal12 & equal23, equal12 ^ equal23
         # eqaudit.derivations.th2.theorems.theorem2_solutions
         theorem20_0 = U12*V12
         theorem20_1 = -l3
@@ -699,14 +680,70 @@ def planar_motion(inp, npts=0):
         b_n1 = V13 - theorem20_45
         b_n2 = V23 - theorem20_46
         b_n3 = V33 - theorem20_47
-        sol2a = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+        first = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
                        a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1)
-        sol2b = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                       b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
-        case3, case1 = equal12 & equal23, equal12 ^ equal23
-        first = numpy.where(case3[:, None], sol3, numpy.where(
-            case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), sol2a))
-        second = numpy.where((case3 | case1)[:, None], numpy.nan, sol2b)
+        second = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
+                        b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
+        if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
+            # eqaudit.derivations.th2.theorems.theorem1_solution
+            theorem10_0 = U13*s
+            theorem10_1 = U23*s
+            theorem10_2 = U33*s
+            theorem10_3 = -s + l3/l1
+            a_R11 = U11*V11 + U12*V12 + V13*theorem10_0
+            a_R12 = U11*V21 + U12*V22 + V23*theorem10_0
+            a_R13 = U11*V31 + U12*V32 + V33*theorem10_0
+            a_R21 = U21*V11 + U22*V12 + V13*theorem10_1
+            a_R22 = U21*V21 + U22*V22 + V23*theorem10_1
+            a_R23 = U21*V31 + U22*V32 + V33*theorem10_1
+            a_R31 = U31*V11 + U32*V12 + V13*theorem10_2
+            a_R32 = U31*V21 + U32*V22 + V23*theorem10_2
+            a_R33 = U31*V31 + U32*V32 + V33*theorem10_2
+            a_t1 = U13*theorem10_3
+            a_t2 = U23*theorem10_3
+            a_t3 = U33*theorem10_3
+            a_n1 = V13
+            a_n2 = V23
+            a_n3 = V33
+            sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                          a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+            # eqaudit.derivations.th2.theorems.theorem1_solution (columns reversed: λ1 != λ2 = λ3)
+            theorem1_mirror0_0 = U11*s
+            theorem1_mirror0_1 = U21*s
+            theorem1_mirror0_2 = U31*s
+            theorem1_mirror0_3 = l1/l3 - s
+            a_R11 = U12*V12 + U13*V13 + V11*theorem1_mirror0_0
+            a_R12 = U12*V22 + U13*V23 + V21*theorem1_mirror0_0
+            a_R13 = U12*V32 + U13*V33 + V31*theorem1_mirror0_0
+            a_R21 = U22*V12 + U23*V13 + V11*theorem1_mirror0_1
+            a_R22 = U22*V22 + U23*V23 + V21*theorem1_mirror0_1
+            a_R23 = U22*V32 + U23*V33 + V31*theorem1_mirror0_1
+            a_R31 = U32*V12 + U33*V13 + V11*theorem1_mirror0_2
+            a_R32 = U32*V22 + U33*V23 + V21*theorem1_mirror0_2
+            a_R33 = U32*V32 + U33*V33 + V31*theorem1_mirror0_2
+            a_t1 = U11*theorem1_mirror0_3
+            a_t2 = U21*theorem1_mirror0_3
+            a_t3 = U31*theorem1_mirror0_3
+            a_n1 = V11
+            a_n2 = V21
+            a_n3 = V31
+            sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                           a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+            first = numpy.where(case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), first)
+        if case3.any():   # three equal singular values (Theorem III)
+            # eqaudit.derivations.th2.theorems.theorem3_solution (s = +1)
+            a_R11 = U11*V11 + U12*V12 + U13*V13
+            a_R12 = U11*V21 + U12*V22 + U13*V23
+            a_R13 = U11*V31 + U12*V32 + U13*V33
+            a_R21 = U21*V11 + U22*V12 + U23*V13
+            a_R22 = U21*V21 + U22*V22 + U23*V23
+            a_R23 = U21*V31 + U22*V32 + U23*V33
+            a_R31 = U31*V11 + U32*V12 + U33*V13
+            a_R32 = U31*V21 + U32*V22 + U33*V23
+            a_R33 = U31*V31 + U32*V32 + U33*V33
+            first = numpy.where(case3[:, None], _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32,
+                                                       a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1), first)
+        second = numpy.where((case3 | case1)[:, None], numpy.nan, second)
         first, keep1 = _planar_keep(first, pts)
         second, keep2 = _planar_keep(second, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)

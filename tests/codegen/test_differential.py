@@ -145,3 +145,22 @@ def test_finding_f14_translation_underflow_is_degenerate(lib, npm):
     y = x.copy()
     y[0, [3, 8]] = 1.0  # a4 = F = 1: every product and quotient is normal, and the answer is kept
     assert lib.planar_translation(y)[1][0] == npm.planar_translation(y)[1][0] == 1
+
+
+@pytest.mark.parametrize("n", [1, 3, 7, 8])
+def test_solve_is_eq_solve_bit_for_bit(lib, npm, n):
+    """NumPy's batch solve runs eq_solve's elimination operation for operation: the same status
+    (singular, non-finite, out of range) and the same bits of x, over the whole double range."""
+    rng = np.random.default_rng(n)
+    A, b = full_range(rng, N, n * n).reshape(N, n, n), full_range(rng, N, n)
+    well = rng.normal(size=(N // 3, n, n)) * 2.0 ** rng.integers(-1000, 1000, size=(N // 3, 1, 1))
+    A[:N // 3] = well                                                              # well conditioned too
+    A[::11, 0] = A[::11, -1]                                                       # singular
+    A[5, 0, 0], b[6, 0] = np.nan, np.inf
+    x, ok = npm.solve(A, b)
+    for i in range(N):
+        xc, rc = lib.solve(A[i], b[i])
+        assert (rc == 0) == ok[i], i
+        if rc == 0:
+            assert np.array_equal(xc, x[i]), i
+    assert 0 < ok.sum() < N

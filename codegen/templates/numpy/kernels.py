@@ -35,7 +35,8 @@ def _finish(out, status):
 
 def _stack(*cols):
     """Columns (arrays or scalars, broadcast together) -> an array with a last axis of outputs."""
-    return numpy.stack(numpy.broadcast_arrays(*cols), axis=-1).astype(numpy.float64, copy=False)
+    out = numpy.stack(numpy.broadcast_arrays(*cols)).astype(numpy.float64, copy=False)   # outputs first:
+    return numpy.moveaxis(out, 0, -1)   # contiguous writes, and a column of the view is contiguous
 
 
 def svd3(A):
@@ -71,17 +72,51 @@ def dot2(x, y, c=0.0):
     return s + e
 
 
+def _range_exponent(x):
+    """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
+    [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
+    big = numpy.abs(x).max(axis=-1)
+    return numpy.where((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)), numpy.frexp(big)[1], 0)
+
+
+def _scale2(x, e):
+    """Vectorised eq_scale2: x 2^e in two exact steps (e, an integer array, broadcast against x)."""
+    h = numpy.fix(e / 2.0).astype(int)
+    return x * numpy.ldexp(1.0, h) * numpy.ldexp(1.0, e - h)
+
+
+@numpy.errstate(all="ignore")   # the rows found singular are flagged, not warned about
 def solve(A, b):
-    """x with A x = b over a batch; ok[i] False where the pivoted elimination finds A singular."""
-    A = numpy.asarray(A, dtype=numpy.float64)
-    n = A.shape[-1]
-    cond_ok = numpy.isfinite(A).all(axis=(-1, -2)) & numpy.isfinite(b).all(axis=-1)
-    safe = numpy.where(cond_ok[..., None, None], A, numpy.eye(n))
-    sv = numpy.linalg.svd(safe, compute_uv=False)
-    ok = cond_ok & (sv[..., -1] > PIVOT_RTOL * sv[..., 0])
-    safe = numpy.where(ok[..., None, None], safe, numpy.eye(n))
-    x = numpy.linalg.solve(safe, numpy.where(ok[..., None], b, 0.0)[..., None])[..., 0]
-    return x, ok
+    """x with A x = b over a batch by eq_solve's algorithm, operation for operation: A and b scaled
+    by powers of two into range, elimination with partial pivoting, a pivot <= PIVOT_RTOL max |A|
+    found singular; ok[i] False there, for a non-finite input, and where x leaves the double range."""
+    A, b = numpy.asarray(A, dtype=numpy.float64), numpy.asarray(b, dtype=numpy.float64)
+    shape, n = A.shape[:-2], A.shape[-1]
+    A, b = A.reshape(-1, n, n), b.reshape(-1, n)
+    ok = numpy.isfinite(A).all(axis=(1, 2)) & numpy.isfinite(b).all(axis=1)
+    ea, eb = _range_exponent(A.reshape(len(A), -1)), _range_exponent(b)
+    m = numpy.empty((len(A), n, n + 1))
+    m[:, :, :n] = numpy.where(ok[:, None, None], _scale2(A, -ea[:, None, None]), numpy.eye(n))
+    m[:, :, n] = numpy.where(ok[:, None], _scale2(b, -eb[:, None]), 0.0)
+    big = numpy.abs(m[:, :, :n]).max(axis=(1, 2))
+    rows = numpy.arange(len(A))
+    for k in range(n):
+        piv = k + numpy.argmax(numpy.abs(m[:, k:, k]), axis=1)   # the first largest, as eq_solve
+        ok &= numpy.abs(m[rows, piv, k]) > PIVOT_RTOL * big
+        mk = m[rows, k].copy()
+        m[rows, k] = m[rows, piv]
+        m[rows, piv] = mk
+        f = m[:, k + 1:, k] / m[:, k, k, None]
+        m[:, k + 1:, k + 1:] -= f[:, :, None] * m[:, k, None, k + 1:]
+    x = numpy.empty((len(A), n))
+    for i in range(n - 1, -1, -1):
+        s = m[:, i, n].copy()
+        for j in range(i + 1, n):
+            s -= m[:, i, j] * x[:, j]
+        x[:, i] = s / m[:, i, i]
+    x = numpy.where((ea != eb)[:, None], _scale2(x, (eb - ea)[:, None]), x)
+    ok &= numpy.isfinite(x).all(axis=1)
+    return x.reshape(shape + (n,)), ok.reshape(shape)
 
 
 def real_roots(coef):

@@ -87,23 +87,25 @@ def planar_motion(inp, npts=0):
         l1, l2, l3 = lam.T
         equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
         #@sign@
-        #@theorem3@
-        sol3 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1)
-        #@theorem1@
-        sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                      a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
-        #@theorem1_mirror@
-        sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
-        #@theorem2@
-        sol2a = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1)
-        sol2b = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                       b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        first = numpy.where(case3[:, None], sol3, numpy.where(
-            case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), sol2a))
-        second = numpy.where((case3 | case1)[:, None], numpy.nan, sol2b)
+        #@theorem2@
+        first = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1)
+        second = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
+                        b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
+        if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
+            #@theorem1@
+            sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                          a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+            #@theorem1_mirror@
+            sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                           a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+            first = numpy.where(case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), first)
+        if case3.any():   # three equal singular values (Theorem III)
+            #@theorem3@
+            first = numpy.where(case3[:, None], _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32,
+                                                       a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1), first)
+        second = numpy.where((case3 | case1)[:, None], numpy.nan, second)
         first, keep1 = _planar_keep(first, pts)
         second, keep2 = _planar_keep(second, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)
