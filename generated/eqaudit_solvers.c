@@ -719,9 +719,20 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
 
 #include <fenv.h>
 
-/* eq_lzk_depth's formulas into out (9 values) when they give a solution (not inlined: its floating-
+/* Not inlined, so that no floating-point operation of the callee moves across the caller's
+ * feholdexcept and fetestexcept (gcc and clang do not honour #pragma STDC FENV_ACCESS); another
+ * compiler must keep that order itself. */
+#if defined(__GNUC__)
+#define EQ_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define EQ_NOINLINE __declspec(noinline)
+#else
+#define EQ_NOINLINE
+#endif
+
+/* eq_lzk_depth's formulas into out (9 values) when they give a solution (EQ_NOINLINE: its floating-
  * point operations must all lie between eq_lzk_depth's feholdexcept and fetestexcept). */
-static __attribute__((noinline)) int eq_lzk_depth_formulas(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
+static EQ_NOINLINE int eq_lzk_depth_formulas(const double *EQ_RESTRICT in, double *EQ_RESTRICT out)
 {
     const double xb1 = in[0];
     const double yb1 = in[1];
