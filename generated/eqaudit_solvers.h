@@ -171,7 +171,7 @@ void eq_planar_pure4_batch(size_t n, const double *EQ_RESTRICT in, double *EQ_RE
  *       is scaled to h9 = 1 after denormalising).
  * Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 4); EQ_ERR_DEGENERATE when the
  * points do not determine h (the two smallest eigenvalues of the normal matrix are both
- * ~0: collinear configurations) or h9 = 0 (the pure parameters do not exist).
+ * ~0: collinear configurations) or h9 = 0 (the pure parameters do not exist), or when they lie beyond the double range.
  * Generated from eqaudit.derivations.th3.systems. */
 int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out);
 

@@ -7,7 +7,7 @@ fuzz/driver.c under gcc (with the sanitizers when gcc has them) and fed RUNS ran
 mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer report, a NaN in
 a valid solution, a wrong error code, a wrong answer (its oracles: the SVD reconstructs A,
 roots bracket sign changes, motions decompose A, ...) or a batch/single mismatch, and the test
-fails.  The reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14, F15,
+fails.  The reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14-F16,
 since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
@@ -43,7 +43,8 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "planar_translation-underflow-fullrange": "planar_translation",  # F14
                "planar_translation-subnormal-quotient-fullrange": "planar_translation",  # F14
                "lzk_depth-underflow-fullrange": "lzk_depth",                    # F15
-               "sym_eig-subnormal-fullrange": "sym_eig"}                        # F12
+               "sym_eig-subnormal-fullrange": "sym_eig",                        # F12
+               "planar_pure_lsq-overflow-fullrange": "planar_pure_lsq"}         # F16
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:

@@ -42,5 +42,5 @@ out = {a1, ..., a8}: the h = (a1..a8, 1) minimising the algebraic error of the 2
       is scaled to h9 = 1 after denormalising).
 Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 4); EQ_ERR_DEGENERATE when the
 points do not determine h (the two smallest eigenvalues of the normal matrix are both
-~0: collinear configurations) or h9 = 0 (the pure parameters do not exist).""",
+~0: collinear configurations) or h9 = 0 (the pure parameters do not exist), or when they lie beyond the double range.""",
     n_in="4 * npts", n_out="8", args=("int npts",), blocks=blocks)

@@ -63,5 +63,6 @@ int eq_planar_pure_lsq(int npts, const double *EQ_RESTRICT in, double *EQ_RESTRI
         return EQ_ERR_DEGENERATE;
     for (j = 0; j < 8; ++j)
         out[j] = H[j] / H[8];
-    return 1;
+    /* the de-normalisation or the quotients left the double range (bench/FINDINGS.md F16) */
+    return eq_finite(out, 8) ? 1 : EQ_ERR_DEGENERATE;
 }

@@ -29,5 +29,6 @@ def planar_pure_lsq(inp, npts):
         h9 = H[:, 2, 2]
         ok = spread & (w[:, 1] > PIVOT_RTOL * w[:, 8]) & (numpy.abs(h9) > PIVOT_RTOL * numpy.abs(H[:, 2]).sum(axis=-1))
         a = (H.reshape(-1, 9)[:, :8] / h9[:, None])
+        ok &= numpy.isfinite(a).all(axis=-1)   # beyond the double range, as eq_planar_pure_lsq (F16)
     status = numpy.where(finite.reshape(-1), numpy.where(ok, 1, ERR_DEGENERATE), ERR_NONFINITE)
     return _finish(a.reshape(shape + (8,)), status.reshape(shape))
