@@ -57,12 +57,11 @@ def derived_entries(target: Target, n: int) -> list[sp.Expr]:
 
 def as_pairs(sides: list, target: Target, model: list | None) -> list:
     """:func:`pairs`' values from the values of the published sides, ``[(left, right), ...]``, and for
-    a derived quantity the values ``model`` of its entries."""
+    a derived quantity the values ``model`` of its entries (from :func:`derived_entries`, which
+    checked their number)."""
     if not derived_is_quantity(target):
         return list(sides)
-    if len(model) != len(sides):
-        raise ValueError(f"the published statement has {len(sides)} entries, the derived one {len(model)}")
-    return [(m, l - r) for m, (l, r) in zip(model, sides)]
+    return [(m, l - r) for m, (l, r) in zip(model, sides, strict=True)]
 
 
 def values_at(statement: Statement, target: Target, point: dict, arith: Arithmetic = MP, cache: dict | None = None):

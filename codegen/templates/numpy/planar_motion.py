@@ -78,8 +78,7 @@ def planar_motion(inp, npts=0):
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
             A = A * numpy.where(A[:, 2, 0] * pts[:, 0, 0] + A[:, 2, 1] * pts[:, 0, 1] + A[:, 2, 2] < 0.0,
                                 -1.0, 1.0)[:, None, None]
-        big = numpy.abs(A).max(axis=(1, 2))   # 2^-e A with max |A_ij| in [1/2, 1) when out of [2^-100, 2^100]
-        e = numpy.where((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)), numpy.frexp(big)[1], 0)
+        e = _range_exponent(A.reshape(len(A), 9))   # 2^-e A with max |A_ij| in [1/2, 1) when out of [2^-100, 2^100]
         A = numpy.ldexp(A, -e[:, None, None])   # as eq_planar_signed: exact, and the solutions do not depend on it
         U, lam, V = svd3_jacobi(A)
         U11, U12, U13, U21, U22, U23, U31, U32, U33 = U.reshape(-1, 9).T
