@@ -256,6 +256,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
     the node alone.
     """
     seen = {()}  # the differences of the statements yielded, and of ``statement`` itself
+    pool, factors = tuple(pool), tuple(factors)  # once: the kept node edits are looked up by them
     for template, objects, st in _swaps(statement, pool):
         key = difference(statement, st)
         if key not in seen:
