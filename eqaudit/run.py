@@ -1,8 +1,11 @@
 """Run the audit of many claims: from the cache where possible, in parallel processes.
 
 Claims are independent, so the misses are judged by a pool of forked workers (each
-result is deterministic, so the order of work never shows in the report).  Results
-come back in claim order, as they are ready, for the progress output.  A claim whose
+result is deterministic, so the order of work never shows in the report).  The claims
+of one paper share its derivations, which each process memoises, so a paper's claims
+go to one worker (:func:`work_units`): split across two, the shared models would be
+derived twice.  Results come back in claim order, as they are ready, for the progress
+output.  A claim whose
 transcription cannot be read is a result too (verdict ``error``).  :func:`time_limit`
 bounds the wall-clock time of one ``eqaudit check``.
 """
@@ -28,6 +31,7 @@ from .verdict import judge
 
 _CLAIMS: list[Claim] = []  # set before the workers fork; read by _judge_one
 _PREPARE: Callable[[Result], object] | None = None  # likewise
+_OUTCOMES = None  # the workers' queue of (index, result, seconds, prepared), likewise
 
 
 def unreadable(claim: Claim, exc: FormulaError) -> Result:
@@ -53,6 +57,26 @@ def _judge_one(index: int) -> tuple[int, Result, float, object]:
     result = _judge(_CLAIMS[index])
     seconds = time.perf_counter() - t
     return index, result, seconds, _PREPARE(result) if _PREPARE is not None else None
+
+
+def _judge_unit(indices: list[int]) -> None:
+    """Judge one work unit in a worker, sending each claim's outcome to the parent as it is ready."""
+    for i in indices:
+        _OUTCOMES.put(_judge_one(i))
+
+
+def paper_of(claim_id: str) -> str:
+    """The paper a claim belongs to: the first component of its id (``th2`` for ``th2.eq15``)."""
+    return claim_id.split(".", 1)[0]
+
+
+def work_units(claims: list[Claim], todo: list[int], jobs: int) -> list[list[int]]:
+    """The claims to judge, in units for the workers: one unit per paper, in claim order, or one
+    per claim when there are fewer papers than workers (then sharing would leave a worker idle)."""
+    units: dict[str, list[int]] = {}
+    for i in todo:
+        units.setdefault(paper_of(claims[i].id), []).append(i)
+    return list(units.values()) if len(units) >= jobs else [[i] for i in todo]
 
 
 class BudgetExceeded(BaseException):
@@ -93,13 +117,17 @@ def audit(claims: list[Claim], cache: ResultCache | None, jobs: int,
     """(index, result, seconds, from cache, prepared) for every claim, in order (an unreadable claim:
     verdict ``error``); ``prepared`` is ``prepare(result)`` computed by the worker that judged the
     claim (None for a cached result), e.g. the report's rendering of it, so that it runs in parallel."""
-    global _CLAIMS, _PREPARE
+    global _CLAIMS, _PREPARE, _OUTCOMES
     cached = {i: cache.get(c.id) for i, c in enumerate(claims)} if cache else {}
     todo = [i for i in range(len(claims)) if cached.get(i) is None]
     _CLAIMS, _PREPARE = claims, prepare
     if jobs > 1 and len(todo) > 1:
-        pool = multiprocessing.get_context("fork").Pool(min(jobs, len(todo)))
-        fresh = pool.imap(_judge_one, todo)
+        context = multiprocessing.get_context("fork")
+        _OUTCOMES = context.SimpleQueue()
+        pool = context.Pool(min(jobs, len(todo)))
+        for unit in work_units(claims, todo, jobs):
+            pool.apply_async(_judge_unit, (unit,), error_callback=_OUTCOMES.put)
+        fresh = _in_order(_OUTCOMES, todo)
     else:
         pool, fresh = None, map(_judge_one, todo)
     try:
@@ -115,3 +143,15 @@ def audit(claims: list[Claim], cache: ResultCache | None, jobs: int,
     finally:
         if pool is not None:
             pool.terminate()
+
+
+def _in_order(outcomes, todo: list[int]) -> Iterator[tuple[int, Result, float, object]]:
+    """The workers' outcomes for ``todo``, in that order (an exception a worker raised is raised here)."""
+    ready: dict[int, tuple[int, Result, float, object]] = {}
+    for i in todo:
+        while i not in ready:
+            outcome = outcomes.get()
+            if isinstance(outcome, BaseException):
+                raise outcome
+            ready[outcome[0]] = outcome
+        yield ready.pop(i)

@@ -109,9 +109,11 @@ def test_cached_run_gives_the_same_report(tmp_path):
     assert (tmp_path / "a" / "audit.json").read_bytes() == (tmp_path / "b" / "audit.json").read_bytes()
 
 
-def test_parallel_and_serial_audits_agree(tmp_path):
+@pytest.mark.parametrize("only", [("lzk.def",), ("lzk.def", "th1.eq1")])  # one unit per claim; one per paper
+def test_parallel_and_serial_audits_agree(tmp_path, only):
+    selection = [x for prefix in only for x in ("--only", prefix)]
     for jobs in ("1", "2"):
-        assert run("audit", "-q", "--no-cache", "-j", jobs, "--only", "lzk.def", "--out", str(tmp_path / jobs))[0] == 0
+        assert run("audit", "-q", "--no-cache", "-j", jobs, *selection, "--out", str(tmp_path / jobs))[0] == 0
     assert (tmp_path / "1" / "audit.md").read_bytes() == (tmp_path / "2" / "audit.md").read_bytes()
 
 
