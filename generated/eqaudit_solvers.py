@@ -19,6 +19,8 @@ EPS = 2.220446049250313e-16
 DEGENERATE_RTOL = EQ_DEGENERATE_RTOL = 1e-12
 PIVOT_RTOL = 1e-13
 THREE_VIEW_NTOL = 1e-6
+MAX_DEGREE = 8          # EQ_MAX_DEGREE
+ROOT_MAX_STEPS = 400    # EQ_ROOT_MAX_STEPS
 
 
 def _inputs(x, n_in):
@@ -124,46 +126,303 @@ def solve(A, b):
     return x.reshape(shape + (n,)), ok.reshape(shape)
 
 
-def real_roots(coef):
-    """Real roots (ascending, NaN-padded) of the polynomials coef[..., i] x^i, and their number.
+def _exponent(x):
+    """C's ilogb for finite x != 0 (subnormals included): the binary exponent e with 2^e <= |x| < 2^(e+1)."""
+    return numpy.frexp(x)[1] - 1
 
-    Eigenvalues of the companion matrix (batched), kept when their imaginary part is
-    within a tolerance, then polished by two Newton steps on the polynomial.
-    """
+
+def _midpoint(lo, hi):
+    """eq_midpoint over a batch: 0 when (lo, hi) straddles 0, the power of two halfway between the
+    ends' exponents when they are more than a factor 4 apart, else the midpoint."""
+    a, b = numpy.minimum(numpy.abs(lo), numpy.abs(hi)), numpy.maximum(numpy.abs(lo), numpy.abs(hi))
+    ea, eb = numpy.where(a > 0.0, _exponent(a), -1074), _exponent(b)
+    m = numpy.ldexp(1.0, numpy.fix((ea + eb) / 2.0).astype(int))   # C's integer division
+    out = numpy.where((b > 4.0 * a) & (eb - ea >= 2), numpy.where(hi > 0.0, m, -m), 0.5 * lo + 0.5 * hi)
+    return numpy.where((lo < 0.0) & (hi > 0.0), 0.0, out)
+
+
+def _scaled(c, x):
+    """eq_horner's rescaling of p (c: n x (d + 1)) at x: k = ilogb(x) (0 at x = 0), m the binary
+    order of the largest term c_i x^i, and cs = c_i 2^(k i - m), xs = x 2^-k."""
+    i = numpy.arange(c.shape[1])
+    k = numpy.where(x != 0.0, _exponent(x), 0)
+    m = numpy.where(c != 0.0, _exponent(c) + k[:, None] * i, -(1 << 20)).max(axis=1)
+    return numpy.ldexp(c, k[:, None] * i - m[:, None]), numpy.ldexp(x, -k), k, m
+
+
+def _horner_pass(c, x):
+    """eq_horner_pass over a batch: p, p', p'' by Horner's rule on c (n x (d + 1)) at x, with
+    Higham's running error bound on p (Accuracy and Stability, Alg. 5.1); (f, d1, d2, err, mu)."""
+    d, ax = c.shape[1] - 1, numpy.abs(x)
+    p, q, r = c[:, d], numpy.zeros_like(x), numpy.zeros_like(x)
+    mu = 0.5 * numpy.abs(p)
+    for i in range(d - 1, -1, -1):
+        r = r * x + q
+        q = q * x + p
+        p = p * x + c[:, i]
+        mu = mu * ax + numpy.abs(p)
+    return p, q, 2.0 * r, EPS * (2.0 * mu - numpy.abs(p)), mu
+
+
+def _horner(c, x):
+    """eq_horner over a batch: (f, err, d1, d2, xs, k, m), p and its derivatives in eq_horner's
+    scaled form (k = m = 0 unless the plain evaluation leaves the range of its bound)."""
+    d = c.shape[1] - 1
+    f, d1, d2, err, mu = _horner_pass(c, x)
+    err = numpy.where(x == 0.0, 0.0, err)
+    xs, k, m = x, numpy.zeros(len(x), dtype=int), numpy.zeros(len(x), dtype=int)
+    far = numpy.flatnonzero((x != 0.0) & ~((mu < 2.0 ** 1000) & (mu > 2.0 ** -900)))
+    if far.size:
+        cs, xs_f, k_f, m_f = _scaled(c[far], x[far])
+        f_f, d1_f, d2_f, err_f, _ = _horner_pass(cs, xs_f)
+        f, d1, d2, err, xs, k, m = (numpy.array(a) for a in (f, d1, d2, err, xs, k, m))
+        f[far], d1[far], d2[far], xs[far], k[far], m[far] = f_f, d1_f, d2_f, xs_f, k_f, m_f
+        err[far] = err_f + (d + 1) * numpy.ldexp(1.0, d - 1074)
+    return f, err, d1, d2, xs, k, m
+
+
+def _horner_compensated(c, x, k, m):
+    """eq_horner_compensated over a batch: (f, err) to twice the working precision in the scale of
+    eq_horner's (k, m) (Graillat, Langlois, Louvet 2009), with Dekker's TwoProduct for the fma.
+    Always run on the scaled form (powers of two scale every step exactly), where the split
+    cannot overflow; where eq_horner did not scale, f and err are scaled back by 2^m."""
+    d = c.shape[1] - 1
+    cs, xs, _, ms = _scaled(c, x)
+    ax = numpy.abs(xs)
+    p, e, mu = cs[:, d], 0.0, numpy.abs(cs[:, d])
+    for i in range(d - 1, -1, -1):
+        prod, perr = _two_prod(p, xs)
+        p, serr = _two_sum(prod, cs[:, i])
+        e = e * xs + (perr + serr)
+        mu = mu * ax + numpy.abs(cs[:, i])
+    f = p + e
+    err = EPS * numpy.abs(f) + 4.0 * d * d * EPS * EPS * mu
+    scaled = (k != 0) | (m != 0)
+    return (numpy.where(scaled, f, numpy.ldexp(f, ms)),
+            numpy.where(scaled, err + (d + 1) * numpy.ldexp(1.0, d - 1074), numpy.ldexp(err, ms)))
+
+
+def _sign_values(c, x, precise):
+    """eq_sign_value over a batch: eq_horner's (f, err, d1, d2, xs, k, m) with f recomputed by the
+    compensated scheme where it is zero to rounding and precise, and whether it is zero even then."""
+    f, err, d1, d2, xs, k, m = _horner(c, x)
+    if precise:
+        z = numpy.flatnonzero(numpy.abs(f) <= err)
+        f, err = numpy.array(f), numpy.array(err)
+        f[z], err[z] = _horner_compensated(c[z], x[z], k[z], m[z])
+    return (f, err, d1, d2, xs, k, m), ~(numpy.abs(f) > err)
+
+
+def _bracketed_roots(c, lo, hi, rising, precise, x):
+    """eq_bracketed_root over a batch of brackets (lo, hi) of the polynomials c (n x (d + 1)), each
+    from its own x: safeguarded Halley steps with eq_midpoint bisections, step for step as C (the
+    steps run in lock-step; a bracket leaves the batch when its search stops).  (roots, ok)."""
+    n = len(x)
+    root, ok = numpy.array(x), numpy.zeros(n, dtype=bool)
+    at = numpy.arange(n)                                                  # the brackets still searched
+    step = hi - lo
+    last, split, comp = step, _midpoint(lo, hi), numpy.zeros(n, dtype=bool)
+    for it in range(ROOT_MAX_STEPS):
+        if not at.size:
+            break
+        ca = c[at]
+        f, err, d1, d2, xs, k, m = _horner(ca, x)
+        if comp.any():
+            w = numpy.flatnonzero(comp)
+            f[w], err[w] = _horner_compensated(ca[w], x[w], k[w], m[w])
+        slope = EPS * numpy.abs(xs * d1)
+        zero = numpy.abs(f) <= err
+        stop = zero & (comp | (not precise) | (err <= 4.0 * slope))
+        switch = zero & ~stop                                             # go on with compensated values
+        go = ~zero
+        below = go & ((f < 0.0) == rising)
+        lo, hi = numpy.where(below, x, lo), numpy.where(go & ~below, x, hi)
+        stop |= go & (numpy.abs(f) <= slope)                             # the Newton step is below the rounding of x
+        move = go & ~stop
+        nx = x - numpy.ldexp(2.0 * f * d1 / (2.0 * d1 * d1 - f * d2), k)  # Halley
+        mid = _midpoint(lo, hi)
+        nx = numpy.where(~((nx > lo) & (nx < hi)) | (numpy.abs(nx - x) > 0.5 * last), mid, nx)
+        if it % 3 == 2:   # the bracket must lie in one half of the one three steps ago
+            nx = numpy.where((lo < split) & (hi > split), mid, nx)
+            split = numpy.where(move, mid, split)
+        nstep = numpy.abs(nx - x)
+        last = numpy.where(move, step, numpy.where(switch, hi - lo, last))
+        step = numpy.where(move, nstep, numpy.where(switch, hi - lo, step))
+        x = numpy.where(move, nx, x)
+        comp |= switch
+        stop |= move & (nstep <= EPS * numpy.abs(nx))
+        done = numpy.flatnonzero(stop)
+        root[at[done]], ok[at[done]] = x[done], numpy.isfinite(x[done])
+        keep = ~stop
+        at, x, lo, hi, rising, step, last, split, comp = (
+            a[keep] for a in (at, x, lo, hi, rising, step, last, split, comp))
+    root[at] = x
+    return root, ok
+
+
+def _roots_between(c, crit, nc, bound, precise, live):
+    """eq_roots_between over a batch: the real roots of the rows of c (n x (m + 1)) given the sorted
+    real roots crit[i, :nc[i]] of their derivatives, for the rows in live.  Every sign-changing
+    interval of every row is searched in one batch; the roots are then taken interval by interval as
+    C takes them (at most m; a critical point where p is zero to rounding kept as a multiple root).
+    (roots n x m, count or ERR_DEGENERATE)."""
+    n, m = c.shape[0], c.shape[1] - 1
+    w = crit.shape[1]
+    j = numpy.arange(w + 1)
+    f, d2 = numpy.zeros((n, w)), numpy.zeros((n, w))
+    k, ms, z = numpy.zeros((n, w), dtype=int), numpy.zeros((n, w), dtype=int), numpy.zeros((n, w), dtype=bool)
+    ri, ji = numpy.nonzero(live[:, None] & (j[None, :w] < nc[:, None]))
+    if ri.size:   # p at the critical points, in eq_horner's scaled form
+        (f[ri, ji], _, _, d2[ri, ji], _, k[ri, ji], ms[ri, ji]), z[ri, ji] = _sign_values(c[ri], crit[ri, ji], precise)
+    lead = c[:, m, None]
+    first, end = j[None, :] == 0, j[None, :] == nc[:, None]
+    pad, pad_int = numpy.zeros((n, 1)), numpy.zeros((n, 1), dtype=int)
+    # interval j runs from u (critical point j - 1, or -bound) to v (critical point j, or bound)
+    ux = numpy.where(first, -bound[:, None], numpy.c_[pad, crit])
+    uf = numpy.where(first, -lead if m % 2 else lead, numpy.c_[pad, f])
+    ud2 = numpy.where(first, 0.0, numpy.c_[pad, d2])
+    um, uk = (numpy.where(first, 0, numpy.c_[pad_int, a]) for a in (ms, k))
+    uz = ~first & numpy.c_[pad_int, z].astype(bool)
+    vx = numpy.where(end, bound[:, None], numpy.c_[crit, pad])
+    vf = numpy.where(end, lead, numpy.c_[f, pad])
+    vd2 = numpy.where(end, 0.0, numpy.c_[d2, pad])
+    vm, vk = (numpy.where(end, 0, numpy.c_[a, pad_int]) for a in (ms, k))
+    vz = ~end & numpy.c_[z, pad_int].astype(bool)
+    cand = (live[:, None] & (j[None, :] <= nc[:, None]) & ~uz & ~vz & (vx > ux) & ((uf < 0.0) != (vf < 0.0)))
+    ri, ji = numpy.nonzero(cand)
+    root, ok = numpy.zeros((n, w + 1)), numpy.zeros((n, w + 1), dtype=bool)
+    if ri.size:
+        u, v, fu, fv = ux[ri, ji], vx[ri, ji], uf[ri, ji], vf[ri, ji]
+        # start where p's Taylor parabola at the nearer critical end (p' = 0 there) vanishes
+        from_u = (ji > 0) & ((ji == nc[ri]) | (_exponent(fu) + um[ri, ji] < _exponent(fv) + vm[ri, ji]))
+        q = -2.0 * numpy.where(from_u, fu, fv) / numpy.where(from_u, ud2[ri, ji], vd2[ri, ji])
+        r = numpy.where(q > 0.0, numpy.ldexp(numpy.sqrt(q), numpy.where(from_u, uk[ri, ji], vk[ri, ji])), 0.0)
+        mid = _midpoint(u, v)
+        x0 = numpy.where(q > 0.0, numpy.where(from_u, u + r, v - r), mid)
+        x0 = numpy.where((x0 > u) & (x0 < v), x0, mid)
+        root[ri, ji], ok[ri, ji] = _bracketed_roots(c[ri], u, v, fu < 0.0, precise, x0)
+    rows = numpy.arange(n)
+    out, cnt, fail = numpy.full((n, m), numpy.nan), numpy.zeros(n, dtype=int), numpy.zeros(n, dtype=bool)
+    for jj in range(w + 1):
+        alive = live & (jj <= nc) & (cnt < m)
+        b = alive & cand[:, jj]
+        fail |= b & ~ok[:, jj]
+        out[rows[b], cnt[b]] = root[b, jj]
+        cnt += b
+        if jj < w:
+            prev = out[rows, numpy.maximum(cnt - 1, 0)]
+            mult = alive & (jj < nc) & z[:, jj] & (cnt < m) & ((cnt == 0) | (crit[:, jj] > prev))
+            out[rows[mult], cnt[mult]] = crit[mult, jj]
+            cnt += mult
+    return out, numpy.where(fail, ERR_DEGENERATE, cnt)
+
+
+def _bounds_roots(c, e):
+    """eq_bounds_roots over a batch: whether 2^e bounds the moduli of the roots of the rows of c
+    (Cauchy's sum_{i<d} |c_i / c_d| 2^(e (i - d)) < 1 from mantissas and exponents)."""
+    d = c.shape[1] - 1
+    md, xd = numpy.frexp(c[:, d])
+    s = 0.0
+    for i in range(d):
+        mi, xi = numpy.frexp(c[:, i])
+        s = s + numpy.ldexp(numpy.abs(mi) / numpy.abs(md), xi - xd + e * (i - d))
+    return s * (1.0 + 4.0 * d * EPS) < 1.0
+
+
+def _root_bound(c):
+    """eq_root_bound over a batch: the exponent of a power of two beyond every root, within a
+    factor 2 of Cauchy's radius (bisection on the exponent between Fujiwara-type bounds)."""
+    d = c.shape[1] - 1
+    lo, hi = numpy.full(len(c), -1076), numpy.full(len(c), -1075)
+    for i in range(d):
+        nz = c[:, i] != 0.0
+        e = numpy.where(nz, _exponent(c[:, i]), 0) - _exponent(c[:, d])
+        lo = numpy.where(nz, numpy.maximum(lo, e // (d - i) - 2), lo)
+        hi = numpy.where(nz, numpy.maximum(hi, 3 - (-e - 1) // (d - i)), hi)
+    while True:
+        short = ~_bounds_roots(c, hi)
+        if not short.any():
+            break
+        hi = hi + short
+    while (hi - lo > 1).any():
+        mid = lo + (hi - lo) // 2
+        wide, b = hi - lo > 1, _bounds_roots(c, mid)
+        hi, lo = numpy.where(wide & b, mid, hi), numpy.where(wide & ~b, mid, lo)
+    return hi
+
+
+def _quadratic_roots(c0, c1):
+    """eq_quadratic_roots over a batch: the distinct real roots, ascending, of x^2 + c1 x + c0 (one
+    double root when the discriminant is zero to rounding); (roots n x 2, count)."""
+    h = 0.5 * c1
+    disc = h * h - c0
+    double = numpy.abs(disc) <= 2.0 * EPS * (h * h + numpy.abs(c0))
+    r = -h - numpy.where(h >= 0.0, numpy.sqrt(numpy.abs(disc)), -numpy.sqrt(numpy.abs(disc)))
+    other = c0 / r   # Vieta
+    out = numpy.stack([numpy.where(double, -h, numpy.where(h >= 0.0, r, other)), numpy.where(h >= 0.0, other, r)], 1)
+    return out, numpy.where(double, 1, numpy.where(disc < 0.0, 0, 2))
+
+
+def _normal_or_zero(x):
+    return (x == 0.0) | (numpy.isfinite(x) & (numpy.abs(x) >= 2.2250738585072014e-308))
+
+
+def _real_roots_of_degree(c):
+    """eq_real_roots after the degree is known (c: n x (d + 1), finite, c_d != 0, d >= 1): the
+    derivative cascade level by level, each level batched over the rows; (roots n x d, status)."""
+    n, d = c.shape[0], c.shape[1] - 1
+    e = _root_bound(c)   # by Gauss-Lucas it also bounds the roots of every derivative
+    live = e <= 1023     # else the roots may lie beyond the double range
+    bound = numpy.ldexp(1.0, numpy.minimum(e, 1023))
+    der = [c]
+    for k in range(1, d):   # the k-th derivative over d (d - 1) ... (d - k + 1): no overflow
+        der.append(numpy.stack([(i + 1) / (d - k + 1) * der[k - 1][:, i + 1] for i in range(d - k + 1)], 1))
+    crit, nc = numpy.full((n, d), numpy.nan), numpy.ones(n, dtype=int)
+    lin = -der[d - 1][:, 0] / der[d - 1][:, 1]   # the root of the linear (d-1)-th derivative
+    crit[:, 0] = numpy.where(lin < -bound, -bound, numpy.where(lin > bound, bound, lin))
+    start = numpy.full(n, d - 2)
+    if d > 2:   # the roots of the quadratic (d-2)-th derivative, made monic, where it is normal
+        q = der[d - 2]
+        mc0, mc1 = q[:, 0] / q[:, 2], q[:, 1] / q[:, 2]
+        quad = _normal_or_zero(mc0) & _normal_or_zero(mc1)
+        qr, qn = _quadratic_roots(mc0, mc1)
+        crit[quad, :2], nc[quad], start[quad] = qr[quad], qn[quad], d - 3
+    status = numpy.where(live, 0, ERR_DEGENERATE)
+    for k in range(d - 2, -1, -1):   # the roots of der[k] from those of der[k + 1]; p itself unrounded
+        act = live & (start >= k)
+        out, cnt = _roots_between(der[k], crit[:, :d - k - 1], nc, bound, k == 0, act)
+        bad = act & (cnt < 0)
+        status[bad], live[bad] = ERR_DEGENERATE, False
+        act &= ~bad
+        crit[act, :d - k], nc[act] = out[act], cnt[act]
+    crit[numpy.arange(d)[None, :] >= nc[:, None]] = numpy.nan
+    return crit, numpy.where(status < 0, status, nc)
+
+
+@numpy.errstate(all="ignore")   # over- and underflows are part of the algorithm, as in C
+def real_roots(coef):
+    """The distinct real roots (ascending, NaN-padded) of the polynomials coef[..., i] x^i and their
+    number, by eq_real_roots's algorithm over the batch (derivative cascade, safeguarded Halley
+    steps, signs by Horner's rule with a running error bound and compensated Horner where that is
+    inconclusive, all in eq_horner's scaled form): the same contract at every magnitude, the same
+    status codes (ERR_ARGUMENT for degree > MAX_DEGREE, ERR_NONFINITE, ERR_DEGENERATE for p = 0, a
+    root bound above 2^1023 or no convergence) and the same counts; roots agree with C's to a few
+    ulps (TwoProduct here is Dekker's, not fma)."""
     coef = numpy.asarray(coef, dtype=numpy.float64)
     shape, d = coef.shape[:-1], coef.shape[-1] - 1
-    coef = coef.reshape(-1, d + 1)
-    lead = coef[..., -1]
-    ok = (lead != 0.0) & numpy.isfinite(coef).all(axis=-1)
-    with numpy.errstate(over="ignore"):
-        monic = coef[..., :-1] / numpy.where(ok, lead, 1.0)[..., None]
-    ok &= numpy.isfinite(monic).all(axis=-1)  # else too badly scaled to normalise, like eq_real_roots
-    comp = numpy.zeros(coef.shape[:-1] + (d, d))
-    comp[..., 1:, :-1] = numpy.eye(d - 1)
-    comp[..., :, -1] = -numpy.where(ok[..., None], monic, 0.0)
-    z = numpy.linalg.eigvals(comp)
-    scale = 1.0 + numpy.abs(z)
-    real = (numpy.abs(z.imag) <= 1e-7 * scale) & (z.imag >= 0.0) & ok[..., None]  # one of a conjugate pair
-    x = numpy.where(real, z.real, numpy.nan)
-    for _ in range(2):
-        p = numpy.zeros_like(x)
-        dp = numpy.zeros_like(x)
-        for k in range(d, -1, -1):
-            dp = dp * x + p
-            p = p * x + coef[..., k, None]
-        step = numpy.where(dp != 0.0, p / numpy.where(dp != 0.0, dp, 1.0), 0.0)
-        x = x - step
-    x = numpy.sort(x, axis=-1)
-    count = numpy.where(ok, numpy.isfinite(x).sum(axis=-1), ERR_DEGENERATE)
-    lower = (lead == 0.0) & numpy.isfinite(coef).all(axis=-1) & (coef != 0.0).any(axis=-1)
-    for i in numpy.flatnonzero(lower):   # rare: the degree drops; recurse on the trimmed polynomial
-        c = coef[i]
-        k = int(numpy.flatnonzero(c)[-1])
-        r, n = real_roots(c[:k + 1]) if k > 0 else (numpy.empty(0), 0)
-        x[i] = numpy.nan
-        x[i, :int(n)] = r[:int(n)]
-        count[i] = n
-    return x.reshape(shape + (d,)), count.reshape(shape)
+    coef = coef.reshape(int(numpy.prod(shape)), d + 1)
+    roots = numpy.full((len(coef), max(d, 0)), numpy.nan)
+    if not 0 <= d <= MAX_DEGREE:
+        return roots.reshape(shape + roots.shape[-1:]), numpy.full(shape, ERR_ARGUMENT)
+    finite = numpy.isfinite(coef).all(axis=1)
+    nonzero = coef != 0.0
+    deg = numpy.where(nonzero.any(axis=1), d - numpy.argmax(nonzero[:, ::-1], axis=1), -1)   # -1: p = 0
+    status = numpy.where(finite, numpy.where(deg < 0, ERR_DEGENERATE, 0), ERR_NONFINITE)
+    for k in range(1, d + 1):   # the degree drops where the leading coefficients are 0
+        rows = numpy.flatnonzero(finite & (deg == k))
+        if rows.size:
+            roots[rows, :k], status[rows] = _real_roots_of_degree(coef[rows, :k + 1])
+    return roots.reshape(shape + roots.shape[-1:]), status.reshape(shape)
 
 
 SIMD_SWEEPS = 4                # EQ_SIMD_SWEEPS
