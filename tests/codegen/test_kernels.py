@@ -119,10 +119,11 @@ def test_solve_extreme_magnitudes(lib, scale):
 
 
 def _real_roots_mp(coef):
-    """The real roots of the float64 polynomial itself, at 50 digits."""
+    """The real roots of the float64 polynomial itself, at 50 digits (real: an imaginary part below
+    1e-25 of the modulus, which holds at every magnitude)."""
     with mpmath.workdps(50):
         r = mpmath.polyroots([mpmath.mpf(c) for c in coef[::-1]], maxsteps=400, extraprec=400)
-        return sorted(float(z.real) for z in r if abs(mpmath.im(z)) < mpmath.mpf(10) ** -25)
+        return sorted(float(z.real) for z in r if abs(mpmath.im(z)) <= mpmath.mpf(10) ** -25 * abs(z))
 
 
 def _poly(roots, pairs=()):
@@ -192,6 +193,42 @@ def test_numpy_real_roots_matches(npm):
         ref = _real_roots_mp(c)
         assert ni == len(ref)
         assert np.all(np.abs(xi[:ni] - ref) <= 16 * np.finfo(float).eps * _root_condition(c, np.array(ref)))
+
+
+def _separated_full_range(gen, degree):
+    """A polynomial of the given degree whose roots (real ones of random sign, complex pairs at
+    least 0.3 rad off the real axis) have moduli a factor 4 or more apart within [2^-100, 2^101],
+    built at 60 digits, rounded to float64 and scaled by a power of two that puts its coefficients
+    anywhere between 2^-1000 and 2^1000 (so they span up to ~2^800); (coef, the real roots)."""
+    nreal = degree % 2 + 2 * int(gen.integers(0, degree // 2 + 1))
+    npairs = (degree - nreal) // 2
+    mods = np.ldexp(gen.uniform(1.0, 1.5, nreal + npairs), 2 * gen.choice(np.arange(-50, 51), nreal + npairs,
+                                                                             replace=False))
+    real = mods[:nreal] * gen.choice([-1.0, 1.0], nreal)
+    pairs = mods[nreal:] * np.exp(1j * gen.uniform(0.3, np.pi - 0.3, npairs))
+    with mpmath.workdps(60):
+        c = [mpmath.mpf(1)]   # c[i] multiplies x^i; times (x - z) for every root z
+        for z in [mpmath.mpf(v) for v in real] + [mpmath.mpc(v) for v in pairs] + [mpmath.mpc(v.conjugate()) for v in pairs]:
+            c = [a - z * b for a, b in zip([0] + c, c + [0])]
+        coef = np.array([float(mpmath.re(v)) for v in c])
+    e = np.frexp(coef[coef != 0.0])[1]
+    return np.ldexp(coef, int(gen.integers(-1000 - e.min(), 1001 - e.max()))), np.sort(real)
+
+
+def test_numpy_real_roots_full_range_against_mpmath(npm):
+    """Issue 12: NumPy's real_roots keeps eq_real_roots's contract at full range.  Degrees 1..8,
+    coefficients spread over the double range, roots well separated: exactly the real roots of the
+    float64 polynomial (mpmath.polyroots at 50 digits), which are the constructed ones, each to
+    4 ulps (the companion eigenvalues it used before got 29 of 80 such counts wrong)."""
+    gen = np.random.default_rng(12)
+    polys = [_separated_full_range(gen, 1 + t % 8) for t in range(48)]
+    x, cnt = npm.real_roots(np.array([np.r_[c, np.zeros(9 - len(c))] for c, _ in polys]))  # leading zeros
+    for (c, real), xi, ni in zip(polys, x, cnt):
+        ref = np.array(_real_roots_mp(c))
+        assert ni == len(ref) == len(real), (c.tolist(), xi, ref, real)
+        assert np.all(np.abs(ref - real) <= 1e-10 * np.abs(real))   # the rounding of c moves them little
+        assert np.all(np.abs(xi[:ni] - ref) <= 4 * np.spacing(np.abs(ref))), (c.tolist(), xi[:ni] - ref)
+        assert np.isnan(xi[ni:]).all()
 
 
 def test_numpy_real_roots_degree_drop_matches_c(lib, npm):
