@@ -93,6 +93,34 @@ def test_full_range_planar_motion_agrees(lib, npm):
     assert (c[1][:300] == 2).all(), np.flatnonzero(c[1][:300] != 2)
 
 
+ROOT_ULPS = 4  # eq_real_roots's accuracy (header: 4 eps |x|); NumPy runs the same steps
+
+
+@pytest.mark.parametrize("degree", range(10))
+def test_full_range_real_roots_agree(lib, npm, degree):
+    """real_roots (issue 12): coefficients at every double (full_range) and N(0, 1), with leading
+    zeros (the degree drops), NaN and inf: NumPy gives C's status everywhere (degree 9 >
+    EQ_MAX_DEGREE: EQ_ERR_ARGUMENT), the same number of roots, ascending and finite, each within
+    ROOT_ULPS ulps of C's (on this draw they are the same bits)."""
+    rng = np.random.default_rng(1200 + degree)
+    c = np.r_[full_range(rng, 1500, degree + 1), rng.standard_normal((500, degree + 1))]
+    c[::7, -1] = 0.0
+    c[::11, -3:] = 0.0
+    c[3::29][np.arange(len(c[3::29])), rng.integers(0, degree + 1, len(c[3::29]))] = np.nan
+    c[4::31, 0], c[5::37, -1] = np.inf, -np.inf
+    (rc, sc), (rp, sp) = lib.real_roots(c), npm.real_roots(c)
+    assert np.array_equal(sc, sp), [(c[i].tolist(), sc[i], sp[i]) for i in np.flatnonzero(sc != sp)[:3]]
+    if degree > 8:
+        assert set(sc) == {-4}
+        return
+    assert {-2, -1, 0} <= set(sc) and (degree == 0 or (sc == degree).any())   # every outcome drawn
+    found = np.arange(degree)[None, :] < sc[:, None]
+    a, b = rc[:, :degree][found], rp[found]
+    assert np.isfinite(b).all() and np.isnan(rp[~found]).all()
+    assert (np.diff(rp, axis=1)[found[:, 1:]] > 0).all()   # ascending, distinct
+    assert (np.abs(a - b) <= ROOT_ULPS * np.spacing(np.abs(a))).all(), np.abs(a - b).max()
+
+
 def _sign_fixed_by_n3(out, status, n3_floor):
     """out with (t, n) of each solution whose |n_3| <= n3_floor replaced by the sign making the
     first of n_2, n_1 that exceeds it positive (without points the convention n_3 >= 0 decides

@@ -390,8 +390,9 @@ def _real_roots_of_degree(c):
         status[bad], live[bad] = ERR_DEGENERATE, False
         act &= ~bad
         crit[act, :d - k], nc[act] = out[act], cnt[act]
-    crit[numpy.arange(d)[None, :] >= nc[:, None]] = numpy.nan
-    return crit, numpy.where(status < 0, status, nc)
+    status = numpy.where(status < 0, status, nc)
+    crit[numpy.arange(d)[None, :] >= status[:, None]] = numpy.nan
+    return crit, status
 
 
 @numpy.errstate(all="ignore")   # over- and underflows are part of the algorithm, as in C
