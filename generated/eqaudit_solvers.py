@@ -142,38 +142,42 @@ def _midpoint(lo, hi):
 
 
 def _scaled(c, x):
-    """eq_horner's rescaling of p (c: n x (d + 1)) at x: k = ilogb(x) (0 at x = 0), m the binary
-    order of the largest term c_i x^i, and cs = c_i 2^(k i - m), xs = x 2^-k."""
-    i = numpy.arange(c.shape[1])
+    """eq_horner's rescaling of p (c: (d + 1) x n, c[i] of x^i) at x: k = ilogb(x) (0 at x = 0),
+    m the binary order of the largest term c_i x^i, and cs = c_i 2^(k i - m), xs = x 2^-k."""
+    i = numpy.arange(len(c))[:, None]
     k = numpy.where(x != 0.0, _exponent(x), 0)
-    m = numpy.where(c != 0.0, _exponent(c) + k[:, None] * i, -(1 << 20)).max(axis=1)
-    return numpy.ldexp(c, k[:, None] * i - m[:, None]), numpy.ldexp(x, -k), k, m
+    m = numpy.where(c != 0.0, _exponent(c) + k * i, -(1 << 20)).max(axis=0)
+    return numpy.ldexp(c, k * i - m), numpy.ldexp(x, -k), k, m
 
 
 def _horner_pass(c, x):
-    """eq_horner_pass over a batch: p, p', p'' by Horner's rule on c (n x (d + 1)) at x, with
+    """eq_horner_pass over a batch: p, p', p'' by Horner's rule on c ((d + 1) x n) at x, with
     Higham's running error bound on p (Accuracy and Stability, Alg. 5.1); (f, d1, d2, err, mu)."""
-    d, ax = c.shape[1] - 1, numpy.abs(x)
-    p, q, r = c[:, d], numpy.zeros_like(x), numpy.zeros_like(x)
+    d, ax = len(c) - 1, numpy.abs(x)
+    p, q, r = numpy.array(c[d]), numpy.zeros_like(x), numpy.zeros_like(x)
     mu = 0.5 * numpy.abs(p)
-    for i in range(d - 1, -1, -1):
-        r = r * x + q
-        q = q * x + p
-        p = p * x + c[:, i]
-        mu = mu * ax + numpy.abs(p)
+    for i in range(d - 1, -1, -1):   # in place: the same operations, fewer temporaries
+        r *= x
+        r += q
+        q *= x
+        q += p
+        p *= x
+        p += c[i]
+        mu *= ax
+        mu += numpy.abs(p)
     return p, q, 2.0 * r, EPS * (2.0 * mu - numpy.abs(p)), mu
 
 
 def _horner(c, x):
     """eq_horner over a batch: (f, err, d1, d2, xs, k, m), p and its derivatives in eq_horner's
     scaled form (k = m = 0 unless the plain evaluation leaves the range of its bound)."""
-    d = c.shape[1] - 1
+    d = len(c) - 1
     f, d1, d2, err, mu = _horner_pass(c, x)
     err = numpy.where(x == 0.0, 0.0, err)
     xs, k, m = x, numpy.zeros(len(x), dtype=int), numpy.zeros(len(x), dtype=int)
     far = numpy.flatnonzero((x != 0.0) & ~((mu < 2.0 ** 1000) & (mu > 2.0 ** -900)))
     if far.size:
-        cs, xs_f, k_f, m_f = _scaled(c[far], x[far])
+        cs, xs_f, k_f, m_f = _scaled(c[:, far], x[far])
         f_f, d1_f, d2_f, err_f, _ = _horner_pass(cs, xs_f)
         f, d1, d2, err, xs, k, m = (numpy.array(a) for a in (f, d1, d2, err, xs, k, m))
         f[far], d1[far], d2[far], xs[far], k[far], m[far] = f_f, d1_f, d2_f, xs_f, k_f, m_f
@@ -186,15 +190,15 @@ def _horner_compensated(c, x, k, m):
     eq_horner's (k, m) (Graillat, Langlois, Louvet 2009), with Dekker's TwoProduct for the fma.
     Always run on the scaled form (powers of two scale every step exactly), where the split
     cannot overflow; where eq_horner did not scale, f and err are scaled back by 2^m."""
-    d = c.shape[1] - 1
+    d = len(c) - 1
     cs, xs, _, ms = _scaled(c, x)
     ax = numpy.abs(xs)
-    p, e, mu = cs[:, d], 0.0, numpy.abs(cs[:, d])
+    p, e, mu = cs[d], 0.0, numpy.abs(cs[d])
     for i in range(d - 1, -1, -1):
         prod, perr = _two_prod(p, xs)
-        p, serr = _two_sum(prod, cs[:, i])
+        p, serr = _two_sum(prod, cs[i])
         e = e * xs + (perr + serr)
-        mu = mu * ax + numpy.abs(cs[:, i])
+        mu = mu * ax + numpy.abs(cs[i])
     f = p + e
     err = EPS * numpy.abs(f) + 4.0 * d * d * EPS * EPS * mu
     scaled = (k != 0) | (m != 0)
@@ -209,42 +213,45 @@ def _sign_values(c, x, precise):
     if precise:
         z = numpy.flatnonzero(numpy.abs(f) <= err)
         f, err = numpy.array(f), numpy.array(err)
-        f[z], err[z] = _horner_compensated(c[z], x[z], k[z], m[z])
+        f[z], err[z] = _horner_compensated(c[:, z], x[z], k[z], m[z])
     return (f, err, d1, d2, xs, k, m), ~(numpy.abs(f) > err)
 
 
 def _bracketed_roots(c, lo, hi, rising, precise, x):
-    """eq_bracketed_root over a batch of brackets (lo, hi) of the polynomials c (n x (d + 1)), each
+    """eq_bracketed_root over a batch of brackets (lo, hi) of the polynomials c ((d + 1) x n), each
     from its own x: safeguarded Halley steps with eq_midpoint bisections, step for step as C (the
-    steps run in lock-step; a bracket leaves the batch when its search stops).  (roots, ok)."""
+    steps run in lock-step; a bracket whose search stops is frozen, and the batch is compacted when
+    a quarter of it is frozen).  (roots, ok)."""
     n = len(x)
     root, ok = numpy.array(x), numpy.zeros(n, dtype=bool)
-    at = numpy.arange(n)                                                  # the brackets still searched
+    at, run = numpy.arange(n), numpy.ones(n, dtype=bool)   # the brackets in the batch, and those searched
     step = hi - lo
     last, split, comp = step, _midpoint(lo, hi), numpy.zeros(n, dtype=bool)
     for it in range(ROOT_MAX_STEPS):
         if not at.size:
             break
-        ca = c[at]
-        f, err, d1, d2, xs, k, m = _horner(ca, x)
+        f, err, d1, d2, xs, k, m = _horner(c, x)
         if comp.any():
             w = numpy.flatnonzero(comp)
-            f[w], err[w] = _horner_compensated(ca[w], x[w], k[w], m[w])
+            f[w], err[w] = _horner_compensated(c[:, w], x[w], k[w], m[w])
         slope = EPS * numpy.abs(xs * d1)
         zero = numpy.abs(f) <= err
-        stop = zero & (comp | (not precise) | (err <= 4.0 * slope))
-        switch = zero & ~stop                                             # go on with compensated values
-        go = ~zero
+        stop = run & zero & (comp | (not precise) | (err <= 4.0 * slope))
+        switch = run & zero & ~stop                                       # go on with compensated values
+        go = run & ~zero
         below = go & ((f < 0.0) == rising)
         lo, hi = numpy.where(below, x, lo), numpy.where(go & ~below, x, hi)
         stop |= go & (numpy.abs(f) <= slope)                             # the Newton step is below the rounding of x
         move = go & ~stop
         nx = x - numpy.ldexp(2.0 * f * d1 / (2.0 * d1 * d1 - f * d2), k)  # Halley
-        mid = _midpoint(lo, hi)
-        nx = numpy.where(~((nx > lo) & (nx < hi)) | (numpy.abs(nx - x) > 0.5 * last), mid, nx)
+        bisect = ~((nx > lo) & (nx < hi)) | (numpy.abs(nx - x) > 0.5 * last)
         if it % 3 == 2:   # the bracket must lie in one half of the one three steps ago
-            nx = numpy.where((lo < split) & (hi > split), mid, nx)
+            mid = _midpoint(lo, hi)
+            nx = numpy.where(bisect | ((lo < split) & (hi > split)), mid, nx)
             split = numpy.where(move, mid, split)
+        else:
+            b = numpy.flatnonzero(bisect)
+            nx[b] = _midpoint(lo[b], hi[b])
         nstep = numpy.abs(nx - x)
         last = numpy.where(move, step, numpy.where(switch, hi - lo, last))
         step = numpy.where(move, nstep, numpy.where(switch, hi - lo, step))
@@ -253,28 +260,30 @@ def _bracketed_roots(c, lo, hi, rising, precise, x):
         stop |= move & (nstep <= EPS * numpy.abs(nx))
         done = numpy.flatnonzero(stop)
         root[at[done]], ok[at[done]] = x[done], numpy.isfinite(x[done])
-        keep = ~stop
-        at, x, lo, hi, rising, step, last, split, comp = (
-            a[keep] for a in (at, x, lo, hi, rising, step, last, split, comp))
-    root[at] = x
+        run &= ~stop
+        if 4 * (run.size - numpy.count_nonzero(run)) >= run.size:
+            c = c[:, run]
+            at, x, lo, hi, rising, step, last, split, comp, run = (
+                a[run] for a in (at, x, lo, hi, rising, step, last, split, comp, run))
+    root[at[run]] = x[run]
     return root, ok
 
 
 def _roots_between(c, crit, nc, bound, precise, live):
-    """eq_roots_between over a batch: the real roots of the rows of c (n x (m + 1)) given the sorted
-    real roots crit[i, :nc[i]] of their derivatives, for the rows in live.  Every sign-changing
+    """eq_roots_between over a batch: the real roots of the polynomials c ((m + 1) x n) given the
+    sorted real roots crit[i, :nc[i]] of their derivatives, for the i in live.  Every sign-changing
     interval of every row is searched in one batch; the roots are then taken interval by interval as
     C takes them (at most m; a critical point where p is zero to rounding kept as a multiple root).
     (roots n x m, count or ERR_DEGENERATE)."""
-    n, m = c.shape[0], c.shape[1] - 1
+    m, n = c.shape[0] - 1, c.shape[1]
     w = crit.shape[1]
     j = numpy.arange(w + 1)
     f, d2 = numpy.zeros((n, w)), numpy.zeros((n, w))
     k, ms, z = numpy.zeros((n, w), dtype=int), numpy.zeros((n, w), dtype=int), numpy.zeros((n, w), dtype=bool)
     ri, ji = numpy.nonzero(live[:, None] & (j[None, :w] < nc[:, None]))
     if ri.size:   # p at the critical points, in eq_horner's scaled form
-        (f[ri, ji], _, _, d2[ri, ji], _, k[ri, ji], ms[ri, ji]), z[ri, ji] = _sign_values(c[ri], crit[ri, ji], precise)
-    lead = c[:, m, None]
+        (f[ri, ji], _, _, d2[ri, ji], _, k[ri, ji], ms[ri, ji]), z[ri, ji] = _sign_values(c[:, ri], crit[ri, ji], precise)
+    lead = c[m][:, None]
     first, end = j[None, :] == 0, j[None, :] == nc[:, None]
     pad, pad_int = numpy.zeros((n, 1)), numpy.zeros((n, 1), dtype=int)
     # interval j runs from u (critical point j - 1, or -bound) to v (critical point j, or bound)
@@ -300,7 +309,7 @@ def _roots_between(c, crit, nc, bound, precise, live):
         mid = _midpoint(u, v)
         x0 = numpy.where(q > 0.0, numpy.where(from_u, u + r, v - r), mid)
         x0 = numpy.where((x0 > u) & (x0 < v), x0, mid)
-        root[ri, ji], ok[ri, ji] = _bracketed_roots(c[ri], u, v, fu < 0.0, precise, x0)
+        root[ri, ji], ok[ri, ji] = _bracketed_roots(c[:, ri], u, v, fu < 0.0, precise, x0)
     rows = numpy.arange(n)
     out, cnt, fail = numpy.full((n, m), numpy.nan), numpy.zeros(n, dtype=int), numpy.zeros(n, dtype=bool)
     for jj in range(w + 1):
@@ -318,13 +327,13 @@ def _roots_between(c, crit, nc, bound, precise, live):
 
 
 def _bounds_roots(c, e):
-    """eq_bounds_roots over a batch: whether 2^e bounds the moduli of the roots of the rows of c
-    (Cauchy's sum_{i<d} |c_i / c_d| 2^(e (i - d)) < 1 from mantissas and exponents)."""
-    d = c.shape[1] - 1
-    md, xd = numpy.frexp(c[:, d])
+    """eq_bounds_roots over a batch: whether 2^e bounds the moduli of the roots of the polynomials
+    c ((d + 1) x n; Cauchy's sum_{i<d} |c_i / c_d| 2^(e (i - d)) < 1 from mantissas and exponents)."""
+    d = len(c) - 1
+    md, xd = numpy.frexp(c[d])
     s = 0.0
     for i in range(d):
-        mi, xi = numpy.frexp(c[:, i])
+        mi, xi = numpy.frexp(c[i])
         s = s + numpy.ldexp(numpy.abs(mi) / numpy.abs(md), xi - xd + e * (i - d))
     return s * (1.0 + 4.0 * d * EPS) < 1.0
 
@@ -332,11 +341,11 @@ def _bounds_roots(c, e):
 def _root_bound(c):
     """eq_root_bound over a batch: the exponent of a power of two beyond every root, within a
     factor 2 of Cauchy's radius (bisection on the exponent between Fujiwara-type bounds)."""
-    d = c.shape[1] - 1
-    lo, hi = numpy.full(len(c), -1076), numpy.full(len(c), -1075)
+    d = len(c) - 1
+    lo, hi = numpy.full(c.shape[1], -1076), numpy.full(c.shape[1], -1075)
     for i in range(d):
-        nz = c[:, i] != 0.0
-        e = numpy.where(nz, _exponent(c[:, i]), 0) - _exponent(c[:, d])
+        nz = c[i] != 0.0
+        e = numpy.where(nz, _exponent(c[i]), 0) - _exponent(c[d])
         lo = numpy.where(nz, numpy.maximum(lo, e // (d - i) - 2), lo)
         hi = numpy.where(nz, numpy.maximum(hi, 3 - (-e - 1) // (d - i)), hi)
     while True:
@@ -371,19 +380,20 @@ def _real_roots_of_degree(c):
     """eq_real_roots after the degree is known (c: n x (d + 1), finite, c_d != 0, d >= 1): the
     derivative cascade level by level, each level batched over the rows; (roots n x d, status)."""
     n, d = c.shape[0], c.shape[1] - 1
+    c = numpy.ascontiguousarray(c.T)   # c[i]: the coefficients of x^i, contiguous
     e = _root_bound(c)   # by Gauss-Lucas it also bounds the roots of every derivative
     live = e <= 1023     # else the roots may lie beyond the double range
     bound = numpy.ldexp(1.0, numpy.minimum(e, 1023))
     der = [c]
     for k in range(1, d):   # the k-th derivative over d (d - 1) ... (d - k + 1): no overflow
-        der.append(numpy.stack([(i + 1) / (d - k + 1) * der[k - 1][:, i + 1] for i in range(d - k + 1)], 1))
+        der.append(numpy.stack([(i + 1) / (d - k + 1) * der[k - 1][i + 1] for i in range(d - k + 1)]))
     crit, nc = numpy.full((n, d), numpy.nan), numpy.ones(n, dtype=int)
-    lin = -der[d - 1][:, 0] / der[d - 1][:, 1]   # the root of the linear (d-1)-th derivative
+    lin = -der[d - 1][0] / der[d - 1][1]   # the root of the linear (d-1)-th derivative
     crit[:, 0] = numpy.where(lin < -bound, -bound, numpy.where(lin > bound, bound, lin))
     start = numpy.full(n, d - 2)
     if d > 2:   # the roots of the quadratic (d-2)-th derivative, made monic, where it is normal
         q = der[d - 2]
-        mc0, mc1 = q[:, 0] / q[:, 2], q[:, 1] / q[:, 2]
+        mc0, mc1 = q[0] / q[2], q[1] / q[2]
         quad = _normal_or_zero(mc0) & _normal_or_zero(mc1)
         qr, qn = _quadratic_roots(mc0, mc1)
         crit[quad, :2], nc[quad], start[quad] = qr[quad], qn[quad], d - 3
