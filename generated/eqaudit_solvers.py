@@ -778,10 +778,13 @@ def planar_pure_lsq(inp, npts):
 REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 - l3)) exceeds it
 
 
-def _planar_refine(A, o):
-    """Vectorised eq_planar_refine on normalised solutions o (k, 16) of A (k, 3, 3): one Newton step
-    on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the precision (dot2).
-    Returns the refined (k, 15) and where the step is taken (it is a polish only)."""
+def _planar_refine(A, sol, rows):
+    """Vectorised eq_planar_refine on sol[rows] (normalised solutions, (N, 16)): one Newton step on
+    kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the precision (dot2)."""
+    idx = numpy.flatnonzero(rows)
+    if not len(idx):
+        return sol
+    A, o = A[idx], sol[idx]
     R, t, n = o[:, :9].reshape(-1, 3, 3), o[:, 9:12], o[:, 12:15]
     H = R + t[:, :, None] * n[:, None, :]
     kappa = (H * A).sum(axis=(1, 2)) / (A * A).sum(axis=(1, 2))
@@ -793,7 +796,7 @@ def _planar_refine(A, o):
     N = dot2(n, n, -1.0)
     RtE, RtA = numpy.einsum("mki,mkj->mij", R, E), numpy.einsum("mki,mkj->mij", R, A)
     b = numpy.einsum("mki,mk->mi", R, t)
-    M, rhs, I3 = numpy.zeros((len(o), 7, 7)), numpy.zeros((len(o), 7)), numpy.eye(3)
+    M, rhs, I3 = numpy.zeros((len(idx), 7, 7)), numpy.zeros((len(idx), 7)), numpy.eye(3)
     for r, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
         M[:, r, :3] = -(I3[i][None, :] * n[:, j, None] + n[:, i, None] * I3[j][None, :])
         M[:, r, 3:6] = -(b[:, i, None] * I3[j][None, :] + I3[i][None, :] * b[:, j, None])
@@ -805,48 +808,36 @@ def _planar_refine(A, o):
     dt = numpy.einsum("mij,mj->mi", R, z[:, :3])
     Rn = R + (-E - dt[:, :, None] * n[:, None, :] - t[:, :, None] * z[:, None, 3:6] + z[:, 6, None, None] * A)
     nxt = numpy.concatenate([Rn.reshape(-1, 9), t + dt, n + z[:, 3:6]], axis=1)
-    ok &= (numpy.abs(nxt - o[:, :15]) <= 1e-6 * (1.0 + numpy.abs(o[:, :15]))).all(axis=1)
-    return nxt, ok
-
-
-def _refine_where(A, sols, rows):
-    """_planar_refine on the columns ``rows[i]`` of each solution array ``sols[i]`` (16, N), in
-    place, in one call (the step's fixed costs are paid once for all of them)."""
-    idx = [numpy.flatnonzero(r) for r in rows]
-    if not sum(map(len, idx)):
-        return
-    nxt, ok = _planar_refine(numpy.concatenate([A[i] for i in idx]),
-                             numpy.concatenate([sol[:, i].T for sol, i in zip(sols, idx)]))
-    start = 0
-    for sol, i in zip(sols, idx):
-        stop = start + len(i)
-        done = ok[start:stop]
-        sol[:15, i[done]] = nxt[start:stop][done].T
-        start = stop
+    ok &= (numpy.abs(nxt - o[:, :15]) <= 1e-6 * (1.0 + numpy.abs(o[:, :15]))).all(axis=1)   # a polish only
+    sol = sol.copy()
+    sol[idx[ok], :15] = nxt[ok]
+    return sol
 
 
 def _planar_keep(sol, pts):
-    """Vectorised eq_planar_keep on sol (16, N), in place: normalise (|n| = 1, sign) and test the
-    points; returns where the solution is kept."""
-    n = sol[12:15]
-    nn = numpy.sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2])
+    """Vectorised eq_planar_keep: normalise (|n| = 1, sign) and test the points; sol is (N, 16)."""
+    n = sol[:, 12:15]
+    nn = numpy.linalg.norm(n, axis=-1)
     undetermined = nn == 0.0
     if pts.shape[1] == 0:
-        sgn = numpy.where(n[2] >= 0.0, 1.0, -1.0)
-        keep = numpy.ones(sol.shape[1], dtype=bool)
+        sgn = numpy.where(n[:, 2] >= 0.0, 1.0, -1.0)
+        keep = numpy.ones(len(sol), dtype=bool)
     else:
         m = numpy.concatenate([pts, numpy.ones(pts.shape[:-1] + (1,))], axis=-1)   # (N, npts, 3)
-        v = numpy.einsum("kn,npk->np", n, m)
+        v = numpy.einsum("nk,npk->np", n, m)
         sgn = numpy.where(v[:, 0] >= 0.0, 1.0, -1.0)
         keep = (sgn[:, None] * v > 0.0).all(axis=1)
     f = numpy.where(undetermined, 1.0, sgn * nn)
-    sol[9:12] *= f
-    sol[12:15] /= f
+    sol = sol.copy()
+    sol[:, 9:12] *= f[:, None]
+    sol[:, 12:15] /= f[:, None]
     if pts.shape[1]:
-        nm = numpy.einsum("kn,npk->np", sol[12:15], m)
-        z2 = numpy.einsum("kn,npk->np", sol[6:9], m) + sol[11][:, None] * nm
+        m = numpy.concatenate([pts, numpy.ones(pts.shape[:-1] + (1,))], axis=-1)
+        nm = numpy.einsum("nk,npk->np", sol[:, 12:15], m)
+        z2 = numpy.einsum("nk,npk->np", sol[:, 6:9], m) + sol[:, 11, None] * nm
         keep &= (z2 > 0.0).all(axis=1)
-    return numpy.where(undetermined, True, keep) & numpy.isfinite(sol).all(axis=0)
+    keep = numpy.where(undetermined, True, keep) & numpy.isfinite(sol).all(axis=1)
+    return sol, keep
 
 
 def planar_motion(inp, npts=0):
@@ -960,9 +951,9 @@ def planar_motion(inp, npts=0):
         b_n2 = V23 - theorem20_46
         b_n3 = V33 - theorem20_47
         first = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1).T   # (16, N), contiguous
+                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1)
         second = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                        b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1).T
+                        b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
         if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
             # eqaudit.derivations.th2.theorems.theorem1_solution
             theorem10_0 = U13*s
@@ -985,7 +976,7 @@ def planar_motion(inp, npts=0):
             a_n2 = V23
             a_n3 = V33
             sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                          a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1).T
+                          a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
             # eqaudit.derivations.th2.theorems.theorem1_solution (columns reversed: λ1 != λ2 = λ3)
             theorem1_mirror0_0 = U11*s
             theorem1_mirror0_1 = U21*s
@@ -1007,8 +998,8 @@ def planar_motion(inp, npts=0):
             a_n2 = V21
             a_n3 = V31
             sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                           a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1).T
-            first = numpy.where(case1, numpy.where(equal12, sol1, sol1m), first)
+                           a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+            first = numpy.where(case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), first)
         if case3.any():   # three equal singular values (Theorem III)
             # eqaudit.derivations.th2.theorems.theorem3_solution (s = +1)
             a_R11 = U11*V11 + U12*V12 + U13*V13
@@ -1020,19 +1011,18 @@ def planar_motion(inp, npts=0):
             a_R31 = U31*V11 + U32*V12 + U33*V13
             a_R32 = U31*V21 + U32*V22 + U33*V23
             a_R33 = U31*V31 + U32*V32 + U33*V33
-            first = numpy.where(case3, _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32,
-                                              a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1).T, first)
-        second[:, case3 | case1] = numpy.nan
-        keep1 = _planar_keep(first, pts)
-        keep2 = _planar_keep(second, pts)
+            first = numpy.where(case3[:, None], _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32,
+                                                       a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1), first)
+        second = numpy.where((case3 | case1)[:, None], numpy.nan, second)
+        first, keep1 = _planar_keep(first, pts)
+        second, keep2 = _planar_keep(second, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)
         refine = ~(case3 | case1) & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
-        _refine_where(A, (first, second), (refine & keep1, refine & keep2))
+        first = _planar_refine(A, first, refine & keep1)
+        second = _planar_refine(A, second, refine & keep2)
     keep2 &= ~(case3 | case1)
     swap = ~keep1 & keep2
-    out = numpy.empty((len(x), 32))
-    out[:, :16] = numpy.where(swap, second, first).T
-    out[:, 16:] = second.T
+    out = numpy.concatenate([numpy.where(swap[:, None], second, first), second], axis=-1)
     count = keep1.astype(int) + keep2
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
     status = numpy.where(case3 & (s < 0.0), ERR_DEGENERATE, status)
