@@ -5,6 +5,7 @@ solutions, to AGREE relative to max(1, |value|) (both are accurate to ~1e-12 on 
 cases, README verification table)."""
 from __future__ import annotations
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -119,6 +120,21 @@ def test_full_range_real_roots_agree(lib, npm, degree):
     assert np.isfinite(b).all() and np.isnan(rp[~found]).all()
     assert (np.diff(rp, axis=1)[found[:, 1:]] > 0).all()   # ascending, distinct
     assert (np.abs(a - b) <= ROOT_ULPS * np.spacing(np.abs(a))).all(), np.abs(a - b).max()
+
+
+def test_finding_f17_numpy_real_roots_full_range(lib, npm):
+    """bench/FINDINGS.md F17: the companion-matrix real_roots returned one of the two roots of this
+    full-range quadratic (8.36e34 and 5.10e172) and raised ValueError on the cubic whose degree
+    drops to a quadratic without real roots; now both give C's status and the exact roots to 4 ulps."""
+    c = np.array([[-4.710101649904539e+211, 5.631851170607358e+176, -11041.979342944654, 0.0],
+                  [1e300, 1.0, 1e-300, 0.0]])
+    (rc, sc), (rp, sp) = lib.real_roots(c), npm.real_roots(c)
+    assert list(sc) == list(sp) == [2, 0]
+    with mpmath.workdps(400):   # the roots are 1e138 apart: the formula cancels 138 digits
+        a0, a1, a2 = (mpmath.mpf(v) for v in c[0, :3])
+        h = mpmath.sqrt(a1 * a1 - 4 * a2 * a0)
+        exact = sorted(float(r) for r in ((-a1 + h) / (2 * a2), (-a1 - h) / (2 * a2)))
+    assert np.all(np.abs(rp[0, :2] - exact) <= ROOT_ULPS * np.spacing(np.abs(exact))), (rp[0], exact)
 
 
 def _sign_fixed_by_n3(out, status, n3_floor):
