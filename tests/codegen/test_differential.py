@@ -5,6 +5,8 @@ solutions, to AGREE relative to max(1, |value|) (both are accurate to ~1e-12 on 
 cases, README verification table)."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import mpmath
 import numpy as np
 import pytest
@@ -120,6 +122,35 @@ def test_full_range_real_roots_agree(lib, npm, degree):
     assert np.isfinite(b).all() and np.isnan(rp[~found]).all()
     assert (np.diff(rp, axis=1)[found[:, 1:]] > 0).all()   # ascending, distinct
     assert (np.abs(a - b) <= ROOT_ULPS * np.spacing(np.abs(a))).all(), np.abs(a - b).max()
+
+
+REGRESSIONS = Path(__file__).resolve().parents[2] / "fuzz" / "regressions"
+
+
+def _fuzz_polynomial(data: bytes, max_exp: int) -> np.ndarray:
+    """The coefficients fuzz/harness.c decodes for real_roots from a reproducer: the degree is
+    data[1] % 11 - 1, then raw doubles (missing ones 0; byte 0 odd: int8 / 8 instead), and with
+    max_exp > 0 a binary exponent beyond +-max_exp folded to e % max_exp (C's remainder)."""
+    degree = data[1] % 11 - 1
+    if data[0] & 1:
+        c = [float(np.int8(b)) / 8.0 for b in data[2:2 + degree + 1]]
+    else:
+        c = [float(v) for v in np.frombuffer(data[2:2 + 8 * ((len(data) - 2) // 8)], dtype="<f8")[:degree + 1]]
+    c = np.array(c + [0.0] * (degree + 1 - len(c)))
+    m, e = np.frexp(c)
+    fold = np.isfinite(c) & (c != 0.0) & (np.abs(e) > max_exp) & (max_exp > 0)
+    return np.where(fold, np.ldexp(m, np.fmod(e, max_exp or 1)), c)
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in REGRESSIONS.glob("real_roots-*")))
+def test_real_roots_fuzz_reproducers_agree(lib, npm, name):
+    """The real_roots reproducers of bench/FINDINGS.md (F2, F8, F12; `*-fullrange` decoded with
+    every double, the others within 2^+-64): NumPy gives C's status and C's roots to ROOT_ULPS."""
+    c = _fuzz_polynomial((REGRESSIONS / name).read_bytes(), 0 if name.endswith("-fullrange") else 64)
+    (rc, sc), (rp, sp) = lib.real_roots(c[None, :]), npm.real_roots(c[None, :])
+    assert sc[0] == sp[0] > 0, (c.tolist(), sc, sp)
+    k = int(sc[0])
+    assert np.all(np.abs(rp[0, :k] - rc[0, :k]) <= ROOT_ULPS * np.spacing(np.abs(rc[0, :k]))), (rc, rp)
 
 
 def test_finding_f17_numpy_real_roots_full_range(lib, npm):
