@@ -239,6 +239,21 @@ def test_numpy_real_roots_degree_drop_matches_c(lib, npm):
         assert ni == rc and np.allclose(xi[:max(ni, 0)], r)
 
 
+def test_numpy_real_roots_shapes_and_arguments(npm):
+    """Any batch shape (..., degree + 1) -> roots (..., degree) and status (...); an empty last
+    axis or degree > 8 is EQ_ERR_ARGUMENT per polynomial, as in C; a scalar or complex input is a
+    ValueError."""
+    c = np.broadcast_to(_poly([-1.0, 0.5, 2.0, 3.0], [(0.0, 1.0)]), (2, 3, 7))
+    x, cnt = npm.real_roots(c)
+    assert x.shape == (2, 3, 6) and cnt.shape == (2, 3) and (cnt == 4).all()
+    assert np.allclose(x[..., :4], [-1.0, 0.5, 2.0, 3.0], rtol=1e-14) and np.isnan(x[..., 4:]).all()
+    for bad in (np.ones((3, 10)), np.ones((3, 0))):
+        assert list(npm.real_roots(bad)[1]) == [-4] * 3
+    for bad in (2.0, np.ones(3) + 1j):
+        with pytest.raises(ValueError, match="expected real coefficients"):
+            npm.real_roots(bad)
+
+
 def test_real_roots_batch_matches_single_calls(lib):
     coefs = np.array([_poly([1.0, 2.0, 3.0]), _poly([-1.0, 0.5, 0.5 + 1e-7]), [1.0, 0.0, 1.0, 0.0],
                       [0.0, 0.0, 0.0, 0.0], [1.0, np.nan, 0.0, 1.0], [-2.0, 1.0, 0.0, 0.0]])
