@@ -419,9 +419,11 @@ def real_roots(coef):
     status codes (ERR_ARGUMENT for degree > MAX_DEGREE, ERR_NONFINITE, ERR_DEGENERATE for p = 0, a
     root bound above 2^1023 or no convergence) and the same counts; roots agree with C's to a few
     ulps (TwoProduct here is Dekker's, not fma)."""
-    coef = numpy.asarray(coef, dtype=numpy.float64)
+    coef = numpy.asarray(coef)
+    if coef.ndim < 1 or coef.dtype.kind not in "fiu":
+        raise ValueError(f"expected real coefficients of shape (..., degree + 1), got {coef.dtype} {coef.shape}")
     shape, d = coef.shape[:-1], coef.shape[-1] - 1
-    coef = coef.reshape(int(numpy.prod(shape)), d + 1)
+    coef = coef.astype(numpy.float64, copy=False).reshape(int(numpy.prod(shape)), d + 1)
     roots = numpy.full((len(coef), max(d, 0)), numpy.nan)
     if not 0 <= d <= MAX_DEGREE:
         return roots.reshape(shape + roots.shape[-1:]), numpy.full(shape, ERR_ARGUMENT)
