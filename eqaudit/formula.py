@@ -188,6 +188,50 @@ def _real(v):
 _OPS = {ast.Add: (lambda a, b: a + b, "+"), ast.Sub: (lambda a, b: a - b, "-"), ast.Mult: (lambda a, b: a * b, "*"),
         ast.Div: (lambda a, b: a / b, "/"), ast.Pow: (power, "^")}
 _CHAINED = (ast.Add, ast.Sub, ast.Mult, ast.Div)  # left-associative: a chain of them adds no depth
+
+
+def _is_matrix(x) -> bool:
+    return isinstance(x, (sp.MatrixBase, sp.MatrixExpr))
+
+
+def _terms(x, kind) -> tuple:
+    """The operands of ``x`` as an unevaluated ``kind`` (MatMul or MatAdd) takes them (flattened)."""
+    x = sp.ImmutableMatrix(x) if isinstance(x, sp.MatrixBase) else x
+    return x.args if isinstance(x, kind) else (x,)
+
+
+def _mat_pow(a, b):
+    if not isinstance(b, sp.Integer):
+        raise TypeError("a matrix power needs an integer exponent")
+    return sp.MatPow(sp.ImmutableMatrix(a) if isinstance(a, sp.MatrixBase) else a, b)
+
+
+def _mat_div(a, b):
+    if _is_matrix(b):
+        raise TypeError("a division by a matrix")
+    return sp.MatMul(*_terms(a, sp.MatMul), 1 / b, evaluate=False)
+
+
+def _keeping_matrices(kind, op):
+    """The plain syntax's operator ``kind``; on a matrix operand, the unevaluated matrix expression ``op``."""
+    scalar, symbol = _OPS[kind]
+
+    def apply(a, b):
+        return op(a, b) if _is_matrix(a) or _is_matrix(b) else scalar(a, b)
+    return apply, symbol
+
+
+#: the operators of the reading that keeps matrix arithmetic unevaluated (``parse(..., unexpanded=True)``)
+_UNEXPANDED_OPS = {
+    ast.Add: _keeping_matrices(ast.Add, lambda a, b: sp.MatAdd(*_terms(a, sp.MatAdd), *_terms(b, sp.MatAdd),
+                                                              evaluate=False)),
+    ast.Sub: _keeping_matrices(ast.Sub, lambda a, b: sp.MatAdd(*_terms(a, sp.MatAdd), sp.MatMul(
+        -1, *_terms(b, sp.MatMul), evaluate=False), evaluate=False)),
+    ast.Mult: _keeping_matrices(ast.Mult, lambda a, b: sp.MatMul(*_terms(a, sp.MatMul), *_terms(b, sp.MatMul),
+                                                                evaluate=False)),
+    ast.Div: _keeping_matrices(ast.Div, _mat_div),
+    ast.Pow: _keeping_matrices(ast.Pow, _mat_pow),
+}
 _KINDS = {ast.Attribute: "attribute access ('.')", ast.Subscript: "subscripts ('[...]')", ast.Lambda: "lambda",
           ast.Dict: "braces", ast.Set: "braces", ast.Starred: "'*' unpacking", ast.IfExp: "if/else",
           ast.BoolOp: "and/or", ast.NamedExpr: "':='", ast.JoinedStr: "strings", ast.List: "a list outside Matrix(...)",
@@ -251,8 +295,9 @@ class _Side:
 class _Reader:
     """Builds SymPy values from a syntax tree, admitting only the plain syntax."""
 
-    def __init__(self, table: dict[str, sp.Basic], side: _Side, nodes: list[int]):
+    def __init__(self, table: dict[str, sp.Basic], side: _Side, nodes: list[int], ops: dict = _OPS):
         self.table, self.side, self.nodes = table, side, nodes  # nodes: [syntax nodes read so far] of the formula
+        self.ops = ops
 
     def fail(self, message: str, node: ast.AST | int) -> FormulaError:
         col = node if isinstance(node, int) else node.col_offset
@@ -295,13 +340,13 @@ class _Reader:
         if isinstance(node, ast.BinOp):
             chain = []  # a left-associative chain (a + b - c ...) is read in a loop, not by recursion
             while isinstance(node, ast.BinOp) and (not chain or isinstance(node.op, _CHAINED)):
-                if type(node.op) not in _OPS:
+                if type(node.op) not in self.ops:
                     raise self.fail("operator not in the plain syntax (only + - * / ^)", self.operator(node))
                 chain.append(node)
                 node = node.left
             acc = self.value(node)
             for n in reversed(chain):
-                fn, sym = _OPS[type(n.op)]
+                fn, sym = self.ops[type(n.op)]
                 left, right = acc, self.value(n.right)
                 acc = self.compute(lambda: fn(left, right), self.operator(n), f"'{sym}'")
             return acc
@@ -427,13 +472,15 @@ def _ascii(text: str) -> str:
     return "".join(TYPOGRAPHIC.get(c, _SUPERSCRIPT.get(c, c)) for c in text)
 
 
-def parse(text: str, namespace: Namespace, bare: bool = True) -> list[sp.Eq]:
+def parse(text: str, namespace: Namespace, bare: bool = True, unexpanded: bool = False) -> list[sp.Eq]:
     """Parse ``lhs = rhs; name = definition; ...`` into equations.
 
     The first statement is the claim; each later one, ``name = ...``, defines an auxiliary
     name (a new name is allowed on the left of a definition).  A first statement without
     ``=`` is read as ``expr = 0`` when ``bare`` (a claim whose own transcription is a bare
     expression), else it is an error.  Text with a LaTeX command goes to :func:`parse_latex_statement`.
+    With ``unexpanded`` (for display only) products, sums, quotients and powers of matrices stay
+    unevaluated matrix expressions, as the text writes them.
     """
     if not text or not text.strip():
         raise FormulaError("empty formula", text, 0)
@@ -460,16 +507,18 @@ def parse(text: str, namespace: Namespace, bare: bool = True) -> list[sp.Eq]:
         eqs = [m.start() for m in re.finditer(r"(?<![<>!=])=(?!=)", chunk)]
         if len(eqs) > 1:
             raise FormulaError("more than one '=' in a statement", text, start + eqs[1])
+        ops = _UNEXPANDED_OPS if unexpanded else _OPS
         if eqs:
-            lhs = _Reader(table, _Side(text, start, start + eqs[0]), nodes).read()
-            rhs = _Reader(table, _Side(text, start + eqs[0] + 1, end), nodes).read()
+            lhs = _Reader(table, _Side(text, start, start + eqs[0]), nodes, ops).read()
+            rhs = _Reader(table, _Side(text, start + eqs[0] + 1, end), nodes, ops).read()
         else:
-            lhs, rhs = _Reader(table, _Side(text, start, end), nodes).read(), sp.Integer(0)
+            lhs, rhs = _Reader(table, _Side(text, start, end), nodes, ops).read(), sp.Integer(0)
             if k == 0 and not bare:
                 raise FormulaError("the formula needs '=': write 'lhs = rhs' (this claim is an equation)", text,
                                    start + len(chunk.rstrip()))
-        eq = _equation(lhs, rhs, text, start)
-        if k and isinstance(eq.lhs, sp.MatrixBase):
+        eq = sp.Eq(lhs, rhs, evaluate=False) if unexpanded and (_is_matrix(lhs) or _is_matrix(rhs)) else \
+            _equation(lhs, rhs, text, start)
+        if k and _is_matrix(eq.lhs):
             raise FormulaError("a definition after ';' names a number, not a matrix", text, start)
         out.append(eq)
     return out

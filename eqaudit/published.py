@@ -1,6 +1,8 @@
 """The published statement of a claim: its transcription parsed, and what SymPy's LaTeX parser makes of the print."""
 from __future__ import annotations
 
+import sympy as sp
+
 from .claim import Claim
 from .formula import FormulaError, parse, parse_latex_statement
 from .numeric import close
@@ -11,6 +13,24 @@ def published_statement(claim: Claim, namespace, formula: str | None = None) -> 
     """The claim's transcription (or a user's ``formula`` for the same target) as a :class:`Statement`."""
     text = formula if formula is not None else claim.formula
     return Statement.from_eqs(parse(text, namespace))
+
+
+UNEXPANDED_NODES = 1000  # a statement larger than this, multiplied out, is shown with its matrix products kept
+
+
+def published_latex(statement: Statement, text: str, namespace) -> str:
+    """The LaTeX the report shows for the published statement ``statement`` read from ``text``.
+
+    As the engine reads it (products multiplied out), unless that has more than
+    :data:`UNEXPANDED_NODES` nodes: then with the matrix products, sums and powers as the text
+    writes them (Part II (15) is 71 kB of LaTeX multiplied out, 1 kB as written).
+    """
+    if sum(sum(1 for _ in sp.preorder_traversal(e)) for e in statement.equations()) > UNEXPANDED_NODES:
+        try:
+            return Statement.from_eqs(parse(text, namespace, unexpanded=True)).latex()
+        except FormulaError:  # a text only the evaluating reading accepts: shown multiplied out
+            pass
+    return statement.latex()
 
 
 def latex_parser_status(claim: Claim, namespace, statement: Statement, scene) -> str:

@@ -16,7 +16,7 @@ from .. import compare, repair
 from ..claim import Claim, Target
 from ..numeric import FLOAT, close
 from ..outcome import base_result, fmt, location, nice
-from ..published import latex_parser_status, published_statement
+from ..published import latex_parser_status, published_latex, published_statement
 from ..result import Result
 from ..screen import Screen
 from ..statement import Statement
@@ -58,16 +58,18 @@ def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> 
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
     parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
-    return judge_statement(claim, target, statement, parser)[0]
+    shown = published_latex(statement, claim.formula if formula is None else formula, ns)
+    return judge_statement(claim, target, statement, parser, shown)[0]
 
 
-def judge_statement(claim: Claim, target: Target, statement: Statement, parser: str = "not applicable") \
-        -> tuple[Result, list[repair.Edit]]:
-    """The verdict on ``statement`` read as ``claim``'s published text, and the repairing edits found."""
+def judge_statement(claim: Claim, target: Target, statement: Statement, parser: str = "not applicable",
+                    shown: str | None = None) -> tuple[Result, list[repair.Edit]]:
+    """The verdict on ``statement`` read as ``claim``'s published text (shown as ``shown``, by default
+    ``statement.latex()``), and the repairing edits found."""
     points = target.scene.points(compare.POINTS, compare.DPS)
     with mpmath.workdps(compare.DPS):
         comp = compare.numeric(statement, target, points)
-    common = dict(published=statement.latex(), derived=derived_latex(target), points=len(points),
+    common = dict(published=shown or statement.latex(), derived=derived_latex(target), points=len(points),
                   digits=compare.DIGITS, latex_parser=parser)
     agreement = _agreement(claim, target, statement, comp, points, common)
     if agreement is not None:
