@@ -136,7 +136,7 @@ def _midpoint(lo, hi):
     ends' exponents when they are more than a factor 4 apart, else the midpoint."""
     a, b = numpy.minimum(numpy.abs(lo), numpy.abs(hi)), numpy.maximum(numpy.abs(lo), numpy.abs(hi))
     ea, eb = numpy.where(a > 0.0, _exponent(a), -1074), _exponent(b)
-    m = numpy.ldexp(1.0, numpy.fix((ea + eb) / 2.0).astype(int))   # C's integer division
+    m = numpy.ldexp(1.0, numpy.fix((ea + eb) / 2.0).astype(numpy.intc))   # C's integer division
     out = numpy.where((b > 4.0 * a) & (eb - ea >= 2), numpy.where(hi > 0.0, m, -m), 0.5 * lo + 0.5 * hi)
     return numpy.where((lo < 0.0) & (hi > 0.0), 0.0, out)
 
@@ -144,7 +144,7 @@ def _midpoint(lo, hi):
 def _scaled(c, x):
     """eq_horner's rescaling of p (c: (d + 1) x n, c[i] of x^i) at x: k = ilogb(x) (0 at x = 0),
     m the binary order of the largest term c_i x^i, and cs = c_i 2^(k i - m), xs = x 2^-k."""
-    i = numpy.arange(len(c))[:, None]
+    i = numpy.arange(len(c), dtype=numpy.intc)[:, None]
     k = numpy.where(x != 0.0, _exponent(x), 0)
     m = numpy.where(c != 0.0, _exponent(c) + k * i, -(1 << 20)).max(axis=0)
     return numpy.ldexp(c, k * i - m), numpy.ldexp(x, -k), k, m
@@ -174,7 +174,7 @@ def _horner(c, x):
     d = len(c) - 1
     f, d1, d2, err, mu = _horner_pass(c, x)
     err = numpy.where(x == 0.0, 0.0, err)
-    xs, k, m = x, numpy.zeros(len(x), dtype=int), numpy.zeros(len(x), dtype=int)
+    xs, k, m = x, numpy.zeros(len(x), dtype=numpy.intc), numpy.zeros(len(x), dtype=numpy.intc)
     far = numpy.flatnonzero((x != 0.0) & ~((mu < 2.0 ** 1000) & (mu > 2.0 ** -900)))
     if far.size:
         cs, xs_f, k_f, m_f = _scaled(c[:, far], x[far])
@@ -262,9 +262,11 @@ def _bracketed_roots(c, lo, hi, rising, precise, x):
         root[at[done]], ok[at[done]] = x[done], numpy.isfinite(x[done])
         run &= ~stop
         if 4 * (run.size - numpy.count_nonzero(run)) >= run.size:
-            c = c[:, run]
-            at, x, lo, hi, rising, step, last, split, comp, run = (
-                a[run] for a in (at, x, lo, hi, rising, step, last, split, comp, run))
+            keep = numpy.flatnonzero(run)   # take() by index: much faster than a boolean mask
+            c = c.take(keep, axis=1)
+            at, x, lo, hi, rising, step, last, split, comp = (
+                a.take(keep) for a in (at, x, lo, hi, rising, step, last, split, comp))
+            run = numpy.ones(keep.size, dtype=bool)
     root[at[run]] = x[run]
     return root, ok
 
@@ -279,13 +281,13 @@ def _roots_between(c, crit, nc, bound, precise, live):
     w = crit.shape[1]
     j = numpy.arange(w + 1)
     f, d2 = numpy.zeros((n, w)), numpy.zeros((n, w))
-    k, ms, z = numpy.zeros((n, w), dtype=int), numpy.zeros((n, w), dtype=int), numpy.zeros((n, w), dtype=bool)
+    k, ms, z = numpy.zeros((n, w), dtype=numpy.intc), numpy.zeros((n, w), dtype=numpy.intc), numpy.zeros((n, w), dtype=bool)
     ri, ji = numpy.nonzero(live[:, None] & (j[None, :w] < nc[:, None]))
     if ri.size:   # p at the critical points, in eq_horner's scaled form
         (f[ri, ji], _, _, d2[ri, ji], _, k[ri, ji], ms[ri, ji]), z[ri, ji] = _sign_values(c[:, ri], crit[ri, ji], precise)
     lead = c[m][:, None]
     first, end = j[None, :] == 0, j[None, :] == nc[:, None]
-    pad, pad_int = numpy.zeros((n, 1)), numpy.zeros((n, 1), dtype=int)
+    pad, pad_int = numpy.zeros((n, 1)), numpy.zeros((n, 1), dtype=numpy.intc)
     # interval j runs from u (critical point j - 1, or -bound) to v (critical point j, or bound)
     ux = numpy.where(first, -bound[:, None], numpy.c_[pad, crit])
     uf = numpy.where(first, -lead if m % 2 else lead, numpy.c_[pad, f])
@@ -342,7 +344,7 @@ def _root_bound(c):
     """eq_root_bound over a batch: the exponent of a power of two beyond every root, within a
     factor 2 of Cauchy's radius (bisection on the exponent between Fujiwara-type bounds)."""
     d = len(c) - 1
-    lo, hi = numpy.full(c.shape[1], -1076), numpy.full(c.shape[1], -1075)
+    lo, hi = numpy.full(c.shape[1], -1076, dtype=numpy.intc), numpy.full(c.shape[1], -1075, dtype=numpy.intc)
     for i in range(d):
         nz = c[i] != 0.0
         e = numpy.where(nz, _exponent(c[i]), 0) - _exponent(c[d])
