@@ -71,12 +71,15 @@ def paper_of(claim_id: str) -> str:
 
 
 def work_units(claims: list[Claim], todo: list[int], jobs: int) -> list[list[int]]:
-    """The claims to judge, in units for the workers: one unit per paper, in claim order, or one
-    per claim when there are fewer papers than workers (then sharing would leave a worker idle)."""
+    """The claims to judge, in units for the workers: one unit per paper, the papers with the most
+    claims first (so that the last unit to finish is a small one) and each in claim order, or one
+    unit per claim when there are fewer papers than workers (then sharing would leave a worker idle)."""
     units: dict[str, list[int]] = {}
     for i in todo:
         units.setdefault(paper_of(claims[i].id), []).append(i)
-    return list(units.values()) if len(units) >= jobs else [[i] for i in todo]
+    if len(units) < jobs:
+        return [[i] for i in todo]
+    return sorted(units.values(), key=len, reverse=True)
 
 
 class BudgetExceeded(BaseException):

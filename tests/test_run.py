@@ -12,10 +12,10 @@ def _claims(*ids):
             for i in ids]
 
 
-def test_a_papers_claims_form_one_unit_in_claim_order():
-    claims = _claims("a.1", "a.2", "b.1", "a.3", "c.1")
-    assert run.work_units(claims, [0, 1, 2, 3, 4], 2) == [[0, 1, 3], [2], [4]]
-    assert run.work_units(claims, [1, 2, 3], 2) == [[1, 3], [2]]  # cached claims are not judged
+def test_a_papers_claims_form_one_unit_in_claim_order_the_largest_first():
+    claims = _claims("a.1", "b.1", "b.2", "a.2", "c.1", "b.3")
+    assert run.work_units(claims, [0, 1, 2, 3, 4, 5], 2) == [[1, 2, 5], [0, 3], [4]]
+    assert run.work_units(claims, [0, 2, 3, 4], 2) == [[0, 3], [2], [4]]  # cached claims are not judged
 
 
 def test_fewer_papers_than_workers_gives_one_unit_per_claim():
