@@ -173,7 +173,7 @@ def _horner(c, x):
     scaled form (k = m = 0 unless the plain evaluation leaves the range of its bound)."""
     d = len(c) - 1
     f, d1, d2, err, mu = _horner_pass(c, x)
-    err = numpy.where(x == 0.0, 0.0, err)
+    err[x == 0.0] = 0.0   # p(0) = c_0 exactly
     xs, k, m = x, numpy.zeros(len(x), dtype=numpy.intc), numpy.zeros(len(x), dtype=numpy.intc)
     far = numpy.flatnonzero((x != 0.0) & ~((mu < 2.0 ** 1000) & (mu > 2.0 ** -900)))
     if far.size:
@@ -253,10 +253,10 @@ def _bracketed_roots(c, lo, hi, rising, precise, x):
             b = numpy.flatnonzero(bisect)
             nx[b] = _midpoint(lo[b], hi[b])
         nstep = numpy.abs(nx - x)
-        last = numpy.where(move, step, numpy.where(switch, hi - lo, last))
-        step = numpy.where(move, nstep, numpy.where(switch, hi - lo, step))
-        x = numpy.where(move, nx, x)
-        comp |= switch
+        last, step, x = numpy.where(move, step, last), numpy.where(move, nstep, step), numpy.where(move, nx, x)
+        sw = numpy.flatnonzero(switch)
+        last[sw] = step[sw] = hi[sw] - lo[sw]
+        comp[sw] = True
         stop |= move & (nstep <= EPS * numpy.abs(nx))
         done = numpy.flatnonzero(stop)
         root[at[done]], ok[at[done]] = x[done], numpy.isfinite(x[done])
