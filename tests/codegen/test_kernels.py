@@ -208,7 +208,7 @@ def _separated_full_range(gen, degree):
     pairs = mods[nreal:] * np.exp(1j * gen.uniform(0.3, np.pi - 0.3, npairs))
     with mpmath.workdps(60):
         c = [mpmath.mpf(1)]   # c[i] multiplies x^i; times (x - z) for every root z
-        for z in [mpmath.mpf(v) for v in real] + [mpmath.mpc(v) for v in pairs] + [mpmath.mpc(v.conjugate()) for v in pairs]:
+        for z in [mpmath.mpf(v) for v in real] + [mpmath.mpc(v) for v in np.r_[pairs, np.conj(pairs)]]:
             c = [a - z * b for a, b in zip([0] + c, c + [0])]
         coef = np.array([float(mpmath.re(v)) for v in c])
     e = np.frexp(coef[coef != 0.0])[1]
