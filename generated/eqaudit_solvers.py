@@ -280,25 +280,26 @@ def _roots_between(c, crit, nc, bound, precise, live):
     m, n = c.shape[0] - 1, c.shape[1]
     w = crit.shape[1]
     j = numpy.arange(w + 1)
-    f, d2 = numpy.zeros((n, w)), numpy.zeros((n, w))
-    k, ms, z = numpy.zeros((n, w), dtype=numpy.intc), numpy.zeros((n, w), dtype=numpy.intc), numpy.zeros((n, w), dtype=bool)
+    f, d2, z = numpy.zeros((n, w)), numpy.zeros((n, w)), numpy.zeros((n, w), dtype=bool)
+    k, ms = numpy.zeros((n, w), dtype=numpy.intc), numpy.zeros((n, w), dtype=numpy.intc)
     ri, ji = numpy.nonzero(live[:, None] & (j[None, :w] < nc[:, None]))
     if ri.size:   # p at the critical points, in eq_horner's scaled form
-        (f[ri, ji], _, _, d2[ri, ji], _, k[ri, ji], ms[ri, ji]), z[ri, ji] = _sign_values(c[:, ri], crit[ri, ji], precise)
+        (f[ri, ji], _, _, d2[ri, ji], _, k[ri, ji], ms[ri, ji]), z[ri, ji] = _sign_values(
+            c[:, ri], crit[ri, ji], precise)
     lead = c[m][:, None]
     first, end = j[None, :] == 0, j[None, :] == nc[:, None]
-    pad, pad_int = numpy.zeros((n, 1)), numpy.zeros((n, 1), dtype=numpy.intc)
+    pad, pad_int, pad_bool = numpy.zeros((n, 1)), numpy.zeros((n, 1), dtype=numpy.intc), numpy.zeros((n, 1), dtype=bool)
     # interval j runs from u (critical point j - 1, or -bound) to v (critical point j, or bound)
     ux = numpy.where(first, -bound[:, None], numpy.c_[pad, crit])
     uf = numpy.where(first, -lead if m % 2 else lead, numpy.c_[pad, f])
     ud2 = numpy.where(first, 0.0, numpy.c_[pad, d2])
     um, uk = (numpy.where(first, 0, numpy.c_[pad_int, a]) for a in (ms, k))
-    uz = ~first & numpy.c_[pad_int, z].astype(bool)
+    uz = ~first & numpy.c_[pad_bool, z]
     vx = numpy.where(end, bound[:, None], numpy.c_[crit, pad])
     vf = numpy.where(end, lead, numpy.c_[f, pad])
     vd2 = numpy.where(end, 0.0, numpy.c_[d2, pad])
     vm, vk = (numpy.where(end, 0, numpy.c_[a, pad_int]) for a in (ms, k))
-    vz = ~end & numpy.c_[z, pad_int].astype(bool)
+    vz = ~end & numpy.c_[z, pad_bool]
     cand = (live[:, None] & (j[None, :] <= nc[:, None]) & ~uz & ~vz & (vx > ux) & ((uf < 0.0) != (vf < 0.0)))
     ri, ji = numpy.nonzero(cand)
     root, ok = numpy.zeros((n, w + 1)), numpy.zeros((n, w + 1), dtype=bool)
@@ -375,6 +376,7 @@ def _quadratic_roots(c0, c1):
 
 
 def _normal_or_zero(x):
+    """eq_normal_or_zero over a batch: x is 0 or a normal double (finite, not subnormal)."""
     return (x == 0.0) | (numpy.isfinite(x) & (numpy.abs(x) >= 2.2250738585072014e-308))
 
 
