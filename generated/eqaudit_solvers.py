@@ -496,11 +496,16 @@ def _jacobi_rotate(g, V, p, q, o, t):
 
 
 def _order(nrm, W, V, p, q):
-    """Columns p < q of W and V (and their norms nrm) exchanged where the norm of q is larger."""
-    swap = nrm[q] > nrm[p]
-    for X in (nrm, W, V):
-        xp, xq = (X[p], X[q]) if X is nrm else (X[:, p], X[:, q])
-        xp[...], xq[...] = numpy.where(swap, xq, xp), numpy.where(swap, xp, xq)
+    """Columns p < q of W and V (and their norms nrm) exchanged where the norm of q is larger, in
+    place: by the bits (x ^= d, y ^= d with d = (x ^ y) & mask), the values numpy.where would give,
+    without its cost on a mask that changes from lane to lane."""
+    mask = numpy.negative((nrm[q] > nrm[p]).astype(numpy.uint64))   # all ones where exchanged
+    for x, y in ((nrm[p], nrm[q]), (W[:, p], W[:, q]), (V[:, p], V[:, q])):
+        x, y = x.view(numpy.uint64), y.view(numpy.uint64)
+        d = numpy.bitwise_xor(x, y)
+        d &= mask
+        x ^= d
+        y ^= d
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
