@@ -147,15 +147,20 @@ def test_real_roots_against_mpmath(lib):
 
 def test_real_roots_near_double_pairs_to_a_few_ulps(lib):
     """Two roots 1e-6 apart: both found (compensated Horner decides the sign between them), and
-    every root of the float64 polynomial within 4 ulps, far below its evaluation condition."""
+    every root of the float64 polynomial within 4 ulps, far below its evaluation condition.  The
+    rounding of the coefficients to float64 can turn the pair into a complex one; then the float64
+    polynomial has two real roots fewer, and so must the answer (most draws keep the pair)."""
+    own, pairs = np.random.default_rng(148), 0
     for trial in range(40):
-        r0 = rng.uniform(-3, 3)
-        others = rng.uniform(-3, 3, size=2)
-        coef = _poly(np.r_[r0, r0 + 1e-6, others], [(rng.normal(), rng.uniform(0.2, 2))]) * rng.uniform(0.1, 10)
+        r0 = own.uniform(-3, 3)
+        others = own.uniform(-3, 3, size=2)
+        coef = _poly(np.r_[r0, r0 + 1e-6, others], [(own.normal(), own.uniform(0.2, 2))]) * own.uniform(0.1, 10)
         got, rc = lib.real_roots(coef)
         ref = np.array(_real_roots_mp(coef))
-        assert rc == len(ref) == 4, (coef, got, ref)
-        assert np.all(np.abs(got - ref) <= 4 * np.spacing(np.abs(ref))), (got - ref)
+        assert rc == len(ref) in (2, 4), (coef, got, ref)
+        assert np.all(np.abs(got[:rc] - ref) <= 4 * np.spacing(np.abs(ref))), (got - ref)
+        pairs += rc == 4
+    assert pairs >= 30
 
 
 def _root_condition(coef, x):
