@@ -488,14 +488,22 @@ static int eq_sign_value(int d, const double *c, double x, int precise, double *
 static double eq_midpoint(double lo, double hi)
 {
     const double a = fabs(lo) < fabs(hi) ? fabs(lo) : fabs(hi), b = fabs(lo) < fabs(hi) ? fabs(hi) : fabs(lo);
-    const int ea = a > 0.0 ? ilogb(a) : -1074, eb = ilogb(b);
     if (lo < 0.0 && hi > 0.0)
         return 0.0;
-    if (b > 4.0 * a && eb - ea >= 2) {
-        const double m = ldexp(1.0, (ea + eb) / 2);
-        return hi > 0.0 ? m : -m;
+    if (b > 4.0 * a) { /* the exponents only then: ilogb is a library call */
+        const int ea = a > 0.0 ? ilogb(a) : -1074, eb = ilogb(b);
+        if (eb - ea >= 2) {
+            const double m = ldexp(1.0, (ea + eb) / 2);
+            return hi > 0.0 ? m : -m;
+        }
     }
     return 0.5 * lo + 0.5 * hi;
+}
+
+/* x 2^k (exact): the library call only where k != 0, the rare rescaled evaluation of eq_horner. */
+static double eq_unscaled(double x, int k)
+{
+    return k ? ldexp(x, k) : x;
 }
 
 /* The root of p in [lo, hi] where p changes sign (rising: p(lo) < 0 < p(hi)), from x, into *root:
@@ -527,7 +535,7 @@ static int eq_bracketed_root(int d, const double *c, double lo, double hi, int r
         if ((v.f < 0.0) == rising) lo = x; else hi = x;
         if (fabs(v.f) <= EQ_EPS * fabs(v.xs * v.d1))
             break; /* the Newton step is below the rounding of x */
-        nx = x - ldexp(2.0 * v.f * v.d1 / (2.0 * v.d1 * v.d1 - v.f * v.d2), v.k); /* Halley */
+        nx = x - eq_unscaled(2.0 * v.f * v.d1 / (2.0 * v.d1 * v.d1 - v.f * v.d2), v.k); /* Halley */
         if (!(nx > lo && nx < hi) || fabs(nx - x) > 0.5 * last)
             nx = eq_midpoint(lo, hi);
         if (it % 3 == 2) { /* the bracket must lie in one half of the one three steps ago */
@@ -569,7 +577,7 @@ static int eq_roots_between(int m, const double *c, const double *crit, int nc, 
             /* start where p's Taylor parabola at the nearer critical end (p' = 0 there) vanishes */
             const int from_u = j > 0 && (j == nc || ilogb(vu.f) + vu.m < ilogb(vv.f) + vv.m);
             const eq_value *w = from_u ? &vu : &vv;
-            const double q = -2.0 * w->f / w->d2, r = q > 0.0 ? ldexp(sqrt(q), w->k) : 0.0;
+            const double q = -2.0 * w->f / w->d2, r = q > 0.0 ? eq_unscaled(sqrt(q), w->k) : 0.0;
             const double x0 = q > 0.0 ? (from_u ? u + r : v - r) : eq_midpoint(u, v);
             if (eq_bracketed_root(m, c, u, v, vu.f < 0.0, precise, x0 > u && x0 < v ? x0 : eq_midpoint(u, v), out + n++))
                 return EQ_ERR_DEGENERATE;
@@ -594,17 +602,15 @@ static int eq_floor_div(int a, int b)
 }
 
 /* Whether 2^e bounds the moduli of the roots of p of degree d (c[0..d], c[d] != 0): Cauchy's
- * sum_{i<d} |c_i / c_d| 2^(e(i-d)) < 1, each term formed from the mantissas and exponents (no
- * over- or underflow of c_i / c_d), with room for the rounding of the sum. */
-static int eq_bounds_roots(int d, const double *c, int e)
+ * sum_{i<d} |c_i / c_d| 2^(e(i-d)) < 1, each term formed from the ratio of the mantissas, r[i],
+ * and the difference of the exponents, x[i] (no over- or underflow of c_i / c_d), with room for
+ * the rounding of the sum. */
+static int eq_bounds_roots(int d, const double *r, const int *x, int e)
 {
-    int xd, xi, i;
-    const double md = fabs(frexp(c[d], &xd));
     double s = 0.0;
-    for (i = 0; i < d; ++i) {
-        const double mi = fabs(frexp(c[i], &xi));
-        s += ldexp(mi / md, xi - xd + e * (i - d));
-    }
+    int i;
+    for (i = 0; i < d; ++i)
+        s += ldexp(r[i], x[i] + e * (i - d));
     return s * (1.0 + 4.0 * (double)d * EQ_EPS) < 1.0;
 }
 
@@ -614,7 +620,13 @@ static int eq_bounds_roots(int d, const double *c, int e)
  * from the exponents of c_i and c_d (one more either side: the ratio's exponent is theirs +-1). */
 static int eq_root_bound(int d, const double *c)
 {
-    int lo = -1076, hi = -1075, i;
+    double r[EQ_MAX_DEGREE];
+    int x[EQ_MAX_DEGREE], lo = -1076, hi = -1075, i, xd;
+    const double md = fabs(frexp(c[d], &xd));
+    for (i = 0; i < d; ++i) {
+        r[i] = fabs(frexp(c[i], &x[i])) / md;
+        x[i] -= xd;
+    }
     for (i = 0; i < d; ++i)
         if (c[i] != 0.0) {
             const int e = ilogb(c[i]) - ilogb(c[d]);
@@ -622,11 +634,11 @@ static int eq_root_bound(int d, const double *c)
             lo = lo > l ? lo : l;
             hi = hi > h ? hi : h;
         }
-    while (!eq_bounds_roots(d, c, hi))
+    while (!eq_bounds_roots(d, r, x, hi))
         ++hi;
     while (hi - lo > 1) {
         const int mid = lo + (hi - lo) / 2;
-        if (eq_bounds_roots(d, c, mid)) hi = mid; else lo = mid;
+        if (eq_bounds_roots(d, r, x, mid)) hi = mid; else lo = mid;
     }
     return hi;
 }
