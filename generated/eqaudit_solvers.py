@@ -1277,7 +1277,8 @@ def planar_small_motion(inp):
     count = good.sum(axis=1)
     sol[numpy.arange(6)[None, :] >= count[:, None]] = numpy.nan
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
-    status = numpy.where(nroots < 0, nroots, status)
+    # as eq_planar_small_motion: a sextic that is not finite from finite input is degenerate
+    status = numpy.where(nroots < 0, numpy.where(nroots == ERR_NONFINITE, ERR_DEGENERATE, nroots), status)
     status = numpy.where((tol >= 0.0) & (tol < 1.0), status, ERR_ARGUMENT)
     status = numpy.where(finite, status, ERR_NONFINITE)
     out = sol.reshape(-1, 48)

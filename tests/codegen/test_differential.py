@@ -84,6 +84,18 @@ def test_full_range_inputs_agree(lib, npm, name, width, args):
     agree(getattr(lib, name)(x, *args), getattr(npm, name)(x, *args))
 
 
+def test_special_values_planar_small_motion_agrees(lib, npm):
+    """Inputs made of 0, ±1, 1/2, small integers and extreme magnitudes (the all-zero row among them):
+    the sextic is often not finite from finite input, which both call EQ_ERR_DEGENERATE."""
+    rng = np.random.default_rng(16)
+    x = rng.choice([0.0, -0.0, 1.0, -1.0, 0.5, 2.0, -3.0, 1e-20, 1e20], (2000, 10))
+    x[:, 9] = rng.choice([0.0, 1e-12, 0.5], 2000)
+    x[0] = 0.0
+    c, py = lib.planar_small_motion(x), npm.planar_small_motion(x)
+    agree(c, py, 8)
+    assert c[1][0] == -2 and -2 in set(c[1][1:])
+
+
 def test_full_range_planar_motion_agrees(lib, npm):
     """planar_motion at every scale: valid A times 2^e, e uniform in [-1000, 1000] (both scale A
     exactly by a power of two into [2^-100, 2^100] first), and rank-1 A at every scale; every valid A
