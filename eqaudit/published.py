@@ -9,17 +9,22 @@ from .numeric import close
 from .statement import Statement
 
 
+def _text(claim: Claim, formula: str | None) -> str:
+    """The text judged: a user's ``formula`` for the claim's target, else the claim's transcription."""
+    return formula if formula is not None else claim.formula
+
+
 def published_statement(claim: Claim, namespace, formula: str | None = None) -> Statement:
     """The claim's transcription (or a user's ``formula`` for the same target) as a :class:`Statement`."""
-    text = formula if formula is not None else claim.formula
-    return Statement.from_eqs(parse(text, namespace))
+    return Statement.from_eqs(parse(_text(claim, formula), namespace))
 
 
 UNEXPANDED_NODES = 1000  # a statement larger than this, multiplied out, is shown with its matrix products kept
 
 
-def published_latex(statement: Statement, text: str, namespace) -> str:
-    """The LaTeX the report shows for the published statement ``statement`` read from ``text``.
+def published_latex(claim: Claim, namespace, statement: Statement, formula: str | None = None) -> str:
+    """The LaTeX the report shows for ``statement``, the :func:`published_statement` of the same
+    arguments.
 
     As the engine reads it (products multiplied out), unless that has more than
     :data:`UNEXPANDED_NODES` nodes: then with the matrix products, sums and powers as the text
@@ -27,7 +32,7 @@ def published_latex(statement: Statement, text: str, namespace) -> str:
     """
     if sum(sum(1 for _ in sp.preorder_traversal(e)) for e in statement.equations()) > UNEXPANDED_NODES:
         try:
-            return Statement.from_eqs(parse(text, namespace, unexpanded=True)).latex()
+            return Statement.from_eqs(parse(_text(claim, formula), namespace, unexpanded=True)).latex()
         except FormulaError:  # a text only the evaluating reading accepts: shown multiplied out
             pass
     return statement.latex()

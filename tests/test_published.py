@@ -42,7 +42,7 @@ def test_a_large_statement_is_shown_as_written_and_is_the_same_statement(claims,
     ns = claim.target().namespace
     statement = published_statement(claim, ns)
     assert sum(sum(1 for _ in sp.preorder_traversal(e)) for e in statement.equations()) > UNEXPANDED_NODES
-    shown = published_latex(statement, claim.formula, ns)
+    shown = published_latex(claim, ns, statement)
     assert len(shown) < 2000 < len(statement.latex())
     written = parse(claim.formula, ns, unexpanded=True)[0]
     assert shown == Statement(written).latex()
@@ -55,4 +55,4 @@ def test_a_small_statement_is_shown_multiplied_out(claims):
     claim = claims["th2.eq37"]
     ns = claim.target().namespace
     statement = published_statement(claim, ns)
-    assert published_latex(statement, claim.formula, ns) == statement.latex()
+    assert published_latex(claim, ns, statement) == statement.latex()

@@ -58,7 +58,7 @@ def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> 
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
     parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
-    shown = published_latex(statement, claim.formula if formula is None else formula, ns)
+    shown = published_latex(claim, ns, statement, formula)
     return judge_statement(claim, target, statement, parser, shown)[0]
 
 
