@@ -194,16 +194,21 @@ def _is_matrix(x) -> bool:
     return isinstance(x, (sp.MatrixBase, sp.MatrixExpr))
 
 
+def _as_expr(x):
+    """``x`` as an operand of a matrix expression (an explicit matrix made immutable)."""
+    return sp.ImmutableMatrix(x) if isinstance(x, sp.MatrixBase) else x
+
+
 def _terms(x, kind) -> tuple:
     """The operands of ``x`` as an unevaluated ``kind`` (MatMul or MatAdd) takes them (flattened)."""
-    x = sp.ImmutableMatrix(x) if isinstance(x, sp.MatrixBase) else x
+    x = _as_expr(x)
     return x.args if isinstance(x, kind) else (x,)
 
 
 def _mat_pow(a, b):
     if not isinstance(b, sp.Integer):
         raise TypeError("a matrix power needs an integer exponent")
-    return sp.MatPow(sp.ImmutableMatrix(a) if isinstance(a, sp.MatrixBase) else a, b)
+    return sp.MatPow(_as_expr(a), b)
 
 
 def _mat_div(a, b):

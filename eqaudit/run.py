@@ -5,9 +5,8 @@ result is deterministic, so the order of work never shows in the report).  The c
 of one paper share its derivations, which each process memoises, so a paper's claims
 go to one worker (:func:`work_units`): split across two, the shared models would be
 derived twice.  Results come back in claim order, as they are ready, for the progress
-output.  A claim whose
-transcription cannot be read is a result too (verdict ``error``).  :func:`time_limit`
-bounds the wall-clock time of one ``eqaudit check``.
+output.  A claim whose transcription cannot be read is a result too (verdict ``error``).
+:func:`time_limit` bounds the wall-clock time of one ``eqaudit check``.
 """
 from __future__ import annotations
 
