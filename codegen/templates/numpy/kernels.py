@@ -324,15 +324,14 @@ def _roots_between(c, crit, nc, bound, precise, live):
     return out, numpy.where(fail, ERR_DEGENERATE, cnt)
 
 
-def _bounds_roots(c, e):
-    """eq_bounds_roots over a batch: whether 2^e bounds the moduli of the roots of the polynomials
-    c ((d + 1) x n; Cauchy's sum_{i<d} |c_i / c_d| 2^(e (i - d)) < 1 from mantissas and exponents)."""
-    d = len(c) - 1
-    md, xd = numpy.frexp(c[d])
+def _bounds_roots(r, x, e):
+    """eq_bounds_roots over a batch: whether 2^e bounds the moduli of the roots (Cauchy's
+    sum_{i<d} |c_i / c_d| 2^(e (i - d)) < 1, with r[i] = |mantissa(c_i) / mantissa(c_d)| and
+    x[i] the difference of their exponents, as eq_root_bound forms them once)."""
+    d = len(r)
     s = 0.0
     for i in range(d):
-        mi, xi = numpy.frexp(c[i])
-        s = s + numpy.ldexp(numpy.abs(mi) / numpy.abs(md), xi - xd + e * (i - d))
+        s = s + numpy.ldexp(r[i], x[i] + e * (i - d))
     return s * (1.0 + 4.0 * d * EPS) < 1.0
 
 
@@ -340,6 +339,9 @@ def _root_bound(c):
     """eq_root_bound over a batch: the exponent of a power of two beyond every root, within a
     factor 2 of Cauchy's radius (bisection on the exponent between Fujiwara-type bounds)."""
     d = len(c) - 1
+    md, xd = numpy.frexp(c[d])
+    mant, expo = numpy.frexp(c[:d])
+    r, x = numpy.abs(mant) / numpy.abs(md), expo - xd
     lo, hi = numpy.full(c.shape[1], -1076, dtype=numpy.intc), numpy.full(c.shape[1], -1075, dtype=numpy.intc)
     for i in range(d):
         nz = c[i] != 0.0
@@ -347,13 +349,13 @@ def _root_bound(c):
         lo = numpy.where(nz, numpy.maximum(lo, e // (d - i) - 2), lo)
         hi = numpy.where(nz, numpy.maximum(hi, 3 - (-e - 1) // (d - i)), hi)
     while True:
-        short = ~_bounds_roots(c, hi)
+        short = ~_bounds_roots(r, x, hi)
         if not short.any():
             break
         hi = hi + short
     while (hi - lo > 1).any():
         mid = lo + (hi - lo) // 2
-        wide, b = hi - lo > 1, _bounds_roots(c, mid)
+        wide, b = hi - lo > 1, _bounds_roots(r, x, mid)
         hi, lo = numpy.where(wide & b, mid, hi), numpy.where(wide & ~b, mid, lo)
     return hi
 
