@@ -45,7 +45,9 @@
  *                 and the angle from P - T_c to P' - T_c, each to 4 times its running error bound
  *                 (rv below: first-order running error analysis in long double);
  *   - the batch entry point, given five different instances (the input and four rotations of
- *     its values, so the interleaved lanes of planar_motion see different instances), disagrees
+ *     its values, so the interleaved lanes of the scalar batch see different instances; for
+ *     planar_motion and svd3 EQ_SIMD_W + 1 instances, so that a whole vector block runs: the
+ *     input and rotations and negations of A's entries, tol and the points kept), disagrees
  *     with the single calls: bit for bit, or, for eq_planar_motion_batch and eq_svd3_batch (and
  *     every variant eq_*_batch_isa up to eq_batch_isa(), whose vector lanes agree within the
  *     error bounds), the same status and answers that pass the same oracles;
@@ -67,6 +69,7 @@ typedef long double ld;
 #define ROOT_K 64.0L      /* 8 d: a root within a few ulps of the exact one */
 #define MOTION_RTOL 1e-12L
 #define BATCH 5           /* a full group of EQ_LANES lanes and one more */
+#define BATCH_SIMD (EQ_SIMD_W + 1) /* a full vector block and one lane of the scalar batch */
 
 typedef int (*single_fn)(int npts, const double *in, double *out);
 typedef void (*batch_fn)(size_t n, int npts, const double *in, double *out, int *status);
@@ -638,10 +641,11 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     const int npts = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % span : 0) + t->npts_min - 1;
     const int n_in = t->n_fixed + t->n_per_pt * (npts > 0 ? npts : 0);
     const int n_out = t->per_solution * t->max_solutions;
-    double *in = decode(data, size, n_in), *ins = malloc(BATCH * (size_t)n_in * sizeof(double) + 1);
-    double *out = malloc((size_t)n_out * sizeof(double)), *outs = malloc(BATCH * (size_t)n_out * sizeof(double));
     const int simd = !strcmp(t->name, "planar_motion"); /* eq_planar_motion_batch may run vector lanes */
-    int st[BATCH], rc, b, i, isa;
+    const int nb = simd ? BATCH_SIMD : BATCH;
+    double *in = decode(data, size, n_in), *ins = malloc((size_t)nb * (size_t)n_in * sizeof(double) + 1);
+    double *out = malloc((size_t)n_out * sizeof(double)), *outs = malloc((size_t)nb * (size_t)n_out * sizeof(double));
+    int st[BATCH_SIMD], rc, b, i, isa;
     set_current(in, n_in, npts);
     rc = t->single(npts, in, out);
     if (rc < EQ_ERR_ARGUMENT || rc > t->max_solutions) fail("return value out of range", rc);
@@ -654,12 +658,15 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     }
     if (rc > 0 && !all_finite(out, rc * t->per_solution)) fail("NaN or inf in a valid solution", rc);
     if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);
-    for (b = 0; b < BATCH; ++b) /* instance b: the values rotated by b places */
+    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places */
         for (i = 0; i < n_in; ++i) ins[(size_t)n_in * b + i] = in[(i + b) % n_in];
+    for (b = 1; simd && b < nb; ++b) /* planar_motion: A's entries rotated (and negated), tol and points kept */
+        for (i = 0; i < n_in; ++i)
+            ins[(size_t)n_in * b + i] = i < 9 ? (b / 9 % 2 ? -1.0 : 1.0) * in[(i + b) % 9] : in[i];
     for (isa = EQ_ISA_NONE - 1; isa <= (simd ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {
-        if (isa < EQ_ISA_NONE) t->batch(BATCH, npts, ins, outs, st); /* the default entry point */
-        else eq_planar_motion_batch_isa(isa, BATCH, npts, ins, outs, st);
-        for (b = 0; b < BATCH; ++b) {
+        if (isa < EQ_ISA_NONE) t->batch((size_t)nb, npts, ins, outs, st); /* the default entry point */
+        else eq_planar_motion_batch_isa(isa, (size_t)nb, npts, ins, outs, st);
+        for (b = 0; b < nb; ++b) {
             const double *xb = ins + (size_t)n_in * b, *ob = outs + (size_t)n_out * b;
             const int rb = t->single(npts, xb, out);
             if (st[b] != rb) fail("batch status differs from the single call", rb);
@@ -842,18 +849,19 @@ static void check_kernel(const target *t, const uint8_t *data, size_t size)
     /* n / degree in [min - 1, max + 1]: one invalid value either side */
     const int k = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % (t->npts_max - t->npts_min + 3) : 0) + t->npts_min - 1;
     int rc, b;
-    if (!strcmp(t->name, "svd3")) { /* eq_svd3, then eq_svd3_batch and its variants on five matrices */
-        double *A = decode(data, size, 9), U[9], s[3], V[9], As[9 * BATCH], Us[9 * BATCH], ss[3 * BATCH], Vs[9 * BATCH];
-        int st[BATCH], isa, i;
+    if (!strcmp(t->name, "svd3")) { /* eq_svd3, then eq_svd3_batch and its variants on a block and one more */
+        double *A = decode(data, size, 9), U[9], s[3], V[9], As[9 * BATCH_SIMD], Us[9 * BATCH_SIMD];
+        double ss[3 * BATCH_SIMD], Vs[9 * BATCH_SIMD];
+        int st[BATCH_SIMD], isa, i;
         set_current(A, 9, 0);
         rc = eq_svd3(A, U, s, V);
         check_svd3(A, rc, U, s, V);
-        for (b = 0; b < BATCH; ++b)
-            for (i = 0; i < 9; ++i) As[9 * b + i] = A[(i + b) % 9];
+        for (b = 0; b < BATCH_SIMD; ++b) /* matrix b: the entries rotated by b places, negated in alternate nines */
+            for (i = 0; i < 9; ++i) As[9 * b + i] = (b / 9 % 2 ? -1.0 : 1.0) * A[(i + b) % 9];
         for (isa = EQ_ISA_NONE - 1; isa <= eq_batch_isa(); ++isa) {
-            if (isa < EQ_ISA_NONE) eq_svd3_batch(BATCH, As, Us, ss, Vs, st);
-            else eq_svd3_batch_isa(isa, BATCH, As, Us, ss, Vs, st);
-            for (b = 0; b < BATCH; ++b) {
+            if (isa < EQ_ISA_NONE) eq_svd3_batch(BATCH_SIMD, As, Us, ss, Vs, st);
+            else eq_svd3_batch_isa(isa, BATCH_SIMD, As, Us, ss, Vs, st);
+            for (b = 0; b < BATCH_SIMD; ++b) {
                 if (st[b] != eq_svd3(As + 9 * b, U, s, V)) fail("batch status differs from the single call", st[b]);
                 set_current(As + 9 * b, 9, 0);
                 check_svd3(As + 9 * b, st[b], Us + 9 * b, ss + 3 * b, Vs + 9 * b);

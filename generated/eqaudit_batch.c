@@ -26,20 +26,26 @@
  * cyclic Jacobi sweeps on the Gram matrix A^T A, sorted, then U from A V by Gram-Schmidt and a
  * cross product (as eq_svd3).  ok[l] = 0 where the lane must take eq_svd3 instead: a non-finite
  * entry, max |A| outside [2^-100, 2^100] (eq_svd3 prescales those), the sweeps not converged
- * (|g_pq| > EQ_EPS sqrt(g_pp g_qq), eq_svd3's own test), or sv3 <= EQ_SIMD_RANK_RTOL sv1 (rank
- * <= 1 and the small singular values that eq_svd3 orthogonalises by one-sided Jacobi). */
+ * (|g_pq| > EQ_EPS sqrt(g_pp g_qq), eq_svd3's own test), sv3 <= EQ_SIMD_RANK_RTOL sv1 (rank
+ * <= 1 and the small singular values that eq_svd3 orthogonalises by one-sided Jacobi), or the
+ * components of A V that U diag(sv) drops (u1 . w2, u1 . w3, u2 . w3: A - U diag(sv) V^T is
+ * (A V - U diag(sv)) V^T) above EQ_SVD_RTOL |A| / 4, so that eq_svd3's bound holds in every lane
+ * served (the Gram matrix's rounding, about eps sv1^2, can tilt v2 and v3 where sv2 << sv1). */
 /* One Jacobi rotation of every lane in the plane (p, q) of the Gram matrices, o the third index
- * (eq_jacobi_rotation's formulas; c = 1, s = t = 0 where g_pq = g_qq - g_pp = 0): gpp, gqq, gpq,
- * gop, goq are the entries (p, p), (q, q), (p, q), (o, p), (o, q), vp, vq the columns p, q of V. */
+ * (eq_jacobi_rotation's formulas), skipped (c = 1, s = t = 0: nothing changes) where eq_gram_rotate
+ * skips it, g_pq^2 <= EQ_EPS^2 |g_pp g_qq|: there d^2 + 4 g_pq^2 may underflow, and a rotation from
+ * its rounded square root would not be orthogonal (bench/FINDINGS.md F21).  gpp, gqq, gpq, gop,
+ * goq are the entries (p, p), (q, q), (p, q), (o, p), (o, q), vp, vq the columns p, q of V. */
 #define EQ_SOA_ROTATE(gpp, gqq, gpq, gop, goq, vp, vq) \
     for (l = 0; l < EQ_SIMD_W; ++l) { \
         const double gam = gpq[l], d = gqq[l] - gpp[l], rr = sqrt(d * d + 4.0 * gam * gam), ww = fabs(d) + rr; \
-        const int idle = ww == 0.0; \
+        const int idle = gam * gam <= EQ_EPS * EQ_EPS * fabs(gpp[l] * gqq[l]); \
         const double g2 = d >= 0.0 ? 2.0 * gam : -2.0 * gam, wq = idle ? 1.0 : ww, qq = idle ? 1.0 : sqrt(2.0 * rr * ww); \
-        const double t = g2 / wq, c = idle ? 1.0 : ww / qq, s = g2 / qq, tg = t * gam, xp = gop[l], xq = goq[l]; \
+        const double t = idle ? 0.0 : g2 / wq, c = idle ? 1.0 : ww / qq, s = idle ? 0.0 : g2 / qq, tg = t * gam; \
+        const double xp = gop[l], xq = goq[l]; \
         gpp[l] -= tg; \
         gqq[l] += tg; \
-        gpq[l] = 0.0; \
+        gpq[l] = idle ? gam : 0.0; \
         gop[l] = c * xp - s * xq; \
         goq[l] = s * xp + c * xq; \
         for (r = 0; r < 3; ++r) { \
@@ -71,7 +77,7 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, size_t stride, double u[EQ
 {
     double a[9][EQ_SIMD_W], g00[EQ_SIMD_W], g11[EQ_SIMD_W], g22[EQ_SIMD_W], g01[EQ_SIMD_W], g02[EQ_SIMD_W];
     double g12[EQ_SIMD_W], c0[3][EQ_SIMD_W], c1[3][EQ_SIMD_W], c2[3][EQ_SIMD_W]; /* the columns of V */
-    double w[9][EQ_SIMD_W], nrm[3][EQ_SIMD_W], big[EQ_SIMD_W];
+    double w[9][EQ_SIMD_W], nrm[3][EQ_SIMD_W], big[EQ_SIMD_W], dropped[EQ_SIMD_W];
     int i, j, r, l, sweep;
     for (i = 0; i < 9; ++i)
         for (l = 0; l < EQ_SIMD_W; ++l)
@@ -134,13 +140,16 @@ void EQ_SOA(eq_svd3_soa)(const double *EQ_RESTRICT A, size_t stride, double u[EQ
         const double u2[3] = {u2r[0] / n1, u2r[1] / n1, u2r[2] / n1};
         const double u3[3] = {u1[1] * u2[2] - u1[2] * u2[1], u1[2] * u2[0] - u1[0] * u2[2], u1[0] * u2[1] - u1[1] * u2[0]};
         const double side = u3[0] * w[2][l] + u3[1] * w[5][l] + u3[2] * w[8][l] < 0.0 ? -1.0 : 1.0;
+        const double p13 = u1[0] * w[2][l] + u1[1] * w[5][l] + u1[2] * w[8][l];
+        const double p23 = u2[0] * w[2][l] + u2[1] * w[5][l] + u2[2] * w[8][l];
         u[0][l] = u1[0]; u[3][l] = u1[1]; u[6][l] = u1[2];
         u[1][l] = u2[0]; u[4][l] = u2[1]; u[7][l] = u2[2];
         u[2][l] = side * u3[0]; u[5][l] = side * u3[1]; u[8][l] = side * u3[2];
         sv[0][l] = nrm[0][l]; sv[1][l] = nrm[1][l]; sv[2][l] = nrm[2][l];
+        dropped[l] = fabs(proj) + fabs(p13) + fabs(p23);
     }
     for (l = 0; l < EQ_SIMD_W; ++l)
-        ok[l] &= nrm[2][l] > EQ_SIMD_RANK_RTOL * nrm[0][l];
+        ok[l] &= (nrm[2][l] > EQ_SIMD_RANK_RTOL * nrm[0][l]) & (dropped[l] <= 0.25 * EQ_SVD_RTOL * big[l]);
 }
 
 /* Theorem II's two solutions (the generated formulas of planar_motion) for the lanes of one

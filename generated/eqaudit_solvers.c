@@ -1459,9 +1459,10 @@ static void eq_planar_motion_lanes(size_t n, int npts, const double *EQ_RESTRICT
 /* ----- The vector batch path (eq_svd3_batch, eq_planar_motion_batch): structure-of-arrays
  * blocks of EQ_SIMD_W instances, branch-free arithmetic, EQ_SIMD_SWEEPS fixed Jacobi sweeps,
  * compiled once per instruction set and chosen at run time (eq_batch_isa).  A lane that the
- * block cannot serve exactly as the single call would (the header lists the cases: flagged by
- * eq_svd3_soa_*, eq_motion_soa_* and eq_planar_plain_theorem2) is solved by the single-call
- * code, so its result is that call's, bit for bit. */
+ * block cannot serve as the single call would (the header lists the cases: flagged by
+ * eq_svd3_soa_*, eq_motion_soa_* and eq_planar_lane) is solved by the single-call code, so its
+ * result is that call's, bit for bit; a lane near Theorem I's fold gets the single call's
+ * refinement step, applied to the block's solutions. */
 
 /* The kernels of eqaudit_batch.c, one pair per variant (weak: a build without that file, or
  * without a variant, leaves them null and the batch takes the scalar code). */
@@ -1569,14 +1570,38 @@ void eq_svd3_batch(size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U,
     eq_svd3_batch_isa(eq_batch_isa(), n, A, U, sv, V, status);
 }
 
-/* 1 if the single call, from singular values within EQ_SIMD_MARGIN lambda1 of these, would take
- * Theorem II without refinement (eq_planar_motion_svd's tests, each with that margin). */
-static int eq_planar_plain_theorem2(double l1, double l2, double l3, double tol)
+/* How a block serves a lane whose singular values are within EQ_SIMD_MARGIN lambda1 of the single
+ * call's: EQ_LANE_PLAIN where eq_planar_motion_svd's tests, each with that margin, say the single
+ * call takes Theorem II without refinement, EQ_LANE_REFINE where they say it takes Theorem II and
+ * refines (eq_planar_refine: both refine to the exact decomposition of the lane's A), and
+ * EQ_LANE_SCALAR where the margin cannot tell or another theorem applies (the single call). */
+enum { EQ_LANE_SCALAR, EQ_LANE_PLAIN, EQ_LANE_REFINE };
+static int eq_planar_lane(double l1, double l2, double l3, double tol)
 {
     const double gap = l1 - l2 < l2 - l3 ? l1 - l2 : l2 - l3, margin = EQ_SIMD_MARGIN * l1;
-    const double estimate = EQ_EPS * l2, wide = gap - margin;
-    return gap > tol * l1 + margin && l2 > EQ_DEGENERATE_RTOL * l1 + margin &&
-           !(estimate * estimate > EQ_REFINE_ERROR * EQ_REFINE_ERROR * wide * (l1 - l3 - margin));
+    const double estimate = EQ_EPS * l2, bound = EQ_REFINE_ERROR * EQ_REFINE_ERROR;
+    if (!(gap > tol * l1 + margin && l2 > EQ_DEGENERATE_RTOL * l1 + margin))
+        return EQ_LANE_SCALAR;
+    if (!(estimate * estimate > bound * (gap - margin) * (l1 - l3 - margin)))
+        return EQ_LANE_PLAIN;
+    return estimate * estimate > bound * (gap + margin) * (l1 - l3 + margin) ? EQ_LANE_REFINE : EQ_LANE_SCALAR;
+}
+
+/* 1 if every point test of eq_planar_keep on the block's solution o (16 values, not normalised)
+ * clears zero by EQ_SIMD_MARGIN times its scale, so that the single call's solution, within that
+ * of o, takes the same decisions: the signs of n . m_i (each against that of n . m_1) and of the
+ * depth at t2, (R m_i)_3 + t_3 (n . m_i) (eq_planar_keep's after normalisation), m_i = (X, Y, 1). */
+static int eq_planar_points_clear(const double *o, int npts, const double *pts)
+{
+    const double nn = sqrt(o[12] * o[12] + o[13] * o[13] + o[14] * o[14]);
+    int i;
+    for (i = 0; i < npts; ++i) {
+        const double X = pts[2 * i], Y = pts[2 * i + 1], m = 1.0 + fabs(X) + fabs(Y);
+        const double v = o[12] * X + o[13] * Y + o[14], z = o[6] * X + o[7] * Y + o[8] + o[11] * v;
+        if (!(fabs(v) > EQ_SIMD_MARGIN * nn * m && fabs(z) > EQ_SIMD_MARGIN * m * (1.0 + fabs(o[11]) * nn)))
+            return 0;
+    }
+    return nn > 0.0;
 }
 
 void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RESTRICT in, double *EQ_RESTRICT out,
@@ -1607,19 +1632,25 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
             const double *x = in + w * j;
             double o[32];
             /* ok: A finite (and in range); with tol in [0, 1) and finite points, eq_planar_motion_check passes */
-            if (!ok[l] || !(x[9] >= 0.0 && x[9] < 1.0) || (npts > 0 && !eq_finite(x + 10, 2 * (size_t)npts)) ||
-                !eq_planar_plain_theorem2(s[0][l], s[1][l], s[2][l], x[9]) || (npts == 0 && !done[l])) {
+            const int lane = ok[l] && x[9] >= 0.0 && x[9] < 1.0 ? eq_planar_lane(s[0][l], s[1][l], s[2][l], x[9])
+                                                                : EQ_LANE_SCALAR;
+            for (k = 0; k < 32; ++k)
+                o[k] = sol[k][l];
+            if (lane == EQ_LANE_SCALAR || (npts == 0 && !done[l]) ||
+                (npts > 0 && !(eq_finite(x + 10, 2 * (size_t)npts) && eq_planar_points_clear(o, npts, x + 10) &&
+                               eq_planar_points_clear(o + 16, npts, x + 10)))) {
                 status[j] = eq_planar_motion(npts, x, out + 32 * j);
                 continue;
             }
-            if (npts == 0) { /* normalised, both finite: the single call keeps both */
-                for (k = 0; k < 32; ++k)
-                    out[32 * j + (size_t)k] = sol[k][l];
+            if (npts == 0) { /* normalised, both finite: the single call keeps both (A in range: Ak = A) */
+                memcpy(out + 32 * j, o, sizeof o);
+                if (lane == EQ_LANE_REFINE) {
+                    eq_planar_refine(x, out + 32 * j);
+                    eq_planar_refine(x, out + 32 * j + 16);
+                }
                 status[j] = 2;
             } else {
-                for (k = 0; k < 32; ++k)
-                    o[k] = sol[k][l];
-                status[j] = eq_planar_kept(Ak + 9 * l, 2, 0, npts, x + 10, o, out + 32 * j);
+                status[j] = eq_planar_kept(Ak + 9 * l, 2, lane == EQ_LANE_REFINE, npts, x + 10, o, out + 32 * j);
             }
         }
     }

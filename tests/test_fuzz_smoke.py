@@ -8,7 +8,7 @@ mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer repo
 a valid solution, a wrong error code, a wrong answer (its oracles: the SVD reconstructs A,
 roots bracket sign changes, motions decompose A, ...) or a batch/single mismatch, and the test
 fails.  The reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14-F16,
-since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
+F19, F20, since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
 from __future__ import annotations
@@ -44,7 +44,9 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "planar_translation-subnormal-quotient-fullrange": "planar_translation",  # F14
                "lzk_depth-underflow-fullrange": "lzk_depth",                    # F15
                "sym_eig-subnormal-fullrange": "sym_eig",                        # F12
-               "planar_pure_lsq-overflow-fullrange": "planar_pure_lsq"}         # F16
+               "planar_pure_lsq-overflow-fullrange": "planar_pure_lsq",         # F16
+               "svd3-vector-dropped-component": "svd3",                         # F19
+               "planar_motion-vector-zero-depth-point": "planar_motion"}        # F20
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:
@@ -127,6 +129,9 @@ def test_every_entry_point_has_a_harness():
 
 # the targets whose answers the harness checks (its oracle summary names them at exit)
 ORACLES = set(TARGETS)  # every target: its answers solve their equations (fuzz/harness.c)
+# the targets whose batch check runs a whole vector block (EQ_SIMD_W + 1 instances per execution,
+# each through every variant): an eighth of the executions checks about as many lanes as the others
+VECTOR = ("planar_motion", "svd3")
 
 
 @pytest.mark.parametrize("max_exp", [64, 0], ids=["2^+-64", "full-range"])
@@ -134,12 +139,13 @@ ORACLES = set(TARGETS)  # every target: its answers solve their equations (fuzz/
 def test_short_fuzz_run(target, max_exp, corpus, tmp_path):
     kind, exe = build(target, tmp_path, max_exp)
     seeds = [corpus / target] if kind == "libfuzzer" else sorted((corpus / target).iterdir())[:64]
-    proc = run(kind, exe, seeds, RUNS if max_exp else RUNS // 4, tmp_path)
+    runs = (RUNS if max_exp else RUNS // 4) // (8 if target in VECTOR else 1)
+    proc = run(kind, exe, seeds, runs, tmp_path)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-4000:]
     assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
     if target in ORACLES:
         assert re.search(rf"{target}: oracle .*: [1-9][0-9]* checks", proc.stdout), proc.stdout[-2000:]
-    if target in ("planar_motion", "svd3"):  # the vector lanes ran: eq_batch_isa() found the linked kernels
+    if target in VECTOR:  # the vector lanes ran: eq_batch_isa() found the linked kernels
         assert re.search(rf"{target}: batch variants checked: EQ_ISA_NONE \.\. [0-9]", proc.stdout), proc.stdout[-2000:]
 
 

@@ -123,16 +123,19 @@ def _near_fold(count: int, seed: int = 3):
 def test_near_the_fold_the_solution_is_refined_to_the_exact_decomposition(lib, npm, monkeypatch):
     """Theorem II's formulas lose ~eps / sqrt(gap) near the fold; the refinement step (a Newton step
     with residuals in twice the precision: eq_planar_refine, and _planar_refine in NumPy) brings
-    R, t, n to 1e-13, where the same formulas unrefined are off by more."""
-    rows, truth = _near_fold(60)
+    R, t, n to 1e-13, where the same formulas unrefined are off by more.  In the C batch each vector
+    variant refines the block's own solutions (two whole blocks of EQ_SIMD_W = 32 lanes)."""
+    rows, truth = _near_fold(64)
     sv = np.linalg.svd(rows[:, :9].reshape(-1, 3, 3), compute_uv=False)
     assert np.median(np.minimum(sv[:, 0] - sv[:, 1], sv[:, 1] - sv[:, 2]) / (sv[:, 0] - sv[:, 2])) < 0.03
 
-    def worst(mod):
-        out, st = mod.planar_motion(rows, 0)
+    def worst(solve):
+        out, st = solve(rows, 0)
         assert np.all(st == 2)
         return np.abs(out.reshape(-1, 2, 16)[:, :, :15] - truth[:, None, :]).max(axis=-1).min(axis=1).max()
 
-    refined = {"C": worst(lib), "NumPy": worst(npm)}
+    refined = {"C": worst(lib.planar_motion), "NumPy": worst(npm.planar_motion)}
+    for isa in range(lib.eq_batch_isa() + 1):
+        refined[f"C variant {isa}"] = worst(lambda x, npts: lib.planar_motion_isa(isa, x, npts))
     monkeypatch.setattr(npm, "REFINE_ERROR", np.inf)
-    assert max(refined.values()) < 1e-13 < worst(npm), refined
+    assert max(refined.values()) < 1e-13 < worst(npm.planar_motion), refined

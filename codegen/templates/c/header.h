@@ -73,9 +73,10 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
  * loops; the single-call code when eqaudit_batch.c is not linked).  A lane the block cannot
  * serve exactly as the single call would (non-finite input, max |A| outside [2^-100, 2^100],
  * sv3 <= EQ_SIMD_RANK_RTOL sv1, rank <= 1, the sweeps not converged, a singular-value gap
- * within tol or Theorem I's fold that needs refinement, each decided with a margin of
- * EQ_SIMD_MARGIN lambda1) is solved by the single-call code, bit for bit; the other lanes
- * agree with it within the error bounds above. */
+ * within tol, or a lane so near the refinement threshold of Theorem I's fold that the margin
+ * EQ_SIMD_MARGIN lambda1 cannot tell on which side it lies) is solved by the single-call code,
+ * bit for bit; the other lanes, those refined near the fold included, agree with it within the
+ * error bounds above. */
 #define EQ_SIMD_W 32                /* instances per block: four AVX-512 vectors, their chains overlapping */
 #define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps: every random motion converges in 4 (in 3: 56 %) */
 #define EQ_SIMD_RANK_RTOL 0x1p-20   /* sv3 at or below this * sv1: the lane takes eq_svd3 */
