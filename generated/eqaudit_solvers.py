@@ -449,68 +449,140 @@ SIMD_RANK_RTOL = 2.0 ** -20    # EQ_SIMD_RANK_RTOL
 _JACOBI_PLANES = ((0, 1, 2), (0, 2, 1), (1, 2, 0))   # (p, q, the third index o)
 
 
-def _jacobi_rotate(g, V, p, q, o, t):
+def _jacobi_rotate(g, V, p, q, o, t, tv):
     """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices g (entries (N,),
-    keyed (i, j), i <= j), updating the columns p, q of V (3, 3, N): the operations of the C blocks'
-    EQ_SOA_ROTATE in the same order, in place, t holding six preallocated (N,) temporaries."""
+    keyed (i, j), i <= j), updating the columns V[p], V[q] ((3, N) each), in place: the operations
+    of the C blocks' EQ_SOA_ROTATE in its order (c = (|d| + r) / q, s = g2 / q, t = g2 / (|d| + r)
+    with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))).
+    Where g_pq = g_qq - g_pp = 0 (|d| + r = 0) the flag idle, 1.0 there and 0.0 elsewhere, added
+    to q^2 and to |d| + r gives EQ_SOA_ROTATE's identity (q = |d| + r = c = 1, s = t = 0) without a
+    masked store.  t holds seven (N,) temporaries, tv two (3, N)."""
     gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
-    d, rr, ww, sg, c, s = t
     op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
+    d, g2, rr, ww, idle, c, s = t
     numpy.subtract(gqq, gpp, out=d)
-    numpy.multiply(4.0, gam, out=ww)
-    ww *= gam
+    numpy.copysign(2.0, d, out=g2)     # 2 sign(d), +2 at d = 0: the diagonal never holds -0.0
+    g2 *= gam
     numpy.multiply(d, d, out=rr)
-    rr += ww
-    numpy.sqrt(rr, out=rr)                                   # rr = sqrt(d^2 + 4 gam^2)
+    numpy.multiply(g2, g2, out=c)      # 4 g_pq^2, the bits of 4.0 * gam * gam
+    rr += c
+    numpy.sqrt(rr, out=rr)
     numpy.abs(d, out=ww)
-    ww += rr                                                 # ww = |d| + rr
-    numpy.greater_equal(d, 0.0, out=c, casting="unsafe")
-    numpy.multiply(c, 2.0, out=sg)
-    sg -= 1.0                                                # sign(d), +1 at d = 0
-    idle = ww == 0.0                                         # g_pq = 0 = g_qq - g_pp: the identity
-    numpy.multiply(2.0, rr, out=d)
-    d *= ww
-    numpy.sqrt(d, out=d)
-    d[idle] = 1.0                                            # q = sqrt(2 rr ww)
-    numpy.multiply(2.0, gam, out=s)
-    s *= sg                                                  # g2 = sign(d) 2 gam
-    numpy.divide(ww, d, out=c)
-    c[idle] = 1.0                                            # c = ww / q
-    ww[idle] = 1.0
-    numpy.divide(s, ww, out=ww)                              # t = g2 / ww
-    numpy.divide(s, d, out=s)                                # s = g2 / q
-    numpy.multiply(ww, gam, out=d)                           # t gam
-    gpp -= d
-    gqq += d
+    ww += rr                           # |d| + r
+    numpy.equal(ww, 0.0, out=idle, casting="unsafe")
+    rr += rr
+    numpy.multiply(rr, ww, out=s)
+    s += idle
+    numpy.sqrt(s, out=s)               # q
+    ww += idle
+    numpy.divide(ww, s, out=c)
+    numpy.divide(g2, s, out=s)
+    numpy.divide(g2, ww, out=g2)       # t
+    g2 *= gam                          # t g_pq
+    gpp -= g2
+    gqq += g2
     gam.fill(0.0)
-    numpy.multiply(c, op, out=d)
-    numpy.multiply(s, oq, out=ww)
-    numpy.multiply(s, op, out=rr)
-    numpy.subtract(d, ww, out=op)
+    numpy.multiply(s, oq, out=rr)      # (g_op, g_oq) <- (c g_op - s g_oq, s g_op + c g_oq)
+    numpy.multiply(s, op, out=ww)
+    op *= c
+    op -= rr
     oq *= c
-    oq += rr
-    vp, vq = V[:, p], V[:, q]
-    cp = vp.copy()
+    oq += ww
+    vp, vq = V[p], V[q]
+    sq, sp = tv
+    numpy.multiply(s, vq, out=sq)
+    numpy.multiply(s, vp, out=sp)
     vp *= c
-    vp -= s * vq
+    vp -= sq
     vq *= c
-    vq += s * cp
+    vq += sp
 
 
-def _order(nrm, W, V, p, q):
-    """Columns p < q of W and V (and their norms nrm) exchanged where the norm of q is larger, in
-    place: by the bits (x ^= d, y ^= d with d = (x ^ y) & mask), the values numpy.where would give,
-    without its cost on a mask that changes from lane to lane."""
-    mask = numpy.negative((nrm[q] > nrm[p]).astype(numpy.uint64))   # all ones where exchanged
-    for x, y in ((nrm[p], nrm[q]), (W[:, p], W[:, q]), (V[:, p], V[:, q])):
-        x, y = x.view(numpy.uint64), y.view(numpy.uint64)
-        d = numpy.bitwise_xor(x, y)
-        d &= mask
-        x ^= d
-        y ^= d
+def _order(cols, p, q):
+    """Columns p < q exchanged where the norm of q is larger, in place: cols[j] ((7, N)) holds the
+    norm of column j, then that column of W and of V.  By the bits (x ^= d, y ^= d with
+    d = (x ^ y) & mask): the values numpy.where would give, without its cost on a mask that
+    changes from matrix to matrix."""
+    mask = numpy.negative((cols[q, 0] > cols[p, 0]).astype(numpy.uint64))   # all ones where exchanged
+    x, y = cols[p].view(numpy.uint64), cols[q].view(numpy.uint64)
+    d = numpy.bitwise_xor(x, y)
+    d &= mask
+    x ^= d
+    y ^= d
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
+def _svd3_jacobi_soa(a):
+    """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows):
+    (U (3, 3, N), sv (3, N), V (3, 3, N)), entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
+    n = a.shape[1]
+    g = {}
+    for i in range(3):
+        for j in range(i, 3):
+            gij = numpy.multiply(a[i], a[j])
+            gij += a[3 + i] * a[3 + j]
+            gij += a[6 + i] * a[6 + j]
+            g[i, j] = gij
+    cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
+    V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
+    V[0, 0] = V[1, 1] = V[2, 2] = 1.0
+    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))
+    for _ in range(SIMD_SWEEPS):
+        for p, q, o in _JACOBI_PLANES:
+            _jacobi_rotate(g, V, p, q, o, t, tv)
+    ok = numpy.abs(a).max(axis=0)                            # max |A|, NaN where an entry is not finite
+    ok = (ok >= 2.0 ** -100) & (ok <= 2.0 ** 100)
+    e2 = EPS * EPS
+    for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
+        ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
+    W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
+    for r in range(3):
+        for j in range(3):
+            w = numpy.multiply(a[3 * r], V[j, 0], out=W[j, r])
+            w += a[3 * r + 1] * V[j, 1]
+            w += a[3 * r + 2] * V[j, 2]
+    for j in range(3):
+        numpy.multiply(W[j, 0], W[j, 0], out=nrm[j])
+        nrm[j] += W[j, 1] * W[j, 1]
+        nrm[j] += W[j, 2] * W[j, 2]
+    numpy.sqrt(nrm, out=nrm)
+    _order(cols, 0, 1)                                       # sort by decreasing norm
+    _order(cols, 1, 2)
+    _order(cols, 0, 1)
+    ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
+    U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
+    u1, u2, u3 = U
+    nz = numpy.empty(n)                                      # the norm, 1 where it is 0
+    numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
+    nz += nrm[0]
+    numpy.divide(W[0], nz, out=u1)
+    proj = u1[0] * W[1, 0]
+    proj += u1[1] * W[1, 1]
+    proj += u1[2] * W[1, 2]
+    numpy.multiply(proj, u1, out=u2)
+    numpy.subtract(W[1], u2, out=u2)
+    n2 = u2[0] * u2[0]
+    n2 += u2[1] * u2[1]
+    n2 += u2[2] * u2[2]
+    numpy.sqrt(n2, out=n2)
+    numpy.equal(n2, 0.0, out=nz, casting="unsafe")
+    nz += n2
+    u2 /= nz
+    for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
+        numpy.multiply(u1[i], u2[j], out=u3[k])
+        u3[k] -= u1[j] * u2[i]
+    side = u3[0] * W[2, 0]
+    side += u3[1] * W[2, 1]
+    side += u3[2] * W[2, 2]
+    u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
+    U, sv, V = U.transpose(1, 0, 2), nrm.copy(), V.transpose(1, 0, 2)
+    redo = numpy.flatnonzero(~ok)
+    if len(redo):
+        Ur, sr, Vr = svd3(a[:, redo].T.reshape(-1, 3, 3))
+        U[..., redo], sv[:, redo], V[..., redo] = Ur.transpose(1, 2, 0), sr.T, Vr.transpose(1, 2, 0)
+    return U, sv, V
+
+
 def svd3_jacobi(A):
     """svd3 without a LAPACK call per matrix: the C batch path's SVD (EQ_SIMD_SWEEPS fixed cyclic
     Jacobi sweeps on A^T A, the columns sorted, U from A V by Gram-Schmidt and a cross product;
@@ -518,54 +590,10 @@ def svd3_jacobi(A):
     on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are
     recomputed by svd3."""
-    a = A.reshape(-1, 9)
-    n = len(a)
-    x = numpy.ascontiguousarray(a.T).reshape(3, 3, n)        # x[r, k]: entry (r, k) of every A
-    g = {}
-    for i in range(3):
-        for j in range(i, 3):
-            gij = numpy.multiply(x[0, i], x[0, j])
-            gij += x[1, i] * x[1, j]
-            gij += x[2, i] * x[2, j]
-            g[i, j] = gij
-    V = numpy.zeros((3, 3, n))
-    V[0, 0] = V[1, 1] = V[2, 2] = 1.0
-    t = numpy.empty((6, n))
-    for _ in range(SIMD_SWEEPS):
-        for p, q, o in _JACOBI_PLANES:
-            _jacobi_rotate(g, V, p, q, o, t)
-    e2 = EPS * EPS
-    converged = numpy.ones(n, dtype=bool)
-    for p, q, _ in _JACOBI_PLANES:
-        converged &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
-    W = numpy.empty((3, 3, n))                               # W = A V
-    for r in range(3):
-        for j in range(3):
-            w = numpy.multiply(x[r, 0], V[0, j], out=W[r, j])
-            w += x[r, 1] * V[1, j]
-            w += x[r, 2] * V[2, j]
-    nrm = numpy.sqrt((W[0] * W[0] + W[1] * W[1]) + W[2] * W[2])   # (3, N): the column norms
-    _order(nrm, W, V, 0, 1)                                  # sort by decreasing norm
-    _order(nrm, W, V, 1, 2)
-    _order(nrm, W, V, 0, 1)
-    U = numpy.empty((3, 3, n))
-    u1, u2, u3 = U[:, 0], U[:, 1], U[:, 2]
-    numpy.divide(W[:, 0], numpy.where(nrm[0] > 0.0, nrm[0], 1.0), out=u1)
-    proj = (u1[0] * W[0, 1] + u1[1] * W[1, 1]) + u1[2] * W[2, 1]
-    numpy.subtract(W[:, 1], proj * u1, out=u2)
-    n2 = numpy.sqrt((u2[0] * u2[0] + u2[1] * u2[1]) + u2[2] * u2[2])
-    u2 /= numpy.where(n2 > 0.0, n2, 1.0)
-    for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
-        numpy.subtract(u1[i] * u2[j], u1[j] * u2[i], out=u3[k])
-    side = (u3[0] * W[0, 2] + u3[1] * W[1, 2]) + u3[2] * W[2, 2]
-    u3 *= numpy.where(side < 0.0, -1.0, 1.0)
-    big = numpy.abs(a).max(axis=1)
-    redo = ~(numpy.isfinite(big) & (big >= 2.0 ** -100) & (big <= 2.0 ** 100) & converged
-             & (nrm[2] > SIMD_RANK_RTOL * nrm[0]))
-    U, sv, V = U.transpose(2, 0, 1), nrm.T, V.transpose(2, 0, 1)
-    if redo.any():
-        U[redo], sv[redo], V[redo] = svd3(a[redo].reshape(-1, 3, 3))
-    return U.reshape(A.shape), sv.reshape(A.shape[:-1]), V.reshape(A.shape)
+    a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
+    U, sv, V = _svd3_jacobi_soa(a)
+    return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
+            V.transpose(2, 0, 1).reshape(A.shape))
 
 
 def lzk_depth(inp):
@@ -791,13 +819,10 @@ def planar_pure_lsq(inp, npts):
 REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 - l3)) exceeds it
 
 
-def _planar_refine(A, sol, rows):
-    """Vectorised eq_planar_refine on sol[rows] (normalised solutions, (N, 16)): one Newton step on
-    kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the precision (dot2)."""
-    idx = numpy.flatnonzero(rows)
-    if not len(idx):
-        return sol
-    A, o = A[idx], sol[idx]
+def _planar_refine(A, o):
+    """Vectorised eq_planar_refine of the normalised solutions o ((K, 16)) of the matrices A
+    ((K, 3, 3)): one Newton step on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in
+    twice the precision (dot2).  Returns o with the rows refined where the step is a polish."""
     R, t, n = o[:, :9].reshape(-1, 3, 3), o[:, 9:12], o[:, 12:15]
     H = R + t[:, :, None] * n[:, None, :]
     kappa = (H * A).sum(axis=(1, 2)) / (A * A).sum(axis=(1, 2))
@@ -809,7 +834,7 @@ def _planar_refine(A, sol, rows):
     N = dot2(n, n, -1.0)
     RtE, RtA = numpy.einsum("mki,mkj->mij", R, E), numpy.einsum("mki,mkj->mij", R, A)
     b = numpy.einsum("mki,mk->mi", R, t)
-    M, rhs, I3 = numpy.zeros((len(idx), 7, 7)), numpy.zeros((len(idx), 7)), numpy.eye(3)
+    M, rhs, I3 = numpy.zeros((len(o), 7, 7)), numpy.zeros((len(o), 7)), numpy.eye(3)
     for r, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
         M[:, r, :3] = -(I3[i][None, :] * n[:, j, None] + n[:, i, None] * I3[j][None, :])
         M[:, r, 3:6] = -(b[:, i, None] * I3[j][None, :] + I3[i][None, :] * b[:, j, None])
@@ -822,58 +847,61 @@ def _planar_refine(A, sol, rows):
     Rn = R + (-E - dt[:, :, None] * n[:, None, :] - t[:, :, None] * z[:, None, 3:6] + z[:, 6, None, None] * A)
     nxt = numpy.concatenate([Rn.reshape(-1, 9), t + dt, n + z[:, 3:6]], axis=1)
     ok &= (numpy.abs(nxt - o[:, :15]) <= 1e-6 * (1.0 + numpy.abs(o[:, :15]))).all(axis=1)   # a polish only
-    sol = sol.copy()
-    sol[idx[ok], :15] = nxt[ok]
-    return sol
+    o = o.copy()
+    o[ok, :15] = nxt[ok]
+    return o
 
 
 def _planar_keep(sol, pts):
-    """Vectorised eq_planar_keep: normalise (|n| = 1, sign) and test the points; sol is (N, 16)."""
-    n = sol[:, 12:15]
-    nn = numpy.linalg.norm(n, axis=-1)
-    undetermined = nn == 0.0
-    if pts.shape[1] == 0:
-        sgn = numpy.where(n[:, 2] >= 0.0, 1.0, -1.0)
-        keep = numpy.ones(len(sol), dtype=bool)
+    """Vectorised eq_planar_keep, in place: the solutions sol (16 rows, one per value, each
+    (..., N)) normalised (|n| = 1, the sign) and tested at the points pts ((npts, 2, N)); the same
+    operations as the C.  Returns where a solution is kept (finite, and the points in front)."""
+    t, nv = sol[9:12], sol[12:15]
+    nn = nv[0] * nv[0]
+    nn += nv[1] * nv[1]
+    nn += nv[2] * nv[2]
+    numpy.sqrt(nn, out=nn)
+    undetermined = nn == 0.0                                 # Theorem III: t = n = 0, left as it is
+    if len(pts) == 0:
+        sgn = numpy.copysign(1.0, nv[2] + 0.0)               # +1 where n_3 >= 0 (-0.0 included)
+        keep = True
     else:
-        m = numpy.concatenate([pts, numpy.ones(pts.shape[:-1] + (1,))], axis=-1)   # (N, npts, 3)
-        v = numpy.einsum("nk,npk->np", n, m)
-        sgn = numpy.where(v[:, 0] >= 0.0, 1.0, -1.0)
-        keep = (sgn[:, None] * v > 0.0).all(axis=1)
-    f = numpy.where(undetermined, 1.0, sgn * nn)
-    sol = sol.copy()
-    sol[:, 9:12] *= f[:, None]
-    sol[:, 12:15] /= f[:, None]
-    if pts.shape[1]:
-        m = numpy.concatenate([pts, numpy.ones(pts.shape[:-1] + (1,))], axis=-1)
-        nm = numpy.einsum("nk,npk->np", sol[:, 12:15], m)
-        z2 = numpy.einsum("nk,npk->np", sol[:, 6:9], m) + sol[:, 11, None] * nm
-        keep &= (z2 > 0.0).all(axis=1)
-    keep = numpy.where(undetermined, True, keep) & numpy.isfinite(sol).all(axis=1)
-    return sol, keep
+        v = [nv[0] * X + nv[1] * Y + nv[2] for X, Y in pts]
+        sgn = numpy.copysign(1.0, v[0] + 0.0)
+        keep = numpy.logical_and.reduce([sgn * vi > 0.0 for vi in v])
+    t *= sgn * nn + undetermined                             # t sgn nn and n sgn / nn; 1 where n = 0
+    nv *= sgn / (nn + undetermined)
+    if len(pts):   # depth at t2 has the sign of (H m)_3, H = R + t n^T, m = (X, Y, 1)
+        keep &= numpy.logical_and.reduce([sol[6] * X + sol[7] * Y + sol[8] + sol[11] * (nv[0] * X + nv[1] * Y + nv[2])
+                                          > 0.0 for X, Y in pts])
+    return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
 def planar_motion(inp, npts=0):
-    """Motion and plane from the pure parameters (Part II, Theorems I-III); see eq_planar_motion."""
+    """Motion and plane from the pure parameters (Part II, Theorems I-III); see eq_planar_motion.
+    Computed on one contiguous array per value (the inputs transposed, the SVD's entries, the
+    solutions' values), the output transposed back once."""
     if not isinstance(npts, (int, numpy.integer)) or npts < 0:
         raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
     x, finite = _inputs(inp, 10 + 2 * npts)
     shape = x.shape[:-1]
-    x = x.reshape(-1, x.shape[-1])
+    x = numpy.array(x.reshape(-1, x.shape[-1]).T, order="C")   # x[k]: input value k of every row (a copy)
     finite = finite.reshape(-1)
-    tol = x[:, 9]
-    A = numpy.where(finite[:, None], x[:, :9], 1.0).reshape(-1, 3, 3)
-    pts = x[:, 10:].reshape(len(x), npts, 2)
+    n = x.shape[1]
+    tol, a, pts = x[9], x[:9], x[10:].reshape(npts, 2, n)    # a[3 r + k]: entry (r, k) of A
+    if not finite.all():
+        a[:, ~finite] = 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
-            A = A * numpy.where(A[:, 2, 0] * pts[:, 0, 0] + A[:, 2, 1] * pts[:, 0, 1] + A[:, 2, 2] < 0.0,
-                                -1.0, 1.0)[:, None, None]
-        e = _range_exponent(A.reshape(len(A), 9))   # 2^-e A with max |A_ij| in [1/2, 1) when out of [2^-100, 2^100]
-        A = numpy.ldexp(A, -e[:, None, None])   # as eq_planar_signed: exact, and the solutions do not depend on it
-        U, lam, V = svd3_jacobi(A)
-        U11, U12, U13, U21, U22, U23, U31, U32, U33 = U.reshape(-1, 9).T
-        V11, V12, V13, V21, V22, V23, V31, V32, V33 = V.reshape(-1, 9).T
-        l1, l2, l3 = lam.T
+            a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
+        e = _range_exponent(a.T)   # 2^-e A with max |A_ij| in [1/2, 1) when out of [2^-100, 2^100]
+        big = numpy.flatnonzero(e)
+        if len(big):   # as eq_planar_signed: exact, and the solutions do not depend on it
+            a[:, big] = numpy.ldexp(a[:, big], -e[big])
+        U, lam, V = _svd3_jacobi_soa(a)
+        (U11, U12, U13), (U21, U22, U23), (U31, U32, U33) = U
+        (V11, V12, V13), (V21, V22, V23), (V31, V32, V33) = V
+        l1, l2, l3 = lam
         equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
         # s = det U det V (Part II, Theorem I)
         s = (U11*U22*U33 - U11*U23*U32 - U12*U21*U33 + U12*U23*U31 + U13*U21*U32 - U13*U22*U31)*(V11*V22*V33 - V11*V23*V32 - V12*V21*V33 + V12*V23*V31 + V13*V21*V32 - V13*V22*V31)
@@ -963,10 +991,13 @@ def planar_motion(inp, npts=0):
         b_n1 = V13 - theorem20_45
         b_n2 = V23 - theorem20_46
         b_n3 = V33 - theorem20_47
-        first = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                       a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 2.0 + 0 * l1)
-        second = _stack(b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                        b_t1, b_t2, b_t3, b_n1, b_n2, b_n3, 2.0 + 0 * l1)
+        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m
+        first, second = sol[:16], sol[16:]
+        numpy.stack((a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                     a_t1, a_t2, a_t3, a_n1, a_n2, a_n3), out=first[:15])
+        numpy.stack((b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
+                     b_t1, b_t2, b_t3, b_n1, b_n2, b_n3), out=second[:15])
+        first[15] = second[15] = 2.0
         if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
             # eqaudit.derivations.th2.theorems.theorem1_solution
             theorem10_0 = U13*s
@@ -989,7 +1020,7 @@ def planar_motion(inp, npts=0):
             a_n2 = V23
             a_n3 = V33
             sol1 = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                          a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
+                          a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0).T
             # eqaudit.derivations.th2.theorems.theorem1_solution (columns reversed: λ1 != λ2 = λ3)
             theorem1_mirror0_0 = U11*s
             theorem1_mirror0_1 = U21*s
@@ -1011,8 +1042,8 @@ def planar_motion(inp, npts=0):
             a_n2 = V21
             a_n3 = V31
             sol1m = _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                           a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0 + 0 * l1)
-            first = numpy.where(case1[:, None], numpy.where(equal12[:, None], sol1, sol1m), first)
+                           a_t1, a_t2, a_t3, a_n1, a_n2, a_n3, 1.0).T
+            numpy.copyto(first, numpy.where(equal12, sol1, sol1m), where=case1)
         if case3.any():   # three equal singular values (Theorem III)
             # eqaudit.derivations.th2.theorems.theorem3_solution (s = +1)
             a_R11 = U11*V11 + U12*V12 + U13*V13
@@ -1024,27 +1055,32 @@ def planar_motion(inp, npts=0):
             a_R31 = U31*V11 + U32*V12 + U33*V13
             a_R32 = U31*V21 + U32*V22 + U33*V23
             a_R33 = U31*V31 + U32*V32 + U33*V33
-            first = numpy.where(case3[:, None], _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32,
-                                                       a_R33, *([0.0 * l1] * 6), 3.0 + 0 * l1), first)
-        second = numpy.where((case3 | case1)[:, None], numpy.nan, second)
-        first, keep1 = _planar_keep(first, pts)
-        second, keep2 = _planar_keep(second, pts)
+            numpy.copyto(first, _stack(a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
+                                       *([0.0 * l1] * 6), 3.0).T, where=case3)
+        one = case3 | case1   # a single solution
+        if one.any():
+            second[:, one] = numpy.nan
+        both = sol.reshape(2, 16, n).transpose(1, 0, 2)     # both[k, m]: value k of solution m
+        keep = _planar_keep(both, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)
-        refine = ~(case3 | case1) & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
-        first = _planar_refine(A, first, refine & keep1)
-        second = _planar_refine(A, second, refine & keep2)
-    keep2 &= ~(case3 | case1)
+        refine = ~one & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
+        m, i = divmod(numpy.flatnonzero(keep & refine), n)   # solution m of row i
+        if len(i):
+            both[:, m, i] = _planar_refine(a[:, i].T.reshape(-1, 3, 3), both[:, m, i].T).T
+    keep1, keep2 = keep
+    keep2 &= ~one
     swap = ~keep1 & keep2
-    out = numpy.concatenate([numpy.where(swap[:, None], second, first), second], axis=-1)
+    if swap.any():
+        first[:, swap] = second[:, swap]
     count = keep1.astype(int) + keep2
     status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
-    status = numpy.where(case3 & (s < 0.0), ERR_DEGENERATE, status)
-    status = numpy.where(l2 > DEGENERATE_RTOL * l1, status, ERR_DEGENERATE)   # rank <= 1 (or A = 0)
-    status = numpy.where((tol >= 0.0) & (tol < 1.0), status, ERR_ARGUMENT)
-    status = numpy.where(finite, status, ERR_NONFINITE)
-    out[:, 16:][~(keep1 & keep2)] = numpy.nan
-    out[status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
-    return out.reshape(shape + (32,)), status.reshape(shape)
+    status[case3 & (s < 0.0)] = ERR_DEGENERATE
+    status[~(l2 > DEGENERATE_RTOL * l1)] = ERR_DEGENERATE   # rank <= 1 (or A = 0)
+    status[~((tol >= 0.0) & (tol < 1.0))] = ERR_ARGUMENT
+    status[~finite] = ERR_NONFINITE
+    second[:, ~(keep1 & keep2)] = numpy.nan
+    sol[:, status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
+    return numpy.ascontiguousarray(sol.T).reshape(shape + (32,)), status.reshape(shape)
 
 
 def planar_three_views(inp, npts=0):

@@ -5,68 +5,140 @@ SIMD_RANK_RTOL = 2.0 ** -20    # EQ_SIMD_RANK_RTOL
 _JACOBI_PLANES = ((0, 1, 2), (0, 2, 1), (1, 2, 0))   # (p, q, the third index o)
 
 
-def _jacobi_rotate(g, V, p, q, o, t):
+def _jacobi_rotate(g, V, p, q, o, t, tv):
     """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices g (entries (N,),
-    keyed (i, j), i <= j), updating the columns p, q of V (3, 3, N): the operations of the C blocks'
-    EQ_SOA_ROTATE in the same order, in place, t holding six preallocated (N,) temporaries."""
+    keyed (i, j), i <= j), updating the columns V[p], V[q] ((3, N) each), in place: the operations
+    of the C blocks' EQ_SOA_ROTATE in its order (c = (|d| + r) / q, s = g2 / q, t = g2 / (|d| + r)
+    with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))).
+    Where g_pq = g_qq - g_pp = 0 (|d| + r = 0) the flag idle, 1.0 there and 0.0 elsewhere, added
+    to q^2 and to |d| + r gives EQ_SOA_ROTATE's identity (q = |d| + r = c = 1, s = t = 0) without a
+    masked store.  t holds seven (N,) temporaries, tv two (3, N)."""
     gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
-    d, rr, ww, sg, c, s = t
     op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
+    d, g2, rr, ww, idle, c, s = t
     numpy.subtract(gqq, gpp, out=d)
-    numpy.multiply(4.0, gam, out=ww)
-    ww *= gam
+    numpy.copysign(2.0, d, out=g2)     # 2 sign(d), +2 at d = 0: the diagonal never holds -0.0
+    g2 *= gam
     numpy.multiply(d, d, out=rr)
-    rr += ww
-    numpy.sqrt(rr, out=rr)                                   # rr = sqrt(d^2 + 4 gam^2)
+    numpy.multiply(g2, g2, out=c)      # 4 g_pq^2, the bits of 4.0 * gam * gam
+    rr += c
+    numpy.sqrt(rr, out=rr)
     numpy.abs(d, out=ww)
-    ww += rr                                                 # ww = |d| + rr
-    numpy.greater_equal(d, 0.0, out=c, casting="unsafe")
-    numpy.multiply(c, 2.0, out=sg)
-    sg -= 1.0                                                # sign(d), +1 at d = 0
-    idle = ww == 0.0                                         # g_pq = 0 = g_qq - g_pp: the identity
-    numpy.multiply(2.0, rr, out=d)
-    d *= ww
-    numpy.sqrt(d, out=d)
-    d[idle] = 1.0                                            # q = sqrt(2 rr ww)
-    numpy.multiply(2.0, gam, out=s)
-    s *= sg                                                  # g2 = sign(d) 2 gam
-    numpy.divide(ww, d, out=c)
-    c[idle] = 1.0                                            # c = ww / q
-    ww[idle] = 1.0
-    numpy.divide(s, ww, out=ww)                              # t = g2 / ww
-    numpy.divide(s, d, out=s)                                # s = g2 / q
-    numpy.multiply(ww, gam, out=d)                           # t gam
-    gpp -= d
-    gqq += d
+    ww += rr                           # |d| + r
+    numpy.equal(ww, 0.0, out=idle, casting="unsafe")
+    rr += rr
+    numpy.multiply(rr, ww, out=s)
+    s += idle
+    numpy.sqrt(s, out=s)               # q
+    ww += idle
+    numpy.divide(ww, s, out=c)
+    numpy.divide(g2, s, out=s)
+    numpy.divide(g2, ww, out=g2)       # t
+    g2 *= gam                          # t g_pq
+    gpp -= g2
+    gqq += g2
     gam.fill(0.0)
-    numpy.multiply(c, op, out=d)
-    numpy.multiply(s, oq, out=ww)
-    numpy.multiply(s, op, out=rr)
-    numpy.subtract(d, ww, out=op)
+    numpy.multiply(s, oq, out=rr)      # (g_op, g_oq) <- (c g_op - s g_oq, s g_op + c g_oq)
+    numpy.multiply(s, op, out=ww)
+    op *= c
+    op -= rr
     oq *= c
-    oq += rr
-    vp, vq = V[:, p], V[:, q]
-    cp = vp.copy()
+    oq += ww
+    vp, vq = V[p], V[q]
+    sq, sp = tv
+    numpy.multiply(s, vq, out=sq)
+    numpy.multiply(s, vp, out=sp)
     vp *= c
-    vp -= s * vq
+    vp -= sq
     vq *= c
-    vq += s * cp
+    vq += sp
 
 
-def _order(nrm, W, V, p, q):
-    """Columns p < q of W and V (and their norms nrm) exchanged where the norm of q is larger, in
-    place: by the bits (x ^= d, y ^= d with d = (x ^ y) & mask), the values numpy.where would give,
-    without its cost on a mask that changes from lane to lane."""
-    mask = numpy.negative((nrm[q] > nrm[p]).astype(numpy.uint64))   # all ones where exchanged
-    for x, y in ((nrm[p], nrm[q]), (W[:, p], W[:, q]), (V[:, p], V[:, q])):
-        x, y = x.view(numpy.uint64), y.view(numpy.uint64)
-        d = numpy.bitwise_xor(x, y)
-        d &= mask
-        x ^= d
-        y ^= d
+def _order(cols, p, q):
+    """Columns p < q exchanged where the norm of q is larger, in place: cols[j] ((7, N)) holds the
+    norm of column j, then that column of W and of V.  By the bits (x ^= d, y ^= d with
+    d = (x ^ y) & mask): the values numpy.where would give, without its cost on a mask that
+    changes from matrix to matrix."""
+    mask = numpy.negative((cols[q, 0] > cols[p, 0]).astype(numpy.uint64))   # all ones where exchanged
+    x, y = cols[p].view(numpy.uint64), cols[q].view(numpy.uint64)
+    d = numpy.bitwise_xor(x, y)
+    d &= mask
+    x ^= d
+    y ^= d
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
+def _svd3_jacobi_soa(a):
+    """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows):
+    (U (3, 3, N), sv (3, N), V (3, 3, N)), entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
+    n = a.shape[1]
+    g = {}
+    for i in range(3):
+        for j in range(i, 3):
+            gij = numpy.multiply(a[i], a[j])
+            gij += a[3 + i] * a[3 + j]
+            gij += a[6 + i] * a[6 + j]
+            g[i, j] = gij
+    cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
+    V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
+    V[0, 0] = V[1, 1] = V[2, 2] = 1.0
+    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))
+    for _ in range(SIMD_SWEEPS):
+        for p, q, o in _JACOBI_PLANES:
+            _jacobi_rotate(g, V, p, q, o, t, tv)
+    ok = numpy.abs(a).max(axis=0)                            # max |A|, NaN where an entry is not finite
+    ok = (ok >= 2.0 ** -100) & (ok <= 2.0 ** 100)
+    e2 = EPS * EPS
+    for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
+        ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
+    W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
+    for r in range(3):
+        for j in range(3):
+            w = numpy.multiply(a[3 * r], V[j, 0], out=W[j, r])
+            w += a[3 * r + 1] * V[j, 1]
+            w += a[3 * r + 2] * V[j, 2]
+    for j in range(3):
+        numpy.multiply(W[j, 0], W[j, 0], out=nrm[j])
+        nrm[j] += W[j, 1] * W[j, 1]
+        nrm[j] += W[j, 2] * W[j, 2]
+    numpy.sqrt(nrm, out=nrm)
+    _order(cols, 0, 1)                                       # sort by decreasing norm
+    _order(cols, 1, 2)
+    _order(cols, 0, 1)
+    ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
+    U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
+    u1, u2, u3 = U
+    nz = numpy.empty(n)                                      # the norm, 1 where it is 0
+    numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
+    nz += nrm[0]
+    numpy.divide(W[0], nz, out=u1)
+    proj = u1[0] * W[1, 0]
+    proj += u1[1] * W[1, 1]
+    proj += u1[2] * W[1, 2]
+    numpy.multiply(proj, u1, out=u2)
+    numpy.subtract(W[1], u2, out=u2)
+    n2 = u2[0] * u2[0]
+    n2 += u2[1] * u2[1]
+    n2 += u2[2] * u2[2]
+    numpy.sqrt(n2, out=n2)
+    numpy.equal(n2, 0.0, out=nz, casting="unsafe")
+    nz += n2
+    u2 /= nz
+    for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
+        numpy.multiply(u1[i], u2[j], out=u3[k])
+        u3[k] -= u1[j] * u2[i]
+    side = u3[0] * W[2, 0]
+    side += u3[1] * W[2, 1]
+    side += u3[2] * W[2, 2]
+    u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
+    U, sv, V = U.transpose(1, 0, 2), nrm.copy(), V.transpose(1, 0, 2)
+    redo = numpy.flatnonzero(~ok)
+    if len(redo):
+        Ur, sr, Vr = svd3(a[:, redo].T.reshape(-1, 3, 3))
+        U[..., redo], sv[:, redo], V[..., redo] = Ur.transpose(1, 2, 0), sr.T, Vr.transpose(1, 2, 0)
+    return U, sv, V
+
+
 def svd3_jacobi(A):
     """svd3 without a LAPACK call per matrix: the C batch path's SVD (EQ_SIMD_SWEEPS fixed cyclic
     Jacobi sweeps on A^T A, the columns sorted, U from A V by Gram-Schmidt and a cross product;
@@ -74,51 +146,7 @@ def svd3_jacobi(A):
     on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are
     recomputed by svd3."""
-    a = A.reshape(-1, 9)
-    n = len(a)
-    x = numpy.ascontiguousarray(a.T).reshape(3, 3, n)        # x[r, k]: entry (r, k) of every A
-    g = {}
-    for i in range(3):
-        for j in range(i, 3):
-            gij = numpy.multiply(x[0, i], x[0, j])
-            gij += x[1, i] * x[1, j]
-            gij += x[2, i] * x[2, j]
-            g[i, j] = gij
-    V = numpy.zeros((3, 3, n))
-    V[0, 0] = V[1, 1] = V[2, 2] = 1.0
-    t = numpy.empty((6, n))
-    for _ in range(SIMD_SWEEPS):
-        for p, q, o in _JACOBI_PLANES:
-            _jacobi_rotate(g, V, p, q, o, t)
-    e2 = EPS * EPS
-    converged = numpy.ones(n, dtype=bool)
-    for p, q, _ in _JACOBI_PLANES:
-        converged &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
-    W = numpy.empty((3, 3, n))                               # W = A V
-    for r in range(3):
-        for j in range(3):
-            w = numpy.multiply(x[r, 0], V[0, j], out=W[r, j])
-            w += x[r, 1] * V[1, j]
-            w += x[r, 2] * V[2, j]
-    nrm = numpy.sqrt((W[0] * W[0] + W[1] * W[1]) + W[2] * W[2])   # (3, N): the column norms
-    _order(nrm, W, V, 0, 1)                                  # sort by decreasing norm
-    _order(nrm, W, V, 1, 2)
-    _order(nrm, W, V, 0, 1)
-    U = numpy.empty((3, 3, n))
-    u1, u2, u3 = U[:, 0], U[:, 1], U[:, 2]
-    numpy.divide(W[:, 0], numpy.where(nrm[0] > 0.0, nrm[0], 1.0), out=u1)
-    proj = (u1[0] * W[0, 1] + u1[1] * W[1, 1]) + u1[2] * W[2, 1]
-    numpy.subtract(W[:, 1], proj * u1, out=u2)
-    n2 = numpy.sqrt((u2[0] * u2[0] + u2[1] * u2[1]) + u2[2] * u2[2])
-    u2 /= numpy.where(n2 > 0.0, n2, 1.0)
-    for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
-        numpy.subtract(u1[i] * u2[j], u1[j] * u2[i], out=u3[k])
-    side = (u3[0] * W[0, 2] + u3[1] * W[1, 2]) + u3[2] * W[2, 2]
-    u3 *= numpy.where(side < 0.0, -1.0, 1.0)
-    big = numpy.abs(a).max(axis=1)
-    redo = ~(numpy.isfinite(big) & (big >= 2.0 ** -100) & (big <= 2.0 ** 100) & converged
-             & (nrm[2] > SIMD_RANK_RTOL * nrm[0]))
-    U, sv, V = U.transpose(2, 0, 1), nrm.T, V.transpose(2, 0, 1)
-    if redo.any():
-        U[redo], sv[redo], V[redo] = svd3(a[redo].reshape(-1, 3, 3))
-    return U.reshape(A.shape), sv.reshape(A.shape[:-1]), V.reshape(A.shape)
+    a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
+    U, sv, V = _svd3_jacobi_soa(a)
+    return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
+            V.transpose(2, 0, 1).reshape(A.shape))
