@@ -83,7 +83,10 @@ def _range_exponent(x):
     """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
     [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
     big = numpy.abs(x).max(axis=-1)
-    return numpy.where((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)), numpy.frexp(big)[1], 0)
+    e = numpy.zeros(big.shape, dtype=numpy.intc)
+    far = (big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100))
+    e[far] = numpy.frexp(big[far])[1]
+    return e
 
 
 def _scale2(x, e):
@@ -103,25 +106,33 @@ def solve(A, b):
     ok = numpy.isfinite(A).all(axis=(1, 2)) & numpy.isfinite(b).all(axis=1)
     ea, eb = _range_exponent(A.reshape(len(A), -1)), _range_exponent(b)
     m = numpy.empty((len(A), n, n + 1))
-    m[:, :, :n] = numpy.where(ok[:, None, None], _scale2(A, -ea[:, None, None]), numpy.eye(n))
-    m[:, :, n] = numpy.where(ok[:, None], _scale2(b, -eb[:, None]), 0.0)
-    big = numpy.abs(m[:, :, :n]).max(axis=(1, 2))
-    rows = numpy.arange(len(A))
+    m[:, :, :n], m[:, :, n] = A, b
+    r = numpy.flatnonzero(ea)   # the rows out of range (rare), scaled by 2^-e
+    m[r, :, :n] = _scale2(A[r], -ea[r, None, None])
+    r = numpy.flatnonzero(eb)
+    m[r, :, n] = _scale2(b[r], -eb[r, None])
+    r = numpy.flatnonzero(~ok)
+    m[r, :, :n], m[r, :, n] = numpy.eye(n), 0.0
+    m = numpy.ascontiguousarray(m.transpose(1, 2, 0))       # m[i, j]: entry (i, j) of every system
+    big = numpy.abs(m[:, :n]).max(axis=(0, 1))
     for k in range(n):
-        piv = k + numpy.argmax(numpy.abs(m[:, k:, k]), axis=1)   # the first largest, as eq_solve
-        ok &= numpy.abs(m[rows, piv, k]) > PIVOT_RTOL * big
-        mk = m[rows, k].copy()
-        m[rows, k] = m[rows, piv]
-        m[rows, piv] = mk
-        f = m[:, k + 1:, k] / m[:, k, k, None]
-        m[:, k + 1:, k + 1:] -= f[:, :, None] * m[:, k, None, k + 1:]
-    x = numpy.empty((len(A), n))
+        piv = k + numpy.argmax(numpy.abs(m[k:, k]), axis=0)   # the first largest, as eq_solve
+        at = piv[None, None, :]
+        row = numpy.take_along_axis(m, at, axis=0)[0]
+        ok &= numpy.abs(row[k]) > PIVOT_RTOL * big
+        numpy.put_along_axis(m, at, m[k, None], axis=0)
+        m[k] = row
+        f = m[k + 1:, k] / m[k, k]
+        m[k + 1:, k + 1:] -= f[:, None] * m[k, None, k + 1:]
+    x = numpy.empty((n, len(A)))
     for i in range(n - 1, -1, -1):
-        s = m[:, i, n].copy()
+        s = m[i, n].copy()
         for j in range(i + 1, n):
-            s -= m[:, i, j] * x[:, j]
-        x[:, i] = s / m[:, i, i]
-    x = numpy.where((ea != eb)[:, None], _scale2(x, (eb - ea)[:, None]), x)
+            s -= m[i, j] * x[j]
+        x[i] = s / m[i, i]
+    x = numpy.ascontiguousarray(x.T)
+    r = numpy.flatnonzero(ea != eb)
+    x[r] = _scale2(x[r], (eb - ea)[r, None])
     ok &= numpy.isfinite(x).all(axis=1)
     return x.reshape(shape + (n,)), ok.reshape(shape)
 
@@ -512,9 +523,10 @@ def _order(cols, p, q):
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
-def _svd3_jacobi_soa(a):
-    """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows):
-    (U (3, 3, N), sv (3, N), V (3, 3, N)), entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
+def _svd3_jacobi_soa(a, big):
+    """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows), big
+    their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
+    entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
     g = {}
     for i in range(3):
@@ -530,8 +542,7 @@ def _svd3_jacobi_soa(a):
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
             _jacobi_rotate(g, V, p, q, o, t, tv)
-    ok = numpy.abs(a).max(axis=0)                            # max |A|, NaN where an entry is not finite
-    ok = (ok >= 2.0 ** -100) & (ok <= 2.0 ** 100)
+    ok = (big >= 2.0 ** -100) & (big <= 2.0 ** 100)
     e2 = EPS * EPS
     for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
         ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
@@ -591,7 +602,7 @@ def svd3_jacobi(A):
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are
     recomputed by svd3."""
     a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
-    U, sv, V = _svd3_jacobi_soa(a)
+    U, sv, V = _svd3_jacobi_soa(a, numpy.abs(a).max(axis=0))
     return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
             V.transpose(2, 0, 1).reshape(A.shape))
 
@@ -894,11 +905,12 @@ def planar_motion(inp, npts=0):
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
             a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
-        e = _range_exponent(a.T)   # 2^-e A with max |A_ij| in [1/2, 1) when out of [2^-100, 2^100]
-        big = numpy.flatnonzero(e)
-        if len(big):   # as eq_planar_signed: exact, and the solutions do not depend on it
-            a[:, big] = numpy.ldexp(a[:, big], -e[big])
-        U, lam, V = _svd3_jacobi_soa(a)
+        big = numpy.abs(a).max(axis=0)
+        far = numpy.flatnonzero((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)))
+        if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the solutions do not depend on it
+            big[far], e = numpy.frexp(big[far])
+            a[:, far] = numpy.ldexp(a[:, far], -e)
+        U, lam, V = _svd3_jacobi_soa(a, big)
         (U11, U12, U13), (U21, U22, U23), (U31, U32, U33) = U
         (V11, V12, V13), (V21, V22, V23), (V31, V32, V33) = V
         l1, l2, l3 = lam

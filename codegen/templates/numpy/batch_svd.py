@@ -68,9 +68,10 @@ def _order(cols, p, q):
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
-def _svd3_jacobi_soa(a):
-    """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows):
-    (U (3, 3, N), sv (3, N), V (3, 3, N)), entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
+def _svd3_jacobi_soa(a, big):
+    """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows), big
+    their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
+    entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
     g = {}
     for i in range(3):
@@ -86,8 +87,7 @@ def _svd3_jacobi_soa(a):
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
             _jacobi_rotate(g, V, p, q, o, t, tv)
-    ok = numpy.abs(a).max(axis=0)                            # max |A|, NaN where an entry is not finite
-    ok = (ok >= 2.0 ** -100) & (ok <= 2.0 ** 100)
+    ok = (big >= 2.0 ** -100) & (big <= 2.0 ** 100)
     e2 = EPS * EPS
     for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
         ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
@@ -147,6 +147,6 @@ def svd3_jacobi(A):
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are
     recomputed by svd3."""
     a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
-    U, sv, V = _svd3_jacobi_soa(a)
+    U, sv, V = _svd3_jacobi_soa(a, numpy.abs(a).max(axis=0))
     return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
             V.transpose(2, 0, 1).reshape(A.shape))

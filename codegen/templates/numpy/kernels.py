@@ -78,7 +78,10 @@ def _range_exponent(x):
     """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
     [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
     big = numpy.abs(x).max(axis=-1)
-    return numpy.where((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)), numpy.frexp(big)[1], 0)
+    e = numpy.zeros(big.shape, dtype=numpy.intc)
+    far = (big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100))
+    e[far] = numpy.frexp(big[far])[1]
+    return e
 
 
 def _scale2(x, e):
@@ -98,25 +101,33 @@ def solve(A, b):
     ok = numpy.isfinite(A).all(axis=(1, 2)) & numpy.isfinite(b).all(axis=1)
     ea, eb = _range_exponent(A.reshape(len(A), -1)), _range_exponent(b)
     m = numpy.empty((len(A), n, n + 1))
-    m[:, :, :n] = numpy.where(ok[:, None, None], _scale2(A, -ea[:, None, None]), numpy.eye(n))
-    m[:, :, n] = numpy.where(ok[:, None], _scale2(b, -eb[:, None]), 0.0)
-    big = numpy.abs(m[:, :, :n]).max(axis=(1, 2))
-    rows = numpy.arange(len(A))
+    m[:, :, :n], m[:, :, n] = A, b
+    r = numpy.flatnonzero(ea)   # the rows out of range (rare), scaled by 2^-e
+    m[r, :, :n] = _scale2(A[r], -ea[r, None, None])
+    r = numpy.flatnonzero(eb)
+    m[r, :, n] = _scale2(b[r], -eb[r, None])
+    r = numpy.flatnonzero(~ok)
+    m[r, :, :n], m[r, :, n] = numpy.eye(n), 0.0
+    m = numpy.ascontiguousarray(m.transpose(1, 2, 0))       # m[i, j]: entry (i, j) of every system
+    big = numpy.abs(m[:, :n]).max(axis=(0, 1))
     for k in range(n):
-        piv = k + numpy.argmax(numpy.abs(m[:, k:, k]), axis=1)   # the first largest, as eq_solve
-        ok &= numpy.abs(m[rows, piv, k]) > PIVOT_RTOL * big
-        mk = m[rows, k].copy()
-        m[rows, k] = m[rows, piv]
-        m[rows, piv] = mk
-        f = m[:, k + 1:, k] / m[:, k, k, None]
-        m[:, k + 1:, k + 1:] -= f[:, :, None] * m[:, k, None, k + 1:]
-    x = numpy.empty((len(A), n))
+        piv = k + numpy.argmax(numpy.abs(m[k:, k]), axis=0)   # the first largest, as eq_solve
+        at = piv[None, None, :]
+        row = numpy.take_along_axis(m, at, axis=0)[0]
+        ok &= numpy.abs(row[k]) > PIVOT_RTOL * big
+        numpy.put_along_axis(m, at, m[k, None], axis=0)
+        m[k] = row
+        f = m[k + 1:, k] / m[k, k]
+        m[k + 1:, k + 1:] -= f[:, None] * m[k, None, k + 1:]
+    x = numpy.empty((n, len(A)))
     for i in range(n - 1, -1, -1):
-        s = m[:, i, n].copy()
+        s = m[i, n].copy()
         for j in range(i + 1, n):
-            s -= m[:, i, j] * x[:, j]
-        x[:, i] = s / m[:, i, i]
-    x = numpy.where((ea != eb)[:, None], _scale2(x, (eb - ea)[:, None]), x)
+            s -= m[i, j] * x[j]
+        x[i] = s / m[i, i]
+    x = numpy.ascontiguousarray(x.T)
+    r = numpy.flatnonzero(ea != eb)
+    x[r] = _scale2(x[r], (eb - ea)[r, None])
     ok &= numpy.isfinite(x).all(axis=1)
     return x.reshape(shape + (n,)), ok.reshape(shape)
 
