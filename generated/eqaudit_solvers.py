@@ -883,8 +883,8 @@ def _planar_keep(sol, pts):
     t *= sgn * nn + undetermined                             # t sgn nn and n sgn / nn; 1 where n = 0
     nv *= sgn / (nn + undetermined)
     if len(pts):   # depth at t2 has the sign of (H m)_3, H = R + t n^T, m = (X, Y, 1)
-        keep &= numpy.logical_and.reduce([sol[6] * X + sol[7] * Y + sol[8] + sol[11] * (nv[0] * X + nv[1] * Y + nv[2])
-                                          > 0.0 for X, Y in pts])
+        depth2 = [sol[6] * X + sol[7] * Y + sol[8] + sol[11] * (nv[0] * X + nv[1] * Y + nv[2]) for X, Y in pts]
+        keep &= numpy.logical_and.reduce([z > 0.0 for z in depth2])
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
@@ -907,8 +907,8 @@ def planar_motion(inp, npts=0):
             a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
         big = numpy.abs(a).max(axis=0)
         far = numpy.flatnonzero((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)))
-        if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the solutions do not depend on it
-            big[far], e = numpy.frexp(big[far])
+        if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the
+            big[far], e = numpy.frexp(big[far])   # solutions do not depend on it
             a[:, far] = numpy.ldexp(a[:, far], -e)
         U, lam, V = _svd3_jacobi_soa(a, big)
         (U11, U12, U13), (U21, U22, U23), (U31, U32, U33) = U
