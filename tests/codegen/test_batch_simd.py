@@ -128,6 +128,35 @@ def test_svd3_batch_guarantees(lib, cases):
         assert np.abs(s - ref_s).max() <= 4 * EQ_SVD_RTOL * scale.max()
 
 
+# Matrices whose lanes the blocks once served with A != U diag(s) V^T beyond EQ_SVD_RTOL |A|
+# (bench/FINDINGS.md): F19, singular values 1.6e7, 28, 26 (the components of A V that U diag(s)
+# drops reached 2.1e-14 |A|); F21, 52 (R + t n^T) with n = (3e-37, 8e-129, 1), where d^2 + 4 g_pq^2
+# underflowed in the first rotation (singular values 74.1, 45.5, 43.3 for 74.9, 52, 48.9).
+FINDINGS = {"F19": [-61.947810964440649, -0.02755983370991422, -1.2049221571476678e-10, 1.0988131556149726e-05,
+                    26.205561281314608, 3.5727666981791106e-10, -14215965.250607224, 3.0356210045789834e-15,
+                    -7146775.221589406],
+            "F21": [1.154631946e-14, -52.0, 0.0, 52.0, 1.154631946e-14, 18.38477628, 5.57103957026037e-36,
+                    1.4501332151824313e-127, 70.38477628000001]}
+
+
+@pytest.mark.parametrize("finding", sorted(FINDINGS))
+def test_findings_block_svd_keeps_the_bound(lib, finding):
+    """A whole block of the matrix (its entries rotated and negated, as fuzz/harness.c builds the
+    batch) in every variant and in svd3_jacobi: eq_svd3's guarantees, and eq_svd3's singular values."""
+    a = np.array(FINDINGS[finding])
+    A = np.array([(-1.0 if b // 9 % 2 else 1.0) * a[(np.arange(9) + b) % 9] for b in range(SIMD_W + 1)]).reshape(-1, 3, 3)
+    scale = np.abs(A).max(axis=(1, 2))
+    ref = np.array([lib.svd3(x)[1] for x in A])
+    results = {isa: lib.svd3_batch(A, isa)[:3] for isa in [NONE, *_isas(lib)]}
+    results["NumPy"] = numpy_solvers().svd3_jacobi(A)
+    for name, (U, s, V) in results.items():
+        rec = np.abs(A - np.einsum("nij,nj,nkj->nik", U, s, V)).max(axis=(1, 2)) / scale
+        assert rec.max() <= EQ_SVD_RTOL, (name, rec.max())
+        for Q in (U, V):
+            assert np.abs(np.einsum("nji,njk->nik", Q, Q) - np.eye(3)).max() <= EQ_SVD_RTOL, name
+        assert np.all(np.abs(s - ref).max(axis=1) <= 4 * EQ_SVD_RTOL * scale), name
+
+
 def test_fixed_sweeps_converge(lib):
     """EQ_SIMD_SWEEPS = 4 suffices: every lane of 20,000 random motions meets eq_svd3's convergence
     test (|g_pq| <= EQ_EPS sqrt(g_pp g_qq)) after the fixed sweeps, so none falls back for that."""

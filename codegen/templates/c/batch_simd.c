@@ -117,7 +117,9 @@ void eq_svd3_batch(size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U,
  * call takes Theorem II without refinement, EQ_LANE_REFINE where they say it takes Theorem II and
  * refines (eq_planar_refine: both refine to the exact decomposition of the lane's A), and
  * EQ_LANE_SCALAR where the margin cannot tell or another theorem applies (the single call). */
-enum { EQ_LANE_SCALAR, EQ_LANE_PLAIN, EQ_LANE_REFINE };
+#define EQ_LANE_SCALAR 0
+#define EQ_LANE_PLAIN 1
+#define EQ_LANE_REFINE 2
 static int eq_planar_lane(double l1, double l2, double l3, double tol)
 {
     const double gap = l1 - l2 < l2 - l3 ? l1 - l2 : l2 - l3, margin = EQ_SIMD_MARGIN * l1;

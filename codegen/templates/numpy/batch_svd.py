@@ -1,6 +1,7 @@
 
 
 SIMD_SWEEPS = 4                # EQ_SIMD_SWEEPS
+SVD_RTOL = 1e-14               # EQ_SVD_RTOL
 SIMD_RANK_RTOL = 2.0 ** -20    # EQ_SIMD_RANK_RTOL
 _JACOBI_PLANES = ((0, 1, 2), (0, 2, 1), (1, 2, 0))   # (p, q, the third index o)
 
@@ -9,10 +10,12 @@ def _jacobi_rotate(g, V, p, q, o, t, tv):
     """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices g (entries (N,),
     keyed (i, j), i <= j), updating the columns V[p], V[q] ((3, N) each), in place: the operations
     of the C blocks' EQ_SOA_ROTATE in its order (c = (|d| + r) / q, s = g2 / q, t = g2 / (|d| + r)
-    with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))).
-    Where g_pq = g_qq - g_pp = 0 (|d| + r = 0) the flag idle, 1.0 there and 0.0 elsewhere, added
-    to q^2 and to |d| + r gives EQ_SOA_ROTATE's identity (q = |d| + r = c = 1, s = t = 0) without a
-    masked store.  t holds seven (N,) temporaries, tv two (3, N)."""
+    with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))),
+    skipped where g_pq^2 <= EPS^2 |g_pp g_qq| (eq_gram_rotate's test; bench/FINDINGS.md F21).  The
+    flag idle, 1.0 there and 0.0 elsewhere, and busy = 1 - idle give EQ_SOA_ROTATE's identity
+    (c = 1, s = t = +0, g_pq kept) without a masked store: idle is added to the denominators q^2 and
+    |d| + r, busy multiplies c, s and t, and + 0.0 turns a -0.0 into EQ_SOA_ROTATE's +0.0.  t holds
+    seven (N,) temporaries, tv two (3, N)."""
     gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
     op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
     d, g2, rr, ww, idle, c, s = t
@@ -25,19 +28,31 @@ def _jacobi_rotate(g, V, p, q, o, t, tv):
     numpy.sqrt(rr, out=rr)
     numpy.abs(d, out=ww)
     ww += rr                           # |d| + r
-    numpy.equal(ww, 0.0, out=idle, casting="unsafe")
+    numpy.multiply(gam, gam, out=s)
+    numpy.multiply(gpp, gqq, out=c)
+    numpy.abs(c, out=c)
+    c *= EPS * EPS
+    numpy.less_equal(s, c, out=idle, casting="unsafe")
+    busy = numpy.subtract(1.0, idle, out=d)
     rr += rr
     numpy.multiply(rr, ww, out=s)
     s += idle
     numpy.sqrt(s, out=s)               # q
     ww += idle
     numpy.divide(ww, s, out=c)
+    c *= busy
+    c += idle
     numpy.divide(g2, s, out=s)
+    s *= busy
+    s += 0.0
     numpy.divide(g2, ww, out=g2)       # t
+    g2 *= busy
+    g2 += 0.0
     g2 *= gam                          # t g_pq
     gpp -= g2
     gqq += g2
-    gam.fill(0.0)
+    gam *= idle
+    gam += 0.0
     numpy.multiply(s, oq, out=rr)      # (g_op, g_oq) <- (c g_op - s g_oq, s g_op + c g_oq)
     numpy.multiply(s, op, out=ww)
     op *= c
@@ -130,6 +145,13 @@ def _svd3_jacobi_soa(a, big):
     side = u3[0] * W[2, 0]
     side += u3[1] * W[2, 1]
     side += u3[2] * W[2, 2]
+    dropped = numpy.abs(proj)                                # the components of A V that U diag(sv) drops (F19)
+    for x, y in ((u1, W[2]), (u2, W[2])):
+        pxy = x[0] * y[0]
+        pxy += x[1] * y[1]
+        pxy += x[2] * y[2]
+        dropped += numpy.abs(pxy, out=pxy)
+    ok &= dropped <= 0.25 * SVD_RTOL * big
     u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
     U, sv, V = U.transpose(1, 0, 2), nrm.copy(), V.transpose(1, 0, 2)
     redo = numpy.flatnonzero(~ok)
@@ -144,8 +166,8 @@ def svd3_jacobi(A):
     Jacobi sweeps on A^T A, the columns sorted, U from A V by Gram-Schmidt and a cross product;
     codegen/README.md, "Batch path"), one NumPy operation over all matrices per arithmetic step
     on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
-    outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1) are
-    recomputed by svd3."""
+    outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1, components
+    of A V that U diag(sv) drops above EQ_SVD_RTOL |A| / 4) are recomputed by svd3."""
     a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
     U, sv, V = _svd3_jacobi_soa(a, numpy.abs(a).max(axis=0))
     return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
