@@ -178,6 +178,7 @@ static const char *const ORACLE_NAMES[N_ORACLES] = {
     "lambda the smallest eigenvalue (S - (lambda - bound) I positive definite)"};
 static double worst[N_ORACLES];
 static long checked[N_ORACLES];
+static long vector_lanes; /* lanes of whole EQ_SIMD_W blocks given to a vector variant (F18) */
 
 static void check(int oracle, ld err, ld bound, const char *what, int rc)
 {
@@ -195,8 +196,8 @@ void eq_fuzz_report(void)
 {
     int i;
     if (!strcmp(TARGETS[EQ_FUZZ_TARGET].name, "planar_motion") || !strcmp(TARGETS[EQ_FUZZ_TARGET].name, "svd3"))
-        printf("%s: batch variants checked: EQ_ISA_NONE .. %d (eq_batch_isa(); -1: the vector unit is not linked)\n",
-               TARGETS[EQ_FUZZ_TARGET].name, eq_batch_isa());
+        printf("%s: batch variants checked: EQ_ISA_NONE .. %d (eq_batch_isa(); -1: the vector unit is not linked); "
+               "vector lanes run: %ld\n", TARGETS[EQ_FUZZ_TARGET].name, eq_batch_isa(), vector_lanes);
     for (i = 0; i < N_ORACLES; ++i)
         if (checked[i])
             printf("%s: oracle %s: %ld checks, largest error %.3g of its bound\n", TARGETS[EQ_FUZZ_TARGET].name,
@@ -666,6 +667,7 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     for (isa = EQ_ISA_NONE - 1; isa <= (simd ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {
         if (isa < EQ_ISA_NONE) t->batch((size_t)nb, npts, ins, outs, st); /* the default entry point */
         else eq_planar_motion_batch_isa(isa, (size_t)nb, npts, ins, outs, st);
+        if (isa >= EQ_ISA_PORTABLE) vector_lanes += nb / EQ_SIMD_W * EQ_SIMD_W;
         for (b = 0; b < nb; ++b) {
             const double *xb = ins + (size_t)n_in * b, *ob = outs + (size_t)n_out * b;
             const int rb = t->single(npts, xb, out);
@@ -861,6 +863,7 @@ static void check_kernel(const target *t, const uint8_t *data, size_t size)
         for (isa = EQ_ISA_NONE - 1; isa <= eq_batch_isa(); ++isa) {
             if (isa < EQ_ISA_NONE) eq_svd3_batch(BATCH_SIMD, As, Us, ss, Vs, st);
             else eq_svd3_batch_isa(isa, BATCH_SIMD, As, Us, ss, Vs, st);
+            if (isa >= EQ_ISA_PORTABLE) vector_lanes += BATCH_SIMD / EQ_SIMD_W * EQ_SIMD_W;
             for (b = 0; b < BATCH_SIMD; ++b) {
                 if (st[b] != eq_svd3(As + 9 * b, U, s, V)) fail("batch status differs from the single call", st[b]);
                 set_current(As + 9 * b, 9, 0);

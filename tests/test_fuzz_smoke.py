@@ -145,8 +145,9 @@ def test_short_fuzz_run(target, max_exp, corpus, tmp_path):
     assert "no contract violated" in proc.stdout or "Done" in proc.stderr, proc.stderr[-2000:]
     if target in ORACLES:
         assert re.search(rf"{target}: oracle .*: [1-9][0-9]* checks", proc.stdout), proc.stdout[-2000:]
-    if target in VECTOR:  # the vector lanes ran: eq_batch_isa() found the linked kernels
-        assert re.search(rf"{target}: batch variants checked: EQ_ISA_NONE \.\. [0-9]", proc.stdout), proc.stdout[-2000:]
+    if target in VECTOR:  # the vector lanes ran: eq_batch_isa() found the linked kernels, and whole blocks were given
+        assert re.search(rf"{target}: batch variants checked: EQ_ISA_NONE \.\. [0-9].*vector lanes run: [1-9]",
+                         proc.stdout), proc.stdout[-2000:]
 
 
 @pytest.mark.parametrize("name", sorted(REGRESSIONS))
