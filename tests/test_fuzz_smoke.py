@@ -8,7 +8,7 @@ mutated-seed inputs.  Either way the harness aborts on a crash, a sanitizer repo
 a valid solution, a wrong error code, a wrong answer (its oracles: the SVD reconstructs A,
 roots bracket sign changes, motions decompose A, ...) or a batch/single mismatch, and the test
 fails.  The reproducers in fuzz/regressions/ (bench/FINDINGS.md F1, F2, F7-F9, F11, F12, F14-F16,
-F19, F20, since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
+F19, F20, F22, since fixed) are replayed; those named *-fullrange with every double (no EQ_FUZZ_MAX_EXP).
 ``EQAUDIT_FUZZ_DRIVER=gcc`` forces the plain driver (to test that path where clang exists).
 """
 from __future__ import annotations
@@ -46,7 +46,8 @@ REGRESSIONS = {"planar_small_motion-stack-overflow": "planar_small_motion",   # 
                "sym_eig-subnormal-fullrange": "sym_eig",                        # F12
                "planar_pure_lsq-overflow-fullrange": "planar_pure_lsq",         # F16
                "svd3-vector-dropped-component": "svd3",                         # F19
-               "planar_motion-vector-zero-depth-point": "planar_motion"}        # F20
+               "planar_motion-vector-zero-depth-point": "planar_motion",        # F20
+               "planar_motion-vector-ill-conditioned-zero-depth": "planar_motion"}  # F22
 
 
 def _compiles(cmd: list[str], tmp: Path) -> bool:

@@ -116,7 +116,10 @@ void eq_svd3_batch(size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U,
  * call's: EQ_LANE_PLAIN where eq_planar_motion_svd's tests, each with that margin, say the single
  * call takes Theorem II without refinement, EQ_LANE_REFINE where they say it takes Theorem II and
  * refines (eq_planar_refine: both refine to the exact decomposition of the lane's A), and
- * EQ_LANE_SCALAR where the margin cannot tell or another theorem applies (the single call). */
+ * EQ_LANE_SCALAR where the margin cannot tell or another theorem applies (the single call), or
+ * where lambda3 <= EQ_SIMD_COND_RTOL lambda1: there the block's SVD, from A^T A, loses about
+ * eps (lambda1 / lambda3)^2 (eq_svd3's one-sided Jacobi does not), more than the margin of
+ * eq_planar_points_clear allows for (bench/FINDINGS.md F22). */
 #define EQ_LANE_SCALAR 0
 #define EQ_LANE_PLAIN 1
 #define EQ_LANE_REFINE 2
@@ -124,7 +127,7 @@ static int eq_planar_lane(double l1, double l2, double l3, double tol)
 {
     const double gap = l1 - l2 < l2 - l3 ? l1 - l2 : l2 - l3, margin = EQ_SIMD_MARGIN * l1;
     const double estimate = EQ_EPS * l2, bound = EQ_REFINE_ERROR * EQ_REFINE_ERROR;
-    if (!(gap > tol * l1 + margin && l2 > EQ_DEGENERATE_RTOL * l1 + margin))
+    if (!(gap > tol * l1 + margin && l2 > EQ_DEGENERATE_RTOL * l1 + margin && l3 > EQ_SIMD_COND_RTOL * l1))
         return EQ_LANE_SCALAR;
     if (!(estimate * estimate > bound * (gap - margin) * (l1 - l3 - margin)))
         return EQ_LANE_PLAIN;

@@ -72,8 +72,9 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
  * the best variant linked that this CPU runs: AVX-512F, AVX2 on x86-64, else the portable C99
  * loops; the single-call code when eqaudit_batch.c is not linked).  A lane the block cannot
  * serve exactly as the single call would (non-finite input, max |A| outside [2^-100, 2^100],
- * sv3 <= EQ_SIMD_RANK_RTOL sv1, rank <= 1, the sweeps not converged, a singular-value gap
- * within tol, or a lane so near the refinement threshold of Theorem I's fold that the margin
+ * sv3 <= EQ_SIMD_RANK_RTOL sv1 (for planar_motion sv3 <= EQ_SIMD_COND_RTOL sv1), rank <= 1, the
+ * sweeps not converged, a singular-value gap within tol, a point test within EQ_SIMD_MARGIN of
+ * zero, or a lane so near the refinement threshold of Theorem I's fold that the margin
  * EQ_SIMD_MARGIN lambda1 cannot tell on which side it lies) is solved by the single-call code,
  * bit for bit; the other lanes, those refined near the fold included, agree with it within the
  * error bounds above. */
@@ -81,6 +82,7 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
 #define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps: every random motion converges in 4 (in 3: 56 %) */
 #define EQ_SIMD_RANK_RTOL 0x1p-20   /* sv3 at or below this * sv1: the lane takes eq_svd3 */
 #define EQ_SIMD_MARGIN 1e-10        /* relative to lambda1: decisions this close to a threshold take the scalar code */
+#define EQ_SIMD_COND_RTOL 0x1p-7    /* planar_motion: sv3 at or below this * sv1 takes the single call (F22) */
 /* The variants, for tests and benchmarks: */
 #define EQ_ISA_NONE     (-1) /* every lane by the single-call code */
 #define EQ_ISA_PORTABLE 0    /* the vector loops in plain C99 */
