@@ -117,9 +117,9 @@ void eq_svd3_batch(size_t n, const double *EQ_RESTRICT A, double *EQ_RESTRICT U,
  * call takes Theorem II without refinement, EQ_LANE_REFINE where they say it takes Theorem II and
  * refines (eq_planar_refine: both refine to the exact decomposition of the lane's A), and
  * EQ_LANE_SCALAR where the margin cannot tell or another theorem applies (the single call), or
- * where lambda3 <= EQ_SIMD_COND_RTOL lambda1: there the block's SVD, from A^T A, loses about
- * eps (lambda1 / lambda3)^2 (eq_svd3's one-sided Jacobi does not), more than the margin of
- * eq_planar_points_clear allows for (bench/FINDINGS.md F22). */
+ * where lambda3 <= EQ_SIMD_COND_RTOL lambda1: there the block's SVD, from A^T A, is less
+ * accurate than eq_svd3's, by more than the margin of eq_planar_points_clear allows for (a depth
+ * 1.2e-10 off at lambda1 / lambda3 = 6e5 where the single call's was 7e-21: bench/FINDINGS.md F22). */
 #define EQ_LANE_SCALAR 0
 #define EQ_LANE_PLAIN 1
 #define EQ_LANE_REFINE 2
