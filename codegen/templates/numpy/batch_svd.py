@@ -82,6 +82,15 @@ def _order(cols, p, q):
     y ^= d
 
 
+def _dot3(x, y, out=None):
+    """x[0] y[0] + x[1] y[1] + x[2] y[2] over the matrices (x, y: three (N,) rows), summed left to
+    right as the C blocks' dot products, into out if given."""
+    d = numpy.multiply(x[0], y[0], out=out)
+    d += x[1] * y[1]
+    d += x[2] * y[2]
+    return d
+
+
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
 def _svd3_jacobi_soa(a, big):
     """The SVD of the matrices whose entries (r, k) are a[3 r + k] ((9, N), contiguous rows), big
@@ -113,9 +122,7 @@ def _svd3_jacobi_soa(a, big):
             w += a[3 * r + 1] * V[j, 1]
             w += a[3 * r + 2] * V[j, 2]
     for j in range(3):
-        numpy.multiply(W[j, 0], W[j, 0], out=nrm[j])
-        nrm[j] += W[j, 1] * W[j, 1]
-        nrm[j] += W[j, 2] * W[j, 2]
+        _dot3(W[j], W[j], out=nrm[j])
     numpy.sqrt(nrm, out=nrm)
     _order(cols, 0, 1)                                       # sort by decreasing norm
     _order(cols, 1, 2)
@@ -127,14 +134,10 @@ def _svd3_jacobi_soa(a, big):
     numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
     nz += nrm[0]
     numpy.divide(W[0], nz, out=u1)
-    proj = u1[0] * W[1, 0]
-    proj += u1[1] * W[1, 1]
-    proj += u1[2] * W[1, 2]
+    proj = _dot3(u1, W[1])
     numpy.multiply(proj, u1, out=u2)
     numpy.subtract(W[1], u2, out=u2)
-    n2 = u2[0] * u2[0]
-    n2 += u2[1] * u2[1]
-    n2 += u2[2] * u2[2]
+    n2 = _dot3(u2, u2)
     numpy.sqrt(n2, out=n2)
     numpy.equal(n2, 0.0, out=nz, casting="unsafe")
     nz += n2
@@ -142,15 +145,11 @@ def _svd3_jacobi_soa(a, big):
     for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
         numpy.multiply(u1[i], u2[j], out=u3[k])
         u3[k] -= u1[j] * u2[i]
-    side = u3[0] * W[2, 0]
-    side += u3[1] * W[2, 1]
-    side += u3[2] * W[2, 2]
+    side = _dot3(u3, W[2])
     dropped = numpy.abs(proj)                                # the components of A V that U diag(sv) drops (F19)
-    for x, y in ((u1, W[2]), (u2, W[2])):
-        pxy = x[0] * y[0]
-        pxy += x[1] * y[1]
-        pxy += x[2] * y[2]
-        dropped += numpy.abs(pxy, out=pxy)
+    for u in (u1, u2):
+        p = _dot3(u, W[2])
+        dropped += numpy.abs(p, out=p)
     ok &= dropped <= 0.25 * SVD_RTOL * big
     u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
     U, sv, V = U.transpose(1, 0, 2), nrm.copy(), V.transpose(1, 0, 2)
