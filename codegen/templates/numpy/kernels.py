@@ -77,7 +77,12 @@ def dot2(x, y, c=0.0):
 def _range_exponent(x):
     """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
     [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
-    big = numpy.abs(x).max(axis=-1)
+    return _max_exponent(numpy.abs(x).max(axis=-1))
+
+
+def _max_exponent(big):
+    """_range_exponent from big = max |x_i|: big's binary exponent where big lies outside
+    [2^-100, 2^100] (and is not 0 or NaN), else 0."""
     e = numpy.zeros(big.shape, dtype=numpy.intc)
     far = (big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100))
     e[far] = numpy.frexp(big[far])[1]

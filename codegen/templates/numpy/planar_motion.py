@@ -77,10 +77,11 @@ def planar_motion(inp, npts=0):
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
             a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
         big = numpy.abs(a).max(axis=0)
-        far = numpy.flatnonzero((big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100)))
+        e = _max_exponent(big)
+        far = numpy.flatnonzero(e)
         if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the
-            big[far], e = numpy.frexp(big[far])   # solutions do not depend on it
-            a[:, far] = numpy.ldexp(a[:, far], -e)
+            a[:, far] = numpy.ldexp(a[:, far], -e[far])   # solutions do not depend on it
+            big[far] = numpy.ldexp(big[far], -e[far])
         U, lam, V = _svd3_jacobi_soa(a, big)
         (U11, U12, U13), (U21, U22, U23), (U31, U32, U33) = U
         (V11, V12, V13), (V21, V22, V23), (V31, V32, V33) = V
