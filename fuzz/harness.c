@@ -71,6 +71,13 @@ typedef long double ld;
 #define BATCH 5           /* a full group of EQ_LANES lanes and one more */
 #define BATCH_SIMD (EQ_SIMD_W + 1) /* a full vector block and one lane of the scalar batch */
 
+/* Entry i of matrix b of a vector-block batch built from the 3x3 A: A's entries rotated by b
+ * places, negated in alternate nines, so that the lanes hold different valid matrices. */
+static double block_entry(const double *A, int i, int b)
+{
+    return (b / 9 % 2 ? -1.0 : 1.0) * A[(i + b) % 9];
+}
+
 typedef int (*single_fn)(int npts, const double *in, double *out);
 typedef void (*batch_fn)(size_t n, int npts, const double *in, double *out, int *status);
 typedef void (*oracle_fn)(int npts, const double *in, const double *out, int rc);
@@ -659,11 +666,9 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     }
     if (rc > 0 && !all_finite(out, rc * t->per_solution)) fail("NaN or inf in a valid solution", rc);
     if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);
-    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places */
-        for (i = 0; i < n_in; ++i) ins[(size_t)n_in * b + i] = in[(i + b) % n_in];
-    for (b = 1; simd && b < nb; ++b) /* planar_motion: A's entries rotated (and negated), tol and points kept */
+    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places (planar_motion: only A's, tol and points kept) */
         for (i = 0; i < n_in; ++i)
-            ins[(size_t)n_in * b + i] = i < 9 ? (b / 9 % 2 ? -1.0 : 1.0) * in[(i + b) % 9] : in[i];
+            ins[(size_t)n_in * b + i] = !simd ? in[(i + b) % n_in] : i < 9 ? block_entry(in, i, b) : in[i];
     for (isa = EQ_ISA_NONE - 1; isa <= (simd ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {
         if (isa < EQ_ISA_NONE) t->batch((size_t)nb, npts, ins, outs, st); /* the default entry point */
         else eq_planar_motion_batch_isa(isa, (size_t)nb, npts, ins, outs, st);
@@ -858,8 +863,8 @@ static void check_kernel(const target *t, const uint8_t *data, size_t size)
         set_current(A, 9, 0);
         rc = eq_svd3(A, U, s, V);
         check_svd3(A, rc, U, s, V);
-        for (b = 0; b < BATCH_SIMD; ++b) /* matrix b: the entries rotated by b places, negated in alternate nines */
-            for (i = 0; i < 9; ++i) As[9 * b + i] = (b / 9 % 2 ? -1.0 : 1.0) * A[(i + b) % 9];
+        for (b = 0; b < BATCH_SIMD; ++b)
+            for (i = 0; i < 9; ++i) As[9 * b + i] = block_entry(A, i, b);
         for (isa = EQ_ISA_NONE - 1; isa <= eq_batch_isa(); ++isa) {
             if (isa < EQ_ISA_NONE) eq_svd3_batch(BATCH_SIMD, As, Us, ss, Vs, st);
             else eq_svd3_batch_isa(isa, BATCH_SIMD, As, Us, ss, Vs, st);
