@@ -666,7 +666,7 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     }
     if (rc > 0 && !all_finite(out, rc * t->per_solution)) fail("NaN or inf in a valid solution", rc);
     if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);
-    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places (planar_motion: only A's, tol and points kept) */
+    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places; for planar_motion only A's */
         for (i = 0; i < n_in; ++i)
             ins[(size_t)n_in * b + i] = !simd ? in[(i + b) % n_in] : i < 9 ? block_entry(in, i, b) : in[i];
     for (isa = EQ_ISA_NONE - 1; isa <= (simd ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {

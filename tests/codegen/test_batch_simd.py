@@ -144,7 +144,8 @@ def test_findings_block_svd_keeps_the_bound(lib, finding):
     """A whole block of the matrix (its entries rotated and negated, as fuzz/harness.c builds the
     batch) in every variant and in svd3_jacobi: eq_svd3's guarantees, and eq_svd3's singular values."""
     a = np.array(FINDINGS[finding])
-    A = np.array([(-1.0 if b // 9 % 2 else 1.0) * a[(np.arange(9) + b) % 9] for b in range(SIMD_W + 1)]).reshape(-1, 3, 3)
+    A = np.array([(-1.0 if b // 9 % 2 else 1.0) * a[(np.arange(9) + b) % 9]
+                  for b in range(SIMD_W + 1)]).reshape(-1, 3, 3)
     scale = np.abs(A).max(axis=(1, 2))
     ref = np.array([lib.svd3(x)[1] for x in A])
     results = {isa: lib.svd3_batch(A, isa)[:3] for isa in [NONE, *_isas(lib)]}
