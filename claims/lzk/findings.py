@@ -6,10 +6,6 @@ from __future__ import annotations
 
 from eqaudit import Finding
 
-F_SENSOR_SYMBOLS = Finding(
-    "lzk.sensor-symbols", "The sensor display prints s_x x_y/d'_x and y_y/d_y, with x_y, y_y defined nowhere; "
-                          "reconstructed as the distorted coordinates x_v, y_v the text announces (Tsai's model).",
-    "transcription")
 F_SENSOR = Finding(
     "lzk.sensor-inversion", "The four inversions of the sensor display (x_{v_i}, y_{v_i}, i = 1, 2) subtract the "
                             "image centre c_x, c_y (pixels) from x_i d'_x, y_i d_y (sensor units): the display gives "

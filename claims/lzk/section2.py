@@ -15,7 +15,7 @@ from eqaudit.models.camera import pixel, radial_factor
 from eqaudit.numeric import evaluate
 
 from .common import claim
-from .findings import F_B3, F_HYP4, F_SENSOR, F_SENSOR_SYMBOLS
+from .findings import F_B3, F_HYP4, F_SENSOR
 
 SECTION = "2 Orthogonal Coordinates"
 RTH = "Matrix([[cos(theta), 0, sin(theta)], [0, 1, 0], [-sin(theta), 0, cos(theta)]])"
@@ -98,13 +98,14 @@ def _angle_from_one_correspondence() -> Evidence:
 CLAIMS = [
     claim("sensor", "Section 2, display 1", SECTION,
           r"\left[\begin{array}{c} x_b \\ y_b \end{array}\right] = \left[\begin{array}{c} \frac{s_x x_y}{d_x'} \\ \frac{y_y}{d_y} \end{array}\right] + \left[\begin{array}{c} c_x \\ c_y \end{array}\right].",
-          "Matrix([xb, yb]) = Matrix([sx*xy/dx', yy/dy]) + Matrix([cx, cy])",
+          "Matrix([xb, yb]) = Matrix([sx*xv/dx', yv/dy]) + Matrix([cx, cy])",
           lambda: Target(derived=_pixel_eq(), scene=s.SCENE_UNDEFINED),
-          transcription="Judged literally: x_y and y_y are defined nowhere in the paper (the scene draws them freely). "
-                        "The reading 'x_v, y_v' takes them for the distorted coordinates the sentence before announces.",
-          readings=(Reading("x_v, y_v", "Matrix([xb, yb]) = Matrix([sx*xv/dx', yv/dy]) + Matrix([cx, cy])",
-                            "the display computes the pixel of the distorted point (x_v, y_v), as the text says"),),
-          finding=F_SENSOR_SYMBOLS, try_latex_parser=False, seed_lines=(21, 23)),
+          transcription="x_y and y_y are defined nowhere in the paper (garbled): read as the distorted coordinates "
+                        "x_v, y_v that the sentence before announces. The reading 'x_y, y_y as printed' judges them "
+                        "as free symbols (the scene draws them freely).",
+          readings=(Reading("x_y, y_y as printed", "Matrix([xb, yb]) = Matrix([sx*xy/dx', yy/dy]) + Matrix([cx, cy])",
+                            "the undefined x_y, y_y taken as symbols of their own"),),
+          try_latex_parser=False, seed_lines=(21, 23)),
 ]
 
 for _i in (1, 2):

@@ -41,8 +41,9 @@ FRAMES_MIXED = Finding(
     "x_n = V^T x (11)-(12) makes it V^T R V and V^T Δ; (67), which follows from them, fails whenever Δ != 0.",
     "error")
 
-EQ68_PRIMES = Finding(
-    "th2.eq68-primes",
-    "(68)'s first group is printed unprimed, (k²λ1² - 1)(x_n² + y_n² + z_n²); (64) and (67) give it primed, "
-    "(k²λ1² - 1)(x'_n² + y'_n² + z'_n²) (the seed garbles primes throughout this proof).",
+PRIMES = Finding(
+    "th2.primes",
+    "The seed loses or misrenders primes in the proofs: (17) prints x_n'^2 as x_n^{12}, and (68) prints its first "
+    "group unprimed, (k²λ1² - 1)(x_n² + y_n² + z_n²), and Δx'^2 as Δx^2, where (64) and (67) give "
+    "(k²λ1² - 1)(x'_n² + y'_n² + z'_n²) and Δx'^2. With the primes restored both hold.",
     "transcription")

@@ -19,13 +19,15 @@ from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.numeric import evaluate
 
 from .common import ABC, ABC_ROW, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
-from .findings import EQ54_SIGN, EQ63_LAMBDA, EQ68_PRIMES, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, SAME_FACE
+from .findings import EQ54_SIGN, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, PRIMES, SAME_FACE
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
 FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"
 DD = "dd = delta/abs(delta)*sqrt((lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2))"
 AL = "al = (lambda1 + s*lambda3*dd^2)/(lambda2*(1 + dd^2))"
 BE = "be = -dd/abs(dd)*sqrt(1 - al^2)"
+MISREAD = ("the seed renders the primes of x_n'^2 as a 1 in the exponent (a transcription slip): the reading "
+           "restores them")
 PM = ("The printed ± signs are read as the solution the scene's motion belongs to: δ takes the sign of "
       "the true δ, and β = -sgn(δ)(1-α²)^{1/2} as the theorem's parenthesis states.")
 IN_FRONT = ("the object in front of the camera: the points used have z > 0 and z' > 0", "F = 1 (as the paper sets it)")
@@ -552,8 +554,13 @@ CLAIMS = [
     claim("theorem1.condition", "Theorem I, condition", "a necessary and sufficient condition for the multiplicity of the singular values of A to be 2 is that the motion can be realized by rotating the object around the origin and then translating it along the normal direction of the object surface",
           None, _prop(_theorem1_condition), seed_lines=(628, 628), finding=SAME_FACE),
     claim("eq17_18", "(17)-(18)", r"d = x_n^{12} + y_n^{12} + z_n^{12}, d = k^{2}(\lambda_{1}^{2}x_{n}^{2} + \lambda_{2}^{2}y_{n}^{2} + \lambda_{3}^{2}z_{n}^{2})",
-          "xn'^2 + yn'^2 + zn'^2 = k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2)", _on("I", lambda: [fa.norms()]),
-          transcription="The seed prints x_n^{12} for x_n'^2.", seed_lines=(632, 640),
+          "xn^12 + yn^12 + zn^12 = k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2)",
+          _on("I", lambda: [fa.norms()], no_repair=MISREAD), seed_lines=(632, 640), finding=PRIMES,
+          readings=(Reading("primes restored",
+                            "xn'^2 + yn'^2 + zn'^2 = k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2)",
+                            "x_n^{12} read as x_n'^2, as (16) and 'a sphere in the (x_n', y_n', z_n') space' "
+                            "have it"),),
+          transcription="Judged as printed, with the exponent 12 (the seed renders the prime of x_n'^2 as a 1).",
           composed="(17) and (18) equate the same d: the sphere value at t2 equals the ellipsoid value at t1 for every "
                    "point, the two sides of (16), on Theorem I's scene."),
     claim("sphere_ellipsoid", "(17)-(18) axes", r"Clearly, (17) defines a sphere in the (x_n', y_n', z_n') space, while (18) defines an ellipsoid in the (x_n, y_n, z_n) space. … Since \lambda_1 = \lambda_2, two of the three principal axes of the ellipsoid are equally long.",
@@ -774,11 +781,13 @@ CLAIMS = [
                 "Theorem III's scene means det A < 0 (th2.theorem3.condition)."),
     claim("eq68", "(68)", r"(k^{2}\lambda_{1}^{2}-1)x_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)y_{n}^{2} + (k^{2}\lambda_{1}^{2}-1)z_{n}^{2} - [2\Delta x' \cdot x_{n}' + 2\Delta y' \cdot y_{n}'], + 2\Delta z' \cdot z_{n}' - \Delta x^{2} - \Delta y'^{2} - \Delta z'^{2}] k^{2}\lambda_{1}^{2} = 0",
           "(k^2*lambda1^2 - 1)*(xn^2 + yn^2 + zn^2) - (2*Deltax'*xn' + 2*Deltay'*yn' + 2*Deltaz'*zn' - Deltax'^2 - Deltay'^2 - Deltaz'^2)*k^2*lambda1^2 = 0",
-          _step68, seed_lines=(1074, 1080), finding=EQ68_PRIMES,
+          _step68, seed_lines=(1074, 1080), finding=PRIMES,
           readings=(Reading("primes restored", EQ68_PRIMED,
                             "the first group primed, (k²λ1² - 1)|x'_n|², as (64) and (67) give it and the text's 'true for all x'_n' needs"),),
           transcription="Judged as printed, unprimed first group (the seed's primes are garbled throughout this proof; the "
-                        "reading 'primes restored' is judged too). The ']' at the printed line break is layout; 'Δx^2' read as Δx'^2.",
+                        "reading 'primes restored' is judged too). The ']' at the printed line break is layout; 'Δx^2' "
+                        "is read as Δx'^2 (the same lost prime, in a claim the unprimed group already makes a "
+                        "discrepancy).",
           notes="Checked as the step from (64) and (67): on points where both hold with k λ1 != 1 (on Theorem III's own "
                 "scene k λ1 = 1 always, which would let 'drop the bracket' pass as a repair)."),
     claim("eq68.coefficients", "(68) coefficients", r"Since (68) is true for all x_n^i, y_n^i and z_n^i, by equating the coefficients of all powers of x_n^{\dagger}, y_n^{\dagger} and z_n^{\dagger} to zero, we have, \Delta x^{\dagger} = \Delta y^{\dagger} = \Delta z^{\dagger} = 0",

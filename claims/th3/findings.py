@@ -11,9 +11,17 @@ COFACTORS = Finding("th3.lemma1-cofactors",
                     "true ones have degree 5 in the image coordinates, the printed ones degree 3); Lemma I's det(D) "
                     "itself is right.", "error")
 
-PRIMES = Finding("th3.primes-lost", "The seed loses the primes (and R_0) of the moved point on the left of (15) and of the "
-                 "first line after (28), which then read x = k A x and x_n = k A R_0 x_n; with x'_i, R_0 x'_n restored "
-                 "both hold.", "transcription")
+PRIMES = Finding("th3.primes",
+                 "The seed loses or misrenders primes: the left sides of (15) and of the first line after (28) lose "
+                 "theirs (and R_0), reading x = k A x and x_n = k A R_0 x_n; (16) prints z'_i as z_i^2, reading "
+                 "z_i k_0; (67) and (69) print x_n'^2 as x_n^{12} (x_n''^2 as x_n^{112}). With x'_i, R_0 x'_n, "
+                 "z'_i and x'_n restored all hold.", "transcription")
+
+LAMBDA_AS_A = Finding("th3.eq82-lambda",
+                      "(82) prints the SVD brackets as (U_23 A_23 V_23^T)(U_21 A_21 V_21^T)^{-1}: with the "
+                      "pure-parameter matrices A inside, the chain says A = U A V^T, false on the random three views "
+                      "drawn; with the singular values Λ_23, Λ_21 of (42), as (83) prints them, it holds.",
+                      "transcription")
 
 XY_CASE = Finding("th3.case", "The seed's text confuses the case of x and X: the line after (15) prints "
                   "z'_i = k_0(a_7 X_i + a_8 Y_i + z_i) with X_i, Y_i for the object coordinates x_i, y_i (the next line "

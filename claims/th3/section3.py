@@ -408,13 +408,16 @@ CLAIMS = [
           finding=F.XY_CASE, transcription="Checked for i = 1, as printed (image coordinates X_i, Y_i).",
           readings=(Reading("object coordinates", "z1' = k0*(a7*z1*X1 + a8*z1*Y1 + z1)",
                             "X_i, Y_i read as x_i = z_i X_i, y_i = z_i Y_i, which the next line substitutes"),)),
-    claim("eq16", "(16)", r"a_7^{(0)}X_i + a_8^{(0)}Y_i + 1 = \frac{z_i^2}{z_i}k_0", "a7*X1 + a8*Y1 + 1 = z1'/(z1*k0)",
-          _four(forms.denominator), seed_lines=(1408, 1411), try_latex_parser=False,
-          readings=(Reading("k_0 as a factor", "a7*X1 + a8*Y1 + 1 = z1'/z1*k0",
-                            "the k_0 set after the fraction read as multiplying it"),),
-          transcription="z_i^2 is OCR for z'_i. The k_0 set after the fraction is read as the rest of its denominator, "
-                        "z'_i/(z_i k_0): the line after (16) shows the same displacement (it prints z'_i/z_i with 'k_0 > 0' "
-                        "beside it), and only this reading follows from the line before; the other reading is judged too."),
+    claim("eq16", "(16)", r"a_7^{(0)}X_i + a_8^{(0)}Y_i + 1 = \frac{z_i^2}{z_i}k_0", "a7*X1 + a8*Y1 + 1 = z1^2/z1*k0",
+          _four(forms.denominator), seed_lines=(1408, 1411), try_latex_parser=False, finding=F.PRIMES,
+          readings=(Reading("z'_i over z_i k_0", "a7*X1 + a8*Y1 + 1 = z1'/(z1*k0)",
+                            "z_i^2 read as z'_i and the k_0 set after the fraction as the rest of its denominator: "
+                            "the line after (16) shows the same displacement (it prints z'_i/z_i with 'k_0 > 0' "
+                            "beside it), and only this reading follows from the line before"),
+                    Reading("k_0 as a factor", "a7*X1 + a8*Y1 + 1 = z1'/z1*k0",
+                            "z_i^2 read as z'_i, the k_0 set after the fraction multiplying it")),
+          transcription="Judged as printed, z_i^2/z_i times k_0, i.e. z_i k_0 (the seed renders the prime of z'_i as "
+                        "an exponent 2); checked for i = 1. The readings restore z'_i and place k_0 either way."),
     claim("d_positive", "(16) d_i > 0", r"Since the object points must be in front of the camera … [2] shows that k_0 < 0 corresponds to the case that the object points move to the back of the camera … d_{i} > 0 … for i = 1, 2, 3",
           None, lambda: PropertyTarget(check=_d_positive), seed_lines=(1413, 1426),
           transcription="'z_1' > 1 and z_1 > 1' (in front of the image plane at F = 1) is taken as z_i, z'_i > 0 for every point."),

@@ -180,7 +180,9 @@ def _ellipsoid():
     From the model: x' = H x with H^T H = k^2 V Λ^2 V^T, x_n = V^T x, x'_n = V^T x'."""
     sphere = (p2.xnp.T * p2.xnp)[0]
     ellipsoid = p2.k**2 * sum(p2.lam[i]**2 * p2.xn[i]**2 for i in range(3))
-    return lambda: Target(derived=sp.Eq(ellipsoid, sphere), scene=fr.scene("II"))
+    return lambda: Target(derived=sp.Eq(ellipsoid, sphere), scene=fr.scene("II"),
+                          no_repair="the seed renders the primes of x_n'^2 as a 1 in the exponent (a transcription "
+                                    "slip): the reading restores them")
 
 
 def _identities() -> Evidence:
@@ -297,19 +299,27 @@ def _concentric() -> Evidence:
                     {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **example}}, assumptions=VIEWS_SETUP)
 
 
-def _svd_inverse() -> Evidence:
-    """(82), last step: (U Λ V^T)^{-1} = V Λ^{-1} U^T for rotations U, V and Λ = diag(λ) > 0.
+def _svd_chain() -> Evidence:
+    """(82), the two lines after A13 = A23 A21^{-1}: as printed, with A23, A21 inside the SVD brackets.
 
-    (U Λ V^T)(V Λ^{-1} U^T) = U Λ (V^T V) Λ^{-1} U^T, so V^T V = I and U U^T = I (proved for the rotation
-    of a symbolic quaternion) give I."""
+    With Λ there (the SVD (42)) the chain is (U Λ V^T)^{-1} = V Λ^{-1} U^T, proved for the rotation V of a symbolic
+    quaternion (the same for U) and checked on random three views; as printed it says A = U A V^T."""
     V = quaternion_rotation(1, *sp.symbols("q1:4", real=True))
     L = sp.diag(*sc.lam21)
-    orthogonal = all(is_zero(e) for e in V.T * V - sp.eye(3)) and all(is_zero(e) for e in V * V.T - sp.eye(3))
-    ok = orthogonal and L * L.inv() == sp.eye(3)
-    return Evidence(ok, ok, r"(U_{21} \Lambda_{21} V_{21}^T)^{-1} = V_{21} \Lambda_{21}^{-1} U_{21}^T",
-                    "Proved symbolically: (U Λ V^T)(V Λ^{-1} U^T) = U Λ (V^T V) Λ^{-1} U^T = U U^T = I, as V^T V = V V^T = I "
-                    "for the rotation V of a symbolic quaternion (the same for U) and Λ Λ^{-1} = I for Λ = diag(λ1, λ2, λ3) > 0; "
-                    "the seed prints Λ as 'A' inside the brackets.")
+    proved = all(is_zero(e) for e in V.T * V - sp.eye(3)) and all(is_zero(e) for e in V * V.T - sp.eye(3)) \
+        and L * L.inv() == sp.eye(3)
+    with_lambda, printed, example = nu.svd_chain(INSTANCES)
+    holds = printed == INSTANCES
+    return Evidence(holds, False, r"A_{13} = (U_{23} \Lambda_{23} V_{23}^T)(V_{21} \Lambda_{21}^{-1} U_{21}^T)",
+                    f"As printed, with A23, A21 inside the brackets, the chain says A23 A21^{{-1}} = "
+                    f"(U23 A23 V23^T)(V21 A21^{{-1}} U21^T): it holds in {printed}/{INSTANCES} random three views. "
+                    f"With Λ23, Λ21 there (the SVD (42), as (83) prints them) it holds in {with_lambda}/{INSTANCES}, "
+                    f"and the last step "
+                    f"(U Λ V^T)^{{-1}} = V Λ^{{-1}} U^T is {'proved' if proved else 'not proved'} symbolically "
+                    f"(V^T V = V V^T = I for the rotation of a symbolic quaternion, Λ Λ^{{-1}} = I).",
+                    {"point": example} if example else None,
+                    assumptions=("two rigid motions t2 -> t1, t2 -> t3 of one plane, the four points in front in "
+                                 "every view", "A_ij normalised to (A_ij)_33 = 1 by (4)"))
 
 
 def _eq83_printed() -> Evidence:
@@ -412,12 +422,18 @@ CLAIMS = [
           f"{mat_t('v')}*w'*{mat('v')}*Matrix([delta', 0, 1]) = w'*Matrix([delta', 0, 1])", _frame_normal(sc.wp_, sc.deltap_),
           seed_lines=(1963, 1965), transcription="Checked for +δ'; the columns of V23 are v_ij (the same scene)."),
     claim("eq66_69", "(66)-(69)", r"d_{1} = k_{21}^{2} \left\{ \left[ \lambda_{1}^{(2,1)} \right]^{2} x_{n}^{2} + \left[ \lambda_{2}^{(2,1)} \right]^{2} y_{n}^{2} + \left[ \lambda_{3}^{(2,1)} \right]^{2} z_{n}^{2} \right\}, d_1 = x_n^{12} + y_n^{12} + z_n^{12}",
-          "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn'^2 + yn'^2 + zn'^2", _ellipsoid(), seed_lines=(1937, 1957),
-          transcription="The two equations (66), (67) share the constant d1 on the circle, so they are checked as one identity "
-                        "for every point of the patch: the t2 ellipsoid value equals the t1 sphere value. The seed prints "
-                        "x_n^{12} for x_n'^2 (and x_n^{112} for x_n''^2 in (69)). Part III's k21, λ^(2,1) and the t2, t1 "
-                        "coordinates in the V21 frame are Part II's k, λ, x_n, x'_n; checked on Part II's Theorem II scene. "
-                        "(68)-(69) are the same identity for the pair (2, 3).",
+          "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn^12 + yn^12 + zn^12", _ellipsoid(),
+          seed_lines=(1937, 1957), finding=F.PRIMES,
+          readings=(Reading("primes restored",
+                            "k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2) = xn'^2 + yn'^2 + zn'^2",
+                            "x_n^{12} read as x_n'^2: the t1 point's sphere, as the text says ('at t_1 ... the "
+                            "sphere')"),),
+          transcription="Judged as printed, with the exponent 12 (the seed renders the prime of x_n'^2 as a 1, and "
+                        "x_n''^2 of (69) as x_n^{112}). The two equations (66), (67) share the constant d1 on the "
+                        "circle, so they are checked as one identity for every point of the patch: the t2 ellipsoid "
+                        "value equals the t1 sphere value. Part III's k21, λ^(2,1) and the t2, t1 coordinates in the "
+                        "V21 frame are Part II's k, λ, x_n, x'_n; checked on Part II's Theorem II scene. (68)-(69) are "
+                        "the same identity for the pair (2, 3).",
           try_latex_parser=False),
     claim("IV.centres", "after (69), the circles' centres", r"Obviously, for a particular planar patch, as \mathbf{d}_1 increases, the dimension of the ellipsoid in (66) also increases and, consequently, the center of the rigid circle that lies on the intersection of the planar patch and the ellipsoid becomes closer to the z_n axis. In the limit, as d_1 goes to infinity, the center is on the z axis.",
           None, lambda: PropertyTarget(check=_centres), seed_lines=(1967, 1967), finding=F.CENTRES),
@@ -452,8 +468,9 @@ CLAIMS = [
           _views(forms.composed_inverse, SCALE), seed_lines=(2036, 2038), inherited_from="th3.eq81",
           notes="(35) and (81) give it; with the normalisation A13 = A23 A21^{-1}/(A23 A21^{-1})_33."),
     claim("eq82.svd", "(82) SVD", r"= (U_{23} A_{23} V_{23}^{T})(U_{21} A_{21} V_{21}^{T})^{-1}, = (U_{23} A_{23} V_{23}^{T})(V_{21} A_{21}^{-1} U_{21}^{T})",
-          None, lambda: PropertyTarget(check=_svd_inverse), seed_lines=(2040, 2043),
-          transcription="'A_{23}', 'A_{21}' inside the brackets are Λ23, Λ21 (the SVD (42))."),
+          None, lambda: PropertyTarget(check=_svd_chain), seed_lines=(2040, 2043), finding=F.LAMBDA_AS_A,
+          transcription="Judged as printed, with A_23, A_21 inside the SVD brackets (the seed renders Λ as A there; "
+                        "the details give the chain with Λ23, Λ21 too)."),
     claim("eq83", "(83)", r"= U_{23} \begin{bmatrix} \pm 1 \\ \pm 1 \end{bmatrix} (g^{-1} I) U_{23}^{T}",
           None, lambda: PropertyTarget(check=_eq83_printed), seed_lines=(2045, 2059), finding=F.U23_LAST,
           transcription="diag(±1, ±1, ±1) printed as a two-row column."),

@@ -337,6 +337,35 @@ def eq83(n: int = 20) -> int:
 
 
 @lru_cache(maxsize=None)
+def svd_chain(n: int = 20) -> tuple[int, int, dict]:
+    """(82): A23 A21^{-1} against (U23 M23 V23^T)(V21 M21^{-1} U21^T) on random three views (independent motions),
+    with M = Λ (the SVD (42)) and with M = A (as the seed prints the brackets).
+
+    Returns (instances where the Λ chain holds, instances where the printed chain holds, the first printed failure)."""
+    rng = random.Random("th3/eq82")
+    with_lambda, printed, example = 0, 0, {}
+    with mp.workdps(DPS):
+        for _ in range(n):
+            m21 = nu.random_motion(rng, "II")
+            m23 = None
+            while m23 is None:
+                m23 = _second_motion(rng, m21, "independent")
+            A21, A23 = m21.A, m23.A
+            lam21, U21, V21 = nu.svd(A21)
+            lam23, U23, V23 = nu.svd(A23)
+            left = A23 * mp.inverse(A21)
+            chain = (U23 * mp.diag(lam23) * V23.T) * (V21 * mp.inverse(mp.diag(lam21)) * U21.T)
+            as_printed = (U23 * A23 * V23.T) * (V21 * mp.inverse(A21) * U21.T)
+            with_lambda += mp.mnorm(left - chain, 1) < TOL * mp.mnorm(left, 1)
+            ok = mp.mnorm(left - as_printed, 1) < TOL * mp.mnorm(left, 1)
+            printed += ok
+            if not ok and not example:
+                example = {"A21": _fmt(A21), "A23": _fmt(A23), "A23 A21^-1": _fmt(left),
+                           "(U23 A23 V23^T)(V21 A21^-1 U21^T)": _fmt(as_printed)}
+    return with_lambda, printed, example
+
+
+@lru_cache(maxsize=None)
 def eq83_printed(n: int = 20) -> tuple[int, str]:
     """(83) as its last lines print it, A13 = U23 S (g^{-1} I) U23^T: how often it equals A23 A21^{-1} (as eq83 draws)."""
     rng = random.Random("th3/eq83-printed")

@@ -10,7 +10,7 @@ from eqaudit.numeric import evaluate
 from pins import pinned
 
 VERDICTS = {
-    'lzk.sensor': 'discrepancy',
+    'lzk.sensor': 'confirmed',
     'lzk.sensor.xv1': 'discrepancy',
     'lzk.sensor.yv1': 'discrepancy',
     'lzk.sensor.xv2': 'discrepancy',

@@ -232,18 +232,28 @@ def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(resul
         assert (r.verdict, r.finding) == ("discrepancy", findings.F_REFS.id) and "proved" in r.summary
 
 
-# --- lzk.sensor-symbols, lzk.eq21-row3: symbols the paper never defines -------------------------------------------
+# --- lzk.sensor, lzk.eq21-row3: symbols the paper never defines -----------------------------------------------------
 
-@pytest.mark.parametrize("claim_id, finding, undefined, line, reading", [
-    ("lzk.sensor", findings.F_SENSOR_SYMBOLS, ("x_y", "y_y"), 23, "x_v, y_v"),
-    ("lzk.eq21", findings.F_EQ21, ("Z_1'",), 283, "third row")])
-def test_undefined_symbols_are_garbles_with_a_confirmed_reading(results, claim_id, finding, undefined, line, reading):
+def _only_on_line(names, line):
     lines = SEED.read_text(encoding="utf-8").splitlines()
-    for name in undefined:
+    for name in names:
         assert [i + 1 for i, text in enumerate(lines) if name in text] == [line]
-    r = results[claim_id]
-    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", finding.id)
-    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [(reading, "confirmed")]
+
+
+def test_undefined_sensor_symbols_are_reconstructed_and_judged_as_printed_too(results):
+    """x_y, y_y occur nowhere else in the paper: garbled, so read as x_v, y_v; taken as free symbols they fail."""
+    _only_on_line(("x_y", "y_y"), 23)
+    r = results["lzk.sensor"]
+    assert (r.verdict, r.finding) == ("confirmed", "")
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("x_y, y_y as printed", "discrepancy")]
+
+
+def test_eq21_third_row_is_a_garble_with_a_confirmed_reading(results):
+    """Z'_1 occurs nowhere else; the row's legible a'_1, b'_1 are wrong too, so the printed row stays a discrepancy."""
+    _only_on_line(("Z_1'",), 283)
+    r = results["lzk.eq21"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.F_EQ21.id)
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("third row", "confirmed")]
 
 
 def test_eq21_third_row_is_the_z_row_of_r_transpose():

@@ -36,7 +36,7 @@ VERDICTS = {
     "th2.theorem1.abc": "confirmed",
     "th2.theorem1.count": "confirmed_numerically",
     "th2.theorem1.condition": "discrepancy",
-    "th2.eq17_18": "confirmed",
+    "th2.eq17_18": "discrepancy",
     "th2.sphere_ellipsoid": "confirmed",
     "th2.circle_perpendicular": "confirmed",
     "th2.lambda_nonzero": "confirmed",

@@ -149,9 +149,28 @@ def test_eq68_primes_printed_fails_where_k_lambda1_is_not_one():
     assert (c**2 - 1) * (xn.T * xn)[0] - bracket * c**2 != 0
 
 
+def test_eq17_18_sphere_is_the_primed_point_not_twelfth_powers(results):
+    """(17) = (18) on a Theorem I motion (Δ = q R n): |x'_n|² = k²Σλ_i² x_n,i², which Σ x_n,i^12 is not."""
+    m = nu.random_motion(random.Random(17), "I")
+    lam, _, V = nu.svd(m.A)
+    X, Y = m.points[0]
+    ray = mp.matrix([X, Y, 1])
+    x = ray / (m.n.T * ray)[0]
+    xp = m.H * x
+    assert x[2] > 0 and xp[2] > 0
+    assert any(mp.almosteq(lam[i], lam[i + 1], mp.mpf(10)**-40) for i in (0, 1))  # Theorem I: a repeated value
+    xn, xnp = V.T * x, V.T * xp
+    ellipsoid = m.k**2 * sum(lam[i]**2 * xn[i]**2 for i in range(3))
+    assert mp.almosteq(sum(c**2 for c in xnp), ellipsoid, mp.mpf(10)**-40)
+    assert abs(sum(c**12 for c in xn) - ellipsoid) > mp.mpf(10)**-3
+    r = results["th2.eq17_18"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.PRIMES.id)
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("primes restored", "confirmed")]
+
+
 def test_eq68_reading_with_primes_is_confirmed(results):
     r = results["th2.eq68"]
-    assert r.verdict == "discrepancy" and r.cause == "transcription"
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.PRIMES.id)
     assert [rd["verdict"] for rd in r.readings] == ["confirmed"]
 
 

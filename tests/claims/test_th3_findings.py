@@ -102,11 +102,52 @@ def test_eq21_with_object_coordinates_is_not_a_unit_ray():
     assert sp.simplify(col - sp.Matrix([X0 * z0, Y0 * z0, 1]) / sp.sqrt((X0 * z0)**2 + (Y0 * z0)**2 + 1)) != sp.zeros(3, 1)
 
 
-def test_eq16_reading_with_k0_as_a_factor_is_wrong(claims):
+def test_eq16_as_printed_is_z_k0_and_the_restored_prime_over_z_k0_holds(results):
     v = _exact(sc.four_scene())
+    _four_point_assumptions(v)
+    z, zp, k0 = v[sc.zs[1]], v[sc.zps[1]], v[sc.k0]
     den = v[d.a_[6]] * v[d.Xs[1]] + v[d.a_[7]] * v[d.Ys[1]] + 1
-    assert den == v[sc.zps[1]] / (v[sc.k0] * v[sc.zs[1]]) and v[sc.k0] != 1
-    assert judge(claims["th3.eq16"], "a7*X1 + a8*Y1 + 1 = z1'/z1*k0").verdict == "discrepancy"
+    assert den == zp / (k0 * z) and k0 != 1
+    assert den != z**2 / z * k0 and den != zp / z * k0  # as printed (z_i k_0), and z'_i/z_i times k_0
+    r = results["th3.eq16"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", "th3.primes")
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("z'_i over z_i k_0", "confirmed"),
+                                                                  ("k_0 as a factor", "discrepancy")]
+
+
+def test_eq66_69_sphere_is_the_primed_point_not_twelfth_powers(results):
+    """(66) = (67) at a point of a random Part II motion: k²Σλ_i² x_n,i² = |x'_n|², not Σ x_n,i^12."""
+    with mp.workdps(50):
+        m = nu2.random_motion(random.Random(66), "II")
+        lam, _, V = nu2.svd(m.A)
+        X, Y = m.points[0]
+        ray = mp.matrix([X, Y, 1])
+        x = ray / (m.n.T * ray)[0]
+        xp = m.H * x
+        assert x[2] > 0 and xp[2] > 0
+        xn, xnp = V.T * x, V.T * xp
+        ellipsoid = m.k**2 * sum(lam[i]**2 * xn[i]**2 for i in range(3))
+        assert mp.almosteq(ellipsoid, sum(c**2 for c in xnp), mp.mpf(10)**-40)
+        assert abs(ellipsoid - sum(c**12 for c in xn)) > mp.mpf(10)**-3
+    r = results["th3.eq66_69"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", "th3.primes")
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("primes restored", "confirmed")]
+
+
+def test_eq82_svd_brackets_hold_with_lambda_not_with_a(results):
+    """A = U Λ V^T and A^{-1} = V Λ^{-1} U^T, but U A V^T != A: (82) as printed equates A23 A21^{-1} with a
+    different matrix."""
+    with mp.workdps(50):
+        for seed in range(3):
+            A = nu2.random_motion(random.Random(seed), "II").A
+            lam, U, V = nu2.svd(A)
+            L = mp.diag(lam)
+            assert mp.mnorm(U * L * V.T - A, 1) < mp.mpf(10)**-40
+            assert mp.mnorm(mp.inverse(A) - V * mp.inverse(L) * U.T, 1) < mp.mpf(10)**-40
+            assert mp.mnorm(U * A * V.T - A, 1) > mp.mpf(10)**-3
+    r = results["th3.eq82.svd"]
+    assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", "th3.eq82-lambda")
+    assert r.counterexample and "A23 A21^-1" in r.counterexample["point"]
 
 
 def test_d_positive_holds_under_the_set_up():
