@@ -205,6 +205,9 @@ void eq_fuzz_report(void)
     if (!strcmp(TARGETS[EQ_FUZZ_TARGET].name, "planar_motion") || !strcmp(TARGETS[EQ_FUZZ_TARGET].name, "svd3"))
         printf("%s: batch variants checked: EQ_ISA_NONE .. %d (eq_batch_isa(); -1: the vector unit is not linked); "
                "vector lanes run: %ld\n", TARGETS[EQ_FUZZ_TARGET].name, eq_batch_isa(), vector_lanes);
+    else if (!strcmp(TARGETS[EQ_FUZZ_TARGET].name, "planar_three_views"))
+        printf("%s: batch variant eq_batch_isa() = %d; vector lanes run: %ld\n", TARGETS[EQ_FUZZ_TARGET].name,
+               eq_batch_isa(), vector_lanes);
     for (i = 0; i < N_ORACLES; ++i)
         if (checked[i])
             printf("%s: oracle %s: %ld checks, largest error %.3g of its bound\n", TARGETS[EQ_FUZZ_TARGET].name,
@@ -649,7 +652,11 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     const int npts = t->npts_max < 0 ? 0 : (size > 1 ? data[1] % span : 0) + t->npts_min - 1;
     const int n_in = t->n_fixed + t->n_per_pt * (npts > 0 ? npts : 0);
     const int n_out = t->per_solution * t->max_solutions;
-    const int simd = !strcmp(t->name, "planar_motion"); /* eq_planar_motion_batch may run vector lanes */
+    /* the batches that may run vector lanes: eq_planar_motion_batch (every variant), and
+     * eq_planar_three_views_batch, which decomposes A21 and A23 by it (the default variant) */
+    const int variants = !strcmp(t->name, "planar_motion");
+    const int simd = variants || (!strcmp(t->name, "planar_three_views") && npts <= EQ_THREE_VIEW_BLOCK_PTS);
+    const int nmat = variants ? 1 : 2; /* the 3x3 matrices at the start of the input: A, or A12 and A23 */
     const int nb = simd ? BATCH_SIMD : BATCH;
     double *in = decode(data, size, n_in), *ins = malloc((size_t)nb * (size_t)n_in * sizeof(double) + 1);
     double *out = malloc((size_t)n_out * sizeof(double)), *outs = malloc((size_t)nb * (size_t)n_out * sizeof(double));
@@ -666,13 +673,15 @@ static void check_solver(const target *t, const uint8_t *data, size_t size)
     }
     if (rc > 0 && !all_finite(out, rc * t->per_solution)) fail("NaN or inf in a valid solution", rc);
     if (rc > 0 && t->oracle) t->oracle(npts, in, out, rc);
-    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places; for planar_motion only A's */
+    for (b = 0; b < nb; ++b) /* instance b: the values rotated by b places; for a vector batch only the matrices' */
         for (i = 0; i < n_in; ++i)
-            ins[(size_t)n_in * b + i] = !simd ? in[(i + b) % n_in] : i < 9 ? block_entry(in, i, b) : in[i];
-    for (isa = EQ_ISA_NONE - 1; isa <= (simd ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {
+            ins[(size_t)n_in * b + i] = !simd ? in[(i + b) % n_in]
+                                        : i < 9 * nmat ? block_entry(in + i / 9 * 9, i % 9, b) : in[i];
+    for (isa = EQ_ISA_NONE - 1; isa <= (variants ? eq_batch_isa() : EQ_ISA_NONE - 1); ++isa) {
         if (isa < EQ_ISA_NONE) t->batch((size_t)nb, npts, ins, outs, st); /* the default entry point */
         else eq_planar_motion_batch_isa(isa, (size_t)nb, npts, ins, outs, st);
-        if (isa >= EQ_ISA_PORTABLE) vector_lanes += nb / EQ_SIMD_W * EQ_SIMD_W;
+        if (isa >= EQ_ISA_PORTABLE || (simd && !variants && eq_batch_isa() >= EQ_ISA_PORTABLE))
+            vector_lanes += nb / EQ_SIMD_W * EQ_SIMD_W;
         for (b = 0; b < nb; ++b) {
             const double *xb = ins + (size_t)n_in * b, *ob = outs + (size_t)n_out * b;
             const int rb = t->single(npts, xb, out);

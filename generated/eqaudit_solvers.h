@@ -88,12 +88,15 @@ void eq_real_roots_batch(size_t n, int degree, const double *EQ_RESTRICT coef, d
  * zero, or a lane so near the refinement threshold of Theorem I's fold that the margin
  * EQ_SIMD_MARGIN lambda1 cannot tell on which side it lies) is solved by the single-call code,
  * bit for bit; the other lanes, those refined near the fold included, agree with it within the
- * error bounds above. */
+ * error bounds above.  eq_planar_three_views_batch decomposes A21 and A23 by eq_planar_motion_batch,
+ * EQ_SIMD_W instances at a time with up to EQ_THREE_VIEW_BLOCK_PTS points (the single call beyond),
+ * with the single call's statuses. */
 #define EQ_SIMD_W 32                /* instances per block: four AVX-512 vectors, their chains overlapping */
 #define EQ_SIMD_SWEEPS 4            /* fixed Jacobi sweeps: every random motion converges in 4 (in 3: 56 %) */
 #define EQ_SIMD_RANK_RTOL 0x1p-20   /* sv3 at or below this * sv1: the lane takes eq_svd3 */
 #define EQ_SIMD_MARGIN 1e-10        /* relative to lambda1: decisions this close to a threshold take the scalar code */
 #define EQ_SIMD_COND_RTOL 0x1p-7    /* planar_motion: sv3 at or below this * sv1 takes the single call (F22) */
+#define EQ_THREE_VIEW_BLOCK_PTS 8   /* planar_three_views: the most points a vector block takes */
 /* The variants, for tests and benchmarks: */
 #define EQ_ISA_NONE     (-1) /* every lane by the single-call code */
 #define EQ_ISA_PORTABLE 0    /* the vector loops in plain C99 */

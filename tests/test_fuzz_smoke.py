@@ -131,8 +131,9 @@ def test_every_entry_point_has_a_harness():
 # the targets whose answers the harness checks (its oracle summary names them at exit)
 ORACLES = set(TARGETS)  # every target: its answers solve their equations (fuzz/harness.c)
 # the targets whose batch check runs a whole vector block (EQ_SIMD_W + 1 instances per execution,
-# each through every variant): an eighth of the executions checks about as many lanes as the others
-VECTOR = ("planar_motion", "svd3")
+# through every variant, or for planar_three_views through the default one): an eighth of the
+# executions checks about as many lanes as the others
+VECTOR = ("planar_motion", "svd3", "planar_three_views")
 
 
 @pytest.mark.parametrize("max_exp", [64, 0], ids=["2^+-64", "full-range"])
@@ -147,8 +148,8 @@ def test_short_fuzz_run(target, max_exp, corpus, tmp_path):
     if target in ORACLES:
         assert re.search(rf"{target}: oracle .*: [1-9][0-9]* checks", proc.stdout), proc.stdout[-2000:]
     if target in VECTOR:  # the vector lanes ran: eq_batch_isa() found the linked kernels, and whole blocks were given
-        assert re.search(rf"{target}: batch variants checked: EQ_ISA_NONE \.\. [0-9].*vector lanes run: [1-9]",
-                         proc.stdout), proc.stdout[-2000:]
+        assert re.search(rf"{target}: batch variants? (checked: EQ_ISA_NONE \.\. |eq_batch_isa\(\) = )[0-9].*"
+                         rf"vector lanes run: [1-9]", proc.stdout), proc.stdout[-2000:]
 
 
 @pytest.mark.parametrize("name", sorted(REGRESSIONS))

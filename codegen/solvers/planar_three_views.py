@@ -43,4 +43,4 @@ Returns 1; EQ_ERR_NONFINITE; EQ_ERR_ARGUMENT (npts < 0, tol outside [0, 1)); EQ_
 singular, a decomposition degenerate, or no unique agreeing pair, e.g. the motions share
 both candidate normals or one of them is a pure rotation); EQ_ERR_NO_SOLUTION (no pair
 agrees).""",
-    n_in="19 + 2 * npts", n_out="27", args=("int npts",), blocks=blocks)
+    n_in="19 + 2 * npts", n_out="27", args=("int npts",), blocks=blocks, own_batch=True)

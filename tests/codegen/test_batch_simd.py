@@ -218,3 +218,29 @@ def test_numpy_batch_statuses_match_c(lib, cases):
     diff = np.minimum(np.abs(np.where(live, out - out_c, 0.0)).max(axis=1),
                       np.abs(np.where(live, out - swapped, 0.0)).max(axis=1))
     assert diff.max() <= 1e-12
+
+
+@pytest.mark.parametrize("npts", [0, 4, 9])
+def test_three_views_batch_is_the_single_call(lib, npts):
+    """eq_planar_three_views_batch decomposes A21 and A23 in vector blocks: the single call's statuses,
+    its values within 1e-12, and its bits where no block runs (npts > EQ_THREE_VIEW_BLOCK_PTS, the last
+    lanes, the rows that fail a check before the decompositions)."""
+    from eqaudit.codegen.verify import planar_three_views_cases
+    c = planar_three_views_cases(3 * SIMD_W + 5, "tests")
+    pts = np.tile(c.inputs[:, 19:27], 3)[:, :2 * npts]
+    X = np.c_[c.inputs[:, :19], pts]
+    rot = np.linalg.qr(np.arange(1.0, 10.0).reshape(3, 3) + np.eye(3) * 5)[0]
+    X[3, 0] = np.nan                   # EQ_ERR_NONFINITE
+    X[40, :9] = np.outer([1.0, 2.0, 3.0], [1.0, 1.0, 1.0]).ravel()  # A12 singular: EQ_ERR_DEGENERATE
+    X[41, 18] = 1.5                    # tol outside [0, 1): EQ_ERR_ARGUMENT
+    X[70, 9:18] = (rot / rot[2, 2]).ravel()  # t2 -> t3 a pure rotation: EQ_ERR_DEGENERATE
+    single = [lib.planar_three_views(x, npts) for x in X]
+    ref, st0 = np.array([o for o, _ in single]), np.array([s for _, s in single])
+    out, st = lib.planar_three_views(X, npts)
+    assert np.array_equal(st, st0) and list(st0[[3, 40, 41, 70]]) == [-1, -2, -4, -2]
+    ok = st0 == 1
+    assert ok.sum() == len(X) - 4
+    assert np.abs(out[ok] - ref[ok]).max() <= 1e-12
+    tail = np.arange(len(X)) >= len(X) // SIMD_W * SIMD_W
+    exact = ok & (tail if npts <= 8 else True)
+    assert np.array_equal(out[exact], ref[exact])
