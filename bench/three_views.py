@@ -1,13 +1,13 @@
-"""The motion from three views (Tsai & Huang, Part III, Section IV): eqaudit's planar_three_views (C batch,
-C one ctypes call per instance, NumPy batch) on the same random scenes (codegen/verify.py's 50-digit three-view
-scenes, 4 points), against batched np.linalg.svd of the two matrices A21, A23 each instance decomposes
-(the yardstick of bench/decomposition.py; no peer solves the three-view problem).
+"""The motion from three views (Tsai & Huang, Part III, Section IV): eqaudit's planar_three_views
+(C batch, C one ctypes call per instance, NumPy batch) on the same random scenes (codegen/verify.py's
+50-digit three-view scenes, 4 points), against batched np.linalg.svd of the two matrices A21, A23
+each instance decomposes (the yardstick of bench/decomposition.py; no peer solves this problem).
 
     python bench/three_views.py [-n 5000] [--repeat 5]
 
 Per solver: ns per instance, the speed-up against the yardstick and against the C calls one at a
-time from Python (its ctypes overhead included; ratios > 1: faster), and the error against the 50-digit truth (relative, entries of R21, t21,
-R23, t23, n). Writes bench/results/three_views.json.
+time from Python (their ctypes overhead included; ratios > 1: faster), and the error against the
+50-digit truth (relative, entries of R21, t21, R23, t23, n). Writes bench/results/three_views.json.
 """
 from __future__ import annotations
 
