@@ -22,9 +22,10 @@ def published_statement(claim: Claim, namespace, formula: str | None = None) -> 
 UNEXPANDED_NODES = 1000  # a statement larger than this, multiplied out, is shown with its matrix products kept
 
 
-def published_latex(claim: Claim, namespace, statement: Statement, formula: str | None = None) -> str:
+def published_latex(claim: Claim, namespace, statement: Statement, formula: str | None = None,
+                    quantity: bool = False) -> str:
     """The LaTeX the report shows for ``statement``, the :func:`published_statement` of the same
-    arguments.
+    arguments (``quantity``: compared with a derived quantity, see :meth:`Statement.latex`).
 
     As the engine reads it (products multiplied out), unless that has more than
     :data:`UNEXPANDED_NODES` nodes: then with the matrix products, sums and powers as the text
@@ -32,10 +33,10 @@ def published_latex(claim: Claim, namespace, statement: Statement, formula: str 
     """
     if sum(sum(1 for _ in sp.preorder_traversal(e)) for e in statement.equations()) > UNEXPANDED_NODES:
         try:
-            return Statement.from_eqs(parse(_text(claim, formula), namespace, unexpanded=True)).latex()
+            return Statement.from_eqs(parse(_text(claim, formula), namespace, unexpanded=True)).latex(quantity)
         except FormulaError:  # a text only the evaluating reading accepts: shown multiplied out
             pass
-    return statement.latex()
+    return statement.latex(quantity)
 
 
 def latex_parser_status(claim: Claim, namespace, statement: Statement, scene) -> str:

@@ -101,8 +101,11 @@ class Statement:
     def equations(self) -> list[sp.Eq]:
         return [self.main, *self.definitions]
 
-    def latex(self) -> str:
-        parts = [_latex_eq(self.main)] + [_latex_eq(d) for d in self.definitions]
+    def latex(self, quantity: bool = False) -> str:
+        """LaTeX of the equations; with ``quantity`` (the statement is compared with a derived quantity, its main
+        equation read as ``lhs - rhs``) a main equation ``expr = 0`` is shown as the bare ``expr`` it was written as."""
+        bare = quantity and all(r == 0 for _, r in self.pairs())
+        parts = [sp.latex(self.main.lhs) if bare else _latex_eq(self.main)] + [_latex_eq(d) for d in self.definitions]
         return r",\quad ".join(parts)
 
 

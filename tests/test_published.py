@@ -56,3 +56,16 @@ def test_a_small_statement_is_shown_multiplied_out(claims):
     ns = claim.target().namespace
     statement = published_statement(claim, ns)
     assert published_latex(claim, ns, statement) == statement.latex()
+
+
+@pytest.mark.parametrize("text, plain, quantity", [
+    ("a*b - k", r"a b - k = 0", r"a b - k"),
+    ("Matrix([[a, b], [b, a]])", r"\left[\begin{matrix}a & b\\b & a\end{matrix}\right] = "
+     r"\left[\begin{matrix}0 & 0\\0 & 0\end{matrix}\right]", r"\left[\begin{matrix}a & b\\b & a\end{matrix}\right]"),
+    ("a = b", "a = b", "a = b"),
+])
+def test_a_bare_expression_compared_with_a_quantity_is_shown_bare(text, plain, quantity):
+    """A condition (Z_k != 0) or a matrix (R_theta) is written as an expression: compared with a derived quantity it
+    is shown as written, not as the equation expr = 0 the engine stores (which reads as the opposite of Z_k != 0)."""
+    st = Statement.from_eqs(parse(text, NS))
+    assert st.latex() == plain and st.latex(quantity=True) == quantity

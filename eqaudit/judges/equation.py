@@ -58,7 +58,7 @@ def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> 
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
     parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"
-    shown = published_latex(claim, ns, statement, formula)
+    shown = published_latex(claim, ns, statement, formula, compare.derived_is_quantity(target))
     return judge_statement(claim, target, statement, parser, shown)[0]
 
 
@@ -69,8 +69,8 @@ def judge_statement(claim: Claim, target: Target, statement: Statement, parser: 
     points = target.scene.points(compare.POINTS, compare.DPS)
     with mpmath.workdps(compare.DPS):
         comp = compare.numeric(statement, target, points)
-    common = dict(published=shown or statement.latex(), derived=derived_latex(target), points=len(points),
-                  digits=compare.DIGITS, latex_parser=parser)
+    common = dict(published=shown or statement.latex(compare.derived_is_quantity(target)),
+                  derived=derived_latex(target), points=len(points), digits=compare.DIGITS, latex_parser=parser)
     agreement = _agreement(claim, target, statement, comp, points, common)
     if agreement is not None:
         return agreement, []
