@@ -84,15 +84,19 @@ CLAIMS = [
           try_latex_parser=False, seed_lines=(272, 272)),
     claim("eq21", "(21)", SECTION,
           r"= \begin{bmatrix} r_1 & r_4 & r_7 \\ r_2 & r_5 & r_8 \\ r_3 & r_6 & r_9 \end{bmatrix} \begin{pmatrix} Z_k' \begin{bmatrix} e_1' \\ e_2' \\ 1 \end{bmatrix} - \begin{bmatrix} T_x \\ T_y \\ T_z \end{bmatrix} \end{pmatrix} - \begin{bmatrix} X_c \\ 0 \\ Z_c \end{bmatrix} \text{…} = \left| \begin{array}{c} a_1' Z_k' + b_1' \\ a_2' Z_k' + b_2' \\ a_1' Z_1' + b_1' \end{array} \right|.",
-          f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a1'*Z1' + b1'])",
+          f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a1'*Zk' + b1'])",
           lambda: Target(derived=sp.Eq(d.world_point(d.Zkp, d.Ep) - d.Tc, _second()), scene=d.SCENE_UNDEFINED,
-                         no_repair="the printed row needs three edits (Z'_1, a'_1, b'_1); the reading 'third row' is "
-                                   "the row with all three made"),
-          transcription="Judged literally: the third row prints a_1' Z_1' + b_1', and Z'_1 is defined nowhere in the paper "
-                        "(the scene draws it freely). The reading 'third row' takes it for a_3' Z_k' + b_3', the third row "
-                        "of a' Z'_k + b' that (26) uses. " + INTERLEAVED,
+                         no_repair="the third row's a'_1, b'_1 (and Z'_1) stand for a'_3, b'_3 (and Z'_k), edits "
+                                   "the reading 'third row' makes"),
+          transcription="The third row prints a_1' Z_1' + b_1'. Z'_1 is defined nowhere in the paper (garbled): read "
+                        "as Z'_k, the one depth at t2. The legible a'_1, b'_1 are judged as printed. The reading 'third "
+                        "row' takes the row for a_3' Z_k' + b_3', the third row of a' Z'_k + b' that (26) uses; the "
+                        "reading 'Z'_1 as printed' takes Z'_1 as a symbol of its own. " + INTERLEAVED,
           readings=(Reading("third row", f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a3'*Zk' + b3'])",
-                            "the third entry of a' Z'_k + b', as in (26)"),),
+                            "the third entry of a' Z'_k + b', as in (26)"),
+                    Reading("Z'_1 as printed",
+                            f"{RT}*(Zk'*{EP} - {T}) - {TC} = Matrix([a1'*Zk' + b1', a2'*Zk' + b2', a1'*Z1' + b1'])",
+                            "the undefined Z'_1 taken as a symbol of its own (the scene draws it freely)")),
           finding=F_EQ21, try_latex_parser=False, seed_lines=(278, 283)),
     claim("eq22", "(22)", SECTION, r"= R_{\theta} \begin{bmatrix} r_{1} & r_{4} & r_{7} \\ r_{2} & r_{5} & r_{8} \\ r_{3} & r_{6} & r_{9} \end{bmatrix} \begin{pmatrix} Z_{k} \begin{bmatrix} e_{1} \\ e_{2} \\ 1 \end{bmatrix} - \begin{bmatrix} T_{x} \\ T_{y} \\ T_{z} \end{bmatrix} \end{pmatrix} -R_{\theta} \begin{bmatrix} X_{c} \\ 0 \\ Z_{c} \end{bmatrix} = R_{\theta} \begin{vmatrix} a_1 Z_k + b_1 \\ a_2 Z_k + b_2 \\ a_3 Z_k + b_3 \end{vmatrix}.(22)",
           f"{RTH}*({RT}*(Zk*{EE} - {T})) - {RTH}*{TC} = {RTH}*{AZB}",

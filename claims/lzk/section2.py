@@ -200,15 +200,18 @@ CLAIMS += [
     claim("theorem2.1.hyp3", "Theorem 2.1, hypothesis 3", SECTION, r"a'_2 \neq 0", "a2'", _hyp("a'_2"),
           notes="Compared with the denominator of k' = a_2/a'_2 from (27).", try_latex_parser=False, seed_lines=(103, 103)),
     claim("theorem2.1.hyp4", "Theorem 2.1, hypothesis 4", SECTION, r"a'_1 + a'_3 - k'^2(a''_1 + a''_3) \neq 0",
-          "a1' + a3' - k'^2*(a1'' + a3'')",
+          "a1' + a3' - k'^2*(a1'^2 + a3'^2)",
           lambda: Target(derived=d.depth_divisors()["leading"], scene=d.SCENE_UNDEFINED, defined_up_to="scale"),
-          transcription="Judged literally: a''_1, a''_3 are defined nowhere in the paper, so the printed condition does not "
-                        "depend on the configuration alone (the scene draws them freely) and is not the divisor of the proof. "
-                        "Each exponent 2 was turned into a prime; the reading 'Appendix A' reconstructs the condition as the "
-                        "proof states it (lzk.hyp3.used), a_1^2 + a_3^2 - k'^2(a_1'^2 + a_3'^2) != 0.",
+          transcription="a''_1, a''_3 are defined nowhere in the paper (garbled): read as a'_1^2, a'_3^2, the second "
+                        "prime standing for an exponent 2. The legible a'_1 + a'_3 is judged as printed, which is not the "
+                        "divisor of the proof. The reading 'Appendix A' reads every prime that stands for an exponent 2 "
+                        "as one, as the proof states the condition (lzk.hyp3.used): a_1^2 + a_3^2 - k'^2(a_1'^2 + "
+                        "a_3'^2) != 0; the reading 'a'' as printed' takes a''_1, a''_3 as symbols of their own.",
           readings=(Reading("Appendix A", "a1^2 + a3^2 - k'^2*(a1'^2 + a3'^2)",
                             "every prime of the printed condition that stands for an exponent 2 read as one, as the "
-                            "proof in Appendix A states the condition"),),
+                            "proof in Appendix A states the condition"),
+                    Reading("a'' as printed", "a1' + a3' - k'^2*(a1'' + a3'')",
+                            "the undefined a''_1, a''_3 taken as symbols of their own (the scene draws them freely)")),
           finding=F_HYP4, try_latex_parser=False, seed_lines=(103, 103)),
     claim("def.e", "Theorem 2.1, e", SECTION,
           r"e_1 = \frac{x_{u_1}}{f}, e_2 = \frac{y_{u_1}}{f}, e_1' = \frac{x_{u_2}}{f}, e_2' = \frac{y_{u_2}}{f}",

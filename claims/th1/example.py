@@ -54,5 +54,6 @@ CLAIMS = [
            r"c/A = \cos 51.8^{\circ}; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/8.74",
            ex.solution2_check, seed_lines=(270, 273), finding=F_EX_SOL2,
            transcription="The seed prints n_3 = cos 47 without a degree sign; read as 47° (a lost decimal, e.g. "
-                         "47.9°, would change the n3 finding)."),
+                         "47.9°, would change the n3 finding), a further slip restored since θ = 1.59° already makes "
+                         "the claim a discrepancy."),
 ]

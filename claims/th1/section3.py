@@ -219,7 +219,7 @@ CLAIMS = [
 ]
 
 _T18 = ("The seed prints the unknown of the last line of (18) as c; the unknowns of (13) have c̄ there, so it is "
-        "read as c̄.")
+        "read as c̄ (a further slip restored: the wrong 1 + c̄ of (18) makes the claim a discrepancy either way).")
 CLAIMS_18 = [  # key, label, unknown, printed, transcription, transcription note, seed line
     ("dx", "Δx''", p.dxpp, r"\Delta x'' = \frac{a_1(a_1a_8F - a_1 + 1) + (a_1a_8 - a_2a_7)F}{a_7F(a_1a_8F - a_1 + 1)}",
      "Deltax'' = (a1*(a1*a8*F - a1 + 1) + (a1*a8 - a2*a7)*F)/(a7*F*(a1*a8*F - a1 + 1))", "", 279),

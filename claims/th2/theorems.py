@@ -767,7 +767,8 @@ CLAIMS = [
     claim("eq65_66", "(65)-(66)", r'''\begin{bmatrix} x_n^{"} \\ y_n^{"} \\ z_n^{"} \end{bmatrix} = R^{t} \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}, \begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = \begin{bmatrix} x_n'' \\ y_n'' \\ z_n'' \end{bmatrix} + \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix}''',
           f"{XNP} = {FRAME}*{XN} + {DELTAP}", _frames_mixed(), seed_lines=(1051, 1063), finding=FRAMES_MIXED,
           transcription="R^t in (65) is R' = U^T R V (23) and Δ' = U^T Δ (24), 'as defined by (23) and (24)'; x''_n eliminated: "
-                        "together (65) and (66) say x'_n = R' x_n + Δ'.",
+                        "together (65) and (66) say x'_n = R' x_n + Δ'. Read as R^T the frames would be wrong too: the "
+                        "claim is a discrepancy either way.",
           notes="x_n = V^T x and x'_n = V^T x' (11), (12) give x'_n = V^T R V x_n + V^T Δ: the printed frames mix U and V, so "
                 "(65)-(66) fail whenever U != V, even for Δ = 0. The proof uses only |x''_n| = |x_n| and (67), where the "
                 "mix survives when Δ != 0 (th2.eq67)."),

@@ -350,6 +350,7 @@ def _line_plane():
 AN = "Matrix([[an1, an2, an3], [an4, an5, an6], [an7, an8, 1]])"
 XN, XNP = "Matrix([xn, yn, zn])", "Matrix([xn', yn', zn'])"
 J1 = "(X0*X1 + Y0*Y1 + 1)"
+S_PRINTED = "s = (X0^2 + Y0^2 + 1)^(1/2)"  # (22) as printed (th3.eq22)
 J2 = "(X0'*X1' + Y0'*Y1' + 1)"
 
 CLAIMS = [
@@ -386,7 +387,8 @@ CLAIMS = [
           "cof1 = d2*d3*(X2*Y3 - X3*Y2)*(e2*(d3*f1 - d1*f3)*Y3 - e3*(d2*f1 - d1*f2)*Y2)", _lemma(lambda: forms.cofactor(1), DEGREE),
           seed_lines=(1361, 1367), finding=F.COFACTORS,
           transcription="'cos' (and 'cot' in the next two) is OCR for cof: the cofactor of the entry d_1 X_1, i.e. the "
-                        "determinant of the printed 5 x 5 minor."),
+                        "determinant of the printed 5 x 5 minor (a further slip restored: the printed right side is not "
+                        "that cofactor either way)."),
     claim("lemma1.cof2", "Lemma I, cof(d2X2)", r"\cot(d_2X_2) = d_1d_3(X_1Y_3 - X_3Y_1)[e_1(d_3f_2 - d_2f_3)Y_3 - e_3(d_1f_2 - d_2f_1)Y_1]",
           "cof2 = d1*d3*(X1*Y3 - X3*Y1)*(e1*(d3*f2 - d2*f3)*Y3 - e3*(d1*f2 - d2*f1)*Y1)", _lemma(lambda: forms.cofactor(2), DEGREE),
           seed_lines=(1367, 1369), finding=F.COFACTORS, transcription="'cot' is OCR for cof (the cofactor of d_2 X_2)."),
@@ -450,18 +452,23 @@ CLAIMS = [
           seed_lines=(1550, 1556), finding=F.S_EXPONENT,
           transcription="The matrix layout is broken: the third column is (sX_0, sY_0, s), the first two R_o1, R_o2."),
     claim("eq23", "(23)", r"X_{ni} = \frac{x_{ni}}{z_{ni}} = \frac{R_{01}^{T} J}{s[X_{0}Y_{0}^{1}] J}, \frac{R_{01}^{T} J'}{s[X_{0}Y_{0}^{1}] J'}",
-          f"Xni = (r11*X1 + r21*Y1 + r31)/(s*{J1})", _camera(lambda: forms.rotated_image(0, False)), seed_lines=(1566, 1575),
+          f"Xni = (r11*X1 + r21*Y1 + r31)/(s*{J1}); {S_PRINTED}", _camera(lambda: forms.rotated_image(0, False)),
+          seed_lines=(1566, 1575), inherited_from="th3.eq22",
           transcription="i = 1; J' = (X_i, Y_i, 1)^T (printed (x_i/z_i, y_i/z_i, 1)); Y_0^1 is the row [X_0 Y_0 1]; R_01 is "
-                        "R_o1; s is R03's normalising factor (see th3.eq22)."),
-    claim("eq24", "(24)", r"Y_{ni} = \frac{R_{o2}^{T} J'}{s[X_{o}Y_{o}1] J'}", f"Yni = (r12*X1 + r22*Y1 + r32)/(s*{J1})",
-          _camera(lambda: forms.rotated_image(1, False)), seed_lines=(1577, 1580)),
+                        "R_o1; s as (22) prints it, (X_0^2 + Y_0^2 + 1)^{1/2} (th3.eq22: R03's normalising factor needs "
+                        "the exponent -1/2)."),
+    claim("eq24", "(24)", r"Y_{ni} = \frac{R_{o2}^{T} J'}{s[X_{o}Y_{o}1] J'}",
+          f"Yni = (r12*X1 + r22*Y1 + r32)/(s*{J1}); {S_PRINTED}", _camera(lambda: forms.rotated_image(1, False)),
+          seed_lines=(1577, 1580), inherited_from="th3.eq22", transcription="s as (22) prints it, as for (23)."),
     claim("eq25", "(25)", r"X_{ni}' = \frac{R_{ol}^{T} J''}{s[X_{o}'Y_{o}'l] J''}", f"Xni' = (r11*X1' + r21*Y1' + r31)/(s*{J2})",
           _camera(lambda: forms.rotated_image(0, True)), seed_lines=(1582, 1592), finding=F.X0_PRIMED,
-          transcription="J'' is printed (X_i, Y_i, 1) but is (X'_i, Y'_i, 1) (the seed loses primes throughout; (25)-(26) "
-                        "transform the t2 image); 'l' is 1 and R_ol is R_o1."),
+          transcription="Two further slips are restored, since the primed X'_0, Y'_0 already make (25) a discrepancy: "
+                        "J'' is printed (X_i, Y_i, 1) but is (X'_i, Y'_i, 1) (the seed loses primes throughout; (25)-(26) "
+                        "transform the t2 image), and s is R03's normalising factor, not (22)'s printed "
+                        "(X_0^2 + Y_0^2 + 1)^{1/2} (th3.eq22). 'l' is 1 and R_ol is R_o1."),
     claim("eq26", "(26)", r"Y_{ni}' = \frac{R_{o2}^T J''}{s[X_o'Y_o'1] J''}", f"Yni' = (r12*X1' + r22*Y1' + r32)/(s*{J2})",
           _camera(lambda: forms.rotated_image(1, True)), seed_lines=(1587, 1592), finding=F.X0_PRIMED,
-          transcription="J'' = (X'_i, Y'_i, 1)^T, as for (25)."),
+          transcription="J'' = (X'_i, Y'_i, 1)^T and s the normalising factor, two further slips restored, as for (25)."),
     claim("eq27", "(27)", r"\begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k_n A_n \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
           f"{XNP} = kn*{AN}*{XN}", _camera(_rotated_pure, prove=False), seed_lines=(1596, 1599),
           notes="x_n = R0^T x, x'_n = R0^T x'; A_n, k_n are the pure parameters of the new configuration: A_n = H_n/(H_n)_33, "

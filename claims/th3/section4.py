@@ -449,7 +449,8 @@ CLAIMS = [
     claim("eq72", "(72)", r"\left\{ \left[ \lambda_{1}^{(2,3)} \right]^{2} + \left[ \frac{\lambda_{3}^{(2,3)}}{\gamma} \alpha \right]^{2} \right\} x_{n}^{2} - 2\alpha \left[ \frac{\lambda_{3}^{(2,3)}}{\gamma} \right]^{2} x_{n} + \left[ \lambda_{2}^{(2,3)} \right]^{2} y_{n}^{2}, + \left[ \frac{\lambda_3^{(2,3)}}{Y} \right]^2 = d_2",
           "(lambda1'^2 + (lambda3'/gamma*alpha)^2)*xn^2 - 2*alpha*(lambda3'/gamma)^2*xn + lambda2'^2*yn^2 + (lambda3'/gamma)^2 = d2",
           _ellipse(sc.lam23, sc.k23, sc.dd[1]), seed_lines=(1985, 1989), finding=F.K_DROPPED,
-          transcription="'Y' in the last bracket is OCR for γ; λ_j^(2,3) is lambda_j'."),
+          transcription="'Y' in the last bracket is OCR for γ, a further slip restored since the dropped k_23^2 makes "
+                        "(72) a discrepancy either way; λ_j^(2,3) is lambda_j'."),
     claim("eq73_76", "(73)-(76)", r"By equating the coefficients in (71) and (72) up to a positive proportionality constant h … \left[\lambda_{1}^{(2,1)}\right]^{2} + \left[\frac{\lambda_{3}^{(2,1)}}{\gamma}\alpha\right]^{2} - \frac{\mathrm{hd}_{1}}{\mathrm{d}_{2}}\left\{\left[\lambda_{1}^{(2,3)}\right]^{2} + \left[\frac{\lambda_{3}^{(2,3)}}{\gamma}\alpha\right]^{2}\right\}; -2\frac{\alpha}{d_1}\left[\frac{\lambda_3^{(2,1)}}{\gamma}\right]^2 = \frac{h}{d_2}\left\{-2\alpha\left[\frac{\lambda_3^{(2,3)}}{\gamma}\right]^2\right\}; \frac{\left[\lambda_{2}^{(2,1)}\right]^{2}}{d_{1}} = \frac{h}{d_{2}} \left[\lambda_{2}^{(2,3)}\right]^{2}; \frac{1}{d_1} \left[ \frac{\lambda_3^{(2,1)}}{\gamma} \right]^2 = \frac{h}{d_2} \left[ \frac{\lambda_3^{(2,3)}}{\gamma} \right]^2",
           None, lambda: PropertyTarget(check=_eq73_76), seed_lines=(1991, 2001),
           transcription="The '−' after the first bracket of (73) is OCR for '='."),

@@ -110,7 +110,16 @@ def test_hyp4_names_symbols_the_paper_never_defines(results):
     assert [i + 1 for i, line in enumerate(lines) if "a''" in line] == [103]  # only in the condition itself
     r = results["lzk.theorem2.1.hyp4"]
     assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.F_HYP4.id)
-    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("Appendix A", "confirmed_up_to")]
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("Appendix A", "confirmed_up_to"),
+                                                                  ("a'' as printed", "discrepancy")]
+
+
+def test_hyp4_with_the_undefined_primes_read_as_squares_is_still_not_the_divisor():
+    """The legible a'_1 + a'_3 of the printed condition is not a_1^2 + a_3^2: not a multiple of the leading coefficient."""
+    a1, a3, a1p, a3p, k = sp.symbols("a_1 a_3 a'_1 a'_3 k'")
+    judged = a1p + a3p - k**2 * (a1p**2 + a3p**2)
+    leading = a1**2 + a3**2 - k**2 * (a1p**2 + a3p**2)
+    assert sp.cancel(judged / leading).free_symbols  # not a constant multiple
 
 
 # --- lzk.b3-index: the third row of −Rᵀ T − T_c has r_9 T_z -------------------------------------------------------
@@ -253,7 +262,8 @@ def test_eq21_third_row_is_a_garble_with_a_confirmed_reading(results):
     _only_on_line(("Z_1'",), 283)
     r = results["lzk.eq21"]
     assert (r.verdict, r.cause, r.finding) == ("discrepancy", "transcription", findings.F_EQ21.id)
-    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("third row", "confirmed")]
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("third row", "confirmed"),
+                                                                  ("Z'_1 as printed", "discrepancy")]
 
 
 def test_eq21_third_row_is_the_z_row_of_r_transpose():

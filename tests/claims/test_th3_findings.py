@@ -170,6 +170,23 @@ def test_eq22_unit_column_needs_the_reciprocal_root():
         assert sp.simplify((col.T * col)[0] - norm) == 0
 
 
+def test_eq23_24_with_the_printed_s_are_off_by_its_square(results):
+    """(23)-(24) divide by s [X_0 Y_0 1] J = R03^T J only with s = w^{-1/2}, w = X_0^2 + Y_0^2 + 1; with (22)'s printed
+    s = w^{1/2} the image coordinate is w times too small: inherited from th3.eq22."""
+    v = _exact(sc.camera_scene())
+    J = sp.Matrix([v[d.Xs[1]], v[d.Ys[1]], 1])
+    R0 = sc.r0.xreplace(v)
+    w = v[d.Xs[0]]**2 + v[d.Ys[0]]**2 + 1
+    row = (sp.Matrix([[v[d.Xs[0]], v[d.Ys[0]], 1]]) * J)[0]
+    assert w != 1 and sp.simplify((R0[:, 2].T * J)[0] - row / sp.sqrt(w)) == 0
+    X_true = (R0[:, 0].T * J)[0] / (R0[:, 2].T * J)[0]
+    assert sp.simplify((R0[:, 0].T * J)[0] / (sp.sqrt(w) * row) - X_true / w) == 0
+    for cid in ("th3.eq23", "th3.eq24"):
+        r = results[cid]
+        assert (r.verdict, r.cause, r.inherited_from) == ("discrepancy", "inherited", "th3.eq22")
+        assert r.repairs and "-1/2" in r.repairs[0]
+
+
 @pytest.mark.parametrize("cid, fixed", [
     ("th3.eq25", "Xni' = (r11*X1' + r21*Y1' + r31)/(s*(X0*X1' + Y0*Y1' + 1))"),
     ("th3.eq26", "Yni' = (r12*X1' + r22*Y1' + r32)/(s*(X0*X1' + Y0*Y1' + 1))"),
