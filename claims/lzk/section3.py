@@ -35,7 +35,7 @@ EQ19 = [r"x = \sqrt[3]{\sqrt{\frac{b^2}{4} + \frac{a^3}{27} - \frac{b}{2}}} - \s
 ROOT_PRINTED = "x = cbrt(sqrt(b^2/4 + a^3/27 - b/2)) - cbrt(sqrt(b^2/4 + a^3/27 + b/2)) - f/3"
 ROOT_CARDANO = "x = cbrt(sqrt(b^2/4 + a^3/27) - b/2) - cbrt(sqrt(b^2/4 + a^3/27) + b/2) - f/3"
 NO_REPAIR_19 = ("f, g, h are (18)'s coefficients over its leading one, so (18)'s repair (lzk.eq18) is theirs; with it "
-                "the reading 'Cardano' agrees (tests/claims/test_lzk_findings.py)")
+                "(19), its roots closed before ∓b/2, agrees (tests/claims/test_lzk_findings.py)")
 ABFGH = ("a = g - f^2/3; b = 2*f^3/27 - f*g/3 + h"
          f"; f = -2*a3*(b1*c1 - b2*c2)/{L} + c2*(a2*b3 + a3*b2)/{L} + c1*(a1*b3 + a3*b1)/{L}"
          f"; g = -2*a3*(b1*c2 - b2*c1)/{L} + c1*(a2*b3 - a3*b2)/{L} + -c2*(a1*b3 - a3*b1)/{L}"
@@ -163,13 +163,15 @@ CLAIMS = [
     claim("eq18.leading", "(18), hypothesis", SECTION, r"c_1(a_2b_3 + a_3b_2) - c_2(a_1b_3 + a_3b_1) \neq 0", L, _leading,
           notes="Compared with the leading coefficient of the derived cubic; where it vanishes x = tan(θ/2) is infinite (θ = π) "
                 "or the configuration is degenerate.", try_latex_parser=False, seed_lines=(226, 226)),
-    claim("eq19", "(19)", SECTION, ", ".join(EQ19), f"{ROOT_PRINTED}; {ABFGH}",
+    claim("eq19", "(19)", SECTION, ", ".join(EQ19), f"{ROOT_CARDANO}; {ABFGH}",
           _t(lambda: sp.Eq(d.x, d.tan_half_angle()), no_repair=NO_REPAIR_19),
           hypotheses=("c_1(a_2b_3 + a_3b_2) - c_2(a_1b_3 + a_3b_1) != 0",), seed_lines=(230, 241),
-          transcription="Judged as the seed sets it: the square roots close after ∓b/2. The reading 'Cardano' closes them "
-                        "before ∓b/2, as Cardano's formula has it (lzk.eq19.cardano); the definitions of a, b, f, g, h "
-                        "printed after (19) are part of the claim.",
-          readings=(Reading("Cardano", f"{ROOT_CARDANO}; {ABFGH}", "the square roots close before ∓b/2 (Cardano's formula)"),),
+          transcription="The square roots are closed before ∓b/2, as Cardano's formula has it: the seed closes them "
+                        "after ∓b/2 (lzk.eq19.cardano), a further slip restored since the f of (18) already makes (19) "
+                        "a discrepancy; the reading 'as the seed sets it' judges the roots as printed. The definitions "
+                        "of a, b, f, g, h printed after (19) are part of the claim.",
+          readings=(Reading("as the seed sets it", f"{ROOT_PRINTED}; {ABFGH}",
+                            "the square roots closed after ∓b/2, as the seed sets them"),),
           inherited_from="lzk.eq18", try_latex_parser=False),
     claim("eq19.cardano", "(19), root formula", SECTION, "Then equation (18) has a real root (see [6], [7], [8]) " + EQ19[0],
           None, lambda: PropertyTarget(check=_root_formula), seed_lines=(228, 230), finding=F_RADICAL,

@@ -191,9 +191,9 @@ def test_cubic_x2_sign(results):
 def test_eq19_inherits_the_sign_and_with_it_repaired_the_cardano_reading_holds(results):
     r = results["lzk.eq19"]
     assert (r.verdict, r.cause, r.inherited_from) == ("discrepancy", "inherited", "lzk.eq18")
-    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("Cardano", "discrepancy")]
+    assert [(rd["name"], rd["verdict"]) for rd in r.readings] == [("as the seed sets it", "discrepancy")]
     claim = BY_ID["lzk.eq19"]
-    cardano = claim.readings[0].formula
+    cardano = claim.formula  # the roots closed before ∓b/2, the seed's further slip restored
     assert cardano.count("b1*c1 - b2*c2") == 1  # the x² coefficient inside f
     fixed = judge(claim, cardano.replace("f = -2*a3*(b1*c1 - b2*c2)", "f = -2*a3*(b1*c1 + b2*c2)"))
     assert fixed.verdict in ("confirmed", "confirmed_numerically"), fixed.summary
