@@ -71,9 +71,16 @@ def _two_prod(a, b):
 def dot2(x, y, c=0.0):
     """c + sum_k x[..., k] y[..., k] as if computed in twice the precision (Dot2, like eq_dot2)."""
     x, y = numpy.broadcast_arrays(x, y)
-    s, e = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1]), 0.0
-    for k in range(x.shape[-1]):
-        p, pe = _two_prod(x[..., k], y[..., k])
+    c = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1])
+    return _dot2_terms(((x[..., k], y[..., k]) for k in range(x.shape[-1])), c)
+
+
+def _dot2_terms(terms, c=0.0):
+    """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
+    scalars, broadcast together) as if computed in twice the precision: dot2's arithmetic."""
+    s, e = c, 0.0
+    for x, y in terms:
+        p, pe = _two_prod(x, y)
         s, t = _two_sum(s, p)
         e = e + (t + pe)
     return s + e
@@ -856,37 +863,43 @@ def planar_pure_lsq(inp, npts):
 REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 - l3)) exceeds it
 
 
-def _planar_refine(A, o):
-    """Vectorised eq_planar_refine of the normalised solutions o ((K, 16)) of the matrices A
-    ((K, 3, 3)): one Newton step on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in
-    twice the precision (dot2).  Returns o with the rows refined where the step is a polish."""
-    R, t, n = o[:, :9].reshape(-1, 3, 3), o[:, 9:12], o[:, 12:15]
-    H = R + t[:, :, None] * n[:, None, :]
-    kappa = (H * A).sum(axis=(1, 2)) / (A * A).sum(axis=(1, 2))
-    x = numpy.stack(numpy.broadcast_arrays(R, t[:, :, None], -kappa[:, None, None]), axis=-1)
-    y = numpy.stack(numpy.broadcast_arrays(1.0, n[:, None, :], A), axis=-1)
-    E = dot2(x, y)                                               # R + t n^T - kappa A
-    Rc = numpy.swapaxes(R, 1, 2)                                 # Rc[:, i] is column i of R
-    O = dot2(Rc[:, :, None, :], Rc[:, None, :, :], -numpy.eye(3))  # R^T R - I
-    N = dot2(n, n, -1.0)
-    RtE, RtA = numpy.einsum("mki,mkj->mij", R, E), numpy.einsum("mki,mkj->mij", R, A)
-    b = numpy.einsum("mki,mk->mi", R, t)
-    M, rhs, I3 = numpy.zeros((len(o), 7, 7)), numpy.zeros((len(o), 7)), numpy.eye(3)
-    for r, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
-        M[:, r, :3] = -(I3[i][None, :] * n[:, j, None] + n[:, i, None] * I3[j][None, :])
-        M[:, r, 3:6] = -(b[:, i, None] * I3[j][None, :] + I3[i][None, :] * b[:, j, None])
-        M[:, r, 6] = RtA[:, i, j] + RtA[:, j, i]
-        rhs[:, r] = RtE[:, i, j] + RtE[:, j, i] - O[:, i, j]
-    M[:, 6, 3:6] = 2.0 * n
-    rhs[:, 6] = -N
-    z, ok = solve(M, rhs)
-    dt = numpy.einsum("mij,mj->mi", R, z[:, :3])
-    Rn = R + (-E - dt[:, :, None] * n[:, None, :] - t[:, :, None] * z[:, None, 3:6] + z[:, 6, None, None] * A)
-    nxt = numpy.concatenate([Rn.reshape(-1, 9), t + dt, n + z[:, 3:6]], axis=1)
-    ok &= (numpy.abs(nxt - o[:, :15]) <= 1e-6 * (1.0 + numpy.abs(o[:, :15]))).all(axis=1)   # a polish only
-    o = o.copy()
-    o[ok, :15] = nxt[ok]
-    return o
+_REFINE_PAIRS = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))   # the rows (i, j) of R^T R = I
+
+
+def _planar_refine(a, o):
+    """Vectorised eq_planar_refine, in place, one column per solution: the normalised solutions o
+    ((16, K): value k of each in o[k]) of the matrices whose entries (r, k) are a[3 r + k] ((9, K)).
+    One Newton step on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the
+    precision (dot2); o keeps the step where it is a polish.  The operations of the C, in its order."""
+    R, t, n = o[:9], o[9:12], o[12:15]
+    tr, nc = t.repeat(3, axis=0), numpy.tile(n, (3, 1))      # t_i and n_j at entry 3 i + j
+    kappa = ((R + tr * nc) * a).sum(axis=0) / (a * a).sum(axis=0)   # summed over the entries in order
+    E = _dot2_terms(((R, 1.0), (tr, nc), (-kappa, a)))             # R + t n^T - kappa A
+    Rc = R.reshape(3, 3, -1)                                 # Rc[k, i]: entry (k, i) of R
+    I, J = numpy.array(_REFINE_PAIRS).T
+    ci, cj = numpy.concatenate((Rc[:, I], n[:, None]), axis=1), numpy.concatenate((Rc[:, J], n[:, None]), axis=1)
+    OR = _dot2_terms(zip(ci, cj), numpy.array([[-1.0 if i == j else 0.0] for i, j in _REFINE_PAIRS] + [[-1.0]]))
+    # OR[r]: (R^T R - I)_ij at the pair r, OR[6] = n^T n - 1
+    Ec, Ac = E.reshape(3, 3, -1), a.reshape(3, 3, -1)
+    RtE = Rc[0, :, None] * Ec[0, None] + Rc[1, :, None] * Ec[1, None] + Rc[2, :, None] * Ec[2, None]
+    RtA = Rc[0, :, None] * Ac[0, None] + Rc[1, :, None] * Ac[1, None] + Rc[2, :, None] * Ac[2, None]
+    b = Rc[0] * t[0] + Rc[1] * t[1] + Rc[2] * t[2]                # R^T t
+    M, rhs = numpy.zeros((7, 7, o.shape[1])), numpy.empty((7, o.shape[1]))
+    for r, (i, j) in enumerate(_REFINE_PAIRS):   # -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A)
+        for k in range(3):                       #   = -O + S(R^T E)
+            M[r, k] = -((i == k) * n[j] + n[i] * (j == k))
+            M[r, 3 + k] = -(b[i] * (j == k) + (i == k) * b[j])
+        M[r, 6] = RtA[i, j] + RtA[j, i]
+        rhs[r] = RtE[i, j] + RtE[j, i] - OR[r]
+    M[6, 3:6] = 2.0 * n
+    rhs[6] = -OR[6]
+    z, ok = solve(M.transpose(2, 0, 1), rhs.T)
+    z = z.T
+    dt = Rc[:, 0] * z[0] + Rc[:, 1] * z[1] + Rc[:, 2] * z[2]
+    nxt = numpy.concatenate((R + (-E - dt.repeat(3, axis=0) * nc - tr * numpy.tile(z[3:6], (3, 1)) + z[6] * a),
+                             t + dt, n + z[3:6]))
+    ok &= (numpy.abs(nxt - o[:15]) <= 1e-6 * (1.0 + numpy.abs(o[:15]))).all(axis=0)   # a polish only
+    o[:15, ok] = nxt[:, ok]
 
 
 def _planar_keep(sol, pts):
@@ -914,18 +927,43 @@ def _planar_keep(sol, pts):
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
+BLOCK = 8192   # rows per block: a block's arrays stay in the core's cache through the SVD and Theorems I-III
+
+
 def planar_motion(inp, npts=0):
     """Motion and plane from the pure parameters (Part II, Theorems I-III); see eq_planar_motion.
-    Computed on one contiguous array per value (the inputs transposed, the SVD's entries, the
-    solutions' values), the output transposed back once."""
+    Computed block by block (BLOCK rows) on one contiguous array per value (the inputs transposed,
+    the SVD's entries, the solutions' values), each block's output transposed back once; then the
+    solutions near the fold are refined, all blocks' at once."""
     if not isinstance(npts, (int, numpy.integer)) or npts < 0:
         raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
     x, finite = _inputs(inp, 10 + 2 * npts)
     shape = x.shape[:-1]
-    x = numpy.array(x.reshape(-1, x.shape[-1]).T, order="C")   # x[k]: input value k of every row (a copy)
-    finite = finite.reshape(-1)
-    n = x.shape[1]
-    tol, a, pts = x[9], x[:9], x[10:].reshape(npts, 2, n)    # a[3 r + k]: entry (r, k) of A
+    x, finite = x.reshape(-1, x.shape[-1]), finite.reshape(-1)
+    n = len(x)
+    out, status, refine = numpy.empty((n, 32)), numpy.empty(n, dtype=int), numpy.empty(n, dtype=bool)
+    a = numpy.empty((9, n))   # a[3 r + k]: entry (r, k) of k A (signed and scaled), kept for the refinement
+    size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
+    for lo in range(0, n, size):
+        b = slice(lo, lo + size)
+        _planar_block(x[b], finite[b], npts, a[:, b], out[b], status[b], refine[b])
+    one, two = numpy.flatnonzero(refine & (status >= 1)), numpy.flatnonzero(refine & (status == 2))
+    if len(one):   # the kept solutions, in their slots of out (the first, and the second where there are two)
+        rows, slot = numpy.concatenate((one, two)), numpy.repeat((0, 16), (len(one), len(two)))
+        cols = slot[:, None] + numpy.arange(16)
+        o = out[rows[:, None], cols].T
+        with numpy.errstate(all="ignore"):
+            _planar_refine(a[:, rows], o)
+        out[rows[:, None], cols] = o.T
+    return out.reshape(shape + (32,)), status.reshape(shape)
+
+
+def _planar_block(x, finite, npts, a, out, status, refine):
+    """planar_motion on the rows x ((B, 10 + 2 npts)), finite where a row is, into out ((B, 32)),
+    status ((B,)) and a ((9, B), k A), with the solutions unrefined; refine: the rows near the fold."""
+    n = len(x)
+    numpy.copyto(a, x[:, :9].T)
+    tol, pts = x[:, 9].copy(), numpy.array(x[:, 10:].T.reshape(npts, 2, n), order="C")
     if not finite.all():
         a[:, ~finite] = 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
@@ -1102,24 +1140,21 @@ def planar_motion(inp, npts=0):
         both = sol.reshape(2, 16, n).transpose(1, 0, 2)     # both[k, m]: value k of solution m
         keep = _planar_keep(both, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)
-        refine = ~one & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
-        m, i = divmod(numpy.flatnonzero(keep & refine), n)   # solution m of row i
-        if len(i):
-            both[:, m, i] = _planar_refine(a[:, i].T.reshape(-1, 3, 3), both[:, m, i].T).T
+        numpy.logical_and(~one, (EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3), out=refine)
     keep1, keep2 = keep
     keep2 &= ~one
     swap = ~keep1 & keep2
     if swap.any():
         first[:, swap] = second[:, swap]
-    count = keep1.astype(int) + keep2
-    status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
+    numpy.add(keep1, keep2, out=status, dtype=int)
+    status[status == 0] = ERR_NO_SOLUTION
     status[case3 & (s < 0.0)] = ERR_DEGENERATE
     status[~(l2 > DEGENERATE_RTOL * l1)] = ERR_DEGENERATE   # rank <= 1 (or A = 0)
     status[~((tol >= 0.0) & (tol < 1.0))] = ERR_ARGUMENT
     status[~finite] = ERR_NONFINITE
     second[:, ~(keep1 & keep2)] = numpy.nan
     sol[:, status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
-    return numpy.ascontiguousarray(sol.T).reshape(shape + (32,)), status.reshape(shape)
+    numpy.copyto(out, sol.T)
 
 
 def planar_three_views(inp, npts=0):

@@ -139,3 +139,23 @@ def test_near_the_fold_the_solution_is_refined_to_the_exact_decomposition(lib, n
         refined[f"C variant {isa}"] = worst(lambda x, npts: lib.planar_motion_isa(isa, x, npts))
     monkeypatch.setattr(npm, "REFINE_ERROR", np.inf)
     assert max(refined.values()) < 1e-13 < worst(npm.planar_motion), refined
+
+
+def test_numpy_blocks_give_the_bits_of_one_block(npm, monkeypatch):
+    """The NumPy batch runs BLOCK rows at a time and refines all blocks' rows near the fold at once:
+    blocks of 5 rows (the last one shorter) give the bits of one block, error rows and refined
+    solutions included."""
+    rows = np.concatenate([_near_fold(16)[0], planar_motion_cases(21, "tests").inputs[:, :10].astype(float)])
+    rows[[3, 20], 2] = np.nan
+    rows[7, 9] = -1.0
+    rows[30, :9] = 0.0
+    one_block = npm.planar_motion(rows, 0)
+    monkeypatch.setattr(npm, "BLOCK", 5)
+    blocks = npm.planar_motion(rows, 0)
+    assert np.array_equal(one_block[1], blocks[1]) and np.array_equal(one_block[0], blocks[0], equal_nan=True)
+    assert list(blocks[1][[3, 20, 7, 30]]) == [ERR_NONFINITE, ERR_NONFINITE, ERR_ARGUMENT, ERR_DEGENERATE]
+    assert np.isnan(blocks[0][[3, 20, 7, 30]]).all()
+    monkeypatch.setattr(npm, "REFINE_ERROR", np.inf)
+    unrefined = npm.planar_motion(rows, 0)[0]
+    refined = ((unrefined != blocks[0]) & ~np.isnan(unrefined)).any(axis=1)
+    assert refined[:16].sum() >= 8, refined
