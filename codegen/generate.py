@@ -13,7 +13,7 @@ from importlib import resources
 from pathlib import Path
 
 from . import simd
-from .printing import c_lines, numpy_lines
+from .printing import c_lines, numpy_inplace_lines, numpy_lines
 from .solvers import SOLVERS
 from .spec import Solver
 
@@ -100,6 +100,15 @@ def _batch(s: Solver) -> str:
             f"    for (i = 0; i < n; ++i)\n        status[i] = eq_{s.name}({call});\n}}\n")
 
 
+def _numpy_theorem2(s: Solver) -> list[str]:
+    """planar_motion's Theorem II block for NumPy: every operation out= into a reused row, the two
+    solutions' values into the template's rows first[k] and second[k] (k in the order of st.names)."""
+    (st,) = s.blocks()["theorem2"]
+    half = len(st.names) // 2
+    targets = {name: f"{'first' if k < half else 'second'}[{k % half}]" for k, name in enumerate(st.names)}
+    return numpy_inplace_lines(st, "theorem20", targets, "l1")
+
+
 def render() -> dict[str, str]:
     """File name (relative to ``generated/``) -> content."""
     sources = sorted({src for s in SOLVERS for src in s.sources})
@@ -120,7 +129,10 @@ def render() -> dict[str, str]:
         c.append(fill(template(f"c/{s.name}.c"), blocks))
         if not s.own_batch:
             c.append("\n" + _batch(s))
-        py.append("\n\n" + fill(template(f"numpy/{s.name}.py"), _blocks(s, numpy_lines, _py_unpack)))
+        blocks = _blocks(s, numpy_lines, _py_unpack)
+        if s.name == "planar_motion":  # Theorem II's solutions written in place into the rows of sol
+            blocks["theorem2"] = _numpy_theorem2(s)
+        py.append("\n\n" + fill(template(f"numpy/{s.name}.py"), blocks))
     files = {f"{LIB}.h": "".join(h), f"{LIB}.c": "".join(c), f"{LIB}.py": "".join(py)}
     files[f"{simd.BATCH}.c"] = batch
     files["Makefile"] = fill(template("c/Makefile"), {"variants": simd.makefile_lines()})

@@ -983,97 +983,223 @@ def _planar_block(x, finite, npts, a, out, status, refine):
         # s = det U det V (Part II, Theorem I)
         s = (U11*U22*U33 - U11*U23*U32 - U12*U21*U33 + U12*U23*U31 + U13*U21*U32 - U13*U22*U31)*(V11*V22*V33 - V11*V23*V32 - V12*V21*V33 + V12*V23*V31 + V13*V21*V32 - V13*V22*V31)
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        # eqaudit.derivations.th2.theorems.theorem2_solutions
-        theorem20_0 = U12*V12
-        theorem20_1 = -l3
-        theorem20_2 = (l1 - l2)*(l1 + l2)/((l2 + l3)*(l2 + theorem20_1))
-        theorem20_3 = l2**(-1.0)
-        theorem20_4 = (theorem20_2 + 1)**(-1.0)
-        theorem20_5 = theorem20_3*theorem20_4
-        theorem20_6 = theorem20_5*(l1 + l3*s*theorem20_2)
-        theorem20_7 = U11*theorem20_6
-        theorem20_8 = l1*s
-        theorem20_9 = theorem20_1 + theorem20_8
-        theorem20_10 = numpy.sqrt(theorem20_2)
-        theorem20_11 = theorem20_10*theorem20_5
-        theorem20_12 = theorem20_11*theorem20_9
-        theorem20_13 = U13*theorem20_12
-        theorem20_14 = theorem20_13 + theorem20_7
-        theorem20_15 = l3*theorem20_2 + theorem20_8
-        theorem20_16 = theorem20_15*theorem20_5
-        theorem20_17 = l1 - l3*s
-        theorem20_18 = -theorem20_11*theorem20_17
-        theorem20_19 = U11*theorem20_18
-        theorem20_20 = U13*theorem20_16 + theorem20_19
-        theorem20_21 = U12*V22
-        theorem20_22 = U12*V32
-        theorem20_23 = U22*V12
-        theorem20_24 = U21*theorem20_6
-        theorem20_25 = U23*theorem20_12
-        theorem20_26 = theorem20_24 + theorem20_25
-        theorem20_27 = U21*theorem20_18
-        theorem20_28 = U23*theorem20_16 + theorem20_27
-        theorem20_29 = U22*V22
-        theorem20_30 = U22*V32
-        theorem20_31 = U32*V12
-        theorem20_32 = U31*theorem20_6
-        theorem20_33 = U33*theorem20_12
-        theorem20_34 = theorem20_32 + theorem20_33
-        theorem20_35 = U31*theorem20_18
-        theorem20_36 = U33*theorem20_16 + theorem20_35
-        theorem20_37 = U32*V22
-        theorem20_38 = U32*V32
-        theorem20_39 = -theorem20_9
-        theorem20_40 = theorem20_39*theorem20_5
-        theorem20_41 = theorem20_11*theorem20_17
-        theorem20_42 = U11*theorem20_41
-        theorem20_43 = U21*theorem20_41
-        theorem20_44 = U31*theorem20_41
-        theorem20_45 = V11*theorem20_10
-        theorem20_46 = V21*theorem20_10
-        theorem20_47 = V31*theorem20_10
-        theorem20_48 = -theorem20_13 + theorem20_7
-        theorem20_49 = U13*theorem20_15*theorem20_3*theorem20_4 - theorem20_19
-        theorem20_50 = theorem20_24 - theorem20_25
-        theorem20_51 = U23*theorem20_15*theorem20_3*theorem20_4 - theorem20_27
-        theorem20_52 = theorem20_32 - theorem20_33
-        theorem20_53 = U33*theorem20_15*theorem20_3*theorem20_4 - theorem20_35
-        a_R11 = V11*theorem20_14 + V13*theorem20_20 + theorem20_0
-        a_R12 = V21*theorem20_14 + V23*theorem20_20 + theorem20_21
-        a_R13 = V31*theorem20_14 + V33*theorem20_20 + theorem20_22
-        a_R21 = V11*theorem20_26 + V13*theorem20_28 + theorem20_23
-        a_R22 = V21*theorem20_26 + V23*theorem20_28 + theorem20_29
-        a_R23 = V31*theorem20_26 + V33*theorem20_28 + theorem20_30
-        a_R31 = V11*theorem20_34 + V13*theorem20_36 + theorem20_31
-        a_R32 = V21*theorem20_34 + V23*theorem20_36 + theorem20_37
-        a_R33 = V31*theorem20_34 + V33*theorem20_36 + theorem20_38
-        a_t1 = U13*theorem20_40 + theorem20_42
-        a_t2 = U23*theorem20_40 + theorem20_43
-        a_t3 = U33*theorem20_40 + theorem20_44
-        a_n1 = V13 + theorem20_45
-        a_n2 = V23 + theorem20_46
-        a_n3 = V33 + theorem20_47
-        b_R11 = V11*theorem20_48 + V13*theorem20_49 + theorem20_0
-        b_R12 = V21*theorem20_48 + V23*theorem20_49 + theorem20_21
-        b_R13 = V31*theorem20_48 + V33*theorem20_49 + theorem20_22
-        b_R21 = V11*theorem20_50 + V13*theorem20_51 + theorem20_23
-        b_R22 = V21*theorem20_50 + V23*theorem20_51 + theorem20_29
-        b_R23 = V31*theorem20_50 + V33*theorem20_51 + theorem20_30
-        b_R31 = V11*theorem20_52 + V13*theorem20_53 + theorem20_31
-        b_R32 = V21*theorem20_52 + V23*theorem20_53 + theorem20_37
-        b_R33 = V31*theorem20_52 + V33*theorem20_53 + theorem20_38
-        b_t1 = U13*theorem20_3*theorem20_39*theorem20_4 - theorem20_42
-        b_t2 = U23*theorem20_3*theorem20_39*theorem20_4 - theorem20_43
-        b_t3 = U33*theorem20_3*theorem20_39*theorem20_4 - theorem20_44
-        b_n1 = V13 - theorem20_45
-        b_n2 = V23 - theorem20_46
-        b_n3 = V33 - theorem20_47
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m
+        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
-        numpy.stack((a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                     a_t1, a_t2, a_t3, a_n1, a_n2, a_n3), out=first[:15])
-        numpy.stack((b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                     b_t1, b_t2, b_t3, b_n1, b_n2, b_n3), out=second[:15])
+        # eqaudit.derivations.th2.theorems.theorem2_solutions, in place
+        theorem20_rows = numpy.empty((35,) + l1.shape)
+        theorem20_0 = numpy.multiply(U12, V12, out=theorem20_rows[0])
+        theorem20_1 = numpy.negative(l3, out=theorem20_rows[1])
+        # theorem20_2 = (l1 - l2)*(l1 + l2)/((l2 + l3)*(l2 + theorem20_1))
+        numpy.subtract(l1, l2, out=theorem20_rows[2])
+        numpy.add(l1, l2, out=theorem20_rows[3])
+        numpy.multiply(theorem20_rows[2], theorem20_rows[3], out=theorem20_rows[2])
+        numpy.add(l2, l3, out=theorem20_rows[3])
+        numpy.add(l2, theorem20_1, out=theorem20_rows[4])
+        numpy.multiply(theorem20_rows[3], theorem20_rows[4], out=theorem20_rows[3])
+        theorem20_2 = numpy.divide(theorem20_rows[2], theorem20_rows[3], out=theorem20_rows[2])
+        theorem20_3 = numpy.reciprocal(l2, out=theorem20_rows[3])
+        # theorem20_4 = (theorem20_2 + 1)**(-1.0)
+        numpy.add(theorem20_2, 1.0, out=theorem20_rows[4])
+        theorem20_4 = numpy.reciprocal(theorem20_rows[4], out=theorem20_rows[4])
+        theorem20_5 = numpy.multiply(theorem20_3, theorem20_4, out=theorem20_rows[5])
+        # theorem20_6 = theorem20_5*(l1 + l3*s*theorem20_2)
+        numpy.multiply(l3, s, out=theorem20_rows[6])
+        numpy.multiply(theorem20_rows[6], theorem20_2, out=theorem20_rows[6])
+        numpy.add(l1, theorem20_rows[6], out=theorem20_rows[6])
+        theorem20_6 = numpy.multiply(theorem20_5, theorem20_rows[6], out=theorem20_rows[6])
+        theorem20_7 = numpy.multiply(U11, theorem20_6, out=theorem20_rows[7])
+        theorem20_8 = numpy.multiply(l1, s, out=theorem20_rows[8])
+        theorem20_9 = numpy.add(theorem20_1, theorem20_8, out=theorem20_rows[1])
+        theorem20_10 = numpy.sqrt(theorem20_2, out=theorem20_rows[9])
+        theorem20_11 = numpy.multiply(theorem20_10, theorem20_5, out=theorem20_rows[10])
+        theorem20_12 = numpy.multiply(theorem20_11, theorem20_9, out=theorem20_rows[11])
+        theorem20_13 = numpy.multiply(U13, theorem20_12, out=theorem20_rows[12])
+        theorem20_14 = numpy.add(theorem20_13, theorem20_7, out=theorem20_rows[13])
+        # theorem20_15 = l3*theorem20_2 + theorem20_8
+        numpy.multiply(l3, theorem20_2, out=theorem20_rows[2])
+        theorem20_15 = numpy.add(theorem20_rows[2], theorem20_8, out=theorem20_rows[2])
+        theorem20_16 = numpy.multiply(theorem20_15, theorem20_5, out=theorem20_rows[8])
+        # theorem20_17 = l1 - l3*s
+        numpy.multiply(l3, s, out=theorem20_rows[14])
+        theorem20_17 = numpy.subtract(l1, theorem20_rows[14], out=theorem20_rows[14])
+        # theorem20_18 = -theorem20_11*theorem20_17
+        numpy.negative(theorem20_11, out=theorem20_rows[15])
+        theorem20_18 = numpy.multiply(theorem20_rows[15], theorem20_17, out=theorem20_rows[15])
+        theorem20_19 = numpy.multiply(U11, theorem20_18, out=theorem20_rows[16])
+        # theorem20_20 = U13*theorem20_16 + theorem20_19
+        numpy.multiply(U13, theorem20_16, out=theorem20_rows[17])
+        theorem20_20 = numpy.add(theorem20_rows[17], theorem20_19, out=theorem20_rows[17])
+        theorem20_21 = numpy.multiply(U12, V22, out=theorem20_rows[18])
+        theorem20_22 = numpy.multiply(U12, V32, out=theorem20_rows[19])
+        theorem20_23 = numpy.multiply(U22, V12, out=theorem20_rows[20])
+        theorem20_24 = numpy.multiply(U21, theorem20_6, out=theorem20_rows[21])
+        theorem20_25 = numpy.multiply(U23, theorem20_12, out=theorem20_rows[22])
+        theorem20_26 = numpy.add(theorem20_24, theorem20_25, out=theorem20_rows[23])
+        theorem20_27 = numpy.multiply(U21, theorem20_18, out=theorem20_rows[24])
+        # theorem20_28 = U23*theorem20_16 + theorem20_27
+        numpy.multiply(U23, theorem20_16, out=theorem20_rows[25])
+        theorem20_28 = numpy.add(theorem20_rows[25], theorem20_27, out=theorem20_rows[25])
+        theorem20_29 = numpy.multiply(U22, V22, out=theorem20_rows[26])
+        theorem20_30 = numpy.multiply(U22, V32, out=theorem20_rows[27])
+        theorem20_31 = numpy.multiply(U32, V12, out=theorem20_rows[28])
+        theorem20_32 = numpy.multiply(U31, theorem20_6, out=theorem20_rows[6])
+        theorem20_33 = numpy.multiply(U33, theorem20_12, out=theorem20_rows[11])
+        theorem20_34 = numpy.add(theorem20_32, theorem20_33, out=theorem20_rows[29])
+        theorem20_35 = numpy.multiply(U31, theorem20_18, out=theorem20_rows[15])
+        # theorem20_36 = U33*theorem20_16 + theorem20_35
+        numpy.multiply(U33, theorem20_16, out=theorem20_rows[8])
+        theorem20_36 = numpy.add(theorem20_rows[8], theorem20_35, out=theorem20_rows[8])
+        theorem20_37 = numpy.multiply(U32, V22, out=theorem20_rows[30])
+        theorem20_38 = numpy.multiply(U32, V32, out=theorem20_rows[31])
+        theorem20_39 = numpy.negative(theorem20_9, out=theorem20_rows[1])
+        theorem20_40 = numpy.multiply(theorem20_39, theorem20_5, out=theorem20_rows[5])
+        theorem20_41 = numpy.multiply(theorem20_11, theorem20_17, out=theorem20_rows[10])
+        theorem20_42 = numpy.multiply(U11, theorem20_41, out=theorem20_rows[14])
+        theorem20_43 = numpy.multiply(U21, theorem20_41, out=theorem20_rows[32])
+        theorem20_44 = numpy.multiply(U31, theorem20_41, out=theorem20_rows[10])
+        theorem20_45 = numpy.multiply(V11, theorem20_10, out=theorem20_rows[33])
+        theorem20_46 = numpy.multiply(V21, theorem20_10, out=theorem20_rows[34])
+        theorem20_47 = numpy.multiply(V31, theorem20_10, out=theorem20_rows[9])
+        # theorem20_48 = -theorem20_13 + theorem20_7
+        numpy.negative(theorem20_13, out=theorem20_rows[12])
+        theorem20_48 = numpy.add(theorem20_rows[12], theorem20_7, out=theorem20_rows[7])
+        # theorem20_49 = U13*theorem20_15*theorem20_3*theorem20_4 - theorem20_19
+        numpy.multiply(U13, theorem20_15, out=theorem20_rows[12])
+        numpy.multiply(theorem20_rows[12], theorem20_3, out=theorem20_rows[12])
+        numpy.multiply(theorem20_rows[12], theorem20_4, out=theorem20_rows[12])
+        theorem20_49 = numpy.subtract(theorem20_rows[12], theorem20_19, out=theorem20_rows[12])
+        theorem20_50 = numpy.subtract(theorem20_24, theorem20_25, out=theorem20_rows[16])
+        # theorem20_51 = U23*theorem20_15*theorem20_3*theorem20_4 - theorem20_27
+        numpy.multiply(U23, theorem20_15, out=theorem20_rows[21])
+        numpy.multiply(theorem20_rows[21], theorem20_3, out=theorem20_rows[21])
+        numpy.multiply(theorem20_rows[21], theorem20_4, out=theorem20_rows[21])
+        theorem20_51 = numpy.subtract(theorem20_rows[21], theorem20_27, out=theorem20_rows[21])
+        theorem20_52 = numpy.subtract(theorem20_32, theorem20_33, out=theorem20_rows[6])
+        # theorem20_53 = U33*theorem20_15*theorem20_3*theorem20_4 - theorem20_35
+        numpy.multiply(U33, theorem20_15, out=theorem20_rows[2])
+        numpy.multiply(theorem20_rows[2], theorem20_3, out=theorem20_rows[2])
+        numpy.multiply(theorem20_rows[2], theorem20_4, out=theorem20_rows[2])
+        theorem20_53 = numpy.subtract(theorem20_rows[2], theorem20_35, out=theorem20_rows[2])
+        # a_R11 = V11*theorem20_14 + V13*theorem20_20 + theorem20_0
+        numpy.multiply(V11, theorem20_14, out=theorem20_rows[11])
+        numpy.multiply(V13, theorem20_20, out=theorem20_rows[15])
+        numpy.add(theorem20_rows[11], theorem20_rows[15], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_0, out=first[0])
+        # a_R12 = V21*theorem20_14 + V23*theorem20_20 + theorem20_21
+        numpy.multiply(V21, theorem20_14, out=theorem20_rows[11])
+        numpy.multiply(V23, theorem20_20, out=theorem20_rows[15])
+        numpy.add(theorem20_rows[11], theorem20_rows[15], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_21, out=first[1])
+        # a_R13 = V31*theorem20_14 + V33*theorem20_20 + theorem20_22
+        numpy.multiply(V31, theorem20_14, out=theorem20_rows[11])
+        numpy.multiply(V33, theorem20_20, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_22, out=first[2])
+        # a_R21 = V11*theorem20_26 + V13*theorem20_28 + theorem20_23
+        numpy.multiply(V11, theorem20_26, out=theorem20_rows[11])
+        numpy.multiply(V13, theorem20_28, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_23, out=first[3])
+        # a_R22 = V21*theorem20_26 + V23*theorem20_28 + theorem20_29
+        numpy.multiply(V21, theorem20_26, out=theorem20_rows[11])
+        numpy.multiply(V23, theorem20_28, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_29, out=first[4])
+        # a_R23 = V31*theorem20_26 + V33*theorem20_28 + theorem20_30
+        numpy.multiply(V31, theorem20_26, out=theorem20_rows[11])
+        numpy.multiply(V33, theorem20_28, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_30, out=first[5])
+        # a_R31 = V11*theorem20_34 + V13*theorem20_36 + theorem20_31
+        numpy.multiply(V11, theorem20_34, out=theorem20_rows[11])
+        numpy.multiply(V13, theorem20_36, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_31, out=first[6])
+        # a_R32 = V21*theorem20_34 + V23*theorem20_36 + theorem20_37
+        numpy.multiply(V21, theorem20_34, out=theorem20_rows[11])
+        numpy.multiply(V23, theorem20_36, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_37, out=first[7])
+        # a_R33 = V31*theorem20_34 + V33*theorem20_36 + theorem20_38
+        numpy.multiply(V31, theorem20_34, out=theorem20_rows[11])
+        numpy.multiply(V33, theorem20_36, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[11], theorem20_rows[8], out=theorem20_rows[8])
+        numpy.add(theorem20_rows[8], theorem20_38, out=first[8])
+        # a_t1 = U13*theorem20_40 + theorem20_42
+        numpy.multiply(U13, theorem20_40, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[8], theorem20_42, out=first[9])
+        # a_t2 = U23*theorem20_40 + theorem20_43
+        numpy.multiply(U23, theorem20_40, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[8], theorem20_43, out=first[10])
+        # a_t3 = U33*theorem20_40 + theorem20_44
+        numpy.multiply(U33, theorem20_40, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[5], theorem20_44, out=first[11])
+        numpy.add(V13, theorem20_45, out=first[12])
+        numpy.add(V23, theorem20_46, out=first[13])
+        numpy.add(V33, theorem20_47, out=first[14])
+        # b_R11 = V11*theorem20_48 + V13*theorem20_49 + theorem20_0
+        numpy.multiply(V11, theorem20_48, out=theorem20_rows[5])
+        numpy.multiply(V13, theorem20_49, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[5], theorem20_rows[8], out=theorem20_rows[5])
+        numpy.add(theorem20_rows[5], theorem20_0, out=second[0])
+        # b_R12 = V21*theorem20_48 + V23*theorem20_49 + theorem20_21
+        numpy.multiply(V21, theorem20_48, out=theorem20_rows[0])
+        numpy.multiply(V23, theorem20_49, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_21, out=second[1])
+        # b_R13 = V31*theorem20_48 + V33*theorem20_49 + theorem20_22
+        numpy.multiply(V31, theorem20_48, out=theorem20_rows[0])
+        numpy.multiply(V33, theorem20_49, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_22, out=second[2])
+        # b_R21 = V11*theorem20_50 + V13*theorem20_51 + theorem20_23
+        numpy.multiply(V11, theorem20_50, out=theorem20_rows[0])
+        numpy.multiply(V13, theorem20_51, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_23, out=second[3])
+        # b_R22 = V21*theorem20_50 + V23*theorem20_51 + theorem20_29
+        numpy.multiply(V21, theorem20_50, out=theorem20_rows[0])
+        numpy.multiply(V23, theorem20_51, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_29, out=second[4])
+        # b_R23 = V31*theorem20_50 + V33*theorem20_51 + theorem20_30
+        numpy.multiply(V31, theorem20_50, out=theorem20_rows[0])
+        numpy.multiply(V33, theorem20_51, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_30, out=second[5])
+        # b_R31 = V11*theorem20_52 + V13*theorem20_53 + theorem20_31
+        numpy.multiply(V11, theorem20_52, out=theorem20_rows[0])
+        numpy.multiply(V13, theorem20_53, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_31, out=second[6])
+        # b_R32 = V21*theorem20_52 + V23*theorem20_53 + theorem20_37
+        numpy.multiply(V21, theorem20_52, out=theorem20_rows[0])
+        numpy.multiply(V23, theorem20_53, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_37, out=second[7])
+        # b_R33 = V31*theorem20_52 + V33*theorem20_53 + theorem20_38
+        numpy.multiply(V31, theorem20_52, out=theorem20_rows[0])
+        numpy.multiply(V33, theorem20_53, out=theorem20_rows[2])
+        numpy.add(theorem20_rows[0], theorem20_rows[2], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_38, out=second[8])
+        # b_t1 = U13*theorem20_3*theorem20_39*theorem20_4 - theorem20_42
+        numpy.multiply(U13, theorem20_3, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_39, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_4, out=theorem20_rows[0])
+        numpy.subtract(theorem20_rows[0], theorem20_42, out=second[9])
+        # b_t2 = U23*theorem20_3*theorem20_39*theorem20_4 - theorem20_43
+        numpy.multiply(U23, theorem20_3, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_39, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_4, out=theorem20_rows[0])
+        numpy.subtract(theorem20_rows[0], theorem20_43, out=second[10])
+        # b_t3 = U33*theorem20_3*theorem20_39*theorem20_4 - theorem20_44
+        numpy.multiply(U33, theorem20_3, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_39, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_4, out=theorem20_rows[0])
+        numpy.subtract(theorem20_rows[0], theorem20_44, out=second[11])
+        numpy.subtract(V13, theorem20_45, out=second[12])
+        numpy.subtract(V23, theorem20_46, out=second[13])
+        numpy.subtract(V33, theorem20_47, out=second[14])
         first[15] = second[15] = 2.0
         if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
             # eqaudit.derivations.th2.theorems.theorem1_solution

@@ -120,13 +120,9 @@ def _planar_block(x, finite, npts, a, out, status, refine):
         equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
         #@sign@
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        #@theorem2@
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m
+        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
-        numpy.stack((a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                     a_t1, a_t2, a_t3, a_n1, a_n2, a_n3), out=first[:15])
-        numpy.stack((b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                     b_t1, b_t2, b_t3, b_n1, b_n2, b_n3), out=second[:15])
+        #@theorem2@
         first[15] = second[15] = 2.0
         if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
             #@theorem1@
