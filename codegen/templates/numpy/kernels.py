@@ -81,15 +81,9 @@ def _dot2_terms(terms, c=0.0):
     return s + e
 
 
-def _range_exponent(x):
-    """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
-    [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
-    return _max_exponent(numpy.abs(x).max(axis=-1))
-
-
 def _max_exponent(big):
-    """_range_exponent from big = max |x_i|: big's binary exponent where big lies outside
-    [2^-100, 2^100] (and is not 0 or NaN), else 0."""
+    """Vectorised eq_range_exponent from big = max |x_i|: the exponent that brings it into [1/2, 1)
+    (big's binary exponent) where big lies outside [2^-100, 2^100] (and is not 0 or NaN), else 0."""
     e = numpy.zeros(big.shape, dtype=numpy.intc)
     far = (big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100))
     e[far] = numpy.frexp(big[far])[1]
@@ -102,46 +96,52 @@ def _scale2(x, e):
     return x * numpy.ldexp(1.0, h) * numpy.ldexp(1.0, e - h)
 
 
-@numpy.errstate(all="ignore")   # the rows found singular are flagged, not warned about
 def solve(A, b):
     """x with A x = b over a batch by eq_solve's algorithm, operation for operation: A and b scaled
     by powers of two into range, elimination with partial pivoting, a pivot <= PIVOT_RTOL max |A|
     found singular; ok[i] False there, for a non-finite input, and where x leaves the double range."""
     A, b = numpy.asarray(A, dtype=numpy.float64), numpy.asarray(b, dtype=numpy.float64)
     shape, n = A.shape[:-2], A.shape[-1]
-    A, b = A.reshape(-1, n, n), b.reshape(-1, n)
-    ok = numpy.isfinite(A).all(axis=(1, 2)) & numpy.isfinite(b).all(axis=1)
-    ea, eb = _range_exponent(A.reshape(len(A), -1)), _range_exponent(b)
-    m = numpy.empty((len(A), n, n + 1))
-    m[:, :, :n], m[:, :, n] = A, b
-    r = numpy.flatnonzero(ea)   # the rows out of range (rare), scaled by 2^-e
-    m[r, :, :n] = _scale2(A[r], -ea[r, None, None])
+    x, ok = _solve_columns(A.reshape(-1, n, n).transpose(1, 2, 0), b.reshape(-1, n).T)
+    return numpy.ascontiguousarray(x.T).reshape(shape + (n,)), ok.reshape(shape)
+
+
+@numpy.errstate(all="ignore")   # the systems found singular are flagged, not warned about
+def _solve_columns(A, b):
+    """solve on systems stored by entry: A[i, j] ((n, n, K)) and b[i] ((n, K)) hold entry (i, j)
+    of the K matrices and i of the right-hand sides; (x (n, K), ok (K,)), the same bits as solve."""
+    n, count = b.shape
+    ok = numpy.isfinite(A).all(axis=(0, 1)) & numpy.isfinite(b).all(axis=0)
+    ea, eb = _max_exponent(numpy.abs(A).max(axis=(0, 1))), _max_exponent(numpy.abs(b).max(axis=0))
+    m = numpy.empty((n, n + 1, count))                       # m[i, j]: entry (i, j) of every [A | b]
+    m[:, :n], m[:, n] = A, b
+    r = numpy.flatnonzero(ea)   # the systems out of range (rare), scaled by 2^-e
+    m[:, :n, r] = _scale2(m[:, :n, r], -ea[r])
     r = numpy.flatnonzero(eb)
-    m[r, :, n] = _scale2(b[r], -eb[r, None])
+    m[:, n, r] = _scale2(m[:, n, r], -eb[r])
     r = numpy.flatnonzero(~ok)
-    m[r, :, :n], m[r, :, n] = numpy.eye(n), 0.0
-    m = numpy.ascontiguousarray(m.transpose(1, 2, 0))       # m[i, j]: entry (i, j) of every system
+    m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
     big = numpy.abs(m[:, :n]).max(axis=(0, 1))
+    flat, at = m.reshape(-1), numpy.arange((n + 1) * count).reshape(n + 1, count)   # at: row 0's flat indices
     for k in range(n):
         piv = k + numpy.argmax(numpy.abs(m[k:, k]), axis=0)   # the first largest, as eq_solve
-        at = piv[None, None, :]
-        row = numpy.take_along_axis(m, at, axis=0)[0]
+        rows = at + piv * ((n + 1) * count)                  # row piv of every system, exchanged with row k
+        row = flat[rows]
         ok &= numpy.abs(row[k]) > PIVOT_RTOL * big
-        numpy.put_along_axis(m, at, m[k, None], axis=0)
+        flat[rows] = m[k]
         m[k] = row
         f = m[k + 1:, k] / m[k, k]
         m[k + 1:, k + 1:] -= f[:, None] * m[k, None, k + 1:]
-    x = numpy.empty((n, len(A)))
+    x = numpy.empty((n, count))
     for i in range(n - 1, -1, -1):
         s = m[i, n].copy()
         for j in range(i + 1, n):
             s -= m[i, j] * x[j]
         x[i] = s / m[i, i]
-    x = numpy.ascontiguousarray(x.T)
     r = numpy.flatnonzero(ea != eb)
-    x[r] = _scale2(x[r], (eb - ea)[r, None])
-    ok &= numpy.isfinite(x).all(axis=1)
-    return x.reshape(shape + (n,)), ok.reshape(shape)
+    x[:, r] = _scale2(x[:, r], (eb - ea)[r])
+    ok &= numpy.isfinite(x).all(axis=0)
+    return x, ok
 
 
 def _exponent(x):

@@ -31,8 +31,7 @@ def _planar_refine(a, o):
         rhs[r] = RtE[i, j] + RtE[j, i] - OR[r]
     M[6, 3:6] = 2.0 * n
     rhs[6] = -OR[6]
-    z, ok = solve(M.transpose(2, 0, 1), rhs.T)
-    z = z.T
+    z, ok = _solve_columns(M, rhs)
     dt = Rc[:, 0] * z[0] + Rc[:, 1] * z[1] + Rc[:, 2] * z[2]
     nxt = numpy.concatenate((R + (-E - dt.repeat(3, axis=0) * nc - tr * numpy.tile(z[3:6], (3, 1)) + z[6] * a),
                              t + dt, n + z[3:6]))
