@@ -24,14 +24,19 @@ ROOT_MAX_STEPS = 400    # EQ_ROOT_MAX_STEPS
 
 
 def _inputs(x, n_in):
+    """``x`` as a float64 array of shape (..., n_in), or a clear error; and where a row is finite."""
+    a = _input_array(x, n_in)
+    return a, numpy.isfinite(a).all(axis=-1)
+
+
+def _input_array(x, n_in):
     """``x`` as a float64 array of shape (..., n_in), or a clear error."""
     a = numpy.asarray(x)
     if a.dtype.kind not in "fiu":
         raise TypeError(f"expected a real numeric array, got dtype {a.dtype}")
     if a.ndim < 1 or a.shape[-1] != n_in:
         raise ValueError(f"expected shape (..., {n_in}), got {a.shape}")
-    a = a.astype(numpy.float64, copy=False)
-    return a, numpy.isfinite(a).all(axis=-1)
+    return a.astype(numpy.float64, copy=False)
 
 
 def _finish(out, status):
@@ -936,16 +941,16 @@ def planar_motion(inp, npts=0):
     solutions near the fold are refined, all blocks' at once."""
     if not isinstance(npts, (int, numpy.integer)) or npts < 0:
         raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
-    x, finite = _inputs(inp, 10 + 2 * npts)
+    x = _input_array(inp, 10 + 2 * npts)
     shape = x.shape[:-1]
-    x, finite = x.reshape(-1, x.shape[-1]), finite.reshape(-1)
+    x = x.reshape(-1, x.shape[-1])
     n = len(x)
     out, status, refine = numpy.empty((n, 32)), numpy.empty(n, dtype=int), numpy.empty(n, dtype=bool)
     a = numpy.empty((9, n))   # a[3 r + k]: entry (r, k) of k A (signed and scaled), kept for the refinement
     size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
     for lo in range(0, n, size):
         b = slice(lo, lo + size)
-        _planar_block(x[b], finite[b], npts, a[:, b], out[b], status[b], refine[b])
+        _planar_block(x[b], npts, a[:, b], out[b], status[b], refine[b])
     one, two = numpy.flatnonzero(refine & (status >= 1)), numpy.flatnonzero(refine & (status == 2))
     if len(one):   # the kept solutions, in their slots of out (the first, and the second where there are two)
         rows, slot = numpy.concatenate((one, two)), numpy.repeat((0, 16), (len(one), len(two)))
@@ -957,12 +962,14 @@ def planar_motion(inp, npts=0):
     return out.reshape(shape + (32,)), status.reshape(shape)
 
 
-def _planar_block(x, finite, npts, a, out, status, refine):
-    """planar_motion on the rows x ((B, 10 + 2 npts)), finite where a row is, into out ((B, 32)),
-    status ((B,)) and a ((9, B), k A), with the solutions unrefined; refine: the rows near the fold."""
+def _planar_block(x, npts, a, out, status, refine):
+    """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)), status ((B,)) and a
+    ((9, B), k A), with the solutions unrefined; refine: the rows near the fold."""
     n = len(x)
     numpy.copyto(a, x[:, :9].T)
-    tol, pts = x[:, 9].copy(), numpy.array(x[:, 10:].T.reshape(npts, 2, n), order="C")
+    rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
+    finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
+    tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
     if not finite.all():
         a[:, ~finite] = 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings

@@ -19,14 +19,19 @@ ROOT_MAX_STEPS = 400    # EQ_ROOT_MAX_STEPS
 
 
 def _inputs(x, n_in):
+    """``x`` as a float64 array of shape (..., n_in), or a clear error; and where a row is finite."""
+    a = _input_array(x, n_in)
+    return a, numpy.isfinite(a).all(axis=-1)
+
+
+def _input_array(x, n_in):
     """``x`` as a float64 array of shape (..., n_in), or a clear error."""
     a = numpy.asarray(x)
     if a.dtype.kind not in "fiu":
         raise TypeError(f"expected a real numeric array, got dtype {a.dtype}")
     if a.ndim < 1 or a.shape[-1] != n_in:
         raise ValueError(f"expected shape (..., {n_in}), got {a.shape}")
-    a = a.astype(numpy.float64, copy=False)
-    return a, numpy.isfinite(a).all(axis=-1)
+    return a.astype(numpy.float64, copy=False)
 
 
 def _finish(out, status):
