@@ -73,16 +73,9 @@ def _two_prod(a, b):
     return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
 
 
-def dot2(x, y, c=0.0):
-    """c + sum_k x[..., k] y[..., k] as if computed in twice the precision (Dot2, like eq_dot2)."""
-    x, y = numpy.broadcast_arrays(x, y)
-    c = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1])
-    return _dot2_terms(((x[..., k], y[..., k]) for k in range(x.shape[-1])), c)
-
-
-def _dot2_terms(terms, c=0.0):
+def dot2(terms, c=0.0):
     """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
-    scalars, broadcast together) as if computed in twice the precision: dot2's arithmetic."""
+    scalars, broadcast together) as if computed in twice the precision (Dot2, like eq_dot2)."""
     s, e = c, 0.0
     for x, y in terms:
         p, pe = _two_prod(x, y)
@@ -868,7 +861,8 @@ def planar_pure_lsq(inp, npts):
 REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 - l3)) exceeds it
 
 
-_REFINE_PAIRS = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))   # the rows (i, j) of R^T R = I
+_REFINE_PAIRS = numpy.array(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))).T   # the rows (i, j) of R^T R = I
+_REFINE_C = numpy.array([[0.0]] * 9 + [[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # c: 0, -delta_ij, -1
 
 
 def _planar_refine(a, o):
@@ -876,28 +870,32 @@ def _planar_refine(a, o):
     ((16, K): value k of each in o[k]) of the matrices whose entries (r, k) are a[3 r + k] ((9, K)).
     One Newton step on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the
     precision (dot2); o keeps the step where it is a polish.  The operations of the C, in its order."""
+    (I, J), delta = _REFINE_PAIRS, numpy.eye(3)
     R, t, n = o[:9], o[9:12], o[12:15]
     tr, nc = t.repeat(3, axis=0), numpy.tile(n, (3, 1))      # t_i and n_j at entry 3 i + j
     kappa = ((R + tr * nc) * a).sum(axis=0) / (a * a).sum(axis=0)   # summed over the entries in order
-    E = _dot2_terms(((R, 1.0), (tr, nc), (-kappa, a)))             # R + t n^T - kappa A
     Rc = R.reshape(3, 3, -1)                                 # Rc[k, i]: entry (k, i) of R
-    I, J = numpy.array(_REFINE_PAIRS).T
     ci, cj = numpy.concatenate((Rc[:, I], n[:, None]), axis=1), numpy.concatenate((Rc[:, J], n[:, None]), axis=1)
-    OR = _dot2_terms(zip(ci, cj), numpy.array([[-1.0 if i == j else 0.0] for i, j in _REFINE_PAIRS] + [[-1.0]]))
-    # OR[r]: (R^T R - I)_ij at the pair r, OR[6] = n^T n - 1
+    # the residuals, one dot2 of three terms per row: E = R + t n^T - kappa A (rows 0-8), then
+    # R^T R - I at the pairs and n^T n - 1 (rows 9-15)
+    res = dot2(((numpy.concatenate((R, ci[0])), numpy.concatenate((numpy.ones_like(R), cj[0]))),
+                (numpy.concatenate((tr, ci[1])), numpy.concatenate((nc, cj[1]))),
+                (numpy.concatenate((numpy.broadcast_to(-kappa, R.shape), ci[2])), numpy.concatenate((a, cj[2])))),
+               _REFINE_C)
+    E, O = res[:9], res[9:]
     Ec, Ac = E.reshape(3, 3, -1), a.reshape(3, 3, -1)
     RtE = Rc[0, :, None] * Ec[0, None] + Rc[1, :, None] * Ec[1, None] + Rc[2, :, None] * Ec[2, None]
     RtA = Rc[0, :, None] * Ac[0, None] + Rc[1, :, None] * Ac[1, None] + Rc[2, :, None] * Ac[2, None]
     b = Rc[0] * t[0] + Rc[1] * t[1] + Rc[2] * t[2]                # R^T t
     M, rhs = numpy.zeros((7, 7, o.shape[1])), numpy.empty((7, o.shape[1]))
-    for r, (i, j) in enumerate(_REFINE_PAIRS):   # -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A)
-        for k in range(3):                       #   = -O + S(R^T E)
-            M[r, k] = -((i == k) * n[j] + n[i] * (j == k))
-            M[r, 3 + k] = -(b[i] * (j == k) + (i == k) * b[j])
-        M[r, 6] = RtA[i, j] + RtA[j, i]
-        rhs[r] = RtE[i, j] + RtE[j, i] - OR[r]
+    dI, dJ = delta[I][:, :, None], delta[J][:, :, None]      # row (i, j), column k: (i == k), (j == k)
+    # row (i, j): -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A) = -O + S(R^T E)
+    M[:6, :3] = -(dI * n[J][:, None] + n[I][:, None] * dJ)
+    M[:6, 3:6] = -(b[I][:, None] * dJ + dI * b[J][:, None])
+    M[:6, 6] = RtA[I, J] + RtA[J, I]
+    rhs[:6] = RtE[I, J] + RtE[J, I] - O[:6]
     M[6, 3:6] = 2.0 * n
-    rhs[6] = -OR[6]
+    rhs[6] = -O[6]
     z, ok = _solve_columns(M, rhs)
     dt = Rc[:, 0] * z[0] + Rc[:, 1] * z[1] + Rc[:, 2] * z[2]
     nxt = numpy.concatenate((R + (-E - dt.repeat(3, axis=0) * nc - tr * numpy.tile(z[3:6], (3, 1)) + z[6] * a),

@@ -68,16 +68,9 @@ def _two_prod(a, b):
     return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
 
 
-def dot2(x, y, c=0.0):
-    """c + sum_k x[..., k] y[..., k] as if computed in twice the precision (Dot2, like eq_dot2)."""
-    x, y = numpy.broadcast_arrays(x, y)
-    c = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1])
-    return _dot2_terms(((x[..., k], y[..., k]) for k in range(x.shape[-1])), c)
-
-
-def _dot2_terms(terms, c=0.0):
+def dot2(terms, c=0.0):
     """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
-    scalars, broadcast together) as if computed in twice the precision: dot2's arithmetic."""
+    scalars, broadcast together) as if computed in twice the precision (Dot2, like eq_dot2)."""
     s, e = c, 0.0
     for x, y in terms:
         p, pe = _two_prod(x, y)
