@@ -82,13 +82,13 @@ def _order(cols, p, q):
     y ^= d
 
 
-def _dot3(x, y, out=None):
+def _dot3(x, y, out, tmp):
     """x[0] y[0] + x[1] y[1] + x[2] y[2] over the matrices (x, y: three (N,) rows), summed left to
-    right as the C blocks' dot products, into out if given."""
-    d = numpy.multiply(x[0], y[0], out=out)
-    d += x[1] * y[1]
-    d += x[2] * y[2]
-    return d
+    right as the C blocks' dot products, into out (tmp: a scratch row)."""
+    numpy.multiply(x[0], y[0], out=out)
+    out += numpy.multiply(x[1], y[1], out=tmp)
+    out += numpy.multiply(x[2], y[2], out=tmp)
+    return out
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
@@ -97,17 +97,13 @@ def _svd3_jacobi_soa(a, big):
     their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
-    g = {}
-    for i in range(3):
-        for j in range(i, 3):
-            gij = numpy.multiply(a[i], a[j])
-            gij += a[3 + i] * a[3 + j]
-            gij += a[6 + i] * a[6 + j]
-            g[i, j] = gij
+    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
+    g, gram = {}, numpy.empty((6, n))                        # g[i, j]: entry (i, j) of A^T A, i <= j
+    for (i, j), gij in zip(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)), gram):
+        g[i, j] = _dot3(a[i::3], a[j::3], gij, t[0])        # columns i and j of A
     cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
     V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
-    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
             _jacobi_rotate(g, V, p, q, o, t, tv)
@@ -118,11 +114,9 @@ def _svd3_jacobi_soa(a, big):
     W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
     for r in range(3):
         for j in range(3):
-            w = numpy.multiply(a[3 * r], V[j, 0], out=W[j, r])
-            w += a[3 * r + 1] * V[j, 1]
-            w += a[3 * r + 2] * V[j, 2]
+            _dot3(a[3 * r:3 * r + 3], V[j], W[j, r], t[0])
     for j in range(3):
-        _dot3(W[j], W[j], out=nrm[j])
+        _dot3(W[j], W[j], nrm[j], t[0])
     numpy.sqrt(nrm, out=nrm)
     _order(cols, 0, 1)                                       # sort by decreasing norm
     _order(cols, 1, 2)
@@ -130,25 +124,25 @@ def _svd3_jacobi_soa(a, big):
     ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
     U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
     u1, u2, u3 = U
-    nz = numpy.empty(n)                                      # the norm, 1 where it is 0
+    tmp, nz, proj, n2, side, dropped, p = t                  # nz: the norm, 1 where it is 0
     numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
     nz += nrm[0]
     numpy.divide(W[0], nz, out=u1)
-    proj = _dot3(u1, W[1])
+    _dot3(u1, W[1], proj, tmp)
     numpy.multiply(proj, u1, out=u2)
     numpy.subtract(W[1], u2, out=u2)
-    n2 = _dot3(u2, u2)
+    _dot3(u2, u2, n2, tmp)
     numpy.sqrt(n2, out=n2)
     numpy.equal(n2, 0.0, out=nz, casting="unsafe")
     nz += n2
     u2 /= nz
     for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
         numpy.multiply(u1[i], u2[j], out=u3[k])
-        u3[k] -= u1[j] * u2[i]
-    side = _dot3(u3, W[2])
-    dropped = numpy.abs(proj)                                # the components of A V that U diag(sv) drops (F19)
+        u3[k] -= numpy.multiply(u1[j], u2[i], out=tmp)
+    _dot3(u3, W[2], side, tmp)
+    numpy.abs(proj, out=dropped)                             # the components of A V that U diag(sv) drops (F19)
     for u in (u1, u2):
-        p = _dot3(u, W[2])
+        _dot3(u, W[2], p, tmp)
         dropped += numpy.abs(p, out=p)
     ok &= dropped <= 0.25 * SVD_RTOL * big
     u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
