@@ -89,8 +89,10 @@ def planar_motion(inp, npts=0):
     for lo in range(0, n, size):
         b = slice(lo, lo + size)
         _planar_block(x[b], npts, a[:, b], out[b], status[b], refine[b])
+    # the kept solutions near the fold, in their slots of out (the first, and the second where there are
+    # two): each is refined on its own, so refining them there is eq_planar_kept's refining before it copies
     one, two = numpy.flatnonzero(refine & (status >= 1)), numpy.flatnonzero(refine & (status == 2))
-    if len(one):   # the kept solutions, in their slots of out (the first, and the second where there are two)
+    if len(one):
         rows, slot = numpy.concatenate((one, two)), numpy.repeat((0, 16), (len(one), len(two)))
         cols = slot[:, None] + numpy.arange(16)
         o = out[rows[:, None], cols].T
