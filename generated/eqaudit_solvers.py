@@ -937,30 +937,33 @@ def planar_motion(inp, npts=0):
     shape = x.shape[:-1]
     x = x.reshape(-1, x.shape[-1])
     n = len(x)
-    out, status, refine = numpy.empty((n, 32)), numpy.empty(n, dtype=int), numpy.empty(n, dtype=bool)
-    a = numpy.empty((9, n))   # a[3 r + k]: entry (r, k) of k A (signed and scaled), kept for the refinement
+    out, status = numpy.empty((n, 32)), numpy.empty(n, dtype=int)
     size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
+    near, kA = [numpy.empty(0, dtype=int)], [numpy.empty((9, 0))]   # per block: its rows near the fold, their k A
     for lo in range(0, n, size):
         b = slice(lo, lo + size)
-        _planar_block(x[b], npts, a[:, b], out[b], status[b], refine[b])
+        rows, a = _planar_block(x[b], npts, out[b], status[b])
+        near.append(lo + rows)
+        kA.append(a)
     # the kept solutions near the fold, in their slots of out (the first, and the second where there are
     # two): each is refined on its own, so refining them there is eq_planar_kept's refining before it copies
-    one, two = numpy.flatnonzero(refine & (status >= 1)), numpy.flatnonzero(refine & (status == 2))
+    one, a = numpy.concatenate(near), numpy.concatenate(kA, axis=1)
     if len(one):
-        rows, slot = numpy.concatenate((one, two)), numpy.repeat((0, 16), (len(one), len(two)))
+        two = status[one] == 2
+        rows, slot = numpy.concatenate((one, one[two])), numpy.repeat((0, 16), (len(one), two.sum()))
         cols = slot[:, None] + numpy.arange(16)
         o = out[rows[:, None], cols].T
         with numpy.errstate(all="ignore"):
-            _planar_refine(a[:, rows], o)
+            _planar_refine(numpy.concatenate((a, a[:, two]), axis=1), o)
         out[rows[:, None], cols] = o.T
     return out.reshape(shape + (32,)), status.reshape(shape)
 
 
-def _planar_block(x, npts, a, out, status, refine):
-    """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)), status ((B,)) and a
-    ((9, B), k A), with the solutions unrefined; refine: the rows near the fold."""
+def _planar_block(x, npts, out, status):
+    """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)) and status ((B,)), the
+    solutions unrefined; returns the rows near the fold that have a solution, and their k A ((9, K))."""
     n = len(x)
-    numpy.copyto(a, x[:, :9].T)
+    a = numpy.array(x[:, :9].T, order="C")                  # a[3 r + k]: entry (r, k) of k A (signed, scaled)
     rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
     finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
     tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
@@ -1266,7 +1269,7 @@ def _planar_block(x, npts, a, out, status, refine):
         both = sol.reshape(2, 16, n).transpose(1, 0, 2)     # both[k, m]: value k of solution m
         keep = _planar_keep(both, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)
-        numpy.logical_and(~one, (EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3), out=refine)
+        refine = ~one & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
     keep1, keep2 = keep
     keep2 &= ~one
     swap = ~keep1 & keep2
@@ -1281,6 +1284,8 @@ def _planar_block(x, npts, a, out, status, refine):
     second[:, ~(keep1 & keep2)] = numpy.nan
     sol[:, status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
     numpy.copyto(out, sol.T)
+    near = numpy.flatnonzero(refine & (status >= 1))
+    return near, a[:, near]
 
 
 def planar_three_views(inp, npts=0):
