@@ -69,7 +69,7 @@ def _planar_keep(sol, pts):
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
-BLOCK = 8192   # rows per block: a block's arrays stay in the core's cache through the SVD and Theorems I-III
+BLOCK = 5000   # rows per block: a block's SVD arrays stay in the core's L2 cache, and a call's fresh memory small
 
 
 def planar_motion(inp, npts=0):
