@@ -24,14 +24,19 @@ ROOT_MAX_STEPS = 400    # EQ_ROOT_MAX_STEPS
 
 
 def _inputs(x, n_in):
+    """``x`` as a float64 array of shape (..., n_in), or a clear error; and where a row is finite."""
+    a = _input_array(x, n_in)
+    return a, numpy.isfinite(a).all(axis=-1)
+
+
+def _input_array(x, n_in):
     """``x`` as a float64 array of shape (..., n_in), or a clear error."""
     a = numpy.asarray(x)
     if a.dtype.kind not in "fiu":
         raise TypeError(f"expected a real numeric array, got dtype {a.dtype}")
     if a.ndim < 1 or a.shape[-1] != n_in:
         raise ValueError(f"expected shape (..., {n_in}), got {a.shape}")
-    a = a.astype(numpy.float64, copy=False)
-    return a, numpy.isfinite(a).all(axis=-1)
+    return a.astype(numpy.float64, copy=False)
 
 
 def _finish(out, status):
@@ -68,26 +73,20 @@ def _two_prod(a, b):
     return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
 
 
-def dot2(x, y, c=0.0):
-    """c + sum_k x[..., k] y[..., k] as if computed in twice the precision (Dot2, like eq_dot2)."""
-    x, y = numpy.broadcast_arrays(x, y)
-    s, e = numpy.broadcast_to(numpy.asarray(c, dtype=numpy.float64), x.shape[:-1]), 0.0
-    for k in range(x.shape[-1]):
-        p, pe = _two_prod(x[..., k], y[..., k])
+def dot2(terms, c=0.0):
+    """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
+    scalars, broadcast together) as if computed in twice the precision (Dot2, like eq_dot2)."""
+    s, e = c, 0.0
+    for x, y in terms:
+        p, pe = _two_prod(x, y)
         s, t = _two_sum(s, p)
         e = e + (t + pe)
     return s + e
 
 
-def _range_exponent(x):
-    """Vectorised eq_range_exponent over the last axis: the exponent that brings max |x_i| into
-    [1/2, 1) when it lies outside [2^-100, 2^100], else 0."""
-    return _max_exponent(numpy.abs(x).max(axis=-1))
-
-
 def _max_exponent(big):
-    """_range_exponent from big = max |x_i|: big's binary exponent where big lies outside
-    [2^-100, 2^100] (and is not 0 or NaN), else 0."""
+    """Vectorised eq_range_exponent from big = max |x_i|: the exponent that brings it into [1/2, 1)
+    (big's binary exponent) where big lies outside [2^-100, 2^100] (and is not 0 or NaN), else 0."""
     e = numpy.zeros(big.shape, dtype=numpy.intc)
     far = (big > 0.0) & ((big < 2.0 ** -100) | (big > 2.0 ** 100))
     e[far] = numpy.frexp(big[far])[1]
@@ -100,46 +99,52 @@ def _scale2(x, e):
     return x * numpy.ldexp(1.0, h) * numpy.ldexp(1.0, e - h)
 
 
-@numpy.errstate(all="ignore")   # the rows found singular are flagged, not warned about
 def solve(A, b):
     """x with A x = b over a batch by eq_solve's algorithm, operation for operation: A and b scaled
     by powers of two into range, elimination with partial pivoting, a pivot <= PIVOT_RTOL max |A|
     found singular; ok[i] False there, for a non-finite input, and where x leaves the double range."""
     A, b = numpy.asarray(A, dtype=numpy.float64), numpy.asarray(b, dtype=numpy.float64)
     shape, n = A.shape[:-2], A.shape[-1]
-    A, b = A.reshape(-1, n, n), b.reshape(-1, n)
-    ok = numpy.isfinite(A).all(axis=(1, 2)) & numpy.isfinite(b).all(axis=1)
-    ea, eb = _range_exponent(A.reshape(len(A), -1)), _range_exponent(b)
-    m = numpy.empty((len(A), n, n + 1))
-    m[:, :, :n], m[:, :, n] = A, b
-    r = numpy.flatnonzero(ea)   # the rows out of range (rare), scaled by 2^-e
-    m[r, :, :n] = _scale2(A[r], -ea[r, None, None])
+    x, ok = _solve_columns(A.reshape(-1, n, n).transpose(1, 2, 0), b.reshape(-1, n).T)
+    return numpy.ascontiguousarray(x.T).reshape(shape + (n,)), ok.reshape(shape)
+
+
+@numpy.errstate(all="ignore")   # the systems found singular are flagged, not warned about
+def _solve_columns(A, b):
+    """solve on systems stored by entry: A[i, j] ((n, n, K)) and b[i] ((n, K)) hold entry (i, j)
+    of the K matrices and i of the right-hand sides; (x (n, K), ok (K,)), the same bits as solve."""
+    n, count = b.shape
+    ok = numpy.isfinite(A).all(axis=(0, 1)) & numpy.isfinite(b).all(axis=0)
+    ea, eb = _max_exponent(numpy.abs(A).max(axis=(0, 1))), _max_exponent(numpy.abs(b).max(axis=0))
+    m = numpy.empty((n, n + 1, count))                       # m[i, j]: entry (i, j) of every [A | b]
+    m[:, :n], m[:, n] = A, b
+    r = numpy.flatnonzero(ea)   # the systems out of range (rare), scaled by 2^-e
+    m[:, :n, r] = _scale2(m[:, :n, r], -ea[r])
     r = numpy.flatnonzero(eb)
-    m[r, :, n] = _scale2(b[r], -eb[r, None])
+    m[:, n, r] = _scale2(m[:, n, r], -eb[r])
     r = numpy.flatnonzero(~ok)
-    m[r, :, :n], m[r, :, n] = numpy.eye(n), 0.0
-    m = numpy.ascontiguousarray(m.transpose(1, 2, 0))       # m[i, j]: entry (i, j) of every system
+    m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
     big = numpy.abs(m[:, :n]).max(axis=(0, 1))
+    flat, at = m.reshape(-1), numpy.arange((n + 1) * count).reshape(n + 1, count)   # at: row 0's flat indices
     for k in range(n):
         piv = k + numpy.argmax(numpy.abs(m[k:, k]), axis=0)   # the first largest, as eq_solve
-        at = piv[None, None, :]
-        row = numpy.take_along_axis(m, at, axis=0)[0]
+        rows = at + piv * ((n + 1) * count)                  # row piv of every system, exchanged with row k
+        row = flat[rows]
         ok &= numpy.abs(row[k]) > PIVOT_RTOL * big
-        numpy.put_along_axis(m, at, m[k, None], axis=0)
+        flat[rows] = m[k]
         m[k] = row
         f = m[k + 1:, k] / m[k, k]
         m[k + 1:, k + 1:] -= f[:, None] * m[k, None, k + 1:]
-    x = numpy.empty((n, len(A)))
+    x = numpy.empty((n, count))
     for i in range(n - 1, -1, -1):
         s = m[i, n].copy()
         for j in range(i + 1, n):
             s -= m[i, j] * x[j]
         x[i] = s / m[i, i]
-    x = numpy.ascontiguousarray(x.T)
     r = numpy.flatnonzero(ea != eb)
-    x[r] = _scale2(x[r], (eb - ea)[r, None])
-    ok &= numpy.isfinite(x).all(axis=1)
-    return x.reshape(shape + (n,)), ok.reshape(shape)
+    x[:, r] = _scale2(x[:, r], (eb - ea)[r])
+    ok &= numpy.isfinite(x).all(axis=0)
+    return x, ok
 
 
 def _exponent(x):
@@ -542,13 +547,13 @@ def _order(cols, p, q):
     y ^= d
 
 
-def _dot3(x, y, out=None):
+def _dot3(x, y, out, tmp):
     """x[0] y[0] + x[1] y[1] + x[2] y[2] over the matrices (x, y: three (N,) rows), summed left to
-    right as the C blocks' dot products, into out if given."""
-    d = numpy.multiply(x[0], y[0], out=out)
-    d += x[1] * y[1]
-    d += x[2] * y[2]
-    return d
+    right as the C blocks' dot products, into out (tmp: a scratch row)."""
+    numpy.multiply(x[0], y[0], out=out)
+    out += numpy.multiply(x[1], y[1], out=tmp)
+    out += numpy.multiply(x[2], y[2], out=tmp)
+    return out
 
 
 @numpy.errstate(all="ignore")   # the rows that over- or underflow are flagged and recomputed
@@ -557,17 +562,13 @@ def _svd3_jacobi_soa(a, big):
     their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
-    g = {}
-    for i in range(3):
-        for j in range(i, 3):
-            gij = numpy.multiply(a[i], a[j])
-            gij += a[3 + i] * a[3 + j]
-            gij += a[6 + i] * a[6 + j]
-            g[i, j] = gij
+    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
+    g, gram = {}, numpy.empty((6, n))                        # g[i, j]: entry (i, j) of A^T A, i <= j
+    for (i, j), gij in zip(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)), gram):
+        g[i, j] = _dot3(a[i::3], a[j::3], gij, t[0])        # columns i and j of A
     cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
     V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
-    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
             _jacobi_rotate(g, V, p, q, o, t, tv)
@@ -578,11 +579,9 @@ def _svd3_jacobi_soa(a, big):
     W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
     for r in range(3):
         for j in range(3):
-            w = numpy.multiply(a[3 * r], V[j, 0], out=W[j, r])
-            w += a[3 * r + 1] * V[j, 1]
-            w += a[3 * r + 2] * V[j, 2]
+            _dot3(a[3 * r:3 * r + 3], V[j], W[j, r], t[0])
     for j in range(3):
-        _dot3(W[j], W[j], out=nrm[j])
+        _dot3(W[j], W[j], nrm[j], t[0])
     numpy.sqrt(nrm, out=nrm)
     _order(cols, 0, 1)                                       # sort by decreasing norm
     _order(cols, 1, 2)
@@ -590,25 +589,25 @@ def _svd3_jacobi_soa(a, big):
     ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
     U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
     u1, u2, u3 = U
-    nz = numpy.empty(n)                                      # the norm, 1 where it is 0
+    tmp, nz, proj, n2, side, dropped, p = t                  # nz: the norm, 1 where it is 0
     numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
     nz += nrm[0]
     numpy.divide(W[0], nz, out=u1)
-    proj = _dot3(u1, W[1])
+    _dot3(u1, W[1], proj, tmp)
     numpy.multiply(proj, u1, out=u2)
     numpy.subtract(W[1], u2, out=u2)
-    n2 = _dot3(u2, u2)
+    _dot3(u2, u2, n2, tmp)
     numpy.sqrt(n2, out=n2)
     numpy.equal(n2, 0.0, out=nz, casting="unsafe")
     nz += n2
     u2 /= nz
     for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
         numpy.multiply(u1[i], u2[j], out=u3[k])
-        u3[k] -= u1[j] * u2[i]
-    side = _dot3(u3, W[2])
-    dropped = numpy.abs(proj)                                # the components of A V that U diag(sv) drops (F19)
+        u3[k] -= numpy.multiply(u1[j], u2[i], out=tmp)
+    _dot3(u3, W[2], side, tmp)
+    numpy.abs(proj, out=dropped)                             # the components of A V that U diag(sv) drops (F19)
     for u in (u1, u2):
-        p = _dot3(u, W[2])
+        _dot3(u, W[2], p, tmp)
         dropped += numpy.abs(p, out=p)
     ok &= dropped <= 0.25 * SVD_RTOL * big
     u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
@@ -856,37 +855,47 @@ def planar_pure_lsq(inp, npts):
 REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 - l3)) exceeds it
 
 
-def _planar_refine(A, o):
-    """Vectorised eq_planar_refine of the normalised solutions o ((K, 16)) of the matrices A
-    ((K, 3, 3)): one Newton step on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in
-    twice the precision (dot2).  Returns o with the rows refined where the step is a polish."""
-    R, t, n = o[:, :9].reshape(-1, 3, 3), o[:, 9:12], o[:, 12:15]
-    H = R + t[:, :, None] * n[:, None, :]
-    kappa = (H * A).sum(axis=(1, 2)) / (A * A).sum(axis=(1, 2))
-    x = numpy.stack(numpy.broadcast_arrays(R, t[:, :, None], -kappa[:, None, None]), axis=-1)
-    y = numpy.stack(numpy.broadcast_arrays(1.0, n[:, None, :], A), axis=-1)
-    E = dot2(x, y)                                               # R + t n^T - kappa A
-    Rc = numpy.swapaxes(R, 1, 2)                                 # Rc[:, i] is column i of R
-    O = dot2(Rc[:, :, None, :], Rc[:, None, :, :], -numpy.eye(3))  # R^T R - I
-    N = dot2(n, n, -1.0)
-    RtE, RtA = numpy.einsum("mki,mkj->mij", R, E), numpy.einsum("mki,mkj->mij", R, A)
-    b = numpy.einsum("mki,mk->mi", R, t)
-    M, rhs, I3 = numpy.zeros((len(o), 7, 7)), numpy.zeros((len(o), 7)), numpy.eye(3)
-    for r, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
-        M[:, r, :3] = -(I3[i][None, :] * n[:, j, None] + n[:, i, None] * I3[j][None, :])
-        M[:, r, 3:6] = -(b[:, i, None] * I3[j][None, :] + I3[i][None, :] * b[:, j, None])
-        M[:, r, 6] = RtA[:, i, j] + RtA[:, j, i]
-        rhs[:, r] = RtE[:, i, j] + RtE[:, j, i] - O[:, i, j]
-    M[:, 6, 3:6] = 2.0 * n
-    rhs[:, 6] = -N
-    z, ok = solve(M, rhs)
-    dt = numpy.einsum("mij,mj->mi", R, z[:, :3])
-    Rn = R + (-E - dt[:, :, None] * n[:, None, :] - t[:, :, None] * z[:, None, 3:6] + z[:, 6, None, None] * A)
-    nxt = numpy.concatenate([Rn.reshape(-1, 9), t + dt, n + z[:, 3:6]], axis=1)
-    ok &= (numpy.abs(nxt - o[:, :15]) <= 1e-6 * (1.0 + numpy.abs(o[:, :15]))).all(axis=1)   # a polish only
-    o = o.copy()
-    o[ok, :15] = nxt[ok]
-    return o
+_REFINE_PAIRS = numpy.array(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))).T   # the rows (i, j) of R^T R = I
+_REFINE_C = numpy.array([[0.0]] * 9 + [[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # c: 0, -delta_ij, -1
+
+
+def _planar_refine(a, o):
+    """Vectorised eq_planar_refine, in place, one column per solution: the normalised solutions o
+    ((16, K): value k of each in o[k]) of the matrices whose entries (r, k) are a[3 r + k] ((9, K)).
+    One Newton step on kappa A = R + t n^T, R^T R = I, |n| = 1 with the residuals in twice the
+    precision (dot2); o keeps the step where it is a polish.  The operations of the C, in its order."""
+    (I, J), delta = _REFINE_PAIRS, numpy.eye(3)
+    R, t, n = o[:9], o[9:12], o[12:15]
+    tr, nc = t.repeat(3, axis=0), numpy.tile(n, (3, 1))      # t_i and n_j at entry 3 i + j
+    kappa = ((R + tr * nc) * a).sum(axis=0) / (a * a).sum(axis=0)   # summed over the entries in order
+    Rc = R.reshape(3, 3, -1)                                 # Rc[k, i]: entry (k, i) of R
+    ci, cj = numpy.concatenate((Rc[:, I], n[:, None]), axis=1), numpy.concatenate((Rc[:, J], n[:, None]), axis=1)
+    # the residuals, one dot2 of three terms per row: E = R + t n^T - kappa A (rows 0-8), then
+    # R^T R - I at the pairs and n^T n - 1 (rows 9-15)
+    res = dot2(((numpy.concatenate((R, ci[0])), numpy.concatenate((numpy.ones_like(R), cj[0]))),
+                (numpy.concatenate((tr, ci[1])), numpy.concatenate((nc, cj[1]))),
+                (numpy.concatenate((numpy.broadcast_to(-kappa, R.shape), ci[2])), numpy.concatenate((a, cj[2])))),
+               _REFINE_C)
+    E, O = res[:9], res[9:]
+    Ec, Ac = E.reshape(3, 3, -1), a.reshape(3, 3, -1)
+    RtE = Rc[0, :, None] * Ec[0, None] + Rc[1, :, None] * Ec[1, None] + Rc[2, :, None] * Ec[2, None]
+    RtA = Rc[0, :, None] * Ac[0, None] + Rc[1, :, None] * Ac[1, None] + Rc[2, :, None] * Ac[2, None]
+    b = Rc[0] * t[0] + Rc[1] * t[1] + Rc[2] * t[2]                # R^T t
+    M, rhs = numpy.zeros((7, 7, o.shape[1])), numpy.empty((7, o.shape[1]))
+    dI, dJ = delta[I][:, :, None], delta[J][:, :, None]      # row (i, j), column k: (i == k), (j == k)
+    # row (i, j): -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A) = -O + S(R^T E)
+    M[:6, :3] = -(dI * n[J][:, None] + n[I][:, None] * dJ)
+    M[:6, 3:6] = -(b[I][:, None] * dJ + dI * b[J][:, None])
+    M[:6, 6] = RtA[I, J] + RtA[J, I]
+    rhs[:6] = RtE[I, J] + RtE[J, I] - O[:6]
+    M[6, 3:6] = 2.0 * n
+    rhs[6] = -O[6]
+    z, ok = _solve_columns(M, rhs)
+    dt = Rc[:, 0] * z[0] + Rc[:, 1] * z[1] + Rc[:, 2] * z[2]
+    nxt = numpy.concatenate((R + (-E - dt.repeat(3, axis=0) * nc - tr * numpy.tile(z[3:6], (3, 1)) + z[6] * a),
+                             t + dt, n + z[3:6]))
+    ok &= (numpy.abs(nxt - o[:15]) <= 1e-6 * (1.0 + numpy.abs(o[:15]))).all(axis=0)   # a polish only
+    o[:15, ok] = nxt[:, ok]
 
 
 def _planar_keep(sol, pts):
@@ -914,18 +923,50 @@ def _planar_keep(sol, pts):
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
+BLOCK = 5000   # rows per block: a block's SVD arrays stay in the core's L2 cache, and a call's fresh memory small
+
+
 def planar_motion(inp, npts=0):
     """Motion and plane from the pure parameters (Part II, Theorems I-III); see eq_planar_motion.
-    Computed on one contiguous array per value (the inputs transposed, the SVD's entries, the
-    solutions' values), the output transposed back once."""
+    Computed block by block (BLOCK rows) on one contiguous array per value (the inputs transposed,
+    the SVD's entries, the solutions' values), each block's output transposed back once; then the
+    solutions near the fold are refined, all blocks' at once."""
     if not isinstance(npts, (int, numpy.integer)) or npts < 0:
         raise ValueError(f"npts must be a non-negative integer, got {npts!r}")
-    x, finite = _inputs(inp, 10 + 2 * npts)
+    x = _input_array(inp, 10 + 2 * npts)
     shape = x.shape[:-1]
-    x = numpy.array(x.reshape(-1, x.shape[-1]).T, order="C")   # x[k]: input value k of every row (a copy)
-    finite = finite.reshape(-1)
-    n = x.shape[1]
-    tol, a, pts = x[9], x[:9], x[10:].reshape(npts, 2, n)    # a[3 r + k]: entry (r, k) of A
+    x = x.reshape(-1, x.shape[-1])
+    n = len(x)
+    out, status = numpy.empty((n, 32)), numpy.empty(n, dtype=int)
+    size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
+    near, kA = [numpy.empty(0, dtype=int)], [numpy.empty((9, 0))]   # per block: its rows near the fold, their k A
+    for lo in range(0, n, size):
+        b = slice(lo, lo + size)
+        rows, a = _planar_block(x[b], npts, out[b], status[b])
+        near.append(lo + rows)
+        kA.append(a)
+    # the kept solutions near the fold, in their slots of out (the first, and the second where there are
+    # two): each is refined on its own, so refining them there is eq_planar_kept's refining before it copies
+    one, a = numpy.concatenate(near), numpy.concatenate(kA, axis=1)
+    if len(one):
+        two = status[one] == 2
+        rows, slot = numpy.concatenate((one, one[two])), numpy.repeat((0, 16), (len(one), two.sum()))
+        cols = slot[:, None] + numpy.arange(16)
+        o = out[rows[:, None], cols].T
+        with numpy.errstate(all="ignore"):
+            _planar_refine(numpy.concatenate((a, a[:, two]), axis=1), o)
+        out[rows[:, None], cols] = o.T
+    return out.reshape(shape + (32,)), status.reshape(shape)
+
+
+def _planar_block(x, npts, out, status):
+    """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)) and status ((B,)), the
+    solutions unrefined; returns the rows near the fold that have a solution, and their k A ((9, K))."""
+    n = len(x)
+    a = numpy.array(x[:, :9].T, order="C")                  # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
+    finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
+    tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
     if not finite.all():
         a[:, ~finite] = 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
@@ -945,97 +986,223 @@ def planar_motion(inp, npts=0):
         # s = det U det V (Part II, Theorem I)
         s = (U11*U22*U33 - U11*U23*U32 - U12*U21*U33 + U12*U23*U31 + U13*U21*U32 - U13*U22*U31)*(V11*V22*V33 - V11*V23*V32 - V12*V21*V33 + V12*V23*V31 + V13*V21*V32 - V13*V22*V31)
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        # eqaudit.derivations.th2.theorems.theorem2_solutions
-        theorem20_0 = U12*V12
-        theorem20_1 = -l3
-        theorem20_2 = (l1 - l2)*(l1 + l2)/((l2 + l3)*(l2 + theorem20_1))
-        theorem20_3 = l2**(-1.0)
-        theorem20_4 = (theorem20_2 + 1)**(-1.0)
-        theorem20_5 = theorem20_3*theorem20_4
-        theorem20_6 = theorem20_5*(l1 + l3*s*theorem20_2)
-        theorem20_7 = U11*theorem20_6
-        theorem20_8 = l1*s
-        theorem20_9 = theorem20_1 + theorem20_8
-        theorem20_10 = numpy.sqrt(theorem20_2)
-        theorem20_11 = theorem20_10*theorem20_5
-        theorem20_12 = theorem20_11*theorem20_9
-        theorem20_13 = U13*theorem20_12
-        theorem20_14 = theorem20_13 + theorem20_7
-        theorem20_15 = l3*theorem20_2 + theorem20_8
-        theorem20_16 = theorem20_15*theorem20_5
-        theorem20_17 = l1 - l3*s
-        theorem20_18 = -theorem20_11*theorem20_17
-        theorem20_19 = U11*theorem20_18
-        theorem20_20 = U13*theorem20_16 + theorem20_19
-        theorem20_21 = U12*V22
-        theorem20_22 = U12*V32
-        theorem20_23 = U22*V12
-        theorem20_24 = U21*theorem20_6
-        theorem20_25 = U23*theorem20_12
-        theorem20_26 = theorem20_24 + theorem20_25
-        theorem20_27 = U21*theorem20_18
-        theorem20_28 = U23*theorem20_16 + theorem20_27
-        theorem20_29 = U22*V22
-        theorem20_30 = U22*V32
-        theorem20_31 = U32*V12
-        theorem20_32 = U31*theorem20_6
-        theorem20_33 = U33*theorem20_12
-        theorem20_34 = theorem20_32 + theorem20_33
-        theorem20_35 = U31*theorem20_18
-        theorem20_36 = U33*theorem20_16 + theorem20_35
-        theorem20_37 = U32*V22
-        theorem20_38 = U32*V32
-        theorem20_39 = -theorem20_9
-        theorem20_40 = theorem20_39*theorem20_5
-        theorem20_41 = theorem20_11*theorem20_17
-        theorem20_42 = U11*theorem20_41
-        theorem20_43 = U21*theorem20_41
-        theorem20_44 = U31*theorem20_41
-        theorem20_45 = V11*theorem20_10
-        theorem20_46 = V21*theorem20_10
-        theorem20_47 = V31*theorem20_10
-        theorem20_48 = -theorem20_13 + theorem20_7
-        theorem20_49 = U13*theorem20_15*theorem20_3*theorem20_4 - theorem20_19
-        theorem20_50 = theorem20_24 - theorem20_25
-        theorem20_51 = U23*theorem20_15*theorem20_3*theorem20_4 - theorem20_27
-        theorem20_52 = theorem20_32 - theorem20_33
-        theorem20_53 = U33*theorem20_15*theorem20_3*theorem20_4 - theorem20_35
-        a_R11 = V11*theorem20_14 + V13*theorem20_20 + theorem20_0
-        a_R12 = V21*theorem20_14 + V23*theorem20_20 + theorem20_21
-        a_R13 = V31*theorem20_14 + V33*theorem20_20 + theorem20_22
-        a_R21 = V11*theorem20_26 + V13*theorem20_28 + theorem20_23
-        a_R22 = V21*theorem20_26 + V23*theorem20_28 + theorem20_29
-        a_R23 = V31*theorem20_26 + V33*theorem20_28 + theorem20_30
-        a_R31 = V11*theorem20_34 + V13*theorem20_36 + theorem20_31
-        a_R32 = V21*theorem20_34 + V23*theorem20_36 + theorem20_37
-        a_R33 = V31*theorem20_34 + V33*theorem20_36 + theorem20_38
-        a_t1 = U13*theorem20_40 + theorem20_42
-        a_t2 = U23*theorem20_40 + theorem20_43
-        a_t3 = U33*theorem20_40 + theorem20_44
-        a_n1 = V13 + theorem20_45
-        a_n2 = V23 + theorem20_46
-        a_n3 = V33 + theorem20_47
-        b_R11 = V11*theorem20_48 + V13*theorem20_49 + theorem20_0
-        b_R12 = V21*theorem20_48 + V23*theorem20_49 + theorem20_21
-        b_R13 = V31*theorem20_48 + V33*theorem20_49 + theorem20_22
-        b_R21 = V11*theorem20_50 + V13*theorem20_51 + theorem20_23
-        b_R22 = V21*theorem20_50 + V23*theorem20_51 + theorem20_29
-        b_R23 = V31*theorem20_50 + V33*theorem20_51 + theorem20_30
-        b_R31 = V11*theorem20_52 + V13*theorem20_53 + theorem20_31
-        b_R32 = V21*theorem20_52 + V23*theorem20_53 + theorem20_37
-        b_R33 = V31*theorem20_52 + V33*theorem20_53 + theorem20_38
-        b_t1 = U13*theorem20_3*theorem20_39*theorem20_4 - theorem20_42
-        b_t2 = U23*theorem20_3*theorem20_39*theorem20_4 - theorem20_43
-        b_t3 = U33*theorem20_3*theorem20_39*theorem20_4 - theorem20_44
-        b_n1 = V13 - theorem20_45
-        b_n2 = V23 - theorem20_46
-        b_n3 = V33 - theorem20_47
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m
+        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
-        numpy.stack((a_R11, a_R12, a_R13, a_R21, a_R22, a_R23, a_R31, a_R32, a_R33,
-                     a_t1, a_t2, a_t3, a_n1, a_n2, a_n3), out=first[:15])
-        numpy.stack((b_R11, b_R12, b_R13, b_R21, b_R22, b_R23, b_R31, b_R32, b_R33,
-                     b_t1, b_t2, b_t3, b_n1, b_n2, b_n3), out=second[:15])
+        # eqaudit.derivations.th2.theorems.theorem2_solutions, in place
+        theorem20_rows = numpy.empty((35,) + l1.shape)
+        theorem20_0 = numpy.multiply(U12, V12, out=theorem20_rows[0])
+        theorem20_1 = numpy.negative(l3, out=theorem20_rows[1])
+        # theorem20_2 = (l1 - l2)*(l1 + l2)/((l2 + l3)*(l2 + theorem20_1))
+        numpy.subtract(l1, l2, out=theorem20_rows[2])
+        numpy.add(l1, l2, out=theorem20_rows[3])
+        numpy.multiply(theorem20_rows[2], theorem20_rows[3], out=theorem20_rows[2])
+        numpy.add(l2, l3, out=theorem20_rows[3])
+        numpy.add(l2, theorem20_1, out=theorem20_rows[4])
+        numpy.multiply(theorem20_rows[3], theorem20_rows[4], out=theorem20_rows[3])
+        theorem20_2 = numpy.divide(theorem20_rows[2], theorem20_rows[3], out=theorem20_rows[2])
+        theorem20_3 = numpy.reciprocal(l2, out=theorem20_rows[3])
+        # theorem20_4 = (theorem20_2 + 1)**(-1.0)
+        numpy.add(theorem20_2, 1.0, out=theorem20_rows[4])
+        theorem20_4 = numpy.reciprocal(theorem20_rows[4], out=theorem20_rows[4])
+        theorem20_5 = numpy.multiply(theorem20_3, theorem20_4, out=theorem20_rows[5])
+        # theorem20_6 = theorem20_5*(l1 + l3*s*theorem20_2)
+        numpy.multiply(l3, s, out=theorem20_rows[6])
+        numpy.multiply(theorem20_rows[6], theorem20_2, out=theorem20_rows[6])
+        numpy.add(l1, theorem20_rows[6], out=theorem20_rows[6])
+        theorem20_6 = numpy.multiply(theorem20_5, theorem20_rows[6], out=theorem20_rows[6])
+        theorem20_7 = numpy.multiply(U11, theorem20_6, out=theorem20_rows[7])
+        theorem20_8 = numpy.multiply(l1, s, out=theorem20_rows[8])
+        theorem20_9 = numpy.add(theorem20_1, theorem20_8, out=theorem20_rows[1])
+        theorem20_10 = numpy.sqrt(theorem20_2, out=theorem20_rows[9])
+        theorem20_11 = numpy.multiply(theorem20_10, theorem20_5, out=theorem20_rows[10])
+        theorem20_12 = numpy.multiply(theorem20_11, theorem20_9, out=theorem20_rows[11])
+        theorem20_13 = numpy.multiply(U13, theorem20_12, out=theorem20_rows[12])
+        theorem20_14 = numpy.add(theorem20_13, theorem20_7, out=theorem20_rows[13])
+        # theorem20_15 = l3*theorem20_2 + theorem20_8
+        numpy.multiply(l3, theorem20_2, out=theorem20_rows[2])
+        theorem20_15 = numpy.add(theorem20_rows[2], theorem20_8, out=theorem20_rows[2])
+        theorem20_16 = numpy.multiply(theorem20_15, theorem20_5, out=theorem20_rows[8])
+        # theorem20_17 = l1 - l3*s
+        numpy.multiply(l3, s, out=theorem20_rows[14])
+        theorem20_17 = numpy.subtract(l1, theorem20_rows[14], out=theorem20_rows[14])
+        # theorem20_18 = -theorem20_11*theorem20_17
+        numpy.negative(theorem20_11, out=theorem20_rows[15])
+        theorem20_18 = numpy.multiply(theorem20_rows[15], theorem20_17, out=theorem20_rows[15])
+        theorem20_19 = numpy.multiply(U11, theorem20_18, out=theorem20_rows[16])
+        # theorem20_20 = U13*theorem20_16 + theorem20_19
+        numpy.multiply(U13, theorem20_16, out=theorem20_rows[17])
+        theorem20_20 = numpy.add(theorem20_rows[17], theorem20_19, out=theorem20_rows[17])
+        theorem20_21 = numpy.multiply(U12, V22, out=theorem20_rows[18])
+        theorem20_22 = numpy.multiply(U12, V32, out=theorem20_rows[19])
+        theorem20_23 = numpy.multiply(U22, V12, out=theorem20_rows[20])
+        theorem20_24 = numpy.multiply(U21, theorem20_6, out=theorem20_rows[21])
+        theorem20_25 = numpy.multiply(U23, theorem20_12, out=theorem20_rows[22])
+        theorem20_26 = numpy.add(theorem20_24, theorem20_25, out=theorem20_rows[23])
+        theorem20_27 = numpy.multiply(U21, theorem20_18, out=theorem20_rows[24])
+        # theorem20_28 = U23*theorem20_16 + theorem20_27
+        numpy.multiply(U23, theorem20_16, out=theorem20_rows[25])
+        theorem20_28 = numpy.add(theorem20_rows[25], theorem20_27, out=theorem20_rows[25])
+        theorem20_29 = numpy.multiply(U22, V22, out=theorem20_rows[26])
+        theorem20_30 = numpy.multiply(U22, V32, out=theorem20_rows[27])
+        theorem20_31 = numpy.multiply(U32, V12, out=theorem20_rows[28])
+        theorem20_32 = numpy.multiply(U31, theorem20_6, out=theorem20_rows[6])
+        theorem20_33 = numpy.multiply(U33, theorem20_12, out=theorem20_rows[11])
+        theorem20_34 = numpy.add(theorem20_32, theorem20_33, out=theorem20_rows[29])
+        theorem20_35 = numpy.multiply(U31, theorem20_18, out=theorem20_rows[15])
+        # theorem20_36 = U33*theorem20_16 + theorem20_35
+        numpy.multiply(U33, theorem20_16, out=theorem20_rows[8])
+        theorem20_36 = numpy.add(theorem20_rows[8], theorem20_35, out=theorem20_rows[8])
+        theorem20_37 = numpy.multiply(U32, V22, out=theorem20_rows[30])
+        theorem20_38 = numpy.multiply(U32, V32, out=theorem20_rows[31])
+        theorem20_39 = numpy.negative(theorem20_9, out=theorem20_rows[1])
+        theorem20_40 = numpy.multiply(theorem20_39, theorem20_5, out=theorem20_rows[5])
+        theorem20_41 = numpy.multiply(theorem20_11, theorem20_17, out=theorem20_rows[10])
+        theorem20_42 = numpy.multiply(U11, theorem20_41, out=theorem20_rows[14])
+        theorem20_43 = numpy.multiply(U21, theorem20_41, out=theorem20_rows[32])
+        theorem20_44 = numpy.multiply(U31, theorem20_41, out=theorem20_rows[10])
+        theorem20_45 = numpy.multiply(V11, theorem20_10, out=theorem20_rows[33])
+        theorem20_46 = numpy.multiply(V21, theorem20_10, out=theorem20_rows[34])
+        theorem20_47 = numpy.multiply(V31, theorem20_10, out=theorem20_rows[9])
+        # theorem20_48 = -theorem20_13 + theorem20_7
+        numpy.negative(theorem20_13, out=theorem20_rows[12])
+        theorem20_48 = numpy.add(theorem20_rows[12], theorem20_7, out=theorem20_rows[7])
+        # theorem20_49 = U13*theorem20_15*theorem20_3*theorem20_4 - theorem20_19
+        numpy.multiply(U13, theorem20_15, out=theorem20_rows[12])
+        numpy.multiply(theorem20_rows[12], theorem20_3, out=theorem20_rows[12])
+        numpy.multiply(theorem20_rows[12], theorem20_4, out=theorem20_rows[12])
+        theorem20_49 = numpy.subtract(theorem20_rows[12], theorem20_19, out=theorem20_rows[12])
+        theorem20_50 = numpy.subtract(theorem20_24, theorem20_25, out=theorem20_rows[16])
+        # theorem20_51 = U23*theorem20_15*theorem20_3*theorem20_4 - theorem20_27
+        numpy.multiply(U23, theorem20_15, out=theorem20_rows[21])
+        numpy.multiply(theorem20_rows[21], theorem20_3, out=theorem20_rows[21])
+        numpy.multiply(theorem20_rows[21], theorem20_4, out=theorem20_rows[21])
+        theorem20_51 = numpy.subtract(theorem20_rows[21], theorem20_27, out=theorem20_rows[21])
+        theorem20_52 = numpy.subtract(theorem20_32, theorem20_33, out=theorem20_rows[6])
+        # theorem20_53 = U33*theorem20_15*theorem20_3*theorem20_4 - theorem20_35
+        numpy.multiply(U33, theorem20_15, out=theorem20_rows[2])
+        numpy.multiply(theorem20_rows[2], theorem20_3, out=theorem20_rows[2])
+        numpy.multiply(theorem20_rows[2], theorem20_4, out=theorem20_rows[2])
+        theorem20_53 = numpy.subtract(theorem20_rows[2], theorem20_35, out=theorem20_rows[2])
+        # a_R11 = V11*theorem20_14 + V13*theorem20_20 + theorem20_0
+        numpy.multiply(V11, theorem20_14, out=theorem20_rows[11])
+        numpy.multiply(V13, theorem20_20, out=theorem20_rows[15])
+        numpy.add(theorem20_rows[11], theorem20_rows[15], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_0, out=first[0])
+        # a_R12 = V21*theorem20_14 + V23*theorem20_20 + theorem20_21
+        numpy.multiply(V21, theorem20_14, out=theorem20_rows[11])
+        numpy.multiply(V23, theorem20_20, out=theorem20_rows[15])
+        numpy.add(theorem20_rows[11], theorem20_rows[15], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_21, out=first[1])
+        # a_R13 = V31*theorem20_14 + V33*theorem20_20 + theorem20_22
+        numpy.multiply(V31, theorem20_14, out=theorem20_rows[11])
+        numpy.multiply(V33, theorem20_20, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_22, out=first[2])
+        # a_R21 = V11*theorem20_26 + V13*theorem20_28 + theorem20_23
+        numpy.multiply(V11, theorem20_26, out=theorem20_rows[11])
+        numpy.multiply(V13, theorem20_28, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_23, out=first[3])
+        # a_R22 = V21*theorem20_26 + V23*theorem20_28 + theorem20_29
+        numpy.multiply(V21, theorem20_26, out=theorem20_rows[11])
+        numpy.multiply(V23, theorem20_28, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_29, out=first[4])
+        # a_R23 = V31*theorem20_26 + V33*theorem20_28 + theorem20_30
+        numpy.multiply(V31, theorem20_26, out=theorem20_rows[11])
+        numpy.multiply(V33, theorem20_28, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_30, out=first[5])
+        # a_R31 = V11*theorem20_34 + V13*theorem20_36 + theorem20_31
+        numpy.multiply(V11, theorem20_34, out=theorem20_rows[11])
+        numpy.multiply(V13, theorem20_36, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_31, out=first[6])
+        # a_R32 = V21*theorem20_34 + V23*theorem20_36 + theorem20_37
+        numpy.multiply(V21, theorem20_34, out=theorem20_rows[11])
+        numpy.multiply(V23, theorem20_36, out=theorem20_rows[13])
+        numpy.add(theorem20_rows[11], theorem20_rows[13], out=theorem20_rows[11])
+        numpy.add(theorem20_rows[11], theorem20_37, out=first[7])
+        # a_R33 = V31*theorem20_34 + V33*theorem20_36 + theorem20_38
+        numpy.multiply(V31, theorem20_34, out=theorem20_rows[11])
+        numpy.multiply(V33, theorem20_36, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[11], theorem20_rows[8], out=theorem20_rows[8])
+        numpy.add(theorem20_rows[8], theorem20_38, out=first[8])
+        # a_t1 = U13*theorem20_40 + theorem20_42
+        numpy.multiply(U13, theorem20_40, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[8], theorem20_42, out=first[9])
+        # a_t2 = U23*theorem20_40 + theorem20_43
+        numpy.multiply(U23, theorem20_40, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[8], theorem20_43, out=first[10])
+        # a_t3 = U33*theorem20_40 + theorem20_44
+        numpy.multiply(U33, theorem20_40, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[5], theorem20_44, out=first[11])
+        numpy.add(V13, theorem20_45, out=first[12])
+        numpy.add(V23, theorem20_46, out=first[13])
+        numpy.add(V33, theorem20_47, out=first[14])
+        # b_R11 = V11*theorem20_48 + V13*theorem20_49 + theorem20_0
+        numpy.multiply(V11, theorem20_48, out=theorem20_rows[5])
+        numpy.multiply(V13, theorem20_49, out=theorem20_rows[8])
+        numpy.add(theorem20_rows[5], theorem20_rows[8], out=theorem20_rows[5])
+        numpy.add(theorem20_rows[5], theorem20_0, out=second[0])
+        # b_R12 = V21*theorem20_48 + V23*theorem20_49 + theorem20_21
+        numpy.multiply(V21, theorem20_48, out=theorem20_rows[0])
+        numpy.multiply(V23, theorem20_49, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_21, out=second[1])
+        # b_R13 = V31*theorem20_48 + V33*theorem20_49 + theorem20_22
+        numpy.multiply(V31, theorem20_48, out=theorem20_rows[0])
+        numpy.multiply(V33, theorem20_49, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_22, out=second[2])
+        # b_R21 = V11*theorem20_50 + V13*theorem20_51 + theorem20_23
+        numpy.multiply(V11, theorem20_50, out=theorem20_rows[0])
+        numpy.multiply(V13, theorem20_51, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_23, out=second[3])
+        # b_R22 = V21*theorem20_50 + V23*theorem20_51 + theorem20_29
+        numpy.multiply(V21, theorem20_50, out=theorem20_rows[0])
+        numpy.multiply(V23, theorem20_51, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_29, out=second[4])
+        # b_R23 = V31*theorem20_50 + V33*theorem20_51 + theorem20_30
+        numpy.multiply(V31, theorem20_50, out=theorem20_rows[0])
+        numpy.multiply(V33, theorem20_51, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_30, out=second[5])
+        # b_R31 = V11*theorem20_52 + V13*theorem20_53 + theorem20_31
+        numpy.multiply(V11, theorem20_52, out=theorem20_rows[0])
+        numpy.multiply(V13, theorem20_53, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_31, out=second[6])
+        # b_R32 = V21*theorem20_52 + V23*theorem20_53 + theorem20_37
+        numpy.multiply(V21, theorem20_52, out=theorem20_rows[0])
+        numpy.multiply(V23, theorem20_53, out=theorem20_rows[5])
+        numpy.add(theorem20_rows[0], theorem20_rows[5], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_37, out=second[7])
+        # b_R33 = V31*theorem20_52 + V33*theorem20_53 + theorem20_38
+        numpy.multiply(V31, theorem20_52, out=theorem20_rows[0])
+        numpy.multiply(V33, theorem20_53, out=theorem20_rows[2])
+        numpy.add(theorem20_rows[0], theorem20_rows[2], out=theorem20_rows[0])
+        numpy.add(theorem20_rows[0], theorem20_38, out=second[8])
+        # b_t1 = U13*theorem20_3*theorem20_39*theorem20_4 - theorem20_42
+        numpy.multiply(U13, theorem20_3, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_39, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_4, out=theorem20_rows[0])
+        numpy.subtract(theorem20_rows[0], theorem20_42, out=second[9])
+        # b_t2 = U23*theorem20_3*theorem20_39*theorem20_4 - theorem20_43
+        numpy.multiply(U23, theorem20_3, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_39, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_4, out=theorem20_rows[0])
+        numpy.subtract(theorem20_rows[0], theorem20_43, out=second[10])
+        # b_t3 = U33*theorem20_3*theorem20_39*theorem20_4 - theorem20_44
+        numpy.multiply(U33, theorem20_3, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_39, out=theorem20_rows[0])
+        numpy.multiply(theorem20_rows[0], theorem20_4, out=theorem20_rows[0])
+        numpy.subtract(theorem20_rows[0], theorem20_44, out=second[11])
+        numpy.subtract(V13, theorem20_45, out=second[12])
+        numpy.subtract(V23, theorem20_46, out=second[13])
+        numpy.subtract(V33, theorem20_47, out=second[14])
         first[15] = second[15] = 2.0
         if case1.any():   # two equal singular values (Theorem I), in either order: rare, computed only then
             # eqaudit.derivations.th2.theorems.theorem1_solution
@@ -1103,23 +1270,22 @@ def planar_motion(inp, npts=0):
         keep = _planar_keep(both, pts)
         gap = numpy.minimum(l1 - l2, l2 - l3)
         refine = ~one & ((EPS * l2) ** 2 > REFINE_ERROR ** 2 * gap * (l1 - l3))
-        m, i = divmod(numpy.flatnonzero(keep & refine), n)   # solution m of row i
-        if len(i):
-            both[:, m, i] = _planar_refine(a[:, i].T.reshape(-1, 3, 3), both[:, m, i].T).T
     keep1, keep2 = keep
     keep2 &= ~one
     swap = ~keep1 & keep2
     if swap.any():
         first[:, swap] = second[:, swap]
-    count = keep1.astype(int) + keep2
-    status = numpy.where(count > 0, count, ERR_NO_SOLUTION)
+    numpy.add(keep1, keep2, out=status, dtype=int)
+    status[status == 0] = ERR_NO_SOLUTION
     status[case3 & (s < 0.0)] = ERR_DEGENERATE
     status[~(l2 > DEGENERATE_RTOL * l1)] = ERR_DEGENERATE   # rank <= 1 (or A = 0)
     status[~((tol >= 0.0) & (tol < 1.0))] = ERR_ARGUMENT
     status[~finite] = ERR_NONFINITE
     second[:, ~(keep1 & keep2)] = numpy.nan
     sol[:, status < 1] = numpy.nan   # an error row is NaN throughout (both solution slots)
-    return numpy.ascontiguousarray(sol.T).reshape(shape + (32,)), status.reshape(shape)
+    numpy.copyto(out, sol.T)
+    near = numpy.flatnonzero(refine & (status >= 1))
+    return near, a[:, near]
 
 
 def planar_three_views(inp, npts=0):
