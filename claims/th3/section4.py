@@ -314,8 +314,8 @@ def _svd_chain() -> Evidence:
                     f"As printed, with A23, A21 inside the brackets, the chain says A23 A21^{{-1}} = "
                     f"(U23 A23 V23^T)(V21 A21^{{-1}} U21^T): it holds in {printed}/{INSTANCES} random three views. "
                     f"With Λ23, Λ21 there (the SVD (42), as (83) prints them) it holds in {with_lambda}/{INSTANCES}, "
-                    f"and the last step "
-                    f"(U Λ V^T)^{{-1}} = V Λ^{{-1}} U^T is {'proved' if proved else 'not proved'} symbolically "
+                    f"and the last step (U Λ V^T)^{{-1}} = V Λ^{{-1}} U^T is {'proved' if proved else 'not proved'} "
+                    f"symbolically "
                     f"(V^T V = V V^T = I for the rotation of a symbolic quaternion, Λ Λ^{{-1}} = I).",
                     {"point": example} if example else None,
                     assumptions=("two rigid motions t2 -> t1, t2 -> t3 of one plane, the four points in front in "

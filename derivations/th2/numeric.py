@@ -53,6 +53,13 @@ class Motion:
     def A(self) -> mp.matrix:
         return self.H / self.k
 
+    def point(self, i: int = 0) -> tuple[mp.matrix, mp.matrix]:
+        """The object point of image point i at t1 and t2: x = m/(n . m), m = (X, Y, 1), and x' = H x (Part II (10))."""
+        X, Y = self.points[i]
+        ray = mp.matrix([X, Y, 1])
+        x = ray / (self.n.T * ray)[0]
+        return x, self.H * x
+
 
 def _in_front(R, t, n, rng, need=4):
     pts = []

@@ -153,10 +153,7 @@ def test_eq17_18_sphere_is_the_primed_point_not_twelfth_powers(results):
     """(17) = (18) on a Theorem I motion (Δ = q R n): |x'_n|² = k²Σλ_i² x_n,i², which Σ x_n,i^12 is not."""
     m = nu.random_motion(random.Random(17), "I")
     lam, _, V = nu.svd(m.A)
-    X, Y = m.points[0]
-    ray = mp.matrix([X, Y, 1])
-    x = ray / (m.n.T * ray)[0]
-    xp = m.H * x
+    x, xp = m.point()
     assert x[2] > 0 and xp[2] > 0
     assert any(mp.almosteq(lam[i], lam[i + 1], mp.mpf(10)**-40) for i in (0, 1))  # Theorem I: a repeated value
     xn, xnp = V.T * x, V.T * xp

@@ -120,10 +120,7 @@ def test_eq66_69_sphere_is_the_primed_point_not_twelfth_powers(results):
     with mp.workdps(50):
         m = nu2.random_motion(random.Random(66), "II")
         lam, _, V = nu2.svd(m.A)
-        X, Y = m.points[0]
-        ray = mp.matrix([X, Y, 1])
-        x = ray / (m.n.T * ray)[0]
-        xp = m.H * x
+        x, xp = m.point()
         assert x[2] > 0 and xp[2] > 0
         xn, xnp = V.T * x, V.T * xp
         ellipsoid = m.k**2 * sum(lam[i]**2 * xn[i]**2 for i in range(3))
