@@ -13,9 +13,10 @@ def _jacobi_rotate(g, V, p, q, o, t, tv):
     with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))),
     skipped where g_pq^2 <= EPS^2 |g_pp g_qq| (eq_gram_rotate's test; bench/FINDINGS.md F21).  The
     flag idle, 1.0 there and 0.0 elsewhere, and busy = 1 - idle give EQ_SOA_ROTATE's identity
-    (c = 1, s = t = +0, g_pq kept) without a masked store: idle is added to the denominators q^2 and
-    |d| + r, busy multiplies c, s and t, and + 0.0 turns a -0.0 into EQ_SOA_ROTATE's +0.0.  t holds
-    seven (N,) temporaries, tv two (3, N)."""
+    (c = 1, s = t = +0, g_pq kept) without a masked store: busy multiplies |d| + r and g2, idle is
+    then added to |d| + r and to q^2 (so both are 1 and c = 1), and + 0.0 turns g2's -0.0 into the
+    +0.0 that s and t get.  Where busy, g_pq != 0 and x 1.0, + 0.0 change no bit: the C's values.
+    t holds seven (N,) temporaries, tv two (3, N)."""
     gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
     op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
     d, g2, rr, ww, idle, c, s = t
@@ -35,19 +36,16 @@ def _jacobi_rotate(g, V, p, q, o, t, tv):
     numpy.less_equal(s, c, out=idle, casting="unsafe")
     busy = numpy.subtract(1.0, idle, out=d)
     rr += rr
+    ww *= busy                         # |d| + r, 0 where idle
     numpy.multiply(rr, ww, out=s)
     s += idle
-    numpy.sqrt(s, out=s)               # q
-    ww += idle
-    numpy.divide(ww, s, out=c)
-    c *= busy
-    c += idle
-    numpy.divide(g2, s, out=s)
-    s *= busy
-    s += 0.0
-    numpy.divide(g2, ww, out=g2)       # t
+    numpy.sqrt(s, out=s)               # q, 1 where idle
+    ww += idle                         # 1 where idle
+    numpy.divide(ww, s, out=c)         # c, 1 where idle
     g2 *= busy
-    g2 += 0.0
+    g2 += 0.0                          # g2, +0.0 where idle
+    numpy.divide(g2, s, out=s)         # s, +0.0 where idle
+    numpy.divide(g2, ww, out=g2)       # t, +0.0 where idle
     g2 *= gam                          # t g_pq
     gpp -= g2
     gqq += g2
