@@ -5,6 +5,7 @@ eq_svd3's guarantees (header: |A - U S V^T|, |U^T U - I|, |V^T V - I| <= EQ_SVD_
 from __future__ import annotations
 
 import ctypes
+import itertools
 import re
 import sys
 from pathlib import Path
@@ -206,6 +207,25 @@ def test_numpy_jacobi_is_the_c_blocks_bit_for_bit(lib):
         assert np.all(st == 0)
         assert np.array_equal(s, sc) and np.array_equal(U, Uc) and np.array_equal(V, Vc), isa
 
+
+def test_numpy_jacobi_skipped_rotations_bit_for_bit(lib):
+    """Where a rotation is skipped (g_pq^2 <= EPS^2 |g_pp g_qq|) svd3_jacobi gives EQ_SOA_ROTATE's
+    identity to the bit, the signs of zeros included (np.array_equal takes -0.0 for +0.0): on
+    signed, scaled permutation matrices, half of them with -0.0 for their zeros (every rotation
+    skipped), and on motions (the last sweep skips most), U, s, V are every variant's bits."""
+    rng = np.random.default_rng(19)
+    n = 8 * SIMD_W
+    P = np.zeros((n, 3, 3))
+    perm = np.array(list(itertools.permutations(range(3))))[rng.integers(0, 6, n)]
+    P[np.arange(n)[:, None], np.arange(3), perm] = rng.choice([-1.0, 1.0], (n, 3)) * rng.uniform(0.5, 4.0, (n, 3))
+    P[n // 2:][P[n // 2:] == 0.0] = -0.0
+    A = np.concatenate([P, motions(8 * SIMD_W, seed=19).A])
+    U, s, V = numpy_solvers().svd3_jacobi(A)
+    for isa in _isas(lib):
+        Uc, sc, Vc, st = lib.svd3_batch(A, isa)
+        assert np.all(st == 0), isa
+        for x, y in ((U, Uc), (s, sc), (V, Vc)):
+            assert np.array_equal(np.ascontiguousarray(x).view(np.uint64), np.ascontiguousarray(y).view(np.uint64)), isa
 
 def test_numpy_batch_statuses_match_c(lib, cases):
     """The NumPy batch on svd3_jacobi: the C batch's statuses and solutions (in either order)."""
