@@ -546,8 +546,9 @@ def _order(cols, p, q):
 
 
 def _dot3(x, y, out, tmp):
-    """x[0] y[0] + x[1] y[1] + x[2] y[2] over the matrices (x, y: three (N,) rows), summed left to
-    right as the C blocks' dot products, into out (tmp: a scratch row)."""
+    """x[0] y[0] + x[1] y[1] + x[2] y[2] over the matrices (x, y: three (N,) rows, or three
+    stacks of rows broadcast together, for several dot products in each operation), summed left
+    to right as the C blocks' dot products, into out (tmp: scratch of out's shape)."""
     numpy.multiply(x[0], y[0], out=out)
     out += numpy.multiply(x[1], y[1], out=tmp)
     out += numpy.multiply(x[2], y[2], out=tmp)
@@ -561,9 +562,10 @@ def _svd3_jacobi_soa(a, big):
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
     t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
-    g, gram = {}, numpy.empty((6, n))                        # g[i, j]: entry (i, j) of A^T A, i <= j
-    for (i, j), gij in zip(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)), gram):
-        g[i, j] = _dot3(a[i::3], a[j::3], gij, t[0])        # columns i and j of A
+    gram = numpy.empty((6, n))
+    g = dict(zip(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)), gram))   # g[i, j]: entry (i, j) of A^T A, i <= j
+    for i, gi in enumerate((gram[:3], gram[3:5], gram[5:])):   # column i of A with columns i, ..., 2
+        _dot3(a[i::3, None], [a[3 * r + i:3 * r + 3] for r in range(3)], gi, t[:len(gi)])
     cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
     V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
@@ -575,11 +577,10 @@ def _svd3_jacobi_soa(a, big):
     for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
         ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
     W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
-    for r in range(3):
-        for j in range(3):
-            _dot3(a[3 * r:3 * r + 3], V[j], W[j, r], t[0])
-    for j in range(3):
-        _dot3(W[j], W[j], nrm[j], t[0])
+    for j in range(3):                                       # rows r of A times column j of V
+        _dot3((a[0::3], a[1::3], a[2::3]), V[j, :, None], W[j], tv[0])
+    Wr = W.transpose(1, 0, 2)                                # Wr[r, j]: entry (r, j)
+    _dot3(Wr, Wr, nrm, tv[0])
     numpy.sqrt(nrm, out=nrm)
     _order(cols, 0, 1)                                       # sort by decreasing norm
     _order(cols, 1, 2)
