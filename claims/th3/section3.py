@@ -448,7 +448,7 @@ CLAIMS = [
                             "x_0, y_0 read as X_0, Y_0, as in the ray (x_0/z_0, y_0/z_0, 1) = (X_0, Y_0, 1) before it"),),
           transcription="As printed x_0, y_0 are point 0's object coordinates at t1."),
     claim("eq22", "(22)", r"R_{o} = \begin{bmatrix} sX_{o} \\ R_{o1} & R_{o2} & sY_{o} \\ s & s \end{bmatrix}, s = (X_0^2 + Y_0^2 + 1)^{\frac{1}{2}}",
-          "Matrix([r13, r23, r33]) = Matrix([s*X0, s*Y0, s]); s = (X0^2 + Y0^2 + 1)^(1/2)", _camera(forms.unit_column),
+          f"Matrix([r13, r23, r33]) = Matrix([s*X0, s*Y0, s]); {S_PRINTED}", _camera(forms.unit_column),
           seed_lines=(1550, 1556), finding=F.S_EXPONENT,
           transcription="The matrix layout is broken: the third column is (sX_0, sY_0, s), the first two R_o1, R_o2."),
     claim("eq23", "(23)", r"X_{ni} = \frac{x_{ni}}{z_{ni}} = \frac{R_{01}^{T} J}{s[X_{0}Y_{0}^{1}] J}, \frac{R_{01}^{T} J'}{s[X_{0}Y_{0}^{1}] J'}",
