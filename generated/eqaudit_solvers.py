@@ -119,20 +119,27 @@ def _solve_columns(A, b):
     m = numpy.empty((n, n + 1, count))                       # m[i, j]: entry (i, j) of every [A | b]
     m[:, :n], m[:, n] = A, b
     r = numpy.flatnonzero(ea)   # the systems out of range (rare), scaled by 2^-e
-    m[:, :n, r] = _scale2(m[:, :n, r], -ea[r])
+    if r.size:
+        m[:, :n, r] = _scale2(m[:, :n, r], -ea[r])
     r = numpy.flatnonzero(eb)
-    m[:, n, r] = _scale2(m[:, n, r], -eb[r])
+    if r.size:
+        m[:, n, r] = _scale2(m[:, n, r], -eb[r])
     r = numpy.flatnonzero(~ok)
-    m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
+    if r.size:
+        m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
     big = numpy.abs(m[:, :n]).max(axis=(0, 1))
     flat, at = m.reshape(-1), numpy.arange((n + 1) * count).reshape(n + 1, count)   # at: row 0's flat indices
     for k in range(n):
-        piv = k + numpy.argmax(numpy.abs(m[k:, k]), axis=0)   # the first largest, as eq_solve
-        rows = at + piv * ((n + 1) * count)                  # row piv of every system, exchanged with row k
+        col = numpy.abs(m[k:, k])    # the first largest, as eq_solve: a row replaces it only if larger
+        piv, best = numpy.full(count, k), col[0]
+        for i in range(1, n - k):
+            numpy.putmask(piv, col[i] > best, k + i)
+            numpy.maximum(best, col[i], out=best)   # no NaN before a pivot fails (ok is then False)
+        rows = at[k:] + piv * ((n + 1) * count)      # columns k..n of row piv (the others are not used again)
         row = flat[rows]
-        ok &= numpy.abs(row[k]) > PIVOT_RTOL * big
-        flat[rows] = m[k]
-        m[k] = row
+        ok &= numpy.abs(row[0]) > PIVOT_RTOL * big
+        flat[rows] = m[k, k:]
+        m[k, k:] = row
         f = m[k + 1:, k] / m[k, k]
         m[k + 1:, k + 1:] -= f[:, None] * m[k, None, k + 1:]
     x = numpy.empty((n, count))
