@@ -49,8 +49,19 @@ def _frame_eq(case, derived):
     return _on(case, derived, prove=False)
 
 
+K_NEGATIVE = ("the formula holds where k > 0; where k < 0 (every point used in front of the camera, the plane's point "
+              "on the optical axis behind it at t1 or t2: th2.k_positive) the same formula holds for -A, whose SVD is "
+              "(-U) Λ V^T. No edit of one symbol repairs that: the sign of A must be fixed first, by the depth of a "
+              "point used ((k A m)_3 > 0 at m = (X, Y, 1))")
+
+
+def _statement(case, derived, prove=True):
+    """A theorem's statement on the motions it speaks of, k of either sign (frames.statement_scene)."""
+    return lambda: Target(derived=derived(), scene=fr.statement_scene(case), prove_on_model=prove, no_repair=K_NEGATIVE)
+
+
 def _world(case, key, sol):
-    return lambda: Target(derived=fa.eq(_lhs(key), sol()[key]), scene=fr.scene(case))
+    return _statement(case, lambda: fa.eq(_lhs(key), sol()[key]))
 
 
 def _lhs(key):
@@ -543,9 +554,9 @@ CLAIMS = [
     # --- Theorem I -------------------------------------------------------------------------
     claim("theorem1.R", "Theorem I, R", r"R = \lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T",
           f"{mat('R')} = {A_MAT}/lambda1 - (lambda3/lambda1 - s)*{col('U', 3)}*{row('V', 3)}", _world("I", "R", _t1),
-          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), notes="Also (33).", seed_lines=(612, 618)),
+          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), inherited_from="th2.k_positive", notes="Also (33).", seed_lines=(612, 618)),
     claim("theorem1.Delta", "Theorem I, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3",
-          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), notes="Also (32).",
+          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), inherited_from="th2.k_positive", notes="Also (32).",
           seed_lines=(616, 616)),
     claim("theorem1.abc", "Theorem I, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w V_3",
           f"{ABC} = w*{col('V', 3)}", _world("I", "normal", _t1), notes="Also (19).", seed_lines=(616, 616)),
@@ -662,12 +673,12 @@ CLAIMS = [
     # --- Theorem II ------------------------------------------------------------------------
     claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^{T}",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
-          _signed("II", _t2f("R", "k")), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
+          _statement("II", _t2f("R", "k"), prove=False), inherited_from="th2.k_positive", hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
     claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
-          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II", _t2f("Delta", "k")),
+          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _statement("II", _t2f("Delta", "k"), prove=False), inherited_from="th2.k_positive",
           transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56).", seed_lines=(857, 868)),
     claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
-          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II", _t2f("abc", "k")), transcription=PM, notes="Also (41).",
+          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _statement("II", _t2f("abc", "k"), prove=False), transcription=PM, notes="Also (41).",
           seed_lines=(859, 862)),
     claim("theorem2.delta", "Theorem II, δ", r"\delta = \pm \left(\frac{\lambda_1^2 - \lambda_2^2}{\lambda_2^2 - \lambda_3^2}\right)^{\frac{1}{2}}",
           "delta^2 = (lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2)",
@@ -743,12 +754,14 @@ CLAIMS = [
           notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------
     claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III", lambda: [fa.theorem3_R()], no_repair=(
-              "R = λ1^{-1}A fails only where det A < 0 (s = -1): there R = λ1^{-1}A (I - 2 n n^T/|n|^2) and the camera "
-              "sees the patch from behind at t2; a statement that misses a family of motions, not a misprint")),
+              "with k > 0, R = λ1^{-1}A fails only where det A < 0 (s = -1): there R = λ1^{-1}A (I - 2 n n^T/|n|^2) "
+              "and the camera sees the patch from behind at t2; a statement that misses a family of motions, not a "
+              "misprint")),
           hypotheses=("λ1 = λ2 = λ3",), seed_lines=(1042, 1042), inherited_from="th2.theorem3.condition",
-          notes="Fails only where det A < 0 (s = -1): there Δ = -2 R n/|n|^2 != 0 and R = λ1^{-1}A (I - 2 n n^T/|n|^2), and "
-                "the camera sees the patch from behind at t2 (the plane is (Rn)·x' = 1 + n·R^TΔ = -1). For det A > 0 "
-                "R = λ1^{-1}A holds at every point."),
+          notes="Judged on motions with k > 0. There it fails only where det A < 0 (s = -1): Δ = -2 R n/|n|^2 != 0 and "
+                "R = λ1^{-1}A (I - 2 n n^T/|n|^2), and the camera sees the patch from behind at t2 (the plane is "
+                "(Rn)·x' = 1 + n·R^TΔ = -1); for det A > 0 R = λ1^{-1}A holds at every point. Where k < 0 it fails "
+                "too, as Theorems I and II do (th2.k_positive: Δ = 0 with k = -3/5 gives λ1^{-1}A = -R)."),
     claim("theorem3.anywhere", "Theorem III, any plane", "The object surface can be anywhere.", None, _prop(_surface_anywhere),
           seed_lines=(1042, 1042)),
     claim("eq69", "(69)", r"A = k^{-1} R", f"{A_MAT} = {mat('R')}/k", _on("III0", _pure_rotation), hypotheses=("Δx = Δy = Δz = 0",),
@@ -789,8 +802,10 @@ CLAIMS = [
                         "reading 'primes restored' is judged too). The ']' at the printed line break is layout; 'Δx^2' "
                         "is read as Δx'^2 (the same lost prime, in a claim the unprimed group already makes a "
                         "discrepancy).",
-          notes="Checked as the step from (64) and (67): on points where both hold with k λ1 != 1 (on Theorem III's own "
-                "scene k λ1 = 1 always, which would let 'drop the bracket' pass as a repair)."),
+          notes="Checked as the step from (64) and (67): on points where both hold with k λ1 != 1. The proof does not "
+                "know k λ1 yet (it derives k λ1 = 1 from (68)); on the motions of Theorem III k λ1 = 1 always, where "
+                "both groups vanish and (68) holds in either reading, which would also let 'drop the bracket' pass "
+                "as a repair."),
     claim("eq68.coefficients", "(68) coefficients", r"Since (68) is true for all x_n^i, y_n^i and z_n^i, by equating the coefficients of all powers of x_n^{\dagger}, y_n^{\dagger} and z_n^{\dagger} to zero, we have, \Delta x^{\dagger} = \Delta y^{\dagger} = \Delta z^{\dagger} = 0",
           None, _prop(_coefficients_step), seed_lines=(1082, 1086), finding=SAME_FACE),
     claim("conclusions.unique", "IV, uniqueness", "The motion parameters are unique aside from a scale factor for the translation parameters if the singular values of the 3 x 3 matrix consisting of the 8 pure parameters are not all distinct",

@@ -118,22 +118,28 @@ def scene_params(case: str) -> tuple:
     return tuple(uq) + tuple(vq) + tuple(shape) + (s, w, X, Y)
 
 
+def _params(case: str, rng: random.Random, field: float = 0.5) -> dict:
+    """One draw of the scene's parameters, the image point in |X|, |Y| <= field (not yet screened)."""
+    p = {q: rational(rng, -1, 1) for q in uq + vq}
+    p.update({s: rng.choice([sp.Integer(1), sp.Integer(-1)]), w: rational(rng, 0.5, 2),
+              X: rational(rng, -field, field), Y: rational(rng, -field, field)})
+    if case == "II":
+        p[tR] = rational(rng, -0.9, 0.9)
+        p[delta] = rng.choice([1, -1]) * rational(rng, 0.3, 2.5)
+    elif case == "I":
+        p[rr] = rational(rng, 0.2, 3)
+    elif case in ("III", "III0"):
+        p.update({m: rational(rng, -1, 1) for m in mq})
+        p[mq[2]] = rational(rng, 0.5, 1.5)
+    if case == "III0":
+        p[s] = sp.Integer(1)
+    return p
+
+
 def _draw(case: str):
     def draw(rng: random.Random) -> dict:
         while True:
-            p = {q: rational(rng, -1, 1) for q in uq + vq}
-            p.update({s: rng.choice([sp.Integer(1), sp.Integer(-1)]), w: rational(rng, 0.5, 2),
-                      X: rational(rng, -0.5, 0.5), Y: rational(rng, -0.5, 0.5)})
-            if case == "II":
-                p[tR] = rational(rng, -0.9, 0.9)
-                p[delta] = rng.choice([1, -1]) * rational(rng, 0.3, 2.5)
-            elif case == "I":
-                p[rr] = rational(rng, 0.2, 3)
-            elif case in ("III", "III0"):
-                p.update({m: rational(rng, -1, 1) for m in mq})
-                p[mq[2]] = rational(rng, 0.5, 1.5)
-            if case == "III0":
-                p[s] = sp.Integer(1)
+            p = _params(case, rng)
             if _admissible(case, p):
                 return p
     return draw
@@ -261,3 +267,62 @@ def readoff_scene() -> Scene:
     vals = readoff_values()
     return Scene("th2.display58", tuple(k_ for k_ in vals if vals[k_] == k_), vals, _readoff_draw,
                  hypotheses=("(58) in the frame: (-β, 0, λ3/λ2 - sα) = w h R'(δ, 0, 1) with R' of (49)",))
+
+
+# --- the theorems' statements: either sign of k --------------------------------------------
+
+sgn_k = symbols("sigma_k")[0]
+
+
+@lru_cache(maxsize=None)
+def statement_values(case: str) -> dict:
+    """:func:`frame_values` with A's SVD for either sign of k = H_33 (σ = sgn k, a parameter).
+
+    A = H / k = U (D / k) V^T, so for k < 0 the SVD of A is (σ U) (σ D / k) V^T: U -> σ U,
+    λ_i -> σ λ_i and s = det U det V -> σ s; every other value (R, Δ, the plane, the points)
+    is the same motion's."""
+    vals = dict(frame_values(case))
+    vals.update({U[i]: sgn_k * vals[U[i]] for i in range(9)})
+    vals.update({lam[i]: sgn_k * vals[lam[i]] for i in range(3)})
+    vals[s] = sgn_k * s
+    vals[sgn_k] = sgn_k
+    return vals
+
+
+def _statement_draw(case: str):
+    params, f = _check_function(case)
+    base = _draw(case)
+
+    def draw(rng: random.Random) -> dict:
+        if rng.random() < 0.5:   # k > 0: the frame scene's own draws
+            return {**base(rng), sgn_k: sp.Integer(1)}
+        while True:   # k < 0 with the point in front at t1 and t2 (a wider field of view: |X|, |Y| <= 2)
+            p = _params(case, rng, field=2)
+            try:
+                l1, l2, l3, kk, zz, zzp = f(*(float(p[q]) for q in params))
+            except ZeroDivisionError:
+                continue
+            l1, l2, l3 = -l1, -l2, -l3
+            if kk < -0.05 and zz > 0.05 and zzp > 0.05 and _ordered(case, l1, l2, l3):
+                return {**p, sgn_k: sp.Integer(-1)}
+    return draw
+
+
+def _ordered(case: str, l1: float, l2: float, l3: float) -> bool:
+    """The singular values' multiplicity of ``case`` with the frame scenes' 5 % margins."""
+    if case == "II":
+        return l1 > l2 * 1.05 and l2 > l3 * 1.05 and l3 > 0.05
+    return abs(l3 - l1) > l1 / 20 and l3 > 0.05
+
+
+@lru_cache(maxsize=None)
+def statement_scene(case: str) -> Scene:
+    """The motions a theorem's statement speaks of (case "I" or "II"), k of either sign.
+
+    The theorems are stated before the proof of (29) asserts k > 0, and k < 0 is a motion the
+    paper allows (the points used in front of the camera at t1 and t2, the point of the plane
+    on the optical axis behind it at one of them: th2.k_positive); half the draws have k < 0."""
+    hyp = HYPOTHESES[case] + ("the point (X, Y) in front of the camera at t1 and t2, k = H_33 of either sign",
+                              "s = det U det V drawn as +1 and -1", "F = 1")
+    return Scene(f"th2.statement{case}", scene_params(case) + (sgn_k,), statement_values(case), _statement_draw(case),
+                 hypotheses=hyp)

@@ -111,6 +111,39 @@ def test_k_positive_counterexample_with_four_points_in_front():
     assert findings.K_POSITIVE.cause == "hidden_assumption"
 
 
+def test_k_positive_theorem1_misses_the_motion_and_holds_for_minus_A(results):
+    """Δ = 0.1 R n, plane z = 1, the rotation of the k > 0 counterexample: four points in front at t1 and t2,
+    k = -0.66 < 0. Theorem I's R = λ1^{-1}A - (λ3/λ1 - s) U3 V3^T from the SVD of A is a rotation, but not R;
+    the same formula on -A gives R, and (a, b, c) = w V3 is the normal either way (V is the same)."""
+    c, s_ = mp.mpf(-3) / 5, mp.mpf(4) / 5
+    R = mp.matrix([[c, 0, s_], [0, 1, 0], [-s_, 0, c]])
+    n = mp.matrix([0, 0, 1])
+    t = R * n * mp.mpf("0.1")
+    H = R + t * n.T
+    for X, Y in [(-1, 0), (-1.5, 0.5), (-2, -0.5), (-1.25, -1)]:
+        x = mp.matrix([X, Y, 1])
+        assert x[2] > 0 and (H * x)[2] > 0
+    k = H[2, 2]
+    assert k < 0
+
+    def theorem1(A):
+        Um, S, Vt = mp.svd_r(A)
+        i3 = max(range(3), key=lambda j: min(abs(S[j] - S[m]) for m in range(3) if m != j))   # the single value
+        order = [j for j in range(3) if j != i3] + [i3]
+        U3, V3 = Um[:, order[2]], Vt.T[:, order[2]]
+        sg = mp.sign(mp.det(Um) * mp.det(Vt))
+        return A / S[order[0]] - (S[order[2]] / S[order[0]] - sg) * U3 * V3.T, V3
+
+    Rp, V3 = theorem1(H / k)
+    assert mp.norm(Rp * Rp.T - mp.eye(3)) < mp.mpf(10) ** -40 and abs(mp.det(Rp) - 1) < mp.mpf(10) ** -40
+    assert mp.norm(Rp - R) > 1
+    Rm, V3m = theorem1(-H / k)
+    assert mp.norm(Rm - R) < mp.mpf(10) ** -40
+    assert min(mp.norm(V3 - n), mp.norm(V3 + n)) < mp.mpf(10) ** -40
+    for cid in ("th2.theorem1.R", "th2.theorem1.Delta", "th2.theorem2.R", "th2.theorem2.Delta"):
+        assert results[cid].verdict == "discrepancy" and float(results[cid].counterexample["point"]["sigma_k"]) == -1
+
+
 def test_eq54_repaired_form_holds_on_the_frame_solution():
     al, be = fa.theorem2_alpha_beta()
     d2 = d.circular_section_delta()
