@@ -18,6 +18,7 @@ from typing import Callable, Iterator
 
 import sympy as sp
 
+from . import algebra
 from .formula import alias
 from .statement import Statement
 
@@ -291,6 +292,22 @@ PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pa
 PAIR_LIMIT = 1200      # pairs of edits the pair search may try per statement
 
 
+TAUTOLOGY_OPS = 400    # larger edited statements are not tested for being identities (none is, in practice)
+
+
+def tautology(statement: Statement) -> bool:
+    """Whether ``statement`` holds whatever values its symbols take (each side pair cancels to 0 by
+    rational-function arithmetic, as k12 k21 / k21 = k12 does): such an edit agrees with every model
+    and so repairs nothing."""
+    if statement.main == sp.true:   # an Eq SymPy evaluated when the edit was built
+        return True
+    try:
+        pairs = statement.pairs()
+        return bool(pairs) and all(sp.count_ops(l - r) <= TAUTOLOGY_OPS and algebra.is_zero(l - r) for l, r in pairs)
+    except (ValueError, TypeError, ZeroDivisionError, sp.PolynomialError):   # not a rational identity
+        return False
+
+
 def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit, int], float],
            factors: tuple = (), limit: int = SINGLE_LIMIT, pair_limit: int = PAIR_LIMIT) -> tuple[list[Edit], int, str]:
     """Edits whose statement agrees with the derivation.
@@ -304,7 +321,8 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
         return candidates(st, pool, factors)
 
     def agrees(edit: Edit) -> bool:
-        return mismatch(edit, 1) == 0 and mismatch(edit, 3) == 0 and mismatch(edit, 0) == 0
+        return mismatch(edit, 1) == 0 and mismatch(edit, 3) == 0 and mismatch(edit, 0) == 0 \
+            and not tautology(edit.statement)
 
     found, partial, tried = [], [], 0
     base = mismatch(Edit("", (), "", statement), 1)

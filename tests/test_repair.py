@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import pytest
+import sympy as sp
 
 from eqaudit.cli import main
 from eqaudit.registry import builtin_claims, find
@@ -118,3 +119,17 @@ def test_a_rotation_off_by_an_overall_sign_is_a_discrepancy():
               formula="Matrix([[-cos(theta), 0, -sin(theta)], [0, -1, 0], [sin(theta), 0, -cos(theta)]])")
     assert r.verdict == "discrepancy" and r.up_to is None
     assert any("flip the sign" in e for e in r.repairs), r.repairs
+
+
+def test_an_edit_that_makes_an_identity_is_no_repair():
+    """k13 = k23 k12 (A23 A12)_33 (Part III) cannot be repaired by one or two edits: the printed (37)'s
+    pair 'drop k23, replace k12 by k13' gives k13 = k13, which holds on every model and says nothing."""
+    from eqaudit.repair import tautology
+    from eqaudit.statement import Statement
+    k12, k13, k21 = sp.symbols("k12 k13 k21")
+    assert tautology(Statement(sp.Eq(k13, k13))) and tautology(Statement(sp.Eq(k12 * k21 / k21, k12, evaluate=False)))
+    assert tautology(Statement(sp.Eq(k12 * k13 / (k13 * k21), k12 / k21, evaluate=False)))
+    assert not tautology(Statement(sp.Eq(k13, k12 * k21)))
+    for cid in ("th3.eq35.k", "th3.eq37"):
+        r = judge(find(CLAIMS, cid))
+        assert r.verdict == "discrepancy" and r.repairs == [], (cid, r.repairs)
