@@ -154,6 +154,7 @@ def _check(args) -> int:
 def _check_formula(args) -> int:
     from .claim import PropertyTarget
     from .registry import find
+    from .result import CX_LABELS
     from .verdict import judge
     claims = _claims(args.modules)
     claim = find(claims, args.claim)
@@ -177,9 +178,9 @@ def _check_formula(args) -> int:
     if r.counterexample:
         cx = r.counterexample
         print("counterexample at " + ", ".join(f"{k} = {v}" for k, v in cx.get("point", {}).items()))
-        for k in ("model", "published", "note"):
+        for k in ("model", "published", "left", "right", "note"):
             if k in cx:
-                print(f"  {k}: {cx[k]}")
+                print(f"  {CX_LABELS.get(k, k)}: {cx[k]}")
     for e in r.repairs:
         print(f"repair: {e}")
     return 1 if (args.strict and r.verdict == "discrepancy") else 0

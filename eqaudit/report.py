@@ -13,7 +13,7 @@ from collections import Counter
 from pathlib import Path
 
 from .mathml import is_prose, is_symbol
-from .result import VERDICTS, Result
+from .result import CX_LABELS, VERDICTS, Result
 
 BADGE = {"confirmed": "✅ confirmed", "confirmed_numerically": "🔢 confirmed numerically",
          "confirmed_up_to": "≈ confirmed up to", "discrepancy": "❌ discrepancy", "unverifiable": "❔ unverifiable",
@@ -131,8 +131,8 @@ def _claim_md(r: Result) -> list[str]:
     if r.inherited_from:
         rows.append(("inherited from", f"[`{r.inherited_from}`](#{_anchor(r.inherited_from)})"))
     if cx:
-        rows += [(f"{k} value" if k in ("model", "published") else k, str(cx[k]))
-                 for k in ("coefficient", "model", "published", "note") if k in cx]
+        rows += [(CX_LABELS.get(k, k), str(cx[k])) for k in ("coefficient", "model", "published", "left", "right", "note")
+                 if k in cx]
     if r.repairs_tried:
         none = f"none of {r.repairs_tried} single edits repairs it"
         rows.append(("repairs", "; ".join(r.repairs) if r.repairs else none))

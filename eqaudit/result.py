@@ -4,6 +4,10 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 VERDICTS = ("confirmed", "confirmed_numerically", "confirmed_up_to", "discrepancy", "unverifiable", "error")
+# how a counterexample's values are shown: a derived quantity against the published one, or the two sides
+# of the published equation evaluated on the model (the printed slip may sit on either side)
+CX_LABELS = {"model": "derived value", "published": "published value",
+             "left": "left side, on the model", "right": "right side, on the model"}
 
 
 @dataclass

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from . import mathml
 from .mathml import Converter
-from .result import VERDICTS, Result
+from .result import CX_LABELS, VERDICTS, Result
 from .unicodemath import latex_to_unicode
 
 CAUSE_LABEL = {"misprint": "misprint", "transcription": "transcription", "error": "error in the paper",
@@ -175,8 +175,8 @@ class _Page:
         if cx.get("symbols"):
             out.append('<table class="cx-symbols"><caption>the claim\'s symbols</caption>' + "".join(
                 f"<tr><th>{self.symbol(k)}</th><td>{_e(v)}</td></tr>" for k, v in cx["symbols"].items()) + "</table>")
-        names = {"model": "derived value", "published": "published value"}
-        vals = [(names.get(k, k), cx[k]) for k in ("model", "published", "coefficient", "note") if k in cx]
+        vals = [(CX_LABELS.get(k, k), cx[k]) for k in ("model", "published", "left", "right", "coefficient", "note")
+                if k in cx]
         if vals:
             out.append('<table class="cx-values">' + "".join(
                 f"<tr><th>{_e(k)}</th><td>{self.inline(str(v))}</td></tr>" for k, v in vals) + "</table>")

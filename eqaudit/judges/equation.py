@@ -28,7 +28,9 @@ def derived_latex(target: Target) -> str:
 
 
 def counterexample(statement: Statement, target: Target, comp: compare.Comparison, points: list[dict]) -> dict:
-    """The first point where both sides are defined and differ (else the first undefined one)."""
+    """The first point where both sides are defined and differ (else the first undefined one), with
+    the values there: ``model`` and ``published`` for a derived quantity, else ``left`` and ``right``
+    (the published equation's sides on the model, the printed slip on either)."""
     undefined = [i for i, v in enumerate(comp.values) if isinstance(v, str)]
     differ = [i for i, v in enumerate(comp.values) if not isinstance(v, str)
               and not all(close(m, p, compare.DIGITS) for m, p in v)]
@@ -38,9 +40,10 @@ def counterexample(statement: Statement, target: Target, comp: compare.Compariso
     out = location(target.scene, points, i, used)
     if undefined:
         out["note"] = f"the published formula is not defined at {len(undefined)} of {len(points)} points ({comp.values[undefined[0]]})"
-    if not isinstance(v, str):
+    if not isinstance(v, str):   # a derived quantity against the published one, or the published equation's sides
         worst = max(v, key=lambda mp: abs(mp[0] - mp[1]))
-        out.update(model=fmt(worst[0]), published=fmt(worst[1]))
+        keys = ("model", "published") if compare.derived_is_quantity(target) else ("left", "right")
+        out.update(zip(keys, (fmt(worst[0]), fmt(worst[1]))))
     return out
 
 

@@ -148,7 +148,8 @@ def test_b3_counterexample_with_the_turntable_model(results):
     assert C[2] > 1 and C2[2] > 1  # in front of the camera in both views
     b3 = (-Rm.T * T - Tc)[2]
     printed = -(Rm[0, 2] * T[0] + Rm[1, 2] * T[1] + Rm[2, 1] * T[2] + p["Z_c"])
-    assert abs(b3 - _mp(res.counterexample["model"])) < DIGITS
+    assert abs(b3 - _mp(res.counterexample["left"])) < DIGITS         # b3 = ..., its sides on the model
+    assert abs(printed - _mp(res.counterexample["right"])) < DIGITS
     assert abs(printed - b3) > mp.mpf("1e-3")
 
 

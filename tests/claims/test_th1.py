@@ -80,10 +80,15 @@ VERDICTS = {
 test_verdict, test_every_claim_is_pinned = pinned("th1", VERDICTS)
 
 
+def _values(cx):
+    """A counterexample's two values: derived and published quantity, or the published equation's sides."""
+    return (cx["model"], cx["published"]) if "model" in cx else (cx["left"], cx["right"])
+
+
 def test_a8_repair_restores_the_missing_1_over_F(results):
     r = results["th1.eq12.a8"]
     assert any("by $F$" in e for e in r.repairs)
-    assert r.counterexample and r.counterexample["model"] != r.counterexample["published"]
+    assert r.counterexample and _values(r.counterexample)[0] != _values(r.counterexample)[1]
 
 
 def test_d4_needs_a10_squared(results):
@@ -107,8 +112,8 @@ def test_phi_in_17_has_the_opposite_sign(results):
         r = results[f"th1.eq17.{k}"]
         assert r.up_to is None and r.cause == "misprint" and r.finding == "th1.eq17-phi-sign"
         assert f"flip the sign of $\\varphi_{{{k[3]}}}$" in r.repairs
-        cx = r.counterexample
-        assert float(cx["model"]) == pytest.approx(-float(cx["published"]), rel=1e-12)
+        left, right = _values(r.counterexample)
+        assert float(left) == pytest.approx(-float(right), rel=1e-12)
 
 
 def test_pure_translation_closed_form():
@@ -121,7 +126,8 @@ def test_eq18_is_one_error(results):
     for k in ("dx", "dy", "a.1", "a.2", "b.1", "b.2", "c.1", "c.2"):
         r = results[f"th1.eq18.{k}"]
         assert r.cause == "error" and r.finding == "th1.eq18-k" and not r.repairs
-        assert float(r.counterexample["model"]) != pytest.approx(float(r.counterexample["published"]), rel=1e-6)
+        left, right = _values(r.counterexample)
+        assert float(left) != pytest.approx(float(right), rel=1e-6)
 
 
 def test_root_distribution_always_two_real_roots_true_and_swapped_among_them():
@@ -192,8 +198,8 @@ def test_corrected_formulas_are_confirmed(claims, claim_id, corrected):
 
 def test_counterexamples_carry_differing_values(results):
     for cid in ("th1.eq12.a8", "th1.eq15.d4", "th1.eq18.dx", "th1.eq24"):
-        cx = results[cid].counterexample
-        assert cx and float(cx["model"]) != pytest.approx(float(cx["published"]), rel=1e-6)
+        left, right = _values(results[cid].counterexample)
+        assert float(left) != pytest.approx(float(right), rel=1e-6)
     cx = results["th1.example.pure_parameters"].counterexample
     assert (cx["model"], cx["published"]) == ("a4 = 0.02573", "a4 = 0.027")
 
