@@ -46,7 +46,7 @@ CLAIMS = [
            r"\Delta x = .9; \Delta y = .9; \Delta z = 1; \theta = 1^{\circ}; n_{1} = \cos 90^{\circ}; "
            r"n_{2} = \cos 90^{\circ}; n_{3} = \cos 0^{\circ}; a/A = \cos 60^{\circ}; b/A = \cos 60^{\circ}; "
            r"c/A = \cos 45^{\circ}; A = \sqrt{a^{2} + b^{2} + c^{2}} = 1/10",
-           lambda: ex.solution1_check(printed_coefficients()), seed_lines=(263, 268),
+           lambda: ex.solution1_check(printed_coefficients()), seed_lines=(263, 268), inherited_from="th1.eq17.phi3.1",
            transcription="The seed prints 'Solution 1 - Δx = .9' across two lines; '1 -' is the solution's number."),
     _claim("example.solution2", "example, Solution 2",
            r"\Delta x = .707; \Delta y = .707; \Delta z = 1; \theta = 1.59^{\circ}; n_{1} = \cos 58.4^{\circ}; "

@@ -20,7 +20,9 @@ F_PHI_SIGN = Finding(
     "th1.eq17-phi-sign", "(17) gives φ1, φ2, φ3 with the opposite sign to (4) and (12): a reader who uses (17) gets "
                          "−φ, i.e. I − R = (I + R)ᵀ, the inverse of the rotation I + R (to first order); flip the "
                          "sign of each right-hand side. The numerical example follows (17): by (12) its Solution 1 "
-                         "(1° about +z) has a2 = .026, a4 = .058, the printed a2 and a4 exchanged.", "misprint")
+                         "(1° about +z) has a2 = .026, a4 = .058, the printed a2 and a4 exchanged, so in the model "
+                         "(4) the example's table is a rotation about -z and its solutions' axes are reversed.",
+                         "misprint")
 F_EQ18 = Finding(
     "th1.eq18-k", "The pure-translation formulas (18) are built on a wrong 1 + c̄ = (a1a8F − a1 + 1)/((a1a8 − a2a7)F) "
                   "(resp. (a5a7F − a5 + 1)/((a5a7 − a4a8)F)); (12) with φ = 0 gives 1 + c̄ = a8/(a1a8 − a2a7) = "
@@ -38,7 +40,8 @@ F_EX_TABLE = Finding(
 F_EX_SOL2 = Finding(
     "th1.example-solution2", "Solution 2 of the example prints θ = 1.59°; the second solution of Solution 1's "
                              "a_i has θ = 1.49° (and n3 = cos 47.9°, printed 'cos 47' without decimals or degree "
-                             "sign); every other printed value agrees.", "misprint")
+                             "sign); every other printed value agrees in the example's own convention, (17)'s "
+                             "(th1.eq17-phi-sign reverses the axis in the model's).", "misprint")
 F_GROUP = Finding(
     "th1.sec4-group", "G (the maps (10) for all a in R⁸) is not a group: T_a∘T_b can leave the form (10) and a with "
                       "det M = 0 has no inverse; the axioms hold only locally, near the identity.",

@@ -107,6 +107,8 @@ def reproduce() -> dict:
                          2: compare(SOLUTION2, quantities(_nearest(printed_sols, 0.707)))},
         "from_forward": {1: compare(SOLUTION1, quantities(_nearest(fwd_sols, 0.9))),
                          2: compare(SOLUTION2, quantities(_nearest(fwd_sols, 0.707)))},
+        "from_forward_eq4": {1: compare(SOLUTION1, quantities(_nearest(fwd_sols, 0.9), +1)),
+                             2: compare(SOLUTION2, quantities(_nearest(fwd_sols, 0.707), +1))},
     }
 
 
@@ -192,14 +194,16 @@ def table_check() -> Evidence:
 
 
 def _solution_check(k: int, printed_coefficients=None) -> Evidence:
-    """Solution k against the real solutions of (14), (17) for Solution 1's unrounded a_i (the example's input
-    before the printed rounding, th1.example.table), φ reported with the sign of (17) as the example does."""
+    """Solution k against the real solutions of (14) for the example's unrounded a_i (Solution 1 pushed forward
+    with (17)'s sign of φ, which the printed table follows: th1.example.pure_parameters), the rotation reported
+    as the model (4) gives it."""
     r = reproduce()
-    ff = r["from_forward"][k]
-    details = (f"From Solution 1's unrounded a_i (computed forward by (12) with F = 1) the derived sextic has the real "
-               f"roots {', '.join(f'{x:.6f}' for x in r['forward_roots'])}, and Solution {k} is reproduced as "
-               f"{_table(ff)}. φ is reported with the sign of (17), as the example does (with the sign of (4) the "
-               f"same a_i give the rotation about the opposite axis: th1.eq17.phi3.1); Δz = 1 fixes the scale.")
+    ff, f17 = r["from_forward_eq4"][k], r["from_forward"][k]
+    details = (f"From the example's unrounded a_i (Solution 1 computed forward by (12) with F = 1 and φ of (17)'s "
+               f"sign, as the printed table has it: a2 = .058, a4 = .026) the derived sextic has the real roots "
+               f"{', '.join(f'{x:.6f}' for x in r['forward_roots'])}, and Solution {k} is reproduced, with the "
+               f"rotation of the model (4), as {_table(ff)}. With φ read by (17)'s opposite sign instead (the "
+               f"example's own convention, th1.eq17-phi-sign): {_table(f17)}. Δz = 1 fixes the scale.")
     if printed_coefficients is not None:
         details += (" With the printed coefficients (15) (d4 as printed) the sextic at Solution 1's a_i has the real "
                     f"roots {', '.join(f'{x:.4f}' for x in real_roots_with(printed_coefficients))} instead: the "

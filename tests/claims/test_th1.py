@@ -59,7 +59,7 @@ VERDICTS = {
     "th1.sec3.root_solutions": "confirmed_numerically",
     "th1.example.pure_parameters": "discrepancy",
     "th1.example.table": "discrepancy",
-    "th1.example.solution1": "confirmed_numerically",
+    "th1.example.solution1": "discrepancy",
     "th1.example.solution2": "discrepancy",
     "th1.sec4.group": "discrepancy",
     "th1.sec4.essential": "confirmed",
@@ -152,9 +152,13 @@ def test_example_both_ways():
     r = ex.reproduce()
     assert np.allclose(sorted(r["forward_roots"]), [np.sqrt(0.5), 0.9], atol=1e-8)
     assert np.allclose(r["printed_roots"], [0.7583, 0.8412], atol=1e-4)
-    assert r["from_forward"][1].mismatches == []
+    assert r["from_forward"][1].mismatches == []           # in (17)'s convention, the example's own
     bad2 = {m.split(":")[0] for m in r["from_forward"][2].mismatches}
     assert bad2 == {"θ", "n3 = cos"}
+    # in the model's (4) the table's a2 = .058, a4 = .026 are a rotation about -z (test above: +z exchanges them)
+    assert [m.split(",")[0] for m in r["from_forward_eq4"][1].mismatches] == ["n3 = cos: printed 0"]
+    bad2 = {m.split(":")[0] for m in r["from_forward_eq4"][2].mismatches}
+    assert bad2 == {"θ", "n1 = cos", "n2 = cos", "n3 = cos"}
     theta2 = dict((n, v) for n, _, v, _, _ in r["from_forward"][2].rows)["θ"]
     assert abs(theta2 - 1.4905) < 1e-3
 
@@ -272,6 +276,7 @@ def test_eq1_is_a_seed_garble_whose_reading_is_confirmed(results):
 
 def test_example_solution1_from_its_unrounded_parameters(results):
     r = results["th1.example.solution1"]
-    assert "MISMATCH" not in r.derived and "0.707107, 0.900000" in r.summary
+    assert (r.verdict, r.inherited_from) == ("discrepancy", "th1.eq17.phi3.1") and "0.707107, 0.900000" in r.summary
+    assert r.derived.count("MISMATCH") == 1 and "n3 = cos 180.00 (printed 0, MISMATCH)" in r.derived
     t = results["th1.example.table"]
     assert t.finding == "th1.example-precision" and "0.7583, 0.8412" in t.summary
