@@ -14,8 +14,9 @@ COFACTORS = Finding("th3.lemma1-cofactors",
 PRIMES = Finding("th3.primes",
                  "The seed loses or misrenders primes: the left sides of (15) and of the first line after (28) lose "
                  "theirs (and R_0), reading x = k A x and x_n = k A R_0 x_n; (16) prints z'_i as z_i^2, reading "
-                 "z_i k_0; (67) and (69) print x_n'^2 as x_n^{12} (x_n''^2 as x_n^{112}). With x'_i, R_0 x'_n, "
-                 "z'_i and x'_n restored all hold.", "transcription")
+                 "z_i^2/z_i k_0 = z_i k_0; (67) and (69) print x_n'^2 as x_n^{12} (x_n''^2 as x_n^{112}). With "
+                 "x'_i, R_0 x'_n and x'_n restored, and (16) read as z'_i/(z_i k_0) (its linear fraction's "
+                 "denominator z_i k_0; as z'_i/z_i · k_0 it still fails), all hold.", "transcription")
 
 LAMBDA_AS_A = Finding("th3.eq82-lambda",
                       "(82) prints the SVD brackets as (U_23 A_23 V_23^T)(U_21 A_21 V_21^T)^{-1}: with the "
