@@ -42,6 +42,7 @@ class Scene:
     values: Mapping[sp.Symbol, sp.Expr]
     draw: Callable[[random.Random], Mapping[sp.Symbol, sp.Rational]]
     hypotheses: tuple[str, ...] = ()
+    admissible: Callable[[Mapping[sp.Symbol, sp.Rational]], bool] | None = None   # the draw's screen, if stated
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     @property
@@ -59,18 +60,20 @@ class Scene:
     def points(self, n: int, dps: int, seed: str = "audit") -> list[dict[sp.Symbol, mpmath.mpf]]:
         """``n`` admissible points at ``dps`` digits: parameter and claim-symbol values."""
         done = self._cache.setdefault(("mp", dps, seed), [])
-        if len(done) < n:
-            steps, reduced = self._program()
-            with mpmath.workdps(dps):
-                for exact in self.exact_points(n, seed)[len(done):]:
-                    pt = {p: mpmath.mpf(int(v.p)) / int(v.q) for p, v in exact.items()}
-                    tmp = dict(pt)
-                    for s, e in steps:
-                        tmp[s] = evaluate(e, tmp)
-                    for s, e in reduced:
-                        pt[s] = evaluate(e, tmp)
-                    done.append(pt)
+        done += [self.complete(exact, dps) for exact in self.exact_points(n, seed)[len(done):]]
         return done[:n]
+
+    def complete(self, exact: Mapping[sp.Symbol, sp.Rational], dps: int) -> dict[sp.Symbol, mpmath.mpf]:
+        """The parameter point ``exact`` at ``dps`` digits with every claim symbol's value."""
+        steps, reduced = self._program()
+        with mpmath.workdps(dps):
+            pt = {p: mpmath.mpf(int(v.p)) / int(v.q) for p, v in exact.items()}
+            tmp = dict(pt)
+            for s, e in steps:
+                tmp[s] = evaluate(e, tmp)
+            for s, e in reduced:
+                pt[s] = evaluate(e, tmp)
+        return pt
 
     def _program(self):
         """The values with common subexpressions shared (``sympy.cse``), built once per scene.

@@ -161,9 +161,14 @@ def _draw(rng: random.Random) -> dict:
              Tz: rational(rng, 3, 6), Xc: rational(rng, -0.5, 0.5), Zc: rational(rng, -0.5, 0.5),
              Px: rational(rng, -1, 1), Py: rational(rng, -1, 1), Pz: rational(rng, -1, 1),
              t: rational(rng, -0.8, 0.8), f: rational(rng, 0.5, 2)}
-        v = _forward(p)
-        if v[Zk] > 1 and v[Zkp] > 1 and abs(p[t]) > sp.Rational(1, 20) and abs(v[a2p]) > sp.Rational(1, 50):
+        if _admissible(p):
             return p
+
+
+def _admissible(p: dict) -> bool:
+    """The scene's hypotheses at a parameter point: in front in both views, |θ| not tiny, a'_2 != 0."""
+    v = _forward({q: p[q] for q in (q0, q1, q2, q3, Tx, Ty, Tz, Xc, Zc, Px, Py, Pz, t, f)})
+    return bool(v[Zk] > 1 and v[Zkp] > 1 and abs(p[t]) > sp.Rational(1, 20) and abs(v[a2p]) > sp.Rational(1, 50))
 
 
 def _scene() -> Scene:
@@ -174,7 +179,7 @@ def _scene() -> Scene:
                  hypotheses=("Assumption 1: the turntable axis is parallel to the world Y axis, through T_c = (X_c, 0, Z_c)",
                              "R is a rotation (quaternion-parametrised)",
                              "the point is in front of the camera in both views (Z_k > 1, Z'_k > 1)",
-                             "0 < |θ| <= 2·atan(0.8)", "a'_2 != 0"))
+                             "0 < |θ| <= 2·atan(0.8)", "a'_2 != 0"), admissible=_admissible)
 
 
 SCENE = _scene()
@@ -192,7 +197,8 @@ def _draw_undefined(rng: random.Random) -> dict:
 
 def _scene_undefined() -> Scene:
     return Scene("lzk.section2.undefined", SCENE.params + UNDEFINED, {**SCENE.values, **{u: u for u in UNDEFINED}},
-                 _draw_undefined, hypotheses=SCENE.hypotheses + ("a''_1, a''_3, Z'_1 are never defined: any values",))
+                 _draw_undefined, hypotheses=SCENE.hypotheses + ("a''_1, a''_3, Z'_1 are never defined: any values",),
+                 admissible=_admissible)
 
 
 SCENE_UNDEFINED = _scene_undefined()

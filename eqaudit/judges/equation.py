@@ -15,6 +15,7 @@ import sympy as sp
 from .. import compare, repair
 from ..claim import Claim, Target
 from ..numeric import FLOAT, close
+from ..formula import alias
 from ..outcome import base_result, fmt, location, nice
 from ..published import latex_parser_status, published_latex, published_statement
 from ..result import Result
@@ -28,9 +29,13 @@ def derived_latex(target: Target) -> str:
 
 
 def counterexample(statement: Statement, target: Target, comp: compare.Comparison, points: list[dict]) -> dict:
-    """The first point where both sides are defined and differ (else the first undefined one), with
+    """For a condition, a point where one holds and the other fails (:func:`zero_witness`); else the
+    first point where both sides are defined and differ (else the first undefined one), with
     the values there: ``model`` and ``published`` for a derived quantity, else ``left`` and ``right``
     (the published equation's sides on the model, the printed slip on either)."""
+    witness = zero_witness(statement, target, points)
+    if witness:
+        return witness
     undefined = [i for i, v in enumerate(comp.values) if isinstance(v, str)]
     differ = [i for i, v in enumerate(comp.values) if not isinstance(v, str)
               and not all(close(m, p, compare.DIGITS) for m, p in v)]
@@ -45,6 +50,57 @@ def counterexample(statement: Statement, target: Target, comp: compare.Compariso
         keys = ("model", "published") if compare.derived_is_quantity(target) else ("left", "right")
         out.update(zip(keys, (fmt(worst[0]), fmt(worst[1]))))
     return out
+
+
+WITNESS_STEPS = 64   # bisections of the segment between two admissible points: a bracket of 2^-64 of it
+
+
+def zero_witness(statement: Statement, target: Target, points: list[dict]) -> dict | None:
+    """For a condition (a scalar defined up to scale, read "X != 0"): a point where the published
+    expression changes sign, within a bracket too short to see, while the derived one keeps its sign
+    and stays away from 0 -- one condition fails there and the other holds.  Values that differ at a
+    point say nothing about a condition (any multiple is the same condition); differing zero sets
+    do.  Searched by bisection on the segments between the audit's points whose published values
+    have opposite signs; both ends of the bracket pass the scene's own screen (``Scene.admissible``).
+    None if the scene states no screen or no segment gives such a point."""
+    scene = target.scene
+    if scene.admissible is None or target.defined_up_to != "scale" or not compare.derived_is_quantity(target):
+        return None
+    vals = [compare.values_at(statement, target, p) for p in points]
+    if any(isinstance(v, str) or len(v) != 1 for v in vals):
+        return None
+    exact = scene.exact_points(len(points))
+    signs = [mpmath.sign(v[0][1]) for v in vals]
+    for i, j in ((i, j) for i in range(len(points)) for j in range(i + 1, len(points)) if signs[i] * signs[j] < 0):
+        def at(u):
+            pt = {q: exact[i][q] + u * (exact[j][q] - exact[i][q]) for q in scene.params}
+            return pt, compare.values_at(statement, target, scene.complete(pt, compare.DPS))
+        lo, hi = sp.Integer(0), sp.Integer(1)
+        for _ in range(WITNESS_STEPS):
+            mid = (lo + hi) / 2
+            _, v = at(mid)
+            if isinstance(v, str):
+                break
+            lo, hi = (mid, hi) if mpmath.sign(v[0][1]) == signs[i] else (lo, mid)
+        (p_lo, v_lo), (p_hi, v_hi) = at(lo), at(hi)
+        if isinstance(v_lo, str) or isinstance(v_hi, str) or hi - lo > sp.Integer(2) ** -WITNESS_STEPS \
+                or not (scene.admissible(p_lo) and scene.admissible(p_hi)):
+            continue
+        (d_lo, f_lo), (d_hi, f_hi) = v_lo[0], v_hi[0]
+        scale = max(abs(d_lo), mpmath.mpf(1))
+        if mpmath.sign(d_lo) != mpmath.sign(d_hi) or abs(d_lo) < mpmath.mpf(10) ** -6 * scale \
+                or max(abs(f_lo), abs(f_hi)) > mpmath.mpf(10) ** -12 * scale:
+            continue
+        used = set().union(*(e.free_symbols for e in statement.equations()))
+        own = sorted((x for x in used if x not in scene.params), key=lambda x: x.name)
+        full = scene.complete(p_lo, compare.DPS)
+        return {"point": {q.name: str(p_lo[q]) for q in scene.params},
+                "symbols": {alias(x.name): fmt(full[x], 20) for x in own if x in full},
+                "assumptions": list(scene.hypotheses), "model": fmt(d_lo),
+                "published": f"0: it changes sign ({fmt(f_lo, 3)} to {fmt(f_hi, 3)}) within 2^-{WITNESS_STEPS} of "
+                             f"the segment to the next audit point, where the derived value keeps its sign",
+                "note": "the published condition fails here (its expression vanishes) while the derived one holds"}
+    return None
 
 
 def _allowed(target: Target, relation: str) -> bool:

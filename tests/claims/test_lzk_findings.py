@@ -122,6 +122,23 @@ def test_hyp4_with_the_undefined_primes_read_as_squares_is_still_not_the_divisor
     assert sp.cancel(judged / leading).free_symbols  # not a constant multiple
 
 
+def test_hyp4_counterexample_is_a_point_where_the_printed_condition_fails_and_the_true_one_holds(results):
+    """The engine's witness: at its exact parameter point the forward model puts the point in front in both
+    views, and the judged a'_1 + a'_3 - k'^2(a'_1^2 + a'_3^2) vanishes (to 1e-12) while the leading coefficient
+    a_1^2 + a_3^2 - k'^2(a'_1^2 + a'_3^2) is clearly not 0: the two conditions have different zero sets."""
+    from eqaudit.derivations.lzk import section2 as s2
+    cx = results["lzk.theorem2.1.hyp4"].counterexample
+    p = {q: sp.Rational(cx["point"][q.name]) for q in s2.SCENE.params}
+    v = s2._forward(p)
+    assert v[s2.Zk] > 1 and v[s2.Zkp] > 1                       # in front of the camera in both views
+    a1, a3, a1p, a3p = (v[x] for x in (s2.a1, s2.a3, s2.a1p, s2.a3p))
+    kp = v[s2.a2] / v[s2.a2p]
+    judged = a1p + a3p - kp**2 * (a1p**2 + a3p**2)
+    leading = a1**2 + a3**2 - kp**2 * (a1p**2 + a3p**2)
+    assert abs(sp.N(judged, 50)) < 1e-12 and abs(sp.N(leading, 50)) > 1e-3
+    assert "changes sign" in cx["published"]
+
+
 # --- lzk.b3-index: the third row of −Rᵀ T − T_c has r_9 T_z -------------------------------------------------------
 
 def test_b3_third_row_of_rt_t():
