@@ -54,16 +54,12 @@ Z_PRIMED = Finding("th3.eq41-z", "(41) prints the t1 point as (x', y', z''); it 
 THREE_VIEWS = Finding("th3.three-views",
                       "Section IV's result (four correspondences in three views give a unique motion) is false: when "
                       "views 1 and 3 share the centre, or when V23 is V21 with columns 1 and 3 interchanged and "
-                      "δ' = 1/δ, both plane orientations are common to the two motions and two solutions remain.",
+                      "δ' = 1/δ, both plane orientations are common to the two motions and two solutions remain. The "
+                      "proof fails on exactly these: step (i), both orientations common ⇒ V21 = V23 diag(±1), misses "
+                      "the second (w, w' fix the normals only up to independent scales; step (ii), Λ21 = g Λ23, rests "
+                      "on it), and step (iii)'s contradiction is none on the first (Λ13 ∝ I makes t1 -> t3 a pure "
+                      "rotation, Part II's Theorem III, which says nothing about the plane).",
                       "error")
-
-STEP_I = Finding("th3.step-i", "Step (i) of Section IV's proof (both orientations common ⇒ V21 = V23 diag(±1)) misses the "
-                 "case V23 = V21 P13 with δ' = 1/δ (w, w' fix the normals only up to independent scales); step (ii), "
-                 "Λ21 = g Λ23, which rests on it, fails there too.", "error")
-
-STEP_III = Finding("th3.step-iii", "Step (iii)'s contradiction is not one: Λ13 ∝ I makes the motion t1 -> t3 a pure "
-                   "rotation (Part II's Theorem III), which says nothing about the plane, so two solutions for t2 -> t1 "
-                   "and t2 -> t3 remain possible.", "error")
 
 MULTIPLE = Finding("th3.multiple-singular-values", "After (44)-(45): 'if any equality sign holds the solution is unique "
                    "by Theorem I' holds for λ1 = λ2 != λ3 only; with λ1 = λ2 = λ3 (Theorem III, Δ21 = 0) every plane "

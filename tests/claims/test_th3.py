@@ -189,8 +189,8 @@ def test_findings_one_per_root_cause(claims, results):
     normalised = next(f for f in found if f["id"] == "th3.a33-normalisation")
     assert set(normalised["claims"]) == {"th3.IV.inverse", "th3.eq29.An", "th3.eq30", "th3.eq35", "th3.eq35.k", "th3.eq36", "th3.eq37",
                                          "th3.eq81", "th3.eq82"}
-    step_i = next(f for f in found if f["id"] == "th3.step-i")
-    assert set(step_i["claims"]) == {"th3.eq50_51", "th3.step_ii"}
+    three_views = next(f for f in found if f["id"] == "th3.three-views")   # the false result and the proof steps that
+    assert set(three_views["claims"]) == {"th3.threeviews", "th3.eq50_51", "th3.step_ii", "th3.step_iii"}   # fail on it
 
 
 def test_derived_is_never_a_placeholder(results):
