@@ -301,16 +301,26 @@ def tautology(statement: Statement) -> bool:
     and so repairs nothing."""
     if statement.main == sp.true:   # an Eq SymPy evaluated when the edit was built
         return True
+    def cancels(e: sp.Expr) -> bool:
+        if sp.count_ops(e) > TAUTOLOGY_OPS:
+            return False
+        try:
+            return algebra.is_zero(e)
+        except algebra.NotRational:   # cos θ, sin θ, ...: an identity with them as free symbols still is one
+            return sp.expand(e) == 0
+
     try:
         pairs = statement.pairs()
-        return bool(pairs) and all(sp.count_ops(l - r) <= TAUTOLOGY_OPS and algebra.is_zero(l - r) for l, r in pairs)
-    except (ValueError, TypeError, ZeroDivisionError, sp.PolynomialError):   # not a rational identity
+        return bool(pairs) and all(cancels(l - r) for l, r in pairs)
+    except (ValueError, TypeError, ZeroDivisionError, sp.PolynomialError):   # not an identity it can show
         return False
 
 
 def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit, int], float],
-           factors: tuple = (), limit: int = SINGLE_LIMIT, pair_limit: int = PAIR_LIMIT) -> tuple[list[Edit], int, str]:
-    """Edits whose statement agrees with the derivation.
+           factors: tuple = (), limit: int = SINGLE_LIMIT, pair_limit: int = PAIR_LIMIT,
+           identities: bool = True) -> tuple[list[Edit], int, str]:
+    """Edits whose statement agrees with the derivation (and, unless ``identities``, is not a
+    :func:`tautology`: where the derivation says something, an edit that says nothing is no repair).
 
     ``mismatch(edit, n)`` is how far the edited statement is from the derivation (0 = agrees):
     with ``n > 0`` a cheap screen at ``n`` points, with ``n = 0`` the decisive check at every
@@ -322,7 +332,7 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
 
     def agrees(edit: Edit) -> bool:
         return mismatch(edit, 1) == 0 and mismatch(edit, 3) == 0 and mismatch(edit, 0) == 0 \
-            and not tautology(edit.statement)
+            and (identities or not tautology(edit.statement))
 
     found, partial, tried = [], [], 0
     base = mismatch(Edit("", (), "", statement), 1)

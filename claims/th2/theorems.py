@@ -55,13 +55,13 @@ K_NEGATIVE = ("the formula holds where k > 0; where k < 0 (every point used in f
               "point used ((k A m)_3 > 0 at m = (X, Y, 1))")
 
 
-def _statement(case, derived, prove=True):
+def _statement(case, derived, prove=True, no_repair=""):
     """A theorem's statement on the motions it speaks of, k of either sign (frames.statement_scene)."""
-    return lambda: Target(derived=derived(), scene=fr.statement_scene(case), prove_on_model=prove, no_repair=K_NEGATIVE)
+    return lambda: Target(derived=derived(), scene=fr.statement_scene(case), prove_on_model=prove, no_repair=no_repair)
 
 
 def _world(case, key, sol):
-    return _statement(case, lambda: fa.eq(_lhs(key), sol()[key]))
+    return _statement(case, lambda: fa.eq(_lhs(key), sol()[key]), no_repair="" if key == "normal" else K_NEGATIVE)
 
 
 def _lhs(key):
@@ -673,9 +673,9 @@ CLAIMS = [
     # --- Theorem II ------------------------------------------------------------------------
     claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^{T}",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
-          _statement("II", _t2f("R", "k"), prove=False), inherited_from="th2.k_positive", hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
+          _statement("II", _t2f("R", "k"), prove=False, no_repair=K_NEGATIVE), inherited_from="th2.k_positive", hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
     claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
-          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _statement("II", _t2f("Delta", "k"), prove=False), inherited_from="th2.k_positive",
+          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _statement("II", _t2f("Delta", "k"), prove=False, no_repair=K_NEGATIVE), inherited_from="th2.k_positive",
           transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56).", seed_lines=(857, 868)),
     claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
           f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _statement("II", _t2f("abc", "k"), prove=False), transcription=PM, notes="Also (41).",

@@ -227,8 +227,11 @@ def find_repairs(statement: Statement, target: Target, points: list[dict], facto
             return 0
         return compare.distance(c, 9 if n else compare.DIGITS)
 
-    with mpmath.workdps(compare.DPS):
-        return repair.search(statement, pool, mismatch, [nice_constant(f) for f in factors])
+    derived = [] if compare.derived_is_quantity(target) else [
+        d for d in (target.derived if isinstance(target.derived, list) else [target.derived]) if isinstance(d, sp.Eq)]
+    with mpmath.workdps(compare.DPS):   # an identity repairs nothing unless the derivation is one (an expansion)
+        return repair.search(statement, pool, mismatch, [nice_constant(f) for f in factors],
+                             identities=not derived or any(repair.tautology(Statement(d)) for d in derived))
 
 
 def nice_constant(v):
