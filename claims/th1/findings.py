@@ -34,8 +34,9 @@ F_EX_A4 = Finding(
                       "which rounds to .026.", "misprint")
 F_EX_TABLE = Finding(
     "th1.example-precision", "The example's a_i are printed to three decimals, too few to determine its solutions: "
-                             "from the printed table the sextic's real roots are Δx'' = 0.758, 0.841, not 0.707, 0.9, "
-                             "and moving the a_i within their rounding moves a root over about 0.16.",
+                             "even with a4 corrected to .026 (th1.example-a4) the sextic's real roots are Δx'' = "
+                             "0.711, 0.895, not 0.707, 0.9 (0.758, 0.841 from the table as printed), and moving the "
+                             "a_i within their rounding moves a root over about 0.16.",
     "hidden_assumption", assumption="the a_i to more digits than the three printed (Solution 1's unrounded values)")
 F_EX_SOL2 = Finding(
     "th1.example-solution2", "Solution 2 of the example prints θ = 1.59°; the second solution of Solution 1's "

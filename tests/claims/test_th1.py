@@ -152,6 +152,7 @@ def test_example_both_ways():
     r = ex.reproduce()
     assert np.allclose(sorted(r["forward_roots"]), [np.sqrt(0.5), 0.9], atol=1e-8)
     assert np.allclose(r["printed_roots"], [0.7583, 0.8412], atol=1e-4)
+    assert np.allclose(r["corrected_roots"], [0.7109, 0.8952], atol=1e-4)   # a4 = .026: still not .707, .9
     assert r["from_forward"][1].mismatches == []           # in (17)'s convention, the example's own
     bad2 = {m.split(":")[0] for m in r["from_forward"][2].mismatches}
     assert bad2 == {"θ", "n3 = cos"}
