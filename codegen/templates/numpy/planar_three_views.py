@@ -5,14 +5,14 @@ def planar_three_views(inp, npts=0):
     x, finite = _inputs(inp, 19 + 2 * npts)
     shape = x.shape[:-1]
     x = numpy.where(finite[..., None], x, 1.0).reshape(-1, x.shape[-1])
-    A1, A2, A3, A4, A5, A6, A7, A8, A9 = x[:, :9].T
+    A1, A2, A3, A4, A5, A6, A7, A8, A9 = numpy.array(x[:, :9].T)   # contiguous rows: the inverse's operands
     with numpy.errstate(all="ignore"):
         #@inverse@
         A21 = _stack(B1, B2, B3, B4, B5, B6, B7, B8, B9)
-    rest = x[:, 18:]
-    s21, n21 = planar_motion(numpy.concatenate([A21, rest], axis=1), npts)
-    s23, n23 = planar_motion(numpy.concatenate([x[:, 9:18], rest], axis=1), npts)
-    s21, s23 = s21.reshape(-1, 2, 16), s23.reshape(-1, 2, 16)
+    m, both = len(x), numpy.empty((2 * len(x), x.shape[1] - 9))   # A21's rows, then A23's, each with tol and points
+    both[:m, :9], both[m:, :9], both[:m, 9:], both[m:, 9:] = A21, x[:, 9:18], x[:, 18:], x[:, 18:]
+    sol, count = planar_motion(both, npts)   # one batch: its blocks and refinement shared by both decompositions
+    s21, s23, n21, n23 = sol[:m].reshape(-1, 2, 16), sol[m:].reshape(-1, 2, 16), count[:m], count[m:]
     d = numpy.linalg.norm(s21[:, :, None, 12:15] - s23[:, None, :, 12:15], axis=-1)        # (N, 2, 2)
     d = numpy.where(numpy.isnan(d), numpy.inf, d).reshape(-1, 4)
     order = numpy.argsort(d, axis=1)
