@@ -55,9 +55,24 @@ K_NEGATIVE = ("the formula holds where k > 0; where k < 0 (every point used in f
               "point used ((k A m)_3 > 0 at m = (X, Y, 1))")
 
 
+SIGN_OF_K = {**{d.U[i]: sp.sign(d.k) * d.U[i] for i in range(9)}, d.s: sp.sign(d.k) * d.s}
+
+
+def _signed_k(e: sp.Eq) -> sp.Eq:
+    """A statement derived for k > 0, for either sign of k: of sgn(k) A, whose SVD is (sgn(k) U) Λ V^T
+    with det = sgn(k) s (and k = 1/λ_i read |k| = 1/λ_i)."""
+    e = e.xreplace(SIGN_OF_K)
+    return sp.Eq(sp.Abs(d.k), e.rhs) if e.lhs == d.k else e
+
+
 def _statement(case, derived, prove=True, no_repair=""):
-    """A theorem's statement on the motions it speaks of, k of either sign (frames.statement_scene)."""
-    return lambda: Target(derived=derived(), scene=fr.statement_scene(case), prove_on_model=prove, no_repair=no_repair)
+    """A theorem's statement on the motions it speaks of, k of either sign (frames.statement_scene),
+    the derived statement shown for either sign (:func:`_signed_k`)."""
+    def target():
+        made = derived()
+        signed = [_signed_k(e) for e in made] if isinstance(made, list) else _signed_k(made)
+        return Target(derived=signed, scene=fr.statement_scene(case), prove_on_model=prove, no_repair=no_repair)
+    return target
 
 
 def _world(case, key, sol):

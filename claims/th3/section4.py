@@ -390,7 +390,7 @@ CLAIMS = [
           None, lambda: PropertyTarget(check=_step_ii), seed_lines=(1788, 1788), inherited_from="th3.eq50_51",
           notes="Under the proof's hypothesis (both solutions for the orientation at t2 the same for 2 -> 1 and 2 -> 3)."),
     claim("step_iii", "Section IV (iii)", r"(iii) Prove that \Lambda_{13} = g^{2} I. Then the three singular values for the motion from t_{1} to t_{3} are identical, which implies from [2] that the solution of the motion parameters for the motion from t_{1} to t_{3} is unique, contradicting to the assumption that there are two solutions.",
-          None, lambda: PropertyTarget(check=_step_iii), seed_lines=(1789, 1789), inherited_from="th3.threeviews",
+          None, lambda: PropertyTarget(check=_step_iii), seed_lines=(1789, 1789), finding=F.THREE_VIEWS,
           notes="The outline prints Λ13 = g² I; (83)-(87) derive g^{-1} I (th3.eq84_87). The finding does not depend on which."),
     claim("eq44_45", "(44)-(45)", r"\lambda_1^{(2,1)} \ge \lambda_2^{(2,1)} \ge \lambda_3^{(2,1)}; \lambda_1^{(2,3)} \ge \lambda_2^{(2,3)} \ge \lambda_3^{(2,3)}; If any of the equality signs in (44) holds … the solution for the motion parameters and the orientation of the object surface at t_2 are unique according to Theorem I in [2] … solution for the motion parameters must also be unique",
           None, lambda: PropertyTarget(check=_multiple_first), seed_lines=(1793, 1805), finding=F.MULTIPLE,
@@ -401,7 +401,7 @@ CLAIMS = [
           transcription="(46) is lost in the seed; reconstructed from (47) and the sum before (52): d1 = w V21 (δ, 0, 1). "
                         "The seed renders the arrows over d as 'Δ/' or '1/' and the primes of (49) as '!'."),
     claim("eq50_51", "(50)-(51)", r"\overline{d_1} = \overline{d_1'}, \quad \overline{d_2} = \overline{d_2'}; \frac{1}{d_1} = \frac{1}{d_2}, \quad \frac{1}{d_2} = \frac{1}{d_1}; v_{21} = v_{23}; \begin{bmatrix} \pm 1 \\ & \pm 1 \\ & \pm 1 \end{bmatrix}",
-          None, lambda: PropertyTarget(check=_eq50_51), seed_lines=(1783, 1836), inherited_from="th3.threeviews",
+          None, lambda: PropertyTarget(check=_eq50_51), seed_lines=(1783, 1836), finding=F.THREE_VIEWS,
           transcription="(51) is printed '1/d1 = 1/d2, 1/d2 = 1/d1' (arrows and primes lost); read as d1 = d2', d2 = d1'. "
                         "The conclusion V21 = V23 diag(±1) is step (i) as the outline states it and the text after (59) draws it."),
     claim("eq52_56", "(52)-(56)", r"\frac{\overrightarrow{d_1} + \overrightarrow{d_2}}{\parallel \overrightarrow{d_1} + \overrightarrow{d_2} \parallel} = \pm v_3^{(2,1)}; \frac{1}{d_1} \times \frac{1}{d_2} = 2w^2 \delta V_1^{(2,1)} \times V_3^{(2,1)}; \frac{\overrightarrow{d_1} \times \overrightarrow{d_2}}{\parallel \overrightarrow{d_1} \times \overrightarrow{d_2} \parallel} = \pm v_2^{(2,1)}",

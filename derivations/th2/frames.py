@@ -271,40 +271,49 @@ def readoff_scene() -> Scene:
 
 # --- the theorems' statements: either sign of k --------------------------------------------
 
-sgn_k = symbols("sigma_k")[0]
+sgn_k, s_frame = symbols("sigma_k s_f")
 
 
 @lru_cache(maxsize=None)
 def statement_values(case: str) -> dict:
     """:func:`frame_values` with A's SVD for either sign of k = H_33 (σ = sgn k, a parameter).
 
-    A = H / k = U (D / k) V^T, so for k < 0 the SVD of A is (σ U) (σ D / k) V^T: U -> σ U,
-    λ_i -> σ λ_i and s = det U det V -> σ s; every other value (R, Δ, the plane, the points)
-    is the same motion's."""
-    vals = dict(frame_values(case))
-    vals.update({U[i]: sgn_k * vals[U[i]] for i in range(9)})
-    vals.update({lam[i]: sgn_k * vals[lam[i]] for i in range(3)})
-    vals[s] = sgn_k * s
-    vals[sgn_k] = sgn_k
+    A = H / k = U_f (D / k) V^T, so for k < 0 the SVD of A is (σ U_f) (σ D / k) V^T: the claim's
+    U is σ U_f, λ_i is σ D_ii / k, s = det U det V is σ s_f (s_f, the frame's sign, is the
+    parameter the frame scene calls s) and U^T R V, U^T Δ are σ times the frame's (so α, β, Δ'
+    too); every other value (R, Δ, the plane, the points) is the same motion's."""
+    vals = {key: sp.sympify(v).xreplace({s: s_frame}) for key, v in frame_values(case).items() if key != s}
+    flipped = [U[i] for i in range(9)] + list(lam) + list(delta_n) + ([alpha, beta] if case == "II" else [])
+    vals.update({key: sgn_k * vals[key] for key in flipped})
+    vals.update({s: sgn_k * s_frame, s_frame: s_frame, sgn_k: sgn_k})
     return vals
+
+
+def statement_params(case: str) -> tuple:
+    return tuple(s_frame if q == s else q for q in scene_params(case)) + (sgn_k,)
 
 
 def _statement_draw(case: str):
     params, f = _check_function(case)
     base = _draw(case)
 
+    def framed(p: dict, sign: int) -> dict:
+        p = dict(p)
+        p[s_frame] = p.pop(s)
+        return {**p, sgn_k: sp.Integer(sign)}
+
     def draw(rng: random.Random) -> dict:
         if rng.random() < 0.5:   # k > 0: the frame scene's own draws
-            return {**base(rng), sgn_k: sp.Integer(1)}
-        while True:   # k < 0 with the point in front at t1 and t2 (a wider field of view: |X|, |Y| <= 2)
+            return framed(base(rng), 1)
+        while True:   # k < 0, the point in front at t1 and t2 (a wider field of view: |X|, |Y| <= 2)
             p = _params(case, rng, field=2)
             try:
                 l1, l2, l3, kk, zz, zzp = f(*(float(p[q]) for q in params))
             except ZeroDivisionError:
                 continue
-            l1, l2, l3 = -l1, -l2, -l3
-            if kk < -0.05 and zz > 0.05 and zzp > 0.05 and _ordered(case, l1, l2, l3):
-                return {**p, sgn_k: sp.Integer(-1)}
+            same_face = float(p[s]) * kk**3 * l1 * l2 * l3 > 0   # det H > 0: th2.same-face kept apart
+            if kk < -0.05 and zz > 0.05 and zzp > 0.05 and same_face and _ordered(case, -l1, -l2, -l3):
+                return framed(p, -1)
     return draw
 
 
@@ -317,12 +326,14 @@ def _ordered(case: str, l1: float, l2: float, l3: float) -> bool:
 
 @lru_cache(maxsize=None)
 def statement_scene(case: str) -> Scene:
-    """The motions a theorem's statement speaks of (case "I" or "II"), k of either sign.
+    """The motions a theorem's statement speaks of (case "I" or "II"): k of either sign.
 
-    The theorems are stated before the proof of (29) asserts k > 0, and k < 0 is a motion the
-    paper allows (the points used in front of the camera at t1 and t2, the point of the plane
-    on the optical axis behind it at one of them: th2.k_positive); half the draws have k < 0."""
+    A theorem is a claim about every motion the paper's assumptions allow; k > 0 is not one of
+    them but what the proof of Theorem I derives, wrongly (th2.k_positive): with the points in
+    front of the camera at t1 and t2, the plane's point on the optical axis may be behind it, and
+    k < 0.  Half the draws have k < 0, each with the camera on the patch's front side at t1 and t2
+    (det H > 0), so that no other root cause (th2.same-face) is mixed in."""
     hyp = HYPOTHESES[case] + ("the point (X, Y) in front of the camera at t1 and t2, k = H_33 of either sign",
-                              "s = det U det V drawn as +1 and -1", "F = 1")
-    return Scene(f"th2.statement{case}", scene_params(case) + (sgn_k,), statement_values(case), _statement_draw(case),
+                              "s = det U det V drawn as +1 and -1 (det H > 0 where k < 0)", "F = 1")
+    return Scene(f"th2.statement{case}", statement_params(case), statement_values(case), _statement_draw(case),
                  hypotheses=hyp)

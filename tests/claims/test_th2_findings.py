@@ -144,6 +144,30 @@ def test_k_positive_theorem1_misses_the_motion_and_holds_for_minus_A(results):
         assert results[cid].verdict == "discrepancy" and float(results[cid].counterexample["point"]["sigma_k"]) == -1
 
 
+def test_k_positive_counterexamples_are_motions_seen_from_the_front_with_s_det_U_det_V(claims, results):
+    """At each reported point (exact parameters): k < 0, the point in front at t1 and t2, det H > 0 (so no
+    th2.same-face), and the claim's U, λ, s the SVD of A = H/k (U^T A V = diag(λ), λ1 >= λ2 >= λ3 > 0 up to
+    Theorem I's order, s = det U det V); the sign-aware derived statement holds there, the printed one not."""
+    for cid, case in (("th2.theorem1.R", "I"), ("th2.theorem2.R", "II")):
+        sc = fr.statement_scene(case)
+        p = {q: sp.Rational(results[cid].counterexample["point"][q.name]) for q in sc.params}
+        v = {key: sp.sympify(e).xreplace(p) for key, e in sc.values.items()}   # exact rationals
+        Um, Vm = sp.Matrix(3, 3, [v[u] for u in d.U]), sp.Matrix(3, 3, [v[x] for x in d.V])
+        R, t = sp.Matrix(3, 3, [v[r] for r in d.Rs]), sp.Matrix([v[x] for x in d.T])
+        n = sp.Matrix([v[model.pa], v[model.pb], v[model.pc]])
+        H = R + t * n.T
+        assert v[d.k] == H[2, 2] < 0 and H.det() > 0 and v[d.z] > 0 and v[d.zp] > 0
+        lam = [v[x] for x in d.lam]
+        assert sp.simplify(Um.T * (H / v[d.k]) * Vm - sp.diag(*lam)) == sp.zeros(3, 3) and min(lam) > 0
+        assert Um.T * Um == sp.eye(3) and Vm.T * Vm == sp.eye(3) and v[d.s] == Um.det() * Vm.det()
+        target = claims[cid].target()
+        derived = target.derived if isinstance(target.derived, list) else [target.derived]
+        residual = (derived[0].lhs - derived[0].rhs).xreplace(v)
+        assert max(abs(sp.N(e, 50)) for e in residual) < 1e-40
+        printed = (R - (H / v[d.k]) / lam[0] + (lam[2] / lam[0] - v[d.s]) * Um[:, 2] * Vm[:, 2].T) if case == "I" else None
+        assert printed is None or max(abs(e) for e in printed) > sp.Rational(1, 10)   # Theorem I's R misses R
+
+
 def test_eq54_repaired_form_holds_on_the_frame_solution():
     al, be = fa.theorem2_alpha_beta()
     d2 = d.circular_section_delta()
