@@ -45,6 +45,11 @@ class Scene:
     admissible: Callable[[Mapping[sp.Symbol, sp.Rational]], bool] | None = None   # the draw's screen, if stated
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
+    def __post_init__(self):
+        bound = [p for p in self.params if p in self.values and self.values[p] != p]
+        if bound:   # a parameter is drawn, never computed: a value given for it would be ignored
+            raise ValueError(f"scene {self.name}: parameters given values: {', '.join(map(str, bound))}")
+
     @property
     def symbols(self) -> tuple[sp.Symbol, ...]:
         return tuple(self.values)
