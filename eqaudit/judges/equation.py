@@ -97,8 +97,8 @@ def zero_witness(statement: Statement, target: Target, points: list[dict]) -> di
         return {"point": {q.name: str(p_lo[q]) for q in scene.params},
                 "symbols": {alias(x.name): fmt(full[x], 20) for x in own if x in full},
                 "assumptions": list(scene.hypotheses), "model": fmt(d_lo),
-                "published": f"0: it changes sign ({fmt(f_lo, 3)} to {fmt(f_hi, 3)}) within 2^-{WITNESS_STEPS} of "
-                             f"the segment to the next audit point, where the derived value keeps its sign",
+                "published": f"0: it changes sign ({fmt(f_lo, 3)} to {fmt(f_hi, 3)}) across 2^-{WITNESS_STEPS} of a "
+                             f"segment between two audit points, where the derived value keeps its sign",
                 "note": "the published condition fails here (its expression vanishes) while the derived one holds"}
     return None
 
