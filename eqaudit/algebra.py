@@ -26,8 +26,9 @@ def _constant(ctx, value):
     return ctx.from_dict({(0,) * ctx.nvars(): value}) if value else ctx.from_dict({})
 
 
-def _build(expr: sp.Expr, ctx, index: dict, memo: dict):
-    """(numerator, denominator) of ``expr`` as fmpq_mpoly, without cancelling common factors."""
+def _build(expr: sp.Expr, ctx, index: dict, memo: dict, lowest: bool = False):
+    """(numerator, denominator) of ``expr`` as fmpq_mpoly, without cancelling common factors
+    (with ``lowest``, each sum is reduced to lowest terms: cheaper when its terms' values share large factors)."""
     hit = memo.get(expr)
     if hit is not None:
         return hit
@@ -36,26 +37,29 @@ def _build(expr: sp.Expr, ctx, index: dict, memo: dict):
     elif expr.is_Rational:
         out = (_constant(ctx, flint.fmpq(int(expr.p), int(expr.q))), _constant(ctx, 1))
     elif expr.is_Add:
-        num, den = _build(expr.args[0], ctx, index, memo)
+        num, den = _build(expr.args[0], ctx, index, memo, lowest)
         for a in expr.args[1:]:
-            n, d = _build(a, ctx, index, memo)
+            n, d = _build(a, ctx, index, memo, lowest)
             if d == den:
                 num = num + n
             else:  # over the least common multiple, so that denominators do not grow needlessly
                 g = den.gcd(d)
                 num, den = num * (d / g) + n * (den / g), den * (d / g)
+        if lowest and not den.is_constant():
+            g = num.gcd(den)
+            num, den = num / g, den / g
         out = (num, den)
     elif expr.is_Mul:
-        num, den = _build(expr.args[0], ctx, index, memo)
+        num, den = _build(expr.args[0], ctx, index, memo, lowest)
         for a in expr.args[1:]:
-            n, d = _build(a, ctx, index, memo)
+            n, d = _build(a, ctx, index, memo, lowest)
             if not d.is_constant() or not den.is_constant():  # cancel across the product
                 g1, g2 = num.gcd(d), n.gcd(den)
                 num, d, n, den = num / g1, d / g1, n / g2, den / g2
             num, den = num * n, den * d
         out = (num, den)
     elif expr.is_Pow and expr.exp.is_Integer:
-        n, d = _build(expr.base, ctx, index, memo)
+        n, d = _build(expr.base, ctx, index, memo, lowest)
         e = int(expr.exp)
         if e < 0:
             if n.is_zero():
@@ -78,6 +82,32 @@ def fraction(expr: sp.Expr, gens: tuple[sp.Symbol, ...] | None = None):
     if den.is_zero():
         raise ZeroDivisionError("the denominator is identically 0")
     return num, den, gens
+
+
+class Field:
+    """Rational functions of ``gens`` over Q in which named symbols stand for fixed elements.
+
+    Each value of ``values`` (symbol -> rational function of ``gens``) is reduced to lowest terms
+    once; an expression in those symbols is then built on the reduced values, with no substituted
+    SymPy expression in between (substituting a model's values multiplies out large products first).
+    """
+
+    def __init__(self, gens: tuple[sp.Symbol, ...], values: dict):
+        self.ctx = _context(gens)
+        self.index = {g: i for i, g in enumerate(gens)}
+        self.values, memo = {}, {}
+        for sym, v in values.items():
+            num, den = _build(sp.sympify(v), self.ctx, self.index, memo, lowest=True)
+            if den.is_zero():
+                raise ZeroDivisionError(f"the value of {sym} has a denominator identically 0")
+            g = num.gcd(den)
+            self.values[sym] = (num / g, den / g)
+
+    def is_zero(self, expr: sp.Expr) -> bool:
+        """Whether ``expr`` (in ``gens`` and the named symbols) is identically 0; raises :class:`NotRational`
+        outside the rational functions, KeyError for a symbol that is neither, ZeroDivisionError for a 1/0."""
+        num, _ = _build(sp.sympify(expr), self.ctx, self.index, dict(self.values), lowest=True)
+        return num.is_zero()
 
 
 def solve_linear(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:

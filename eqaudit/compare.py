@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import mpmath
 import sympy as sp
@@ -262,10 +263,43 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
             return "published − derived cancels to 0 by rational-function arithmetic"
     # 2. on the forward model, in its free parameters
     if target.prove_on_model:
-        exprs = [rel(target.scene.substitute(m), target.scene.substitute(p)) for m, p in prs]
-        if any(e is None or sp.count_ops(e) > MODEL_PROOF_OPS for e in exprs):
+        residuals = [rel(m, p) for m, p in prs]
+        if any(e is None for e in residuals):
             return ""
-        if all(is_zero(e) for e in exprs):
+        proof = _in_model_field(residuals, target.scene)
+        if proof:
+            return proof
+        exprs = [rel(target.scene.substitute(m), target.scene.substitute(p)) for m, p in prs]
+        if all(sp.count_ops(e) <= MODEL_PROOF_OPS for e in exprs) and all(is_zero(e) for e in exprs):
             return "with the forward model substituted, the residual cancels to 0 in the model's free parameters"
     return ""
+
+
+def _in_model_field(exprs: list, scene) -> str:
+    """A proof that each of ``exprs`` (in the claim's symbols) is 0 on ``scene``: built in the field of rational
+    functions of the scene's parameters on its values, each reduced once (:class:`algebra.Field`), in every case
+    the scene lists (``scene.cases``, parameter values such as s = ±1 that its draws take; none: one case)."""
+    cases = getattr(scene, "cases", ()) or ({},)
+    try:
+        fields = [_model_field(scene, tuple(case.items())) for case in cases]
+        if not all(f is not None and f.is_zero(e) for f in fields for e in exprs):
+            return ""
+    except (algebra.NotRational, KeyError, ZeroDivisionError):
+        return ""
+    where = " and ".join(", ".join(f"{k} = {v}" for k, v in case.items()) for case in cases if case)
+    return ("with the forward model substituted as rational functions of its free parameters (each value reduced "
+            "once), the residual is 0 in their field" + (f", for {where}" if where else ""))
+
+
+@lru_cache(maxsize=None)
+def _model_field(scene, case: tuple) -> algebra.Field | None:
+    """The model's values on ``scene`` with the parameters of ``case`` fixed, as a :class:`algebra.Field`
+    (None if they are not rational functions of the other parameters)."""
+    fixed = dict(case)
+    gens = tuple(p for p in scene.params if p not in fixed)
+    values = {s: sp.sympify(v).xreplace(fixed) for s, v in scene.values.items() if s not in gens}
+    try:
+        return algebra.Field(gens, values)
+    except (algebra.NotRational, ZeroDivisionError):
+        return None
 

@@ -51,8 +51,8 @@ def _pure(i):
     return _motion(lambda: sp.Eq(d.a_[i], d.pure_parameters()[d.a_[i]]))
 
 
-def _frame(derived, case="II", prove=True):
-    return lambda: Target(derived=derived(), scene=fr.scene(case), prove_on_model=prove)
+def _frame(derived, case="II"):
+    return lambda: Target(derived=derived(), scene=fr.scene(case))
 
 
 def _image_map():
@@ -123,15 +123,15 @@ CLAIMS = [
           seed_lines=(563, 570), composed="The chain's first line read as its last member, x' = k A x."),
     claim("eq13", "(13)", r"V \begin{bmatrix} x_n' \\ y_n' \\ z_n' \end{bmatrix} = k A V \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
           f"{mat('V')}*{XNP} = k*{A_MAT}*{mat('V')}*{XN}",
-          _frame(lambda: fa.eq(d.V * d.xnp, d.k * d.A_matrix(d.Rs, d.T) * d.V * d.xn), prove=False), section=SEC3,
+          _frame(lambda: fa.eq(d.V * d.xnp, d.k * d.A_matrix(d.Rs, d.T) * d.V * d.xn)), section=SEC3,
           seed_lines=(582, 590),
           notes="Checked on motions drawn in their SVD frame (Theorem II's scene), with (11), (12): x = V x_n, x' = V x'_n."),
     claim("eq14", "(14)", r"\begin{bmatrix} x_{n}^{\prime} & y_{n}^{\prime} & z_{n}^{\prime} \end{bmatrix} \quad V^{T} \quad V \quad \begin{bmatrix} x_{n}^{\prime} \\ y_{n}^{\prime} \\ z_{n}^{\prime} \end{bmatrix} = k^{2} \begin{bmatrix} x_{n} & y_{n} & z_{n} \end{bmatrix} \quad V^{T} \quad A^{T} \quad A \quad V \quad \begin{bmatrix} x_{n} \\ y_{n} \\ z_{n} \end{bmatrix}",
           f"Matrix([[xn', yn', zn']])*{mat_t('V')}*{mat('V')}*{XNP} = k^2*Matrix([[xn, yn, zn]])*{mat_t('V')}*{A_MAT_T}*{A_MAT}*{mat('V')}*{XN}",
-          _frame(_norms_matrix, prove=False), section=SEC3, seed_lines=(592, 594)),
+          _frame(_norms_matrix), section=SEC3, seed_lines=(592, 594)),
     claim("eq15", "(15)", r"x_n^{\prime 2} + y_n^{\prime 2} + z_n^{\prime 2} = k^2 \left[ x_n \quad y_n \quad z_n \right] \quad v^T V \Lambda U^T U \Lambda V^T V \quad \begin{bmatrix} x_n \\ y_n \\ z_n \end{bmatrix}",
           f"Matrix([[xn'^2 + yn'^2 + zn'^2]]) = k^2*Matrix([[xn, yn, zn]])*{mat_t('V')}*{mat('V')}*{LAM}*{mat_t('U')}*{mat('U')}*{LAM}*{mat_t('V')}*{mat('V')}*{XN}",
-          _frame(_norms_matrix, prove=False), section=SEC3, seed_lines=(596, 599),
+          _frame(_norms_matrix), section=SEC3, seed_lines=(596, 599),
           transcription="The lowercase 'v^T' is read as V^T (the only matrix of that name); Λ = diag(λ1, λ2, λ3)."),
     claim("eq16", "(16)", r"x_n^{i^2} + y_n^{i^2} + z_n^{i^2} = k^2 (\lambda_1^2 x_n^2 + \lambda_2^2 y_n^2 + \lambda_3^2 z_n^2)",
           "xn'^2 + yn'^2 + zn'^2 = k^2*(lambda1^2*xn^2 + lambda2^2*yn^2 + lambda3^2*zn^2)", _frame(_norms), section=SEC3,

@@ -44,11 +44,6 @@ def _signed(case, derived):
     return _on(case, derived, prove=False)
 
 
-def _frame_eq(case, derived):
-    """U^T R V against a printed frame matrix: numeric only (the substituted product is too large to cancel quickly)."""
-    return _on(case, derived, prove=False)
-
-
 def _world(case, key, sol):
     return lambda: Target(derived=fa.eq(_lhs(key), sol()[key]), scene=fr.scene(case))
 
@@ -570,18 +565,18 @@ CLAIMS = [
     claim("lambda_nonzero", "Theorem I, λ1 != 0", r"Note that \lambda_1 (and \lambda_2) can never be zero since were this to be true, the ellipsoid defined by (18) would have degenerated into two parallel planes",
           None, _prop(_rank_at_least_two), seed_lines=(653, 653)),
     claim("eq20", "(20)", r"R + \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} 0 & 0 & w \end{bmatrix} \cdot V^{T} = k U \Lambda V^{T}",
-          f"{mat('R')} + {DELTA}*Matrix([[0, 0, w]])*{mat_t('V')} = k*{mat('U')}*{LAM}*{mat_t('V')}", _frame_eq("I", _eq20),
+          f"{mat('R')} + {DELTA}*Matrix([[0, 0, w]])*{mat_t('V')} = k*{mat('U')}*{LAM}*{mat_t('V')}", _on("I", _eq20),
           seed_lines=(669, 672)),
     claim("eq21", "(21)", r"\mathbf{U}^{\mathrm{T}}\mathbf{R} \ \mathbf{V} + \mathbf{U}^{\mathrm{T}} \left[ \begin{array}{ccc} \Delta \mathbf{x} \\ \Delta \mathbf{y} \\ \Delta \mathbf{z} \end{array} \right] \left[ \begin{array}{ccc} \mathbf{0} & \mathbf{0} & \mathbf{w} \end{array} \right] \ \mathbf{V}^{\mathrm{T}}\mathbf{V} = \mathbf{k}\Lambda",
-          f"{FRAME} + {mat_t('U')}*{DELTA}*Matrix([[0, 0, w]])*{mat_t('V')}*{mat('V')} = k*{LAM}", _frame_eq("I", _eq21),
+          f"{FRAME} + {mat_t('U')}*{DELTA}*Matrix([[0, 0, w]])*{mat_t('V')}*{mat('V')} = k*{LAM}", _on("I", _eq21),
           seed_lines=(674, 676)),
     claim("eq22", "(22)", r"R' + \begin{bmatrix} \Delta_{\mathbf{x}'} \\ \Delta_{\mathbf{y}'} \\ \Delta_{\mathbf{z}'} \end{bmatrix} \begin{bmatrix} 0 & 0 & w \end{bmatrix} = k \begin{bmatrix} \lambda_1 \\ \lambda_2 \\ \lambda_3 \end{bmatrix}",
-          f"{FRAME} + {DELTAP}*Matrix([[0, 0, w]]) = k*{LAM}", _frame_eq("I", _t1f("Rp", "dp", "k")),
+          f"{FRAME} + {DELTAP}*Matrix([[0, 0, w]]) = k*{LAM}", _on("I", _t1f("Rp", "dp", "k")),
           transcription="The column (λ1, λ2, λ3) on the right is diag(λ1, λ2, λ3) = Λ, as in (21).",
           notes="R' = U^T R V (23), Δ' = U^T Δ (24), the definitions printed with it.", seed_lines=(680, 688)),
     claim("eq25", "(25)", r"R' = \begin{bmatrix} k\lambda_1 & 0 & -w \cdot \Delta x' \\ 0 & k\lambda_1 & -w \cdot \Delta y' \\ 0 & 0 & k\lambda_3 - w \cdot \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1, 0, -w*Deltax'], [0, k*lambda1, -w*Deltay'], [0, 0, k*lambda3 - w*Deltaz']])",
-          _frame_eq("I", _t1f("Rp", "dp")), notes="R' = U^T R V (23), Δ' = U^T Δ (24).", seed_lines=(690, 693)),
+          _on("I", _t1f("Rp", "dp")), notes="R' = U^T R V (23), Δ' = U^T Δ (24).", seed_lines=(690, 693)),
     claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0", _on("I", _t1f("dp")),
           try_latex_parser=True, seed_lines=(697, 699)),
     claim("nonzero", "(26) factors", r"\lambda_1 and k cannot be zero since were \lambda_1 or k to be zero, the 1st and 2nd columns of (25) would be zero, which contradicts the fact that R' is orthonormal. Obviously, w cannot vanish either, otherwise, a, b and c would vanish, which contradicts (3).",
@@ -599,7 +594,7 @@ CLAIMS = [
     claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I", _t1f("k")), try_latex_parser=True,
           seed_lines=(718, 720)),
     claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & & \\ & 1 & & \\ & & s \end{bmatrix}",
-          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _frame_eq("I", _t1f("Rp")),
+          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _on("I", _t1f("Rp")),
           transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727)),
     claim("eq30.frame", "(30) R'", r"Since R' = URV^T",
           f"{FRAME} = {mat('U')}*{mat('R')}*{mat_t('V')}",
@@ -644,7 +639,7 @@ CLAIMS = [
           None, _prop(_eq37_unique), hypotheses=("λ1 = λ2, λ3 = 0",), seed_lines=(802, 814)),
     claim("eq37.AV", "(37) A V_i", r"It is obvious from (8) that, (\lambda_1^{-1}A) \quad V_1 = U_1, (\lambda_1^{-1}A) \quad V_2 = U_2",
           f"Matrix([{A_MAT}*{col('V', 1)}/lambda1, {A_MAT}*{col('V', 2)}/lambda1]) = Matrix([{col('U', 1)}, {col('U', 2)}])",
-          _on("I", _svd("AV"), prove=False), transcription="The two displays stacked as one column of six entries.", seed_lines=(804, 808)),
+          _on("I", _svd("AV")), transcription="The two displays stacked as one column of six entries.", seed_lines=(804, 808)),
     claim("eq38", "(38)", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = q R \begin{bmatrix} a \\ b \\ c \end{bmatrix}, \text{if we take } q \text{ as } w^{-2}s^{-1}(\frac{\lambda_3}{\lambda_1}-s)",
           f"{DELTA} = q*{mat('R')}*{ABC}; q = (lambda3/lambda1 - s)/(w^2*s)", _on("I", _eq38), seed_lines=(822, 847),
           composed="(38) with the q the text determines after (40)."),
@@ -693,15 +688,15 @@ CLAIMS = [
           transcription="First and last members (the middle one is the SVD (8)); δ is the scene's true δ (the solution the motion belongs to).",
           seed_lines=(894, 897)),
     claim("eq43", "(43)", r"R' = k \Lambda - \begin{bmatrix} \Delta x' \\ \Delta y' \\ \Delta z' \end{bmatrix} \begin{bmatrix} \delta & 0 & 1 \end{bmatrix}",
-          f"{FRAME} = k*{LAM} - {DELTAP}*Matrix([[delta, 0, 1]])", _frame_eq("II", _t2f("Rp", "dp", "k")),
+          f"{FRAME} = k*{LAM} - {DELTAP}*Matrix([[delta, 0, 1]])", _on("II", _t2f("Rp", "dp", "k")),
           notes="R' = U^T R V (44) and Δ' = w U^T Δ (45), the definitions printed with it.", seed_lines=(905, 912)),
     claim("eq46", "(46)", r"R' = \begin{bmatrix} k\lambda_1 - \delta \cdot \Delta x' & 0 & -\Delta x' \\ -\delta \cdot \Delta y' & k\lambda_2 & -\Delta y' \\ -\delta \cdot \Delta z' & 0 & k\lambda_3 - \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1 - delta*Deltax', 0, -Deltax'], [-delta*Deltay', k*lambda2, -Deltay'], [-delta*Deltaz', 0, k*lambda3 - Deltaz']])",
-          _frame_eq("II", _t2f("Rp", "dp", "k")), notes="R' = U^T R V (44), Δ' = w U^T Δ (45).", seed_lines=(914, 917)),
+          _on("II", _t2f("Rp", "dp", "k")), notes="R' = U^T R V (44), Δ' = w U^T Δ (45).", seed_lines=(914, 917)),
     claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0", _on("II", _t2f("dp")), seed_lines=(921, 925)),
     claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2", _on("II", _t2f("k")), seed_lines=(932, 932)),
     claim("eq49", "(49)", r"R' = \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix}",
-          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _frame_eq("II", _t2f("Rp")),
+          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _on("II", _t2f("Rp")),
           seed_lines=(932, 935)),
     claim("eq50", "(50)", r"\alpha = \frac{\lambda_1}{\lambda_2} - \delta \cdot \Delta x' = s(k\lambda_3 - \Delta z')",
           "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II", _t2f("alpha", "beta")),

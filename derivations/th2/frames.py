@@ -13,6 +13,7 @@ the theorems' hypotheses; nothing here uses the formulas being audited.
 from __future__ import annotations
 
 import random
+from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
@@ -148,13 +149,25 @@ HYPOTHESES = {
 }
 
 
+@dataclass(frozen=True, eq=False)
+class FrameScene(Scene):
+    """A scene whose sign parameter s takes only the values listed in ``cases``.
+
+    V = rot(v) diag(1, 1, s) is orthogonal only for s^2 = 1, so a proof on the model's values treats
+    each case (s = +1, s = -1) apart (:func:`eqaudit.compare.symbolic`).
+    """
+
+    cases: tuple = ()
+
+
 @lru_cache(maxsize=None)
 def scene(case: str) -> Scene:
     """The scene of Theorem ``case``: motions with that multiplicity of singular values."""
     params = scene_params(case)
     signs = "s = det U det V = +1" if case == "III0" else "s = det U det V drawn as +1 and -1"
     hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2", signs, "F = 1")
-    return Scene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp)
+    cases = ({s: sp.Integer(1)},) if case == "III0" else ({s: sp.Integer(1)}, {s: sp.Integer(-1)})
+    return FrameScene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp, cases=cases)
 
 
 # --- Theorem II's proof by contradiction, (58)-(63) ------------------------------------
