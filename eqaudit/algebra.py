@@ -26,9 +26,11 @@ def _constant(ctx, value):
     return ctx.from_dict({(0,) * ctx.nvars(): value}) if value else ctx.from_dict({})
 
 
-def _build(expr: sp.Expr, ctx, index: dict, memo: dict, lowest: bool = False):
-    """(numerator, denominator) of ``expr`` as fmpq_mpoly, without cancelling common factors
-    (with ``lowest``, each sum is reduced to lowest terms: cheaper when its terms' values share large factors)."""
+def _build(expr: sp.Expr, ctx, index: dict, memo: dict, field: "Field | None" = None):
+    """(numerator, denominator) of ``expr`` as fmpq_mpoly, without cancelling common factors.
+
+    Within a :class:`Field` each sum is reduced to lowest terms (cheaper when its terms' values share
+    large factors), and absolute values and square roots go to :meth:`Field.radical`."""
     hit = memo.get(expr)
     if hit is not None:
         return hit
@@ -37,35 +39,37 @@ def _build(expr: sp.Expr, ctx, index: dict, memo: dict, lowest: bool = False):
     elif expr.is_Rational:
         out = (_constant(ctx, flint.fmpq(int(expr.p), int(expr.q))), _constant(ctx, 1))
     elif expr.is_Add:
-        num, den = _build(expr.args[0], ctx, index, memo, lowest)
+        num, den = _build(expr.args[0], ctx, index, memo, field)
         for a in expr.args[1:]:
-            n, d = _build(a, ctx, index, memo, lowest)
+            n, d = _build(a, ctx, index, memo, field)
             if d == den:
                 num = num + n
             else:  # over the least common multiple, so that denominators do not grow needlessly
                 g = den.gcd(d)
                 num, den = num * (d / g) + n * (den / g), den * (d / g)
-        if lowest and not den.is_constant():
+        if field is not None and not den.is_constant():
             g = num.gcd(den)
             num, den = num / g, den / g
         out = (num, den)
     elif expr.is_Mul:
-        num, den = _build(expr.args[0], ctx, index, memo, lowest)
+        num, den = _build(expr.args[0], ctx, index, memo, field)
         for a in expr.args[1:]:
-            n, d = _build(a, ctx, index, memo, lowest)
+            n, d = _build(a, ctx, index, memo, field)
             if not d.is_constant() or not den.is_constant():  # cancel across the product
                 g1, g2 = num.gcd(d), n.gcd(den)
                 num, d, n, den = num / g1, d / g1, n / g2, den / g2
             num, den = num * n, den * d
         out = (num, den)
     elif expr.is_Pow and expr.exp.is_Integer:
-        n, d = _build(expr.base, ctx, index, memo, lowest)
+        n, d = _build(expr.base, ctx, index, memo, field)
         e = int(expr.exp)
         if e < 0:
             if n.is_zero():
                 raise ZeroDivisionError("a negative power of 0")
             n, d, e = d, n, -e
         out = (n ** e, d ** e)
+    elif field is not None:
+        out = field.radical(expr, memo)
     else:
         raise NotRational(f"not a rational function: {type(expr).__name__}")
     memo[expr] = out
@@ -84,30 +88,126 @@ def fraction(expr: sp.Expr, gens: tuple[sp.Symbol, ...] | None = None):
     return num, den, gens
 
 
+class Undecided(Exception):
+    """The sign of a value is not fixed by the known positive quantities (``cls``: its class, a bit set)."""
+
+    def __init__(self, cls: int):
+        super().__init__(cls)
+        self.cls = cls
+
+
 class Field:
     """Rational functions of ``gens`` over Q in which named symbols stand for fixed elements.
 
     Each value of ``values`` (symbol -> rational function of ``gens``) is reduced to lowest terms
     once; an expression in those symbols is then built on the reduced values, with no substituted
     SymPy expression in between (substituting a model's values multiplies out large products first).
+
+    ``positive`` lists expressions (in the same symbols) known to be > 0 where the values are used.
+    They decide signs: |g| and sqrt(h^2) = |h| are ±g, ±h when g (h) is, up to squares, factors with
+    even exponents and positive coefficients, and a constant, a product of powers of those quantities.
+    Signs they leave open fall into classes (the odd-multiplicity factors modulo theirs, over GF(2));
+    :meth:`is_zero` then proves the expression 0 for every sign of every class it meets.
     """
 
-    def __init__(self, gens: tuple[sp.Symbol, ...], values: dict):
+    def __init__(self, gens: tuple[sp.Symbol, ...], values: dict, positive: tuple = ()):
         self.ctx = _context(gens)
         self.index = {g: i for i, g in enumerate(gens)}
+        self.factors: list = []   # the irreducible factors met, bit i of a class is factors[i]
+        self.basis: list = []     # (pivot, (odd factors, sign)) of products of the positive quantities, echelon form
+        self.signs: dict = {}     # the sign given to each open class in the current case of is_zero
         self.values, memo = {}, {}
         for sym, v in values.items():
-            num, den = _build(sp.sympify(v), self.ctx, self.index, memo, lowest=True)
+            num, den = _build(sp.sympify(v), self.ctx, self.index, memo, self)
             if den.is_zero():
                 raise ZeroDivisionError(f"the value of {sym} has a denominator identically 0")
             g = num.gcd(den)
             self.values[sym] = (num / g, den / g)
+        for e in positive:
+            bits, sign = self._odd(*_build(sp.sympify(e), self.ctx, self.index, dict(self.values), self))
+            self._add_positive(bits, sign)
 
     def is_zero(self, expr: sp.Expr) -> bool:
-        """Whether ``expr`` (in ``gens`` and the named symbols) is identically 0; raises :class:`NotRational`
-        outside the rational functions, KeyError for a symbol that is neither, ZeroDivisionError for a 1/0."""
-        num, _ = _build(sp.sympify(expr), self.ctx, self.index, dict(self.values), lowest=True)
+        """Whether ``expr`` (in ``gens`` and the named symbols) is identically 0, for every sign of the classes
+        :attr:`positive` leaves open; raises :class:`NotRational` outside the rational functions and their
+        absolute values and square roots, KeyError for a symbol that is neither, ZeroDivisionError for a 1/0."""
+        try:
+            num, _ = _build(sp.sympify(expr), self.ctx, self.index, dict(self.values), self)
+        except Undecided as undecided:
+            try:
+                for sign in (1, -1):
+                    self.signs[undecided.cls] = sign
+                    if not self.is_zero(expr):
+                        return False
+                return True
+            finally:
+                del self.signs[undecided.cls]
         return num.is_zero()
+
+    def radical(self, expr: sp.Expr, memo: dict):
+        """(numerator, denominator) of |g|, or of sqrt(g)^p for ``expr`` a power with exponent p/2."""
+        is_abs = isinstance(expr, sp.Abs)
+        if not (is_abs or expr.is_Pow and expr.exp.is_Rational and expr.exp.q == 2):
+            raise NotRational(f"not a rational function: {type(expr).__name__}")
+        num, den = _build(expr.args[0], self.ctx, self.index, memo, self)
+        if not is_abs:
+            try:
+                num = (num * den).sqrt()  # sqrt(num/den) = |sqrt(num den)/den|
+            except Exception as exc:      # flint's DomainError: not a perfect square
+                raise NotRational("the square root of a non-square") from exc
+        if not num.is_zero():
+            num = self.sign(num, den) * num
+        if is_abs:
+            return num, den
+        p = int(expr.exp * 2)
+        if p < 0:
+            if num.is_zero():
+                raise ZeroDivisionError("a negative power of 0")
+            num, den, p = den, num, -p
+        return num ** p, den ** p
+
+    def sign(self, num, den) -> int:
+        """The sign of num/den (where it is not 0), from the positive quantities and the current case."""
+        bits, sign = self._odd(num, den)
+        for pivot, (vec, vsign) in self.basis:
+            if bits >> pivot & 1:
+                bits, sign = bits ^ vec, sign * vsign
+        if bits and bits not in self.signs:
+            raise Undecided(bits)
+        return sign * self.signs.get(bits, 1)
+
+    def _odd(self, num, den) -> tuple[int, int]:
+        """(the bit set of the factors of num/den with odd exponents, the sign of its constant), factors that
+        are evidently positive (even exponents, positive coefficients) left out."""
+        if num.is_zero():
+            raise ZeroDivisionError("the sign of 0")
+        bits, sign = 0, 1
+        for p in (num, den):
+            const, facs = p.factor()
+            sign *= 1 if const > 0 else -1
+            for f, k in facs:
+                if k % 2 and not _evidently_positive(f):
+                    i = next((j for j, h in enumerate(self.factors) if h == f), None)
+                    if i is None:
+                        i = len(self.factors)
+                        self.factors.append(f)
+                    bits ^= 1 << i
+        return bits, sign
+
+    def _add_positive(self, bits: int, sign: int) -> None:
+        for pivot, (vec, vsign) in self.basis:
+            if bits >> pivot & 1:
+                bits, sign = bits ^ vec, sign * vsign
+        if bits:
+            self.basis.append((bits.bit_length() - 1, (bits, sign)))
+            self.basis.sort(reverse=True, key=lambda b: b[0])
+        elif sign < 0:
+            raise ValueError("the quantities declared positive contradict each other")
+
+
+def _evidently_positive(p) -> bool:
+    """Every exponent even and every coefficient positive: p > 0 wherever it is not 0."""
+    return all(c > 0 for c in p.to_dict().values()) and all(k % 2 == 0 for m in p.to_dict() for k in m)
 
 
 def solve_linear(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:

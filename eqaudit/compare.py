@@ -267,7 +267,7 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
         if any(e is None for e in residuals):
             return ""
         proof = _in_model_field(residuals, target.scene)
-        if proof:
+        if proof is not None:  # the field's answer is final: an identity it misses does not hold on the model
             return proof
         exprs = [rel(target.scene.substitute(m), target.scene.substitute(p)) for m, p in prs]
         if all(sp.count_ops(e) <= MODEL_PROOF_OPS for e in exprs) and all(is_zero(e) for e in exprs):
@@ -275,20 +275,29 @@ def symbolic(statement: Statement, target: Target, relation: str = "equal", fact
     return ""
 
 
-def _in_model_field(exprs: list, scene) -> str:
-    """A proof that each of ``exprs`` (in the claim's symbols) is 0 on ``scene``: built in the field of rational
+def _in_model_field(exprs: list, scene) -> str | None:
+    """A proof that each of ``exprs`` (in the claim's symbols) is 0 on ``scene`` ("" if one is not, None if the
+    model's values or ``exprs`` are outside what the field can build): built in the field of rational
     functions of the scene's parameters on its values, each reduced once (:class:`algebra.Field`), in every case
-    the scene lists (``scene.cases``, parameter values such as s = ±1 that its draws take; none: one case)."""
+    the scene lists (``scene.cases``, parameter values such as s = ±1 that its draws take; none: one case), the
+    signs of absolute values and square roots decided by the quantities it declares positive (``scene.positive``)."""
     cases = getattr(scene, "cases", ()) or ({},)
+    fields = [_model_field(scene, tuple(case.items())) for case in cases]
+    if None in fields:
+        return None
     try:
-        fields = [_model_field(scene, tuple(case.items())) for case in cases]
-        if not all(f is not None and f.is_zero(e) for f in fields for e in exprs):
+        if not all(f.is_zero(e) for f in fields for e in exprs):
             return ""
     except (algebra.NotRational, KeyError, ZeroDivisionError):
-        return ""
+        return None
     where = " and ".join(", ".join(f"{k} = {v}" for k, v in case.items()) for case in cases if case)
+    signs = ""
+    if any(e.has(sp.Abs) or any(p.exp.is_Rational and not p.exp.is_Integer for p in e.atoms(sp.Pow)) for e in exprs):
+        signs = ("; |g| and sqrt(g) taken as ±g and ±h (g = h^2) with the sign decided by the scene's positive "
+                 f"quantities {', '.join(map(str, getattr(scene, 'positive', ())))} and proved for either sign "
+                 "they leave open")
     return ("with the forward model substituted as rational functions of its free parameters (each value reduced "
-            "once), the residual is 0 in their field" + (f", for {where}" if where else ""))
+            "once), the residual is 0 in their field" + (f", for {where}" if where else "") + signs)
 
 
 @lru_cache(maxsize=None)
@@ -299,7 +308,7 @@ def _model_field(scene, case: tuple) -> algebra.Field | None:
     gens = tuple(p for p in scene.params if p not in fixed)
     values = {s: sp.sympify(v).xreplace(fixed) for s, v in scene.values.items() if s not in gens}
     try:
-        return algebra.Field(gens, values)
+        return algebra.Field(gens, values, getattr(scene, "positive", ()))
     except (algebra.NotRational, ZeroDivisionError):
         return None
 

@@ -39,11 +39,6 @@ def _on(case, derived, prove=True, **kw):
     return lambda: Target(derived=derived(), scene=fr.scene(case), prove_on_model=prove, **kw)
 
 
-def _signed(case, derived):
-    """Statements with the printed ± read through |δ| and square roots: numeric check only."""
-    return _on(case, derived, prove=False)
-
-
 def _world(case, key, sol):
     return lambda: Target(derived=fa.eq(_lhs(key), sol()[key]), scene=fr.scene(case))
 
@@ -657,12 +652,12 @@ CLAIMS = [
     # --- Theorem II ------------------------------------------------------------------------
     claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^{T}",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
-          _signed("II", _t2f("R", "k")), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
+          _on("II", _t2f("R", "k")), hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
     claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
-          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _signed("II", _t2f("Delta", "k")),
+          f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}", _on("II", _t2f("Delta", "k")),
           transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56).", seed_lines=(857, 868)),
     claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
-          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _signed("II", _t2f("abc", "k")), transcription=PM, notes="Also (41).",
+          f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _on("II", _t2f("abc", "k")), transcription=PM, notes="Also (41).",
           seed_lines=(859, 862)),
     claim("theorem2.delta", "Theorem II, δ", r"\delta = \pm \left(\frac{\lambda_1^2 - \lambda_2^2}{\lambda_2^2 - \lambda_3^2}\right)^{\frac{1}{2}}",
           "delta^2 = (lambda1^2 - lambda2^2)/(lambda2^2 - lambda3^2)",

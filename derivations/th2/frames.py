@@ -141,23 +141,34 @@ def _draw(case: str):
 
 
 HYPOTHESES = {
-    "I": ("λ1 = λ2 != λ3 (translation along the normal at t2)",),
+    "I": ("λ1 = λ2 != λ3 > 0 (translation along the normal at t2)",),
     "I0": ("λ1 = λ2 > λ3 = 0 (translation along the normal at t2, the t2 plane through the origin)",),
     "II": ("λ1 > λ2 > λ3 > 0 (each gap at least 5 %)",),
     "III": ("λ1 = λ2 = λ3 (A is a multiple of an orthogonal matrix; both signs of det A drawn)",),
     "III0": ("Δ = 0: a rotation about the origin only (λ1 = λ2 = λ3, det A > 0)",),
 }
+# what the hypotheses make > 0 (k > 0 in every case; λ1 - sλ3 >= λ1 - λ3 > 0 for s = ±1 in Theorem II)
+POSITIVE = {
+    "I": (k, lam[0], lam[2]),
+    "I0": (k, lam[0]),
+    "II": (k, lam[0], lam[1], lam[2], lam[0] - lam[1], lam[1] - lam[2], lam[0] - s * lam[2]),
+    "III": (k, lam[0]),
+    "III0": (k, lam[0]),
+}
 
 
 @dataclass(frozen=True, eq=False)
 class FrameScene(Scene):
-    """A scene whose sign parameter s takes only the values listed in ``cases``.
+    """A scene whose sign parameter s takes only the values listed in ``cases``, and on which the
+    quantities ``positive`` (claim symbols' expressions) are > 0 by its hypotheses.
 
     V = rot(v) diag(1, 1, s) is orthogonal only for s^2 = 1, so a proof on the model's values treats
-    each case (s = +1, s = -1) apart (:func:`eqaudit.compare.symbolic`).
+    each case (s = +1, s = -1) apart; the positive quantities fix the signs of absolute values and
+    square roots (:func:`eqaudit.compare.symbolic`).
     """
 
     cases: tuple = ()
+    positive: tuple = ()
 
 
 @lru_cache(maxsize=None)
@@ -167,7 +178,8 @@ def scene(case: str) -> Scene:
     signs = "s = det U det V = +1" if case == "III0" else "s = det U det V drawn as +1 and -1"
     hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2", signs, "F = 1")
     cases = ({s: sp.Integer(1)},) if case == "III0" else ({s: sp.Integer(1)}, {s: sp.Integer(-1)})
-    return FrameScene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp, cases=cases)
+    return FrameScene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp, cases=cases,
+                      positive=POSITIVE[case])
 
 
 # --- Theorem II's proof by contradiction, (58)-(63) ------------------------------------
