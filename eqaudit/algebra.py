@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import flint
 import sympy as sp
+from flint.utils.flint_exceptions import DomainError
 from sympy.core.mul import _keep_coeff
 
 
@@ -153,7 +154,7 @@ class Field:
         if not is_abs:
             try:
                 num = (num * den).sqrt()  # sqrt(num/den) = |sqrt(num den)/den|
-            except Exception as exc:      # flint's DomainError: not a perfect square
+            except DomainError as exc:    # not a perfect square
                 raise NotRational("the square root of a non-square") from exc
         if not num.is_zero():
             num = self.sign(num, den) * num

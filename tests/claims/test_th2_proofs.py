@@ -1,0 +1,92 @@
+"""Part II's frame claims proved on the model: the field of rational functions of the SVD-frame scenes.
+
+Each proof must be the claim's own: a planted typo (a sign, a factor, a dropped s or |.|) is not proved,
+and the signs of Theorem II's square roots rest on the stated hypothesis λ1 - sλ3 > 0.
+"""
+from __future__ import annotations
+
+import dataclasses
+
+import mpmath
+import pytest
+import sympy as sp
+
+from eqaudit import algebra, compare
+from eqaudit.derivations.th2.theorems import lam, s
+from eqaudit.published import published_statement
+
+FRAME_PROOFS = ["th2.eq13", "th2.eq14", "th2.eq15", "th2.eq22", "th2.eq25", "th2.eq28", "th2.eq34", "th2.eq36.s",
+                "th2.eq37.AV", "th2.eq39", "th2.eq40", "th2.theorem2.R", "th2.theorem2.Delta", "th2.theorem2.abc",
+                "th2.eq43", "th2.eq46", "th2.eq49", "th2.eq50", "th2.eq51"]
+RADICALS = ["th2.eq36.s", "th2.theorem2.R", "th2.theorem2.Delta", "th2.theorem2.abc"]
+
+MUTANTS = [  # (claim, printed text, planted typo)
+    ("th2.theorem2.R", "be = -dd/abs(dd)*sqrt(1 - al^2)", "be = dd/abs(dd)*sqrt(1 - al^2)"),
+    ("th2.theorem2.R", "dd = delta/abs(delta)*sqrt(", "dd = -delta/abs(delta)*sqrt("),
+    ("th2.theorem2.Delta", "be = -dd/abs(dd)*sqrt(1 - al^2)", "be = -sqrt(1 - al^2)"),
+    ("th2.theorem2.abc", "dd = delta/abs(delta)*sqrt(", "dd = sqrt("),
+    ("th2.eq36.s", "/abs(", "/("),
+    ("th2.eq49", "-s*beta, 0, s*alpha", "-beta, 0, s*alpha"),  # holds for s = +1 only
+    ("th2.eq14", "k^2*", "k*"),
+    ("th2.eq43", "k*Matrix", "2*k*Matrix"),
+    ("th2.eq25", "k*lambda3 - w*Deltaz'", "k*lambda3 + w*Deltaz'"),
+]
+
+
+def _statement(claim, formula=None):
+    target = claim.target()
+    return published_statement(claim, target.namespace, formula), target
+
+
+@pytest.mark.parametrize("claim_id", FRAME_PROOFS)
+def test_frame_claims_are_proved_for_both_signs_of_s(results, claim_id):
+    r = results[claim_id]
+    assert r.verdict == "confirmed", r.summary
+    assert "forward model substituted as rational functions" in r.proof and "for s = 1 and s = -1" in r.proof
+    assert ("positive quantities" in r.proof) == (claim_id in RADICALS)
+
+
+@pytest.mark.parametrize("claim_id, printed, typo", MUTANTS)
+def test_a_planted_typo_is_not_proved(claims, claim_id, printed, typo):
+    claim = claims[claim_id]
+    assert printed in claim.formula
+    statement, target = _statement(claim, claim.formula.replace(printed, typo, 1))
+    with mpmath.workdps(compare.DPS):
+        assert compare.numeric(statement, target, target.scene.points(compare.POINTS, compare.DPS)).relation != "equal"
+    assert compare.symbolic(statement, target) == ""
+
+
+def test_theorem2_signs_rest_on_the_hypothesis(claims):
+    """β = -sgn(δ)(1 - α²)^{1/2} needs sgn β = -sgn δ, which λ1 - sλ3 > 0 gives: (λ1 - sλ3)/λ2 = -β(δ + 1/δ)."""
+    statement, target = _statement(claims["th2.theorem2.R"])
+    scene = target.scene
+    assert compare.symbolic(statement, target)
+    positive = tuple(p for p in scene.positive if p != lam[0] - s * lam[2])
+    weaker = dataclasses.replace(target, scene=dataclasses.replace(scene, positive=positive))
+    assert len(positive) == len(scene.positive) - 1 and compare.symbolic(statement, weaker) == ""
+
+
+x, y = sp.symbols("x y")
+
+
+def test_field_signs():
+    free = algebra.Field((x, y), {})
+    assert not free.is_zero(sp.Abs(x) - x)            # the sign of x is open
+    assert free.is_zero(sp.Abs(x) ** 2 - x**2)        # ... but the identity holds for either sign
+    assert free.is_zero(sp.sqrt(x**2 * (1 + y**2)**2) - sp.Abs(x) * (1 + y**2))
+    assert free.is_zero(1 / sp.sqrt(4 * x**2) - 1 / (2 * sp.Abs(x)))
+    assert free.is_zero(sp.Abs(1 + x**2) - 1 - x**2)  # evidently positive
+    pos_y = algebra.Field((x, y), {}, positive=(y,))
+    assert pos_y.is_zero(sp.Abs(x * y) - sp.Abs(x) * y)  # |x y| and |x| share their sign class once y > 0
+    assert not free.is_zero(sp.Abs(x * y) - sp.Abs(x) * y)
+    assert not pos_y.is_zero(sp.Abs(x) + x)
+    with pytest.raises(algebra.NotRational):
+        free.is_zero(sp.sqrt(x) - 1)                  # not a square: outside the field
+    assert free.signs == {}                           # every branch undone
+
+
+def test_field_values_and_contradictory_positives():
+    f = algebra.Field((x,), {y: x**2 - 1}, positive=(y + 1,))
+    assert f.is_zero(sp.Abs(y + 1) - x**2) and not f.is_zero(y - x)
+    with pytest.raises(ValueError):
+        algebra.Field((x,), {}, positive=(x, -x))
