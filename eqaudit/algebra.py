@@ -128,22 +128,26 @@ class Field:
             bits, sign = self._odd(*_build(sp.sympify(e), self.ctx, self.index, dict(self.values), self))
             self._add_positive(bits, sign)
 
-    def is_zero(self, expr: sp.Expr) -> bool:
-        """Whether ``expr`` (in ``gens`` and the named symbols) is identically 0, for every sign of the classes
-        :attr:`positive` leaves open; raises :class:`NotRational` outside the rational functions and their
-        absolute values and square roots, KeyError for a symbol that is neither, ZeroDivisionError for a 1/0."""
+    def is_zero(self, *exprs: sp.Expr) -> bool:
+        """Whether every one of ``exprs`` (in ``gens`` and the named symbols) is identically 0, for every sign of
+        the classes :attr:`positive` leaves open; raises :class:`NotRational` outside the rational functions and
+        their absolute values and square roots, KeyError for a symbol that is neither, ZeroDivisionError for 1/0."""
+        return self._zero([sp.sympify(e) for e in exprs], dict(self.values))
+
+    def _zero(self, exprs: list, memo: dict) -> bool:
+        """:meth:`is_zero` with the signs of :attr:`signs`; ``memo`` holds what was built before a class opened
+        (none of it depends on that class's sign), and each sign continues from a copy of it."""
         try:
-            num, _ = _build(sp.sympify(expr), self.ctx, self.index, dict(self.values), self)
+            return all(_build(e, self.ctx, self.index, memo, self)[0].is_zero() for e in exprs)
         except Undecided as undecided:
             try:
                 for sign in (1, -1):
                     self.signs[undecided.cls] = sign
-                    if not self.is_zero(expr):
+                    if not self._zero(exprs, dict(memo)):
                         return False
                 return True
             finally:
                 del self.signs[undecided.cls]
-        return num.is_zero()
 
     def radical(self, expr: sp.Expr, memo: dict):
         """(numerator, denominator) of |g|, or of sqrt(g)^p for ``expr`` a power with exponent p/2."""

@@ -286,7 +286,7 @@ def _in_model_field(exprs: list, scene) -> str | None:
     if None in fields:
         return None
     try:
-        if not all(f.is_zero(e) for f in fields for e in exprs):
+        if not all(f.is_zero(*exprs) for f in fields):
             return ""
     except (algebra.NotRational, KeyError, ZeroDivisionError):
         return None
