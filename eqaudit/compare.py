@@ -9,6 +9,7 @@ import sympy as sp
 
 from . import algebra
 from .claim import Target
+from .formula import alias
 from .numeric import MP, Arithmetic, NotReal, close, evaluate
 from .statement import Statement
 
@@ -293,9 +294,10 @@ def _in_model_field(exprs: list, scene) -> str | None:
     where = " and ".join(", ".join(f"{k} = {v}" for k, v in case.items()) for case in cases if case)
     signs = ""
     if any(e.has(sp.Abs) or any(p.exp.is_Rational and not p.exp.is_Integer for p in e.atoms(sp.Pow)) for e in exprs):
-        signs = ("; |g| and sqrt(g) taken as ±g and ±h (g = h^2) with the sign decided by the scene's positive "
-                 f"quantities {', '.join(map(str, getattr(scene, 'positive', ())))} and proved for either sign "
-                 "they leave open")
+        named = [str(q.xreplace({s: sp.Symbol(alias(s.name)) for s in q.free_symbols}))
+                 for q in getattr(scene, "positive", ())]
+        signs = ("; |g| = ±g and sqrt(h^2) = ±h, each sign decided by the quantities the scene's hypotheses make "
+                 f"positive ({', '.join(named) or 'none'}) or, where they leave it open, proved for both")
     return ("with the forward model substituted as rational functions of its free parameters (each value reduced "
             "once), the residual is 0 in their field" + (f", for {where}" if where else "") + signs)
 

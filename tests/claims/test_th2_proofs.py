@@ -43,7 +43,7 @@ def test_frame_claims_are_proved_for_both_signs_of_s(results, claim_id):
     r = results[claim_id]
     assert r.verdict == "confirmed", r.summary
     assert "forward model substituted as rational functions" in r.proof and "for s = 1 and s = -1" in r.proof
-    assert ("positive quantities" in r.proof) == (claim_id in RADICALS)
+    assert ("hypotheses make positive" in r.proof) == (claim_id in RADICALS)
 
 
 @pytest.mark.parametrize("claim_id, printed, typo", MUTANTS)
