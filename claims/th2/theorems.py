@@ -45,6 +45,8 @@ K_NEGATIVE = ("the formula holds where k > 0; where k < 0 (every point used in f
               "point used ((k A m)_3 > 0 at m = (X, Y, 1))")
 
 
+STEP_AFTER_29 = ("Also ({}), where the proof derives the same formula after (29) has asserted k > 0: as that step "
+                 "it is judged under k > 0, and confirmed.")
 SIGN_OF_K = {**{d.U[i]: sp.sign(d.k) * d.U[i] for i in range(9)}, d.s: sp.sign(d.k) * d.s}
 
 
@@ -559,9 +561,9 @@ CLAIMS = [
     # --- Theorem I -------------------------------------------------------------------------
     claim("theorem1.R", "Theorem I, R", r"R = \lambda_1^{-1}A - (\frac{\lambda_3}{\lambda_1} - s) U_3 V_3^T",
           f"{mat('R')} = {A_MAT}/lambda1 - (lambda3/lambda1 - s)*{col('U', 3)}*{row('V', 3)}", _world("I", "R", _t1),
-          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), inherited_from="th2.k_positive", notes="Also (33).", seed_lines=(612, 618)),
+          hypotheses=("λ1 = λ2 != λ3", "s = det(U) det(V)"), inherited_from="th2.k_positive", notes=STEP_AFTER_29.format("33"), seed_lines=(612, 618)),
     claim("theorem1.Delta", "Theorem I, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1}(\frac{\lambda_3}{\lambda_1} - s) U_3",
-          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), inherited_from="th2.k_positive", notes="Also (32).",
+          f"{DELTA} = (lambda3/lambda1 - s)/w*{col('U', 3)}", _world("I", "delta", _t1), inherited_from="th2.k_positive", notes=STEP_AFTER_29.format("32"),
           seed_lines=(616, 616)),
     claim("theorem1.abc", "Theorem I, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w V_3",
           f"{ABC} = w*{col('V', 3)}", _world("I", "normal", _t1), notes="Also (19).", seed_lines=(616, 616)),
@@ -679,11 +681,11 @@ CLAIMS = [
     claim("theorem2.R", "Theorem II, R", r"R = U \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix} V^{T}",
           f"{mat('R')} = {mat('U')}*Matrix([[al, 0, be], [0, 1, 0], [-s*be, 0, s*al]])*{mat_t('V')}; {AL}; {BE}; {DD}",
           _statement("II", _t2f("R", "k"), no_repair=K_NEGATIVE), inherited_from="th2.k_positive",
-          hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57).", seed_lines=(853, 868)),
+          hypotheses=("λ1 > λ2 > λ3",), transcription=PM, notes="Also (57), the proof's, after (29) has asserted k > 0 (it has no claim of its own).", seed_lines=(853, 868)),
     claim("theorem2.Delta", "Theorem II, Δ", r"\begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} = w^{-1} [-\beta U_1 + (\frac{\lambda_3}{\lambda_2} - s_\alpha) U_3]",
           f"{DELTA} = (-be*{col('U', 1)} + (lambda3/lambda2 - s*al)*{col('U', 3)})/w; {AL}; {BE}; {DD}",
           _statement("II", _t2f("Delta", "k"), no_repair=K_NEGATIVE), inherited_from="th2.k_positive",
-          transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes="Also (56).", seed_lines=(857, 868)),
+          transcription="'s_α' is read as s·α (as in (55), (56)). " + PM, notes=STEP_AFTER_29.format("56"), seed_lines=(857, 868)),
     claim("theorem2.abc", "Theorem II, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w \left[ \delta V_1 + V_3 \right]",
           f"{ABC} = w*(dd*{col('V', 1)} + {col('V', 3)}); {DD}", _statement("II", _t2f("abc", "k")), transcription=PM,
           notes="Also (41).",
