@@ -328,18 +328,26 @@ def _eq83_printed() -> Evidence:
     return Evidence(good == 20, False, r"A_{13} = g^{-1} U_{23} S U_{21}^T",
                     f"(82) with (60), (80) gives A13 = A23 A21^{{-1}} = g^{{-1}} U23 S U21^T (its first line prints U21^T): "
                     f"true in {right}/20 random instances with V21 = V23 S, Λ21 = g Λ23. The later lines of (83) end in "
-                    f"U23^T instead: U23 S g^{{-1}} U23^T = A13 in {good}/20 (largest difference {worst}). The conclusion "
-                    f"Λ13 = g^{{-1}} I holds either way (th3.eq84_87).",
+                    f"U23^T instead: U23 S g^{{-1}} U23^T = A13 in {good}/20 (largest difference {worst}). Either way its "
+                    f"singular values are equal (th3.eq84_87 on their value).",
                     {"point": {"family": "random U23, U21, V23, S = diag(±1), g, Λ23", "largest |A13 - U23 S U23^T/g|": worst}},
                     assumptions=("U21, U23, V23 rotations, Λ23 > 0 diagonal, g > 0", "(60): V21 = V23 S",
                                  "(80): Λ21 = g Λ23"))
 
 
 def _eq84_87() -> Evidence:
-    good = nu.eq83(20)
-    return Evidence(good == 20, False, r"\Lambda_{13} = g^{-1} I",
+    unnormalised = nu.eq83(20)
+    good, example = nu.lambda13(20)
+    return Evidence(good == 20, False, r"\Lambda_{13} = g^{-1} I / |(A_{23} A_{21}^{-1})_{33}|",
                     f"With V21 = V23 S (S = diag(±1)) and Λ21 = g Λ23, A23 A21^{{-1}} = g^{{-1}} U23 S U21^T and all its "
-                    f"singular values equal 1/g, in {good}/20 random instances.")
+                    f"singular values equal 1/g ({unnormalised}/20 random instances). But Λ13 are the singular values "
+                    f"of the pure-parameter matrix A13, normalised to (A13)_33 = 1 by (4): A13 = A23 A21^{{-1}} / "
+                    f"(A23 A21^{{-1}})_33 (th3.a33-normalisation), so the three equal singular values are "
+                    f"g^{{-1}}/|(A23 A21^{{-1}})_33|; Λ13 = g^{{-1}} I in {good}/20 instances with A21, A23 normalised. "
+                    f"The conclusion that follows, three equal singular values, holds.",
+                    {"point": example} if example else None,
+                    assumptions=("A21, A23 pure-parameter matrices ((A)_33 = 1, (4))", "(60): V21 = V23 S",
+                                 "(80): Λ21 = g Λ23"))
 
 
 CLAIMS = [
@@ -476,6 +484,6 @@ CLAIMS = [
           None, lambda: PropertyTarget(check=_eq83_printed), seed_lines=(2045, 2059), finding=F.U23_LAST,
           transcription="diag(±1, ±1, ±1) printed as a two-row column."),
     claim("eq84_87", "(84)-(87)", r"\Lambda \stackrel{\triangle}{=} g^{-1} I; \Lambda_{13} = \Lambda = g^{-1} \cdot I",
-          None, lambda: PropertyTarget(check=_eq84_87), seed_lines=(2061, 2075),
+          None, lambda: PropertyTarget(check=_eq84_87), seed_lines=(2061, 2075), inherited_from="th3.eq82",
           transcription="(85)-(86), the U and V of the decomposition, are lost or garbled; the claim checked is Λ13 = g^{-1} I."),
 ]

@@ -336,6 +336,33 @@ def eq83(n: int = 20) -> int:
     return good
 
 
+def lambda13(n: int = 20) -> tuple[int, dict]:
+    """(87) for pure-parameter matrices, normalised to (A)_33 = 1 by (4): A23 and A21 with V21 = V23 S and
+    Λ21 = g Λ23 (g their ratio after the normalisation), A13 = A23 A21^{-1} / (A23 A21^{-1})_33.  Returns the
+    instances where Λ13 = g^{-1} I, and the first where it is not (g, 1/g, Λ13, the (3,3) factor)."""
+    rng = random.Random("th3/eq87")
+    good, example = 0, {}
+    with mp.workdps(DPS):
+        for _ in range(n):
+            U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
+            S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
+            L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
+            A23 = U23 * L23 * V23.T
+            A21 = U21 * (mp.mpf(rng.uniform(0.5, 2)) * L23) * (V23 * S).T
+            A23, A21 = A23 / A23[2, 2], A21 / A21[2, 2]             # (4): pure parameters
+            sv23, sv21 = mp.svd_r(A23, compute_uv=False), mp.svd_r(A21, compute_uv=False)
+            g = sv21[0] / sv23[0]                                     # Λ21 = g Λ23 still, with this g
+            assert all(abs(a - g * b) < TOL for a, b in zip(sv21, sv23))
+            M = A23 * mp.inverse(A21)
+            sv13 = mp.svd_r(M / M[2, 2], compute_uv=False)
+            ok = all(abs(v - 1 / g) < TOL for v in sv13)
+            good += ok
+            if not ok and not example:
+                example = {"g": mp.nstr(g, 8), "1/g": mp.nstr(1 / g, 8), "Λ13": mp.nstr(sv13[0], 8) + " (all three)",
+                           "(A23 A21^-1)_33": mp.nstr(M[2, 2], 8)}
+    return good, example
+
+
 @lru_cache(maxsize=None)
 def svd_chain(n: int = 20) -> tuple[int, int, dict]:
     """(82): A23 A21^{-1} against (U23 M23 V23^T)(V21 M21^{-1} U21^T) on random three views (independent motions),

@@ -86,7 +86,7 @@ VERDICTS = {
     "th3.eq82": "discrepancy",
     "th3.eq82.svd": "discrepancy",
     "th3.eq83": "discrepancy",
-    "th3.eq84_87": "confirmed_numerically",
+    "th3.eq84_87": "discrepancy",
 }
 
 test_verdict, test_every_claim_is_pinned = pinned("th3", VERDICTS)
@@ -188,7 +188,7 @@ def test_findings_one_per_root_cause(claims, results):
     assert len(found) < sum(r.verdict == "discrepancy" for r in res)
     normalised = next(f for f in found if f["id"] == "th3.a33-normalisation")
     assert set(normalised["claims"]) == {"th3.IV.inverse", "th3.eq29.An", "th3.eq30", "th3.eq35", "th3.eq35.k", "th3.eq36", "th3.eq37",
-                                         "th3.eq81", "th3.eq82"}
+                                         "th3.eq81", "th3.eq82", "th3.eq84_87"}
     three_views = next(f for f in found if f["id"] == "th3.three-views")   # the false result and the proof steps that
     assert set(three_views["claims"]) == {"th3.threeviews", "th3.eq50_51", "th3.step_ii", "th3.step_iii"}   # fail on it
 

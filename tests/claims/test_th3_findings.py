@@ -358,3 +358,24 @@ def test_eq64_needs_V23_transposed():
     V21 = V23 * S                                   # (60)
     xn = V21.T * x                                  # (61)
     assert V23.T * V23 == sp.eye(3) and S * xn == V23.T * x and S * xn != x
+
+
+def test_eq87_the_normalised_A13_has_singular_values_1_over_g_times_its_33_factor(results):
+    """(87) is about the pure-parameter A13 ((A13)_33 = 1 by (4)): with A21, A23 normalised and V21 = V23 S,
+    Λ21 = g Λ23, the three equal singular values of A13 = A23 A21^{-1}/(A23 A21^{-1})_33 are g^{-1}/|(.)_33|,
+    not g^{-1} (the unnormalised product's); a discrepancy inherited from (82), under th3.a33-normalisation."""
+    with mp.workdps(50):
+        th = mp.mpf("0.7")
+        U23 = mp.matrix([[mp.cos(th), -mp.sin(th), 0], [mp.sin(th), mp.cos(th), 0], [0, 0, 1]])
+        U21 = mp.matrix([[1, 0, 0], [0, mp.cos(2 * th), -mp.sin(2 * th)], [0, mp.sin(2 * th), mp.cos(2 * th)]])
+        V23 = mp.matrix([[mp.cos(th), 0, mp.sin(th)], [0, 1, 0], [-mp.sin(th), 0, mp.cos(th)]])
+        S, L = mp.diag([1, -1, 1]), mp.diag([2, 1, mp.mpf("0.5")])
+        A23, A21 = U23 * L * V23.T, U21 * (3 * L) * (V23 * S).T
+        A23, A21 = A23 / A23[2, 2], A21 / A21[2, 2]
+        g = mp.svd_r(A21, compute_uv=False)[0] / mp.svd_r(A23, compute_uv=False)[0]
+        M = A23 * mp.inverse(A21)
+        sv13 = mp.svd_r(M / M[2, 2], compute_uv=False)
+        assert max(sv13) - min(sv13) < mp.mpf(10) ** -40                       # three equal: the conclusion holds
+        assert abs(sv13[0] - 1 / (g * abs(M[2, 2]))) < mp.mpf(10) ** -40 and abs(sv13[0] - 1 / g) > mp.mpf("0.01")
+    r = results["th3.eq84_87"]
+    assert (r.verdict, r.inherited_from) == ("discrepancy", "th3.eq82")
