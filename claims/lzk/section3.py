@@ -110,11 +110,18 @@ def _leading():
     return Target(derived=sp.Poly(d.angle_polynomial(), d.x).LC(), scene=d.SCENE, defined_up_to="scale")
 
 
+SENSE = ("The model: the point z2 b at t2 rotated by θ about the third axis through c gives z1 a at t1. The sense of "
+         "θ (counterclockwise) is the one (6)-(7) take from [5], not in the seeds; what is checked is that (6)-(8) are "
+         "that rotation's components (one flipped sin θ, or cos and sin exchanged, would not be).")
+
+
 CLAIMS = [
     claim("eq6", "(6)", SECTION, r"z_1a_1-c_1 = (z_2b_1-c_1)\cos\theta-(z_2b_2-c_2)\sin\theta",
-          f"z1*a1 - c1 = (z2*b1 - c1)*{COS} - (z2*b2 - c2)*{SIN}", _t(lambda: d.model_equations()[0]), seed_lines=(146, 146)),
+          f"z1*a1 - c1 = (z2*b1 - c1)*{COS} - (z2*b2 - c2)*{SIN}", _t(lambda: d.model_equations()[0]), seed_lines=(146, 146),
+          notes=SENSE),
     claim("eq7", "(7)", SECTION, r"z_1a_2-c_2 = (z_2b_1-c_1)\sin\theta+(z_2b_2-c_2)\cos\theta",
-          f"z1*a2 - c2 = (z2*b1 - c1)*{SIN} + (z2*b2 - c2)*{COS}", _t(lambda: d.model_equations()[1]), seed_lines=(149, 149)),
+          f"z1*a2 - c2 = (z2*b1 - c1)*{SIN} + (z2*b2 - c2)*{COS}", _t(lambda: d.model_equations()[1]), seed_lines=(149, 149),
+          notes=SENSE),
     claim("eq8", "(8)", SECTION, r"z_1 a_3 - c_3 = z_2 b_3 - c_3", "z1*a3 - c3 = z2*b3 - c3", _t(lambda: d.model_equations()[2]), seed_lines=(152, 152)),
     claim("eq9", "(9)", SECTION,
           r"z_1a_1 - c_1 = (\frac{z_1 a_3}{b_3} b_1 - c_1) \cos \theta - (\frac{z_1 a_3}{b_3} b_2 - c_2) \sin \theta = z_1 (\frac{a_3}{b_3} b_1 \cos \theta - \frac{a_3}{b_3} b_2 \sin \theta) - c_1 \cos \theta + c_2 \sin \theta",
