@@ -317,6 +317,16 @@ def multiple_first(n: int = 20) -> dict:
     return out
 
 
+def _step_ii_pair(rng: random.Random) -> tuple:
+    """Random A23 = U23 Λ23 V23^T and A21 = U21 (g Λ23) (V23 S)^T, the hypotheses (60) V21 = V23 S and
+    (80) Λ21 = g Λ23 of Section IV's step (ii): (U23, U21, S, g, A23, A21)."""
+    U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
+    S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
+    g = mp.mpf(rng.uniform(0.5, 2))
+    L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
+    return U23, U21, S, g, U23 * L23 * V23.T, U21 * (g * L23) * (V23 * S).T
+
+
 @lru_cache(maxsize=None)
 def eq83(n: int = 20) -> int:
     """(82)-(87): if V21 = V23 S and Λ21 = g Λ23, then A23 A21^{-1} = g^{-1} U23 S U21^T has equal singular values."""
@@ -324,12 +334,7 @@ def eq83(n: int = 20) -> int:
     good = 0
     with mp.workdps(DPS):
         for _ in range(n):
-            U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
-            S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
-            g = mp.mpf(rng.uniform(0.5, 2))
-            L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
-            A23 = U23 * L23 * V23.T
-            A21 = U21 * (g * L23) * (V23 * S).T
+            U23, U21, S, g, A23, A21 = _step_ii_pair(rng)
             M = A23 * mp.inverse(A21)
             sv = mp.svd_r(M, compute_uv=False)
             good += all(abs(v - 1 / g) < TOL for v in sv) and mp.norm(M - U23 * S * U21.T / g) < TOL
@@ -344,11 +349,7 @@ def lambda13(n: int = 20) -> tuple[int, dict]:
     good, example = 0, {}
     with mp.workdps(DPS):
         for _ in range(n):
-            U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
-            S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
-            L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
-            A23 = U23 * L23 * V23.T
-            A21 = U21 * (mp.mpf(rng.uniform(0.5, 2)) * L23) * (V23 * S).T
+            *_, A23, A21 = _step_ii_pair(rng)
             A23, A21 = A23 / A23[2, 2], A21 / A21[2, 2]             # (4): pure parameters
             sv23, sv21 = mp.svd_r(A23, compute_uv=False), mp.svd_r(A21, compute_uv=False)
             g = sv21[0] / sv23[0]                                     # Λ21 = g Λ23 still, with this g
@@ -399,12 +400,7 @@ def eq83_printed(n: int = 20) -> tuple[int, str]:
     good, worst = 0, mp.mpf(0)
     with mp.workdps(DPS):
         for _ in range(n):
-            U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
-            S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
-            g = mp.mpf(rng.uniform(0.5, 2))
-            L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
-            A23 = U23 * L23 * V23.T
-            A21 = U21 * (g * L23) * (V23 * S).T
+            U23, U21, S, g, A23, A21 = _step_ii_pair(rng)
             err = mp.norm(A23 * mp.inverse(A21) - U23 * S * U23.T / g)
             worst = max(worst, err)
             good += err < TOL
