@@ -33,7 +33,7 @@ def counterexample(statement: Statement, target: Target, comp: compare.Compariso
     first point where both sides are defined and differ (else the first undefined one), with
     the values there: ``model`` and ``published`` for a derived quantity, else ``left`` and ``right``
     (the published equation's sides on the model, the printed slip on either)."""
-    witness = zero_witness(statement, target, points)
+    witness = zero_witness(statement, target, points, comp.values)
     if witness:
         return witness
     undefined = [i for i, v in enumerate(comp.values) if isinstance(v, str)]
@@ -55,34 +55,35 @@ def counterexample(statement: Statement, target: Target, comp: compare.Compariso
 WITNESS_STEPS = 64   # bisections of the segment between two admissible points: a bracket of 2^-64 of it
 
 
-def zero_witness(statement: Statement, target: Target, points: list[dict]) -> dict | None:
+def zero_witness(statement: Statement, target: Target, points: list[dict], vals: list) -> dict | None:
     """For a condition (a scalar defined up to scale, read "X != 0"): a point where the published
     expression changes sign, within a bracket too short to see, while the derived one keeps its sign
     and stays away from 0 -- one condition fails there and the other holds.  Values that differ at a
     point say nothing about a condition (any multiple is the same condition); differing zero sets
     do.  Searched by bisection on the segments between the audit's points whose published values
-    have opposite signs; both ends of the bracket pass the scene's own screen (``Scene.admissible``).
-    None if the scene states no screen or no segment gives such a point."""
+    have opposite signs (``vals``: the comparison's (derived, published) values there); both ends of the
+    bracket pass the scene's own screen (``Scene.admissible``).  None if the scene states no screen or no
+    segment gives such a point."""
     scene = target.scene
     if scene.admissible is None or target.defined_up_to != "scale" or not compare.derived_is_quantity(target):
         return None
-    vals = [compare.values_at(statement, target, p) for p in points]
     if any(isinstance(v, str) or len(v) != 1 for v in vals):
         return None
     exact = scene.exact_points(len(points))
     signs = [mpmath.sign(v[0][1]) for v in vals]
     for i, j in ((i, j) for i in range(len(points)) for j in range(i + 1, len(points)) if signs[i] * signs[j] < 0):
-        def at(u):
+        def at(u):   # (the exact parameter point, with its claim symbols, the values there) at u of the segment
             pt = {q: exact[i][q] + u * (exact[j][q] - exact[i][q]) for q in scene.params}
-            return pt, compare.values_at(statement, target, scene.complete(pt, compare.DPS))
+            full = scene.complete(pt, compare.DPS)
+            return pt, full, compare.values_at(statement, target, full)
         lo, hi = sp.Integer(0), sp.Integer(1)
         for _ in range(WITNESS_STEPS):
             mid = (lo + hi) / 2
-            _, v = at(mid)
+            v = at(mid)[2]
             if isinstance(v, str):
                 break
             lo, hi = (mid, hi) if mpmath.sign(v[0][1]) == signs[i] else (lo, mid)
-        (p_lo, v_lo), (p_hi, v_hi) = at(lo), at(hi)
+        (p_lo, full, v_lo), (p_hi, _, v_hi) = at(lo), at(hi)
         if isinstance(v_lo, str) or isinstance(v_hi, str) or hi - lo > sp.Integer(2) ** -WITNESS_STEPS \
                 or not (scene.admissible(p_lo) and scene.admissible(p_hi)):
             continue
@@ -93,7 +94,6 @@ def zero_witness(statement: Statement, target: Target, points: list[dict]) -> di
             continue
         used = set().union(*(e.free_symbols for e in statement.equations()))
         own = sorted((x for x in used if x not in scene.params), key=lambda x: x.name)
-        full = scene.complete(p_lo, compare.DPS)
         return {"point": {q.name: str(p_lo[q]) for q in scene.params},
                 "symbols": {alias(x.name): fmt(full[x], 20) for x in own if x in full},
                 "assumptions": list(scene.hypotheses), "model": fmt(d_lo),
