@@ -100,10 +100,8 @@ def _admissible(case: str, p: dict) -> bool:
         return False
     if kk <= 0.05 or zz <= 0.05 or zzp <= 0.05:
         return False
-    if case == "II":
-        return l1 > l2 * 1.05 and l2 > l3 * 1.05 and l3 > 0.05
-    if case == "I":
-        return abs(l3 - l1) > l1 / 20 and l3 > 0.05
+    if case in ("I", "II"):
+        return _ordered(case, l1, l2, l3)
     return case != "I0" or l3 == 0
 
 
