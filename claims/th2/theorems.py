@@ -642,11 +642,13 @@ CLAIMS = [
     claim("eq35", "(35)", r"A A^{T} = Q^{T} \begin{bmatrix} \lambda_{1}^{2} \\ \lambda_{2}^{2} \\ \lambda_{3}^{2} \end{bmatrix} Q",
           f"{A_MAT}*{A_MAT_T} = {mat_t('U')}*Matrix([[lambda1^2, 0, 0], [0, lambda2^2, 0], [0, 0, lambda3^2]])*{mat('U')}",
           _eigen("I", _svd("AAt")), transcription="The column of λ_i^2 is the diagonal matrix diag(λ1², λ2², λ3²) (as the next display shows). "
-                                               "'Q any orthonormal eigenvector matrix' is transcribed with (8)'s convention, eigenvectors as "
-                                               "columns: Q = U.", seed_lines=(751, 754)),
+                                               "'Q any orthonormal eigenvector matrix' does not say whether the eigenvectors "
+                                               "are Q's rows or its columns: transcribed with (8)'s columns, Q = U; the "
+                                               "verdict names the reading under which (35) holds (rows, Q = U^T).", seed_lines=(751, 754)),
     claim("eq36", "(36)", r"P \stackrel{\triangle}{=} AA^{T} - \lambda_{3}^{2}I = Q^{T} \begin{bmatrix} \lambda_{1}^{2} - \lambda_{3}^{2} & & \\ & \lambda_{1}^{2} - \lambda_{3}^{2} & & \\ & & 0 \end{bmatrix} Q",
           f"{A_MAT}*{A_MAT_T} - lambda3^2*Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]) = {mat_t('U')}*Matrix([[lambda1^2 - lambda3^2, 0, 0], [0, lambda1^2 - lambda3^2, 0], [0, 0, 0]])*{mat('U')}",
-          _eigen("I", _eq36), transcription="The stray '&' in the second row of the printed diagonal matrix is dropped; Q = U as in th2.eq35.",
+          _eigen("I", _eq36), transcription="The stray '&' in the second row of the printed diagonal matrix is dropped; Q = U as in th2.eq35 "
+                                        "(the verdict names the rows reading, Q = U^T).",
           seed_lines=(764, 767)),
     claim("p_rank", "(36) rank P", r"P has rank 2 since \lambda_1^2 - \lambda_3^2 on the diagonal of the diagonal matrix in … is nonzero.",
           None, _prop(_p_rank_two), seed_lines=(769, 771)),

@@ -119,10 +119,16 @@ def _multiple_first() -> Evidence:
 
 def _printed_normals() -> Evidence:
     t = nu.three_views(INSTANCES)
-    ok = t.printed_normals == t.instances
+    ok = t.printed_normals == t.instances and t.unit48 == t.instances
     return Evidence(ok, False, r"\vec d_{1,2} = w V_{21} (\pm\delta, 0, 1)^T, \quad \vec d'_{1,2} = w' V_{23} (\pm\delta', 0, 1)^T",
                     f"In {t.printed_normals}/{t.instances} random three-view instances the two derived Theorem II normals of "
-                    f"A21 are parallel to V21 (±δ, 0, 1) and those of A23 to V23 (±δ', 0, 1), with δ, δ' as printed.")
+                    f"A21 are parallel to V21 (±δ, 0, 1) and those of A23 to V23 (±δ', 0, 1), with δ, δ' as printed. They "
+                    f"are direction cosines (unit vectors), so w = (1 + δ²)^-½ in (46)-(47) and w' = (1 + δ'²)^-½ in (49). "
+                    f"(48) prints w, not w': w V23 (δ', 0, 1) is a unit vector in {t.unit48}/{t.instances} (only where "
+                    f"δ' = δ). Repair: w -> w' in (48).",
+                    {"point": {"instance": "the first random three-view instance with δ' != δ", **(t.example48 or {})},
+                     "published": (t.example48 or {}).get("|w V23 (delta', 0, 1)|"), "model": "1 (direction cosines)"},
+                    assumptions=VIEWS_SETUP)
 
 
 def _eq50_51() -> Evidence:
@@ -405,7 +411,7 @@ CLAIMS = [
           transcription="The ordering (44)-(45) itself is a labelling (columns of U, V permuted); the claim checked is the case "
                         "analysis that follows it. 'the inequality signs in (34) and (35)' in the seed means (44) and (45)."),
     claim("eq46_49", "(46)-(49)", r"\frac{\Delta}{d_2} \stackrel{\Delta}{=} \begin{bmatrix} a_2 \\ b_2 \\ c_2 \end{bmatrix} \stackrel{\Delta}{=} w v_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix}; \overrightarrow{d_{i}} \stackrel{\triangle}{=} \begin{bmatrix} a_{1}' \\ b_{1}' \\ c_{1}' \end{bmatrix} \stackrel{\triangle}{=} w v_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix}; \frac{1}{d_2!} \stackrel{\Delta}{=} \begin{bmatrix} a_2! \\ b_2! \\ c_2! \end{bmatrix} \stackrel{\Delta}{=} w! v_{23} \begin{bmatrix} -\delta! \\ 0 \\ 1 \end{bmatrix}",
-          None, lambda: PropertyTarget(check=_printed_normals), seed_lines=(1805, 1826),
+          None, lambda: PropertyTarget(check=_printed_normals), seed_lines=(1805, 1826), finding=F.W_IN_48,
           transcription="(46) is lost in the seed; reconstructed from (47) and the sum before (52): d1 = w V21 (δ, 0, 1). "
                         "The seed renders the arrows over d as 'Δ/' or '1/' and the primes of (49) as '!'."),
     claim("eq50_51", "(50)-(51)", r"\overline{d_1} = \overline{d_1'}, \quad \overline{d_2} = \overline{d_2'}; \frac{1}{d_1} = \frac{1}{d_2}, \quad \frac{1}{d_2} = \frac{1}{d_1}; v_{21} = v_{23}; \begin{bmatrix} \pm 1 \\ & \pm 1 \\ & \pm 1 \end{bmatrix}",

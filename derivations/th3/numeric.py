@@ -146,12 +146,14 @@ class ViewsTally:
     identities: int
     identities23: int = 0       # (57)-(59): the same identities for the pair (2, 3)
     printed_normals: int = 0    # (46)-(49): the derived normals are w V (±δ, 0, 1), δ as printed
+    unit48: int = 0             # (48) with (46)-(47)'s w is a unit vector (direction cosines)
     alternative_valid: int = 0  # a second common normal whose plane has the points in front at t2
     equal_13: int = 0           # A13 has three equal singular values (step (iii)'s Λ13 ∝ I)
     same_frame: int = 0         # V21 = V23 diag(±1): the columns pairwise parallel (step (i))
     swapped_frame: int = 0      # V1, V3 of V21 parallel to V3, V1 of V23 (columns 1 and 3 interchanged)
     proportional: int = 0       # Λ21 = g Λ23 for some g (step (ii))
     example: dict = None
+    example48: dict = None      # the first instance where (48)'s w V23 (δ', 0, 1) is not a unit vector
 
 
 def _normals(A):
@@ -180,11 +182,22 @@ def _section4_identities(n1, n2, V) -> bool:
     return _parallel(s, V3) and _parallel(c, V2) and _parallel(_cross(d1, d2), _cross(V1, V3))
 
 
+def _delta(lam):
+    """δ of (46)-(49): ((λ1² - λ2²)/(λ2² - λ3²))^½."""
+    return mp.sqrt((lam[0]**2 - lam[1]**2) / (lam[1]**2 - lam[2]**2))
+
+
 def _printed_normals(normals, lam, V) -> bool:
-    """(46)-(49): the two derived normals are parallel to V (δ, 0, 1) and V (-δ, 0, 1), δ = ((λ1²-λ2²)/(λ2²-λ3²))^½."""
-    dl = mp.sqrt((lam[0]**2 - lam[1]**2) / (lam[1]**2 - lam[2]**2))
+    """(46)-(49): the two derived normals are parallel to V (δ, 0, 1) and V (-δ, 0, 1)."""
+    dl = _delta(lam)
     printed = [_unit(V * mp.matrix([sg * dl, 0, 1])) for sg in (1, -1)]
     return all(any(_parallel(a, b) for b in normals) for a in printed) and not _parallel(*printed)
+
+
+def _norm48(lamA, lamB, V23):
+    """|d'_1| of (48) as printed, w V23 (δ', 0, 1), with w the constant that makes (46)-(47)'s normals unit."""
+    w = 1 / mp.norm(mp.matrix([_delta(lamA), 0, 1]))
+    return mp.norm(w * V23 * mp.matrix([_delta(lamB), 0, 1]))
 
 
 def _fmt(M) -> str:
@@ -246,6 +259,7 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
     """
     rng = random.Random("th3/views" if family == "independent" else f"th3/views/{family}")
     commons, truth, two, ident, ident23, printed, alt, eq13, frame, swap, prop, example = [], 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, None
+    unit48, example48 = 0, None
     with mp.workdps(DPS):
         for _ in range(n):
             m21 = nu.random_motion(rng, "II")
@@ -264,6 +278,11 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
             ident += _section4_identities(nA[0], nA[1], V21)
             ident23 += _section4_identities(nB[0], nB[1], V23)
             printed += _printed_normals(nA, lamA, V21) and _printed_normals(nB, lamB, V23)
+            n48 = _norm48(lamA, lamB, V23)
+            unit48 += abs(n48 - 1) < TOL
+            if example48 is None and abs(n48 - 1) >= TOL:
+                example48 = {"delta": mp.nstr(_delta(lamA), 15), "delta'": mp.nstr(_delta(lamB), 15),
+                             "|w V23 (delta', 0, 1)|": mp.nstr(n48, 15)}
             sv13 = mp.svd_r(m23.A * mp.inverse(m21.A), compute_uv=False)
             eq13 += max(sv13) - min(sv13) < TOL * max(sv13)
             frame += all(_parallel(_col(V21, c), _col(V23, c)) for c in range(3))
@@ -273,7 +292,8 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
             if example is None and valid:
                 example = {"R21": _fmt(m21.R), "Delta21": _fmt(m21.t.T), "R23": _fmt(m23.R), "Delta23": _fmt(m23.t.T),
                            "n (t2)": _fmt(m21.n.T), "second normal": _fmt(others[0].T)}
-    return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident, ident23, printed, alt, eq13, frame, swap, prop, example)
+    return ViewsTally(n, tuple(sorted(set(commons))), truth, two, ident, ident23, printed, unit48, alt, eq13, frame, swap,
+                      prop, example, example48)
 
 
 @lru_cache(maxsize=None)

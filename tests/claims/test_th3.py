@@ -67,7 +67,7 @@ VERDICTS = {
     "th3.step_ii": "discrepancy",
     "th3.step_iii": "discrepancy",
     "th3.eq44_45": "discrepancy",
-    "th3.eq46_49": "confirmed_numerically",
+    "th3.eq46_49": "discrepancy",
     "th3.eq50_51": "discrepancy",
     "th3.eq52_56": "confirmed_numerically",
     "th3.eq57_59": "confirmed_numerically",

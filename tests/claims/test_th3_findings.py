@@ -379,3 +379,29 @@ def test_eq87_the_normalised_A13_has_singular_values_1_over_g_times_its_33_facto
         assert abs(sv13[0] - 1 / (g * abs(M[2, 2]))) < mp.mpf(10) ** -40 and abs(sv13[0] - 1 / g) > mp.mpf("0.01")
     r = results["th3.eq84_87"]
     assert (r.verdict, r.inherited_from) == ("discrepancy", "th3.eq82")
+
+
+def test_eq48_needs_w_prime():
+    """(46)-(49) by the forward model at 50 digits: the plane's unit normal at t2 is ±w V21 (±δ, 0, 1) with
+    w = (1 + δ²)^-½ and ±w' V23 (±δ', 0, 1) with w' = (1 + δ'²)^-½; (48)'s w V23 (δ', 0, 1) is not a unit vector."""
+    rng = random.Random("test/th3/eq48")
+    with mp.workdps(50):
+        m21 = nu2.random_motion(rng, "II")
+        m23 = None
+        while m23 is None:          # a motion t2 -> t3 of the same plane with the points in front and k > 0
+            m23 = nu._second_motion(rng, m21, "independent")
+        assert m21.k > 0 and m23.k > 0
+        unit = m21.n / mp.norm(m21.n)
+        consts = []
+        for m in (m21, m23):
+            lam, _, V = nu2.svd(m.H / m.k)
+            assert lam[0] - lam[1] > 1e-3 and lam[1] - lam[2] > 1e-3              # distinct: Theorem II's case
+            delta = mp.sqrt((lam[0]**2 - lam[1]**2) / (lam[1]**2 - lam[2]**2))
+            w = 1 / mp.sqrt(1 + delta**2)
+            cands = [w * V * mp.matrix([sg * delta, 0, 1]) for sg in (1, -1)]
+            assert all(abs(mp.norm(c) - 1) < 1e-40 for c in cands)
+            assert min(min(mp.norm(c - unit), mp.norm(c + unit)) for c in cands) < 1e-40   # the true normal is one
+            consts.append((w, delta, V))
+        (w, _, _), (wp, deltap, V23) = consts
+        printed48 = w * V23 * mp.matrix([deltap, 0, 1])
+        assert abs(mp.norm(printed48) - 1) > 0.01 and abs(mp.norm(printed48) - w / wp) < 1e-40
