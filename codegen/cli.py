@@ -16,7 +16,12 @@ def _run(args) -> int:
             return 1
         print(f"eqaudit codegen --check: {out} is up to date")
         return 0
-    for p in write(out):
+    try:
+        written = write(out)
+    except OSError as exc:  # a user's --out that cannot hold the files: say so, exit 2
+        print(f"eqaudit codegen: --out {out}: cannot write the solvers there: {exc.strerror or exc}", file=sys.stderr)
+        return 2
+    for p in written:
         print(p)
     if args.build:
         from .bindings import build

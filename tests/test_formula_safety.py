@@ -256,6 +256,16 @@ def test_out_is_checked_before_the_audit(tmp_path, capsys, no_audit):
         assert f"--out {out}: cannot write the report there" in err and "Traceback" not in err
 
 
+def test_codegen_out_that_cannot_hold_files(tmp_path, capsys):
+    a_file = tmp_path / "file"
+    a_file.write_text("x")
+    for out in (a_file, a_file / "generated"):
+        assert main(["codegen", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert f"--out {out}: cannot write the solvers there" in err and "internal error" not in err
+    assert a_file.read_text() == "x"
+
+
 def test_an_unreadable_claim_is_reported_counted_and_fails_strict(tmp_path, monkeypatch, capsys):
     """A claim whose transcription cannot be read stays in the report with verdict error (it used to vanish)."""
     import dataclasses
