@@ -23,6 +23,14 @@ K_POSITIVE = Finding(
     "hidden_assumption",
     assumption="the point of the patch on the optical axis (x = y = 0) is in front of the camera at t1 and t2")
 
+LONGEST_AXIS = Finding(
+    "th2.circle-longest-axis",
+    "Theorem I's proof says the plane must be perpendicular to 'the major axis (the longest one)' of the ellipsoid (18); "
+    "the circular sections are perpendicular to the axis of distinct length, z_n (semi-axis √d/(kλ3)), which is the "
+    "longest only if λ3 < λ1 = λ2. Theorem I admits λ3 > λ1 (e.g. R = I, Δ = (0, 0, 1), plane z = 1: A = diag(1/2, "
+    "1/2, 1)); there it is the shortest. The conclusion, one orientation, holds.",
+    "error")
+
 FRAME_TRANSPOSED = Finding(
     "th2.frame-transposed", "The proof of (30) writes R' = U R V^T; (23) defines R' = U^T R V (both transposes moved); "
     "det R' = det U det V holds either way.", "misprint")
@@ -30,6 +38,13 @@ FRAME_TRANSPOSED = Finding(
 EQ54_SIGN = Finding(
     "th2.eq54-sign", "(54) prints δ(α + sλ3/λ2) = β; (50) and (51) give δ(sλ3/λ2 - α) = β, which (with (53)) "
     "gives the printed α.", "misprint")
+
+EQ59_W = Finding(
+    "th2.eq59-w",
+    "The display before (59) writes h R (a, b, c) as h U R' V^T V (δ, 0, 1), dropping (41)'s w: with (41) and (56), "
+    "(58) gives (-β, 0, λ3/λ2 - sα) = w²h R' (δ, 0, 1), so (59) and (60), and (61), (62) solved from them, carry wh "
+    "where w²h belongs (h is fixed by (58)). The conclusion, which involves only that product, is unaffected.",
+    "misprint")
 
 EQ63_LAMBDA = Finding(
     "th2.eq63-lambda", "The left side of (63) substituted has λ3/λ2 where (61) gives λ1/λ2 (the text's conclusion "

@@ -19,7 +19,7 @@ from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.numeric import evaluate
 
 from .common import ABC, ABC_ROW, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
-from .findings import EQ54_SIGN, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, PRIMES, SAME_FACE
+from .findings import EQ54_SIGN, EQ59_W, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, LONGEST_AXIS, PRIMES, SAME_FACE
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
 FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"
@@ -402,18 +402,37 @@ def _s_unique() -> Evidence:
 
 
 def _circle_perpendicular() -> Evidence:
-    """λ1 = λ2 > λ3: the only plane on which Λ^2 - μ^2 I vanishes is z_n = 0 (μ = λ1), perpendicular to the longest axis."""
+    """λ1 = λ2 != λ3: the only plane on which Λ^2 - μ^2 I vanishes is z_n = 0 (μ = λ1), whose axis is the longest
+    only if λ3 < λ1; the forward model R = I, Δ = (0, 0, 1), plane z = 1 gives λ3 > λ1."""
     l1, l3 = d.lam[0], d.lam[2]
     at_l1 = sp.diag(0, 0, l3**2 - l1**2)          # μ = λ1: vanishes exactly on the plane z_n = 0
-    at_l3 = sp.diag(l1**2 - l3**2, l1**2 - l3**2, 0)  # μ = λ3: definite on every plane
+    at_l3 = sp.diag(l1**2 - l3**2, l1**2 - l3**2, 0)  # μ = λ3: rank 2, so definite on no plane
     v = sp.Matrix(sp.symbols("v1:4", real=True))
     kernel_l1 = sp.solve((v.T * at_l1 * v)[0], v[2])
-    ok = kernel_l1 == [0] and at_l3[0, 0] != 0 and at_l3.rank() == 2
-    return Evidence(ok, ok, r"\text{the circular sections are the planes } z_n = \text{const}",
-                    f"With λ1 = λ2 > λ3 the section of (18) by a plane is a circle of radius √d/(kμ) iff Λ^2 - μ^2 I vanishes "
+    only_zn = kernel_l1 == [0] and at_l3.rank() == 2
+    # A motion of Theorem I (Δ = q R n, q = 1) with every point of the plane in front at t1 and t2
+    R, delta, n = sp.eye(3), sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1])
+    H = R + delta * n.T
+    k = H[2, 2]
+    A = H / k
+    lam = sorted(set(sp.sqrt(e) for e in (A.T * A).eigenvals()))
+    dd = sp.Symbol("d", positive=True)
+    semi = [sp.sqrt(dd) / (k * sv) for sv in (A[0, 0], A[1, 1], A[2, 2])]   # V = I: the axes of (18) are x, y, z
+    longest = semi[2] == max(semi, key=lambda e: e.subs(dd, 1))
+    front = k > 0 and all((H * sp.Matrix([X, Y, 1]))[2] > 0 for X, Y in ((0, 0), (1, 0), (0, 1), (-1, -1)))
+    ok = only_zn and longest
+    return Evidence(ok, only_zn, r"\text{the circular sections are the planes } z_n = \text{const (the axis of distinct length)}",
+                    f"With λ1 = λ2 != λ3 the section of (18) by a plane is a circle of radius √d/(kμ) iff Λ^2 - μ^2 I vanishes "
                     f"on it; for μ = λ1 that form is diag(0, 0, λ3^2 - λ1^2), zero exactly where z_n = 0 ({kernel_l1}); for "
-                    f"μ = λ3 it is diag(λ1^2 - λ3^2, λ1^2 - λ3^2, 0), positive on every plane. So the plane is perpendicular "
-                    f"to z_n, the longest axis (semi-axis √d/(kλ3) > √d/(kλ1)), as the text and Fig. 4 say.")
+                    f"μ = λ3 it is diag(λ1^2 - λ3^2, λ1^2 - λ3^2, 0), of rank 2, zero on no plane. So the plane is "
+                    f"perpendicular to z_n, whose semi-axis √d/(kλ3) is the longest only when λ3 < λ1. Theorem I does not "
+                    f"order them ('e.g., λ1 = λ2 != λ3'): R = I, Δ = (0, 0, 1) = 1·R n, plane z = 1 (points in front at t1 "
+                    f"and t2: {front}) gives k = {k}, A = diag(1/2, 1/2, 1), singular values {lam}, and (18) is "
+                    f"x_n^2 + y_n^2 + 4 z_n^2 = d: semi-axes {semi}, so the plane is perpendicular to the shortest axis.",
+                    {"point": {"R": "I", "Delta": "(0, 0, 1)", "plane": "z = 1", "k": str(k), "A": "diag(1/2, 1/2, 1)"},
+                     "published": "perpendicular to the longest axis", "model": "perpendicular to z_n, the shortest axis "
+                     "(semi-axis √d/2 against √d)"},
+                    assumptions=("λ1 = λ2 != λ3 (Theorem I)", "the points in front of the camera at t1 and t2", "F = 1"))
 
 
 def _conclusion_unique() -> Evidence:
@@ -586,7 +605,7 @@ CLAIMS = [
     claim("sphere_ellipsoid", "(17)-(18) axes", r"Clearly, (17) defines a sphere in the (x_n', y_n', z_n') space, while (18) defines an ellipsoid in the (x_n, y_n, z_n) space. … Since \lambda_1 = \lambda_2, two of the three principal axes of the ellipsoid are equally long.",
           None, _prop(_equal_axes), seed_lines=(642, 642)),
     claim("circle_perpendicular", "Theorem I, circular section", r"But the only possibility for a plane to cut a circle out of an ellipsoid with two of the three principal … axes equally long is that the plane be perpendicular to the major axis (the longest one) of the ellipsoid",
-          None, _prop(_circle_perpendicular), seed_lines=(642, 651)),
+          None, _prop(_circle_perpendicular), seed_lines=(642, 651), finding=LONGEST_AXIS),
     claim("lambda_nonzero", "Theorem I, λ1 != 0", r"Note that \lambda_1 (and \lambda_2) can never be zero since were this to be true, the ellipsoid defined by (18) would have degenerated into two parallel planes",
           None, _prop(_rank_at_least_two), seed_lines=(653, 653)),
     claim("eq20", "(20)", r"R + \begin{bmatrix} \Delta x \\ \Delta y \\ \Delta z \end{bmatrix} \begin{bmatrix} 0 & 0 & w \end{bmatrix} \cdot V^{T} = k U \Lambda V^{T}",
@@ -753,21 +772,26 @@ CLAIMS = [
           transcription="The seed prints the primes as 'i' (Δx^{i} for Δx'); the chain's first member, (45) inverted. Its last "
                         "member is th2.theorem2.Delta."),
     claim("eq59", "(59)", r"-\beta = w h (\alpha \cdot \delta + \beta)", "-beta = w*h*(alpha*delta + beta)", _readoff(),
-          seed_lines=(1008, 1013),
-          notes="Read off the display before it (the first row). (58) with (41)'s w gives w²h there; the display drops (41)'s w, "
-                "which renames the arbitrary h and changes nothing."),
+          seed_lines=(1008, 1013), finding=EQ59_W,
+          notes="Judged on (58) Δ = h R (a, b, c) with (41), (56), (57) in the SVD frame (its first row)."),
     claim("eq60", "(60)", r"\frac{\lambda_3}{\lambda_2} - s\alpha = w h (-s\beta \cdot \delta + s\alpha)",
-          "lambda3/lambda2 - s*alpha = w*h*(-s*beta*delta + s*alpha)", _readoff(), seed_lines=(1008, 1018),
-          notes="Read off the display before (59) (the third row)."),
+          "lambda3/lambda2 - s*alpha = w*h*(-s*beta*delta + s*alpha)", _readoff(), seed_lines=(1008, 1018), finding=EQ59_W,
+          notes="Judged on (58) with (41), (56), (57) in the SVD frame (its third row)."),
     claim("eq61", "(61)", r"\Delta x' = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_1}{\lambda_2}",
           f"Deltax' = {FRAC}*lambda1/lambda2", _necessity(_necessity_solved), seed_lines=(1020, 1023),
-          notes="Checked on the proof's hypothetical (58): Δx', Δz' solved from (59), (60) with (50), (51) substituted."),
+          inherited_from="th2.eq59",
+          notes="Checked on the proof's hypothetical (58): Δx', Δz' solved from its two rows with (50), (51) substituted. "
+                "It follows from (59), (60) as printed: wh for w²h is theirs."),
     claim("eq62", "(62)", r"\Delta z' = \frac{\text{wh}}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2}",
-          "Deltaz' = w*h/(1 + w*h*(1 + delta^2))*lambda3/lambda2", _necessity(_necessity_solved), seed_lines=(1025, 1028)),
+          "Deltaz' = w*h/(1 + w*h*(1 + delta^2))*lambda3/lambda2", _necessity(_necessity_solved), seed_lines=(1025, 1028),
+          inherited_from="th2.eq59", notes="It follows from (59), (60) as printed: wh for w²h is theirs."),
     claim("eq63.substituted", "(63) substituted", r"\frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2} = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{-s\lambda_3}{\lambda_2}",
           f"{FRAC}*lambda3/lambda2 = {FRAC}*(-s*lambda3)/lambda2",
-          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale"), seed_lines=(1034, 1036),
-          finding=EQ63_LAMBDA,
+          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale", no_repair=(
+              "two slips: this claim's λ3 for λ1 on the left, and (59)'s wh for w²h in both fractions (th2.eq59-w); "
+              "a condition holds up to a constant factor here, and the two fractions differ by a varying one. With λ1 "
+              "on the left and w²h it holds (tests/claims/test_th2_findings.py)")),
+          seed_lines=(1034, 1036), finding=EQ63_LAMBDA,
           notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------
     claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III", lambda: [fa.theorem3_R()], no_repair=(

@@ -192,19 +192,34 @@ h = symbols("h")[0]
 
 
 @lru_cache(maxsize=None)
-def necessity_values() -> dict:
-    """Δx', Δz' solved from (59), (60) after substituting (50), (51), as the proof does.
+def display58() -> tuple:
+    """The hypothetical (58) Δ = h R (a, b, c) in the SVD frame: the two non-trivial rows of U^T (Δ - h R (a, b, c)).
 
-    (59) is -β = w h (α δ + β) with α = λ1/λ2 - δ Δx', β = -Δx' (first forms of (50), (51));
-    (60) is λ3/λ2 - s α = w h (-s β δ + s α) with s α = λ3/λ2 - Δz', β = s δ Δz' (second forms,
-    s^2 = 1).  The two linear equations are solved for Δx' and Δz'.
+    The solution's world form ((41) (a, b, c) = w V (δ, 0, 1), (56) Δ = w^{-1} U Δ', (57) R = U R' V^T, with R' of (49)
+    and Δ' of (55)), U and V rational rotations; U^T U = V^T V = I is left to cancellation, so the rows are
+    w^{-1} Δ' - w h R' (δ, 0, 1): rows 1 and 3 (row 2 is 0 = 0).
+    """
+    Rp = sp.Matrix([[alpha, 0, beta], [0, 1, 0], [-s * beta, 0, s * alpha]])
+    dprime = sp.Matrix([-beta, 0, lam[2] / lam[1] - s * alpha])
+    Um, Vm = _rot(uq), _rot(vq)
+    R, Dl, n = Um * Rp * Vm.T, Um * dprime / w, w * Vm * sp.Matrix([delta, 0, 1])
+    rows = (Um.T * (Dl - h * R * n)).applyfunc(sp.cancel)
+    assert rows[1] == 0 and not rows.free_symbols & set(uq + vq)
+    return rows[0], rows[2]
+
+
+@lru_cache(maxsize=None)
+def necessity_values() -> dict:
+    """Δx', Δz' solved from (58)'s two rows (:func:`display58`) after substituting (50), (51), as the proof does.
+
+    Row 1 with α = λ1/λ2 - δ Δx', β = -Δx' (first forms of (50), (51)); row 3 with s α = λ3/λ2 - Δz',
+    β = s δ Δz' (second forms, s^2 = 1).  The two linear equations are solved for Δx' and Δz'.
     """
     dxp, dzp = delta_n[0], delta_n[2]
-    wh = w * h
     l1, l2, l3 = lam
-    e59 = sp.Eq(dxp, wh * ((l1 / l2 - delta * dxp) * delta - dxp))
-    sa = l3 / l2 - dzp                      # s α, from the second form of (50)
-    e60 = sp.Eq(dzp, wh * (-delta**2 * dzp + sa))   # -s β δ = -s (s δ Δz') δ = -δ^2 Δz'
+    row1, row3 = display58()
+    e59 = row1.xreplace({alpha: l1 / l2 - delta * dxp, beta: -dxp})
+    e60 = sp.expand(row3.xreplace({alpha: s * (l3 / l2 - dzp), beta: s * delta * dzp})).subs(s**2, 1)
     sol = sp.solve([e59, e60], [dxp, dzp], dict=True)[0]
     vals = {v: v for v in (l1, l2, l3, s, w, h, delta)}
     vals.update({dxp: sp.factor(sol[dxp]), dzp: sp.factor(sol[dzp])})
@@ -218,7 +233,7 @@ def _necessity_draw(rng: random.Random) -> dict:
         l1 = l2 + rational(rng, 0.1, 1)
         p = {lam[0]: l1, lam[1]: l2, lam[2]: l3, s: rng.choice([sp.Integer(1), sp.Integer(-1)]),
              w: rational(rng, 0.5, 2), h: rational(rng, -2, 2), delta: rational(rng, 0.2, 2)}
-        if 1 + p[w] * p[h] * (1 + p[delta]**2) != 0 and p[h] != 0:
+        if 1 + p[w]**2 * p[h] * (1 + p[delta]**2) != 0 and p[h] != 0:
             return p
 
 
@@ -264,13 +279,11 @@ def step68_scene() -> Scene:
 
 @lru_cache(maxsize=None)
 def readoff_values() -> dict:
-    """β and λ3 solved from the display before (59): (-β, 0, λ3/λ2 - sα) = w h R'(δ, 0, 1), R' of (49).
+    """β and λ3 solved from (58)'s two rows in the SVD frame (:func:`display58`).
 
-    α, δ, s, w, h, λ2 are free; the two non-trivial rows fix β and λ3, so the display holds.
+    α, δ, s, w, h, λ2 are free; the two rows fix β and λ3, so (58) holds.
     """
-    Rp = sp.Matrix([[alpha, 0, beta], [0, 1, 0], [-s * beta, 0, s * alpha]])
-    rhs = w * h * Rp * sp.Matrix([delta, 0, 1])
-    sol = sp.solve([sp.Eq(-beta, rhs[0]), sp.Eq(lam[2] / lam[1] - s * alpha, rhs[2])], [beta, lam[2]], dict=True)[0]
+    sol = sp.solve(display58(), [beta, lam[2]], dict=True)[0]
     vals = {v: v for v in (alpha, delta, s, w, h, lam[1])}
     vals.update({beta: sp.factor(sol[beta]), lam[2]: sp.factor(sol[lam[2]])})
     return vals
@@ -280,7 +293,7 @@ def _readoff_draw(rng: random.Random) -> dict:
     while True:
         p = {alpha: rational(rng, -1, 1), delta: rational(rng, 0.2, 2), s: rng.choice([sp.Integer(1), sp.Integer(-1)]),
              w: rational(rng, 0.5, 2), h: rational(rng, -2, 2), lam[1]: rational(rng, 0.5, 2)}
-        if abs(1 + p[w] * p[h]) > sp.Rational(1, 20):
+        if abs(1 + p[w]**2 * p[h]) > sp.Rational(1, 20):
             return p
 
 
@@ -289,7 +302,7 @@ def readoff_scene() -> Scene:
     """Points where the display before (59) holds (the proof's hypothetical (58) in the SVD frame)."""
     vals = readoff_values()
     return Scene("th2.display58", tuple(k_ for k_ in vals if vals[k_] == k_), vals, _readoff_draw,
-                 hypotheses=("(58) in the frame: (-β, 0, λ3/λ2 - sα) = w h R'(δ, 0, 1) with R' of (49)",))
+                 hypotheses=("(58) Δ = h R (a, b, c) for the solution (41), (55)-(57), R' of (49)",))
 
 
 # --- the theorems' statements: either sign of k --------------------------------------------

@@ -38,7 +38,7 @@ VERDICTS = {
     "th2.theorem1.condition": "discrepancy",
     "th2.eq17_18": "discrepancy",
     "th2.sphere_ellipsoid": "confirmed",
-    "th2.circle_perpendicular": "confirmed",
+    "th2.circle_perpendicular": "discrepancy",
     "th2.lambda_nonzero": "confirmed",
     "th2.eq20": "confirmed",
     "th2.eq21": "confirmed",
@@ -95,10 +95,10 @@ VERDICTS = {
     "th2.eq54": "discrepancy",
     "th2.eq55": "confirmed",
     "th2.eq56": "confirmed",
-    "th2.eq59": "confirmed",
-    "th2.eq60": "confirmed",
-    "th2.eq61": "confirmed",
-    "th2.eq62": "confirmed",
+    "th2.eq59": "discrepancy",
+    "th2.eq60": "discrepancy",
+    "th2.eq61": "discrepancy",
+    "th2.eq62": "discrepancy",
     "th2.eq63.substituted": "discrepancy",
     "th2.theorem3.R": "discrepancy",
     "th2.theorem3.anywhere": "confirmed",
@@ -125,8 +125,15 @@ def test_eq54_repaired_by_flipping_alpha(results):
     assert any("alpha" in e for e in results["th2.eq54"].repairs)
 
 
-def test_eq63_needs_lambda1_on_the_left(results):
-    assert any("lambda_{1}" in e for e in results["th2.eq63.substituted"].repairs)
+def test_eq63_needs_lambda1_on_the_left_and_w_squared(claims):
+    """(63) substituted holds (as a condition, up to its scale) with λ1 on the left and (58)'s w²h in the fractions,
+    and with neither fix alone."""
+    frac = {p: f"{p}*delta/(1 + {p}*(1 + delta^2))" for p in ("w*h", "w^2*h")}
+    cl = claims["th2.eq63.substituted"]
+    verdicts = {(left, p): judge(cl, f"{frac[p]}*{left}/lambda2 = {frac[p]}*(-s*lambda3)/lambda2").verdict
+                for left in ("lambda1", "lambda3") for p in frac}
+    assert verdicts == {("lambda1", "w^2*h"): "confirmed_up_to", ("lambda1", "w*h"): "discrepancy",
+                        ("lambda3", "w^2*h"): "discrepancy", ("lambda3", "w*h"): "discrepancy"}
 
 
 def test_theorem2_two_of_eight_sign_choices_and_truth_found():

@@ -279,3 +279,46 @@ def test_same_face_two_motions_give_the_same_images():
             images.append((xp[0] / xp[2], xp[1] / xp[2]))
         assert mp.almosteq(images[0][0], images[1][0], mp.mpf(10) ** -45)
         assert mp.almosteq(images[0][1], images[1][1], mp.mpf(10) ** -45)
+
+
+def test_circle_longest_axis_fails_for_the_distinct_value_largest(results):
+    """th2.circle-longest-axis: a random Theorem I motion (Δ = q R n) with the distinct singular value the largest.
+    The ellipsoid (18) has semi-axis √d/(kλ_i) along V_i; the plane normal n is along the distinct value's V_i
+    (the circular sections' axis), whose semi-axis is then the shortest, not the longest."""
+    rng = random.Random("test/th2/longest")
+    n = mp.matrix([mp.mpf("0.1"), mp.mpf("-0.2"), mp.mpf("0.5")])
+    while True:                                                  # a rotation that keeps the patch in front
+        R = nu._rotation(rng)
+        t = mp.mpf("0.8") * (R * n)                              # q = 0.8 > 0: the third value exceeds the pair
+        if all(z > 0 and zp > 0 for z, zp in _in_front(R, t, n)) and (R + t * n.T)[2, 2] > 0:
+            break
+    H = R + t * n.T
+    k = H[2, 2]
+    assert k > 0
+    U, S, Vt = mp.svd_r(H / k)
+    S = list(S)
+    pair = [i for i in range(3) if any(j != i and abs(S[i] - S[j]) < 1e-40 for j in range(3))]
+    (odd,) = set(range(3)) - set(pair)
+    assert len(pair) == 2 and S[odd] > S[pair[0]] + mp.mpf("0.1")          # λ1 = λ2 < λ3
+    axis = mp.matrix([Vt[odd, 0], Vt[odd, 1], Vt[odd, 2]])
+    assert mp.norm(axis - n / mp.norm(n)) < 1e-40 or mp.norm(axis + n / mp.norm(n)) < 1e-40   # the plane ⊥ that axis
+    semi = [1 / (k * s) for s in S]                              # semi-axes of (18) in units of √d
+    assert semi[odd] == min(semi) < max(semi)                    # the shortest axis, not 'the longest one'
+    assert results["th2.circle_perpendicular"].finding == findings.LONGEST_AXIS.id
+
+
+def test_eq59_w_squared_from_the_world_form_of_58():
+    """th2.eq59-w at 50 digits: with (41) n = w V (δ, 0, 1), (56) Δ = w^-1 U Δ', (57) R = U R' V^T (R' of (49), Δ' of
+    (55)) and rotations U, V, the β that makes (58) Δ = h R n hold is the root of -β = w²h (αδ + β), not of the
+    printed -β = wh (αδ + β)."""
+    rng = random.Random("test/th2/eq59")
+    Um, Vm = nu._rotation(rng), nu._rotation(rng)
+    al, de, w, h, l2, s = (mp.mpf(v) for v in ("0.6", "1.3", "1.7", "0.4", "0.9", "-1"))
+    beta = -w**2 * h * al * de / (1 + w**2 * h)                     # row 1 of Δ' = w²h R' (δ, 0, 1)
+    l3 = l2 * (s * al + w**2 * h * (-s * beta * de + s * al))        # row 3
+    Rp = mp.matrix([[al, 0, beta], [0, 1, 0], [-s * beta, 0, s * al]])
+    dprime = mp.matrix([-beta, 0, l3 / l2 - s * al])
+    n = w * Vm * mp.matrix([de, 0, 1])
+    R, Delta = Um * Rp * Vm.T, Um * dprime / w
+    assert mp.norm(Delta - h * R * n) < 1e-40                        # (58) holds
+    assert abs(-beta - w * h * (al * de + beta)) > 0.05              # the printed (59) does not
