@@ -77,7 +77,10 @@ class Target:
     paper leaves open.  Anything else that differs by a factor or a sign is a discrepancy.
     ``conventions`` are alternative conventions the paper leaves open (a sign that
     contradicts another equation of the same paper is not one); ``note`` is appended to a
-    discrepancy's summary (what the numbers alone do not say).
+    discrepancy's summary (what the numbers alone do not say).  ``lost`` (when set) says that the
+    printed formula is not in the seeds, only what survives of it: the claim is then
+    ``unverifiable`` (its formula, a reconstruction, would be checked against the derivation it was
+    made from), and ``eqaudit check`` judges a reader's transcription against the derivation.
     """
 
     derived: sp.Basic | list
@@ -89,6 +92,7 @@ class Target:
     note: str = ""
     extra_symbols: tuple[sp.Symbol, ...] = ()
     no_repair: str = ""  # when set: why a single-edit repair search is pointless here (it is skipped)
+    lost: str = ""
 
     def __post_init__(self):
         if self.defined_up_to not in UP_TO:

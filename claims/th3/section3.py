@@ -31,8 +31,8 @@ VARYING = ("the two sides differ by the factor (R0^T A R0)_33, which varies from
            "printed matrices can supply it")
 
 
-def _four(derived, no_repair=""):
-    return lambda: Target(derived=derived(), scene=sc.four_scene(), no_repair=no_repair)
+def _four(derived, no_repair="", lost=""):
+    return lambda: Target(derived=derived(), scene=sc.four_scene(), no_repair=no_repair, lost=lost)
 
 
 CASE = "the seed confuses the case of x and X (a transcription slip): the reading restores it"
@@ -103,11 +103,11 @@ def _lemma1_conclusion() -> Evidence:
                     f"(th3.d_positive), D is singular iff A_0 is or three of the four points are collinear.")
 
 
-def _reduced():
+def _reduced(lost=""):
     """(12) from the model: each equation (5) of point i multiplied by its denominator d_i, with (9) for a_3, a_6."""
     u = sp.Matrix([d.a_[0], d.a_[1], d.a_[3], d.a_[4], -d.a_[6], -d.a_[7]])
     b = sp.Matrix([d.e_[i] - d.d_[i] * d.a_[2] for i in range(3)] + [d.f_[i] - d.d_[i] * d.a_[5] for i in range(3)])
-    return lambda: Target(derived=sp.Eq(d.D_matrix() * u, b), scene=sc.reduced_scene())
+    return lambda: Target(derived=sp.Eq(d.D_matrix() * u, b), scene=sc.reduced_scene(), lost=lost)
 
 
 def _printed_D() -> str:
@@ -364,18 +364,23 @@ CLAIMS = [
           notes="(4), kA = R + Δ(a b c), is th2.eq9."),
     claim("eq5", "(5)-(6)", r"From (3), we have … M … (5) … where … M",
           f"{_printed_M()}*Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([X1', Y1', X2', Y2', X3', Y3', X4', Y4'])",
-          _four(_system), seed_lines=(1283, 1299),
-          transcription="(5) and (6) are lost in the seed (only 'M' survives). Reconstructed from what the text says they "
-                        "are, the linear system (3) gives for a_1..a_8 with each denominator cleared: row 2i-1 for X'_i, row 2i for Y'_i."),
+          _four(_system, lost="(5) and (6), the linear system M a = X' for a_1..a_8 (the seed keeps only 'M')"),
+          seed_lines=(1283, 1299),
+          transcription="(5) and (6) are lost in the seed (only 'M' survives). The formula is a reconstruction from what the "
+                        "text says they are, the linear system (3) gives for a_1..a_8 with each denominator cleared (row "
+                        "2i-1 for X'_i, row 2i for Y'_i); it is not judged, being made from the derivation."),
     claim("eq9", "(9)", r"X_0' = a_3 = a_3^{(0)}, Y_0' = a_6 = a_6^{(0)}", "Matrix([X0', Y0']) = Matrix([a3, a6])",
           _four(forms.origin_image), seed_lines=(1323, 1328),
           transcription="a_i and a_i^(0) are the same model values (the reference parameters solve (5))."),
     claim("eq12", "(12)", r"Substituting (9), (10) and (11) into (5) gives … \begin{bmatrix} a_1 \\ a_2 \\ a_4 \\ a_5 \\ a_7 \\ a_8 \end{bmatrix} = B",
           f"{_printed_D()}*Matrix([a1, a2, a4, a5, -a7, -a8]) = Matrix([e1 - d1*a3, e2 - d2*a3, e3 - d3*a3, f1 - d1*a6, f2 - d2*a6, f3 - d3*a6])",
-          _reduced(), seed_lines=(1338, 1346),
+          _reduced(lost="(12)'s matrix D and right side B (the seed keeps only '[a_1 ... a_8]^T = B', B 'does not contain "
+                        "the unknowns')"), seed_lines=(1338, 1346),
           transcription="(11), (13) and D are lost in the seed (only '[a_1 ... a_8]^T = B' survives, B 'does not contain the "
-                        "unknowns'). Reconstructed as D u = b: the X' and Y' equations (5) of points 1-3 multiplied by d_i, "
-                        "X'_i = e_i/d_i, a_3, a_6 from (9), with the column order and signs of the cofactor printed in Lemma I's proof."),
+                        "unknowns'). The formula is a reconstruction, D u = b: the X' and Y' equations (5) of points 1-3 "
+                        "multiplied by d_i, X'_i = e_i/d_i, a_3, a_6 from (9), with the column order and signs of the cofactor "
+                        "printed in Lemma I's proof; it is not judged, being made from the derivation (Lemma I, which "
+                        "is printed, is judged on this D)."),
     claim("lemma1", "Lemma I", r"\det(D) = d_1 d_2 d_3 \det(Ao) \det(H) (X_1 Y_2 - X_2 Y_1) (X_2 Y_3 - X_3 Y_2) (X_3 Y_1 - X_1 Y_3)",
           "detD = d1*d2*d3*detA0*detH*(X1*Y2 - X2*Y1)*(X2*Y3 - X3*Y2)*(X3*Y1 - X1*Y3)", _lemma(forms.lemma1_det),
           seed_lines=(1348, 1359),

@@ -114,6 +114,11 @@ def _difference(comp: compare.Comparison) -> str:
 
 def judge_equation(claim: Claim, target: Target, formula: str | None = None) -> Result:
     """Audit ``claim`` (or, with ``formula``, a user's candidate for the same target)."""
+    if target.lost and formula is None:
+        return base_result(claim, "unverifiable", claim.latex, derived_latex(target),
+                           f"Depends on text not in the seeds: {target.lost}. The derivation is shown; check a "
+                           f"transcription of the printed formula with: eqaudit check {claim.id} '<formula>'.",
+                           latex_parser="not applicable")
     ns = target.namespace
     statement = published_statement(claim, ns, formula)
     parser = latex_parser_status(claim, ns, statement, target.scene) if formula is None else "not applicable (user formula)"

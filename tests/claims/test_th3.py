@@ -13,9 +13,9 @@ from claims.th3 import section4 as s4
 VERDICTS = {
     "th3.eq0": "confirmed",
     "th3.eq3": "discrepancy",
-    "th3.eq5": "confirmed",
+    "th3.eq5": "unverifiable",
     "th3.eq9": "confirmed",
-    "th3.eq12": "confirmed",
+    "th3.eq12": "unverifiable",
     "th3.lemma1": "confirmed",
     "th3.lemma1.cof1": "discrepancy",
     "th3.lemma1.cof2": "discrepancy",
@@ -198,3 +198,14 @@ def test_derived_is_never_a_placeholder(results):
     for cid in VERDICTS:
         parts = [p.strip() for p in results[cid].derived.split("=")]
         assert results[cid].derived and not (len(parts) == 2 and parts[0] == parts[1]), cid
+
+
+def test_lost_systems_are_unverifiable_and_check_a_transcription(claims, results):
+    """(5) and (12) are lost in the seed: not judged (their formulas are reconstructions from the derivation), but a
+    reader's transcription of the printed text is judged against the derivation."""
+    for cid in ("th3.eq5", "th3.eq12"):
+        assert results[cid].verdict == "unverifiable" and f"eqaudit check {cid}" in results[cid].summary
+    good = claims["th3.eq12"].formula
+    assert judge(claims["th3.eq12"], good).verdict == "confirmed"
+    bad = good.replace("Y1*e1]", "-Y1*e1]", 1)
+    assert bad != good and judge(claims["th3.eq12"], bad).verdict == "discrepancy"
