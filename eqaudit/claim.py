@@ -133,7 +133,7 @@ class Evidence:
     ``counterexample`` (when the property fails) is a dict with ``"point"`` (the model's
     parameters) and what the check found there; ``assumptions`` lists the paper's standing
     assumptions up to this claim that every drawn instance (the counterexample included)
-    satisfies.
+    satisfies; ``repairs`` the smallest edits of the statement that the check found to make it hold.
     """
 
     holds: bool
@@ -142,6 +142,7 @@ class Evidence:
     details: str
     counterexample: dict | None = None
     assumptions: tuple[str, ...] = ()
+    repairs: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, eq=False)

@@ -39,38 +39,62 @@ def _second():
     return d.ap * d.Zkp + d.bp
 
 
-def _residual(conclusion: sp.Eq, premise: sp.Eq, unknown: sp.Symbol) -> sp.Expr:
-    """What is left of ``conclusion`` once ``premise`` is solved for ``unknown`` and substituted (0: it follows)."""
-    value = sp.solve(premise, unknown)[0]
-    return sp.expand((conclusion.lhs - conclusion.rhs).subs(unknown, value))
+def _premises() -> dict:
+    """The equations a step of Appendix A may cite, by label, each as its rows: (20) in the abbreviations
+    (21)-(22), its X, Y and Z rows (24)-(26), and (27)."""
+    whole = [sp.Eq(_second()[i], _rotated()[i]) for i in range(3)]
+    return {"(20)": whole, "(24)": [sp.Eq(_rotated()[0], _second()[0])], "(25)": [sp.Eq(_rotated()[1], _second()[1])],
+            "(26)": [sp.Eq(_rotated()[2], _second()[2])], "(27)": [d.height_equation()]}
 
 
-def _cited(conclusion, name: str, cited: tuple, source: tuple) -> Evidence:
-    """Whether step ``name`` follows from the equation the text cites (``cited``: label, equation, unknown solved
-    for) and from the one it does follow from (``source``, likewise)."""
-    (cl, ceq, cu), (sl, seq, su) = cited, source
-    wrong, right = _residual(conclusion, ceq, cu), _residual(conclusion, seq, su)
-    # a point where the cited equation holds (it fixes its own unknown) and the step does not: cos θ, sin θ = 3/5, 4/5
-    point = {v: sp.Rational(k + 2, 7) for k, v in enumerate(sorted(wrong.free_symbols - {d.theta}, key=str))}
-    at = wrong.subs({sp.cos(d.theta): sp.Rational(3, 5), sp.sin(d.theta): sp.Rational(4, 5)}).subs(point)
+def _is_row(conclusion: sp.Eq, rows: list) -> bool:
+    """Whether ``conclusion`` is one of ``rows`` (either side first)."""
+    r = sp.expand(conclusion.lhs - conclusion.rhs)
+    return any(sp.expand(r - sg * (row.lhs - row.rhs)) == 0 for row in rows for sg in (1, -1))
+
+
+def _digits_changed(a: str, b: str) -> int:
+    """How many digits of the label ``a`` are changed to give ``b`` (labels of one length)."""
+    return sum(x != y for x, y in zip(a, b)) if len(a) == len(b) else len(a) + len(b)
+
+
+def _cited(conclusion: sp.Eq, name: str, label: str, cited: list) -> Evidence:
+    """Whether step ``name`` is a row of the equation the text cites (``label``, its rows ``cited``), which of the
+    appendix's equations it is a row of, and the citations one fewest digits away that repair it."""
+    works = [lab for lab, rows in _premises().items() if _is_row(conclusion, rows)]
+    fewest = min(_digits_changed(label, lab) for lab in works)
+    repairs = [f"cite {lab} for {label}" for lab in works if _digits_changed(label, lab) == fewest]
+    own = conclusion.free_symbols - {d.theta}
+    # a point where the cited equation holds and the step fails: cos θ, sin θ = 3/5, 4/5, the step's symbols
+    # k/7, the cited row's other symbols k/11 but one, which it is solved for
+    trig = {sp.cos(d.theta): sp.Rational(3, 5), sp.sin(d.theta): sp.Rational(4, 5)}
+    point = {v: sp.Rational(k + 2, 7) for k, v in enumerate(sorted(own, key=str))}
+    solved = []
+    for row in cited:
+        res = row.lhs - row.rhs
+        unknown, *others = sorted(res.free_symbols - own - {d.theta} - set(point), key=str)
+        point.update({v: sp.Rational(k + 2, 11) for k, v in enumerate(others)})
+        point[unknown] = sp.solve(res.subs(trig).subs(point), unknown)[0]
+        assert sp.simplify(res.subs(trig).subs(point)) == 0
+        solved.append(f"${sp.latex(unknown)}$")
+    left, right = (side.subs(trig).subs(point) for side in (conclusion.lhs, conclusion.rhs))
+    how = f"{label} holds at the point below (solved for {', '.join(solved)}), {name} does not"
     return Evidence(
-        holds=wrong == 0, proved=True, derived=f"{name} follows from {sl}",
-        details=f"{name} follows from {sl} (with {sl} solved for ${sp.latex(su)}$ the two sides agree: "
-                f"{'proved' if right == 0 else 'NOT proved'}), not from the cited {cl}: with {cl} solved for "
-                f"${sp.latex(cu)}$, {name} still differs by ${sp.latex(wrong)}$ (= {at} at cos θ = 3/5, sin θ = 4/5 "
-                "and the values below).",
-        counterexample={"point": {str(k): str(v) for k, v in point.items()}, "symbols": {}, "model": "0",
-                        "published": str(at)})
+        holds=_is_row(conclusion, cited), proved=True, derived=f"{name} is a row of {' and of '.join(works)}",
+        details=f"{name} is a row of {' and of '.join(works)} (the appendix's vector equation (20) in the "
+                f"abbreviations (21)-(22), and its rows (24)-(26)); it is not a row of the cited {label}, nor does it "
+                f"follow from it: {how}. Repair: {'; or '.join(repairs)} ({fewest} digit{'s' * (fewest != 1)} changed).",
+        counterexample={"point": {str(k): str(v) for k, v in point.items()}, "left": str(left), "right": str(right),
+                        "note": f"cos θ = 3/5, sin θ = 4/5; {how}"},
+        repairs=tuple(repairs))
 
 
 def _eq28_from() -> Evidence:
-    eq = sp.Eq(_second()[0], _rotated()[0])
-    return _cited(eq, "(28)", ("(10)", sp.Eq(d3.z1, d3.z1_from(0)), d3.z1), ("(24)", sp.Eq(_rotated()[0], _second()[0]), d.b1p))
+    return _cited(sp.Eq(_second()[0], _rotated()[0]), "(28)", "(10)", [sp.Eq(d3.z1, d3.z1_from(0))])
 
 
 def _eq29_from() -> Evidence:
-    eq = sp.Eq(_second()[2], _rotated()[2])
-    return _cited(eq, "(29)", ("(24)", sp.Eq(_rotated()[0], _second()[0]), d.b1p), ("(26)", sp.Eq(_rotated()[2], _second()[2]), d.b3p))
+    return _cited(sp.Eq(_second()[2], _rotated()[2]), "(29)", "(24)", _premises()["(24)"])
 
 
 def _sq(v):

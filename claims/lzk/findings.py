@@ -22,9 +22,10 @@ F_EQ21 = Finding(
     "lzk.eq21-row3", "The third row of (21) prints a_1' Z_1' + b_1', with Z'_1 defined nowhere; reconstructed as "
                      "a_3' Z'_k + b_3', the third row of a' Z'_k + b' that (26) uses.", "transcription")
 F_REFS = Finding(
-    "lzk.appendix-references", "Appendix A derives (28) 'from equation (10)' and (29) 'from equation (24)': (28) is "
-                               "(24) and (29) is (26) with the sides exchanged, (10) is Section 3's z_1 and (24) the X "
-                               "row: read (24) for (10) and (26) for (24).", "misprint")
+    "lzk.appendix-references", "Appendix A derives (28) 'from equation (10)' and (29) 'from equation (24)': (28) and "
+                               "(29) are the X and Z rows of (20) ((24) and (26) with the sides exchanged), (10) is "
+                               "Section 3's z_1 and (24) the X row. One digit repairs each: (20) for (10); (20) or "
+                               "(26) for (24).", "misprint")
 F_EQ13 = Finding(
     "lzk.eq13-b3", "(13) states z_1 = (c_1 − c_1 cos θ + c_2 sin θ)/(a_1 b_3 − a_3 b_1 cos θ + a_3 b_2 sin θ): the "
                    "factor b_3 of (10) is lost from the numerator (the equation between the two fractions still "

@@ -22,6 +22,6 @@ def judge_property(claim: Claim, target: PropertyTarget) -> Result:
         if ev.assumptions:
             cex.setdefault("assumptions", list(ev.assumptions))
         return base_result(claim, "discrepancy", claim.latex, ev.derived, ev.details,
-                           counterexample=cex or None, latex_parser="not applicable")
+                           counterexample=cex or None, repairs=list(ev.repairs), latex_parser="not applicable")
     verdict = "confirmed" if ev.proved else "confirmed_numerically"
     return base_result(claim, verdict, claim.latex, ev.derived, ev.details, latex_parser="not applicable")

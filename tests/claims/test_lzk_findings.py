@@ -242,7 +242,7 @@ def test_radical_counterexample_on_the_model(results):
     assert abs(_mp(r.counterexample["model"]) - v["x"]) < DIGITS
 
 
-# --- lzk.appendix-references: (28) is (24), (29) is (26) -----------------------------------------------------------
+# --- lzk.appendix-references: (28), (29) are rows of (20) -----------------------------------------------------------
 
 def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(results):
     a1, a3, b1, b3, a1p, a3p, b1p, b3p, z, zp, th = sp.symbols("a_1 a_3 b_1 b_3 a'_1 a'_3 b'_1 b'_3 Z_k Z'_k theta")
@@ -254,9 +254,18 @@ def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(resul
     assert not eq29.free_symbols <= eq24.free_symbols  # (24) says nothing about a'_3, b'_3
     z1, c1 = sp.symbols("z_1 c_1")  # (10) is about z_1 and c of Section 3, which (28) does not contain
     assert not ({z1, c1} & eq28.free_symbols)
-    for cid in ("lzk.eq28.from", "lzk.eq29.from"):
+    assert results["lzk.eq28.from"].repairs == ["cite (20) for (10)"]
+    assert results["lzk.eq29.from"].repairs == ["cite (20) for (24)", "cite (26) for (24)"]
+    c, sn = sp.Rational(3, 5), sp.Rational(4, 5)
+    for cid, step, cited in (("lzk.eq28.from", eq28, None), ("lzk.eq29.from", eq29, eq24)):
         r = results[cid]
-        assert (r.verdict, r.finding) == ("discrepancy", findings.F_REFS.id) and "proved" in r.summary
+        assert (r.verdict, r.finding) == ("discrepancy", findings.F_REFS.id)
+        pt = {s_: sp.Rational(v) for s_ in step.free_symbols | (cited.free_symbols if cited is not None else set())
+              for name, v in r.counterexample["point"].items() if s_.name == name}
+        at = {sp.cos(th): c, sp.sin(th): sn}
+        assert step.subs(at).subs(pt) != 0                                 # the step fails at the point ...
+        if cited is not None:
+            assert cited.subs(at).subs(pt) == 0                            # ... where the cited (24) holds
 
 
 # --- lzk.sensor, lzk.eq21-row3: symbols the paper never defines -----------------------------------------------------
