@@ -13,7 +13,7 @@ from eqaudit.derivations.lzk import section2 as d
 from eqaudit.derivations.lzk import section3 as d3
 
 from .common import claim
-from .findings import F_EQ21, F_REFS
+from .findings import F_EQ21, F_REFS, F_SIDES_31
 from .section2 import RT, RTH, T, TC
 
 SECTION = "A Proof of Theorem 2.1"
@@ -78,12 +78,12 @@ def _cited(conclusion: sp.Eq, name: str, label: str, cited: list) -> Evidence:
         assert sp.simplify(res.subs(trig).subs(point)) == 0
         solved.append(f"${sp.latex(unknown)}$")
     left, right = (side.subs(trig).subs(point) for side in (conclusion.lhs, conclusion.rhs))
-    how = f"{label} holds at the point below (solved for {', '.join(solved)}), {name} does not"
+    how = (f"{label} holds at the point below (solved for {', '.join(solved)}), {name} does not, so {name} does not "
+           f"follow from {label} (on the model it holds, as a row of (20))")
     return Evidence(
         holds=_is_row(conclusion, cited), proved=True, derived=f"{name} is a row of {' and of '.join(works)}",
         details=f"{name} is a row of {' and of '.join(works)} (the appendix's vector equation (20) in the "
-                f"abbreviations (21)-(22), and its rows (24)-(26)); it is not a row of the cited {label}, nor does it "
-                f"follow from it: {how}. Repair: {'; or '.join(repairs)} ({fewest} digit{'s' * (fewest != 1)} changed).",
+                f"abbreviations (21)-(22), and its rows (24)-(26)); it is not a row of the cited {label}: {how}. Repair: {'; or '.join(repairs)} ({fewest} digit{'s' * (fewest != 1)} changed).",
         counterexample={"point": {str(k): str(v) for k, v in point.items()}, "left": str(left), "right": str(right),
                         "note": f"cos θ = 3/5, sin θ = 4/5; {how}"},
         repairs=tuple(repairs))
@@ -99,6 +99,24 @@ def _eq29_from() -> Evidence:
 
 def _sq(v):
     return sp.expand(v[0] ** 2 + v[2] ** 2)
+
+
+def _sides_of_31() -> Evidence:
+    """'then the left hand side of equation (31) equals to [(31)] … And the right hand side of (31) equals to [(32)]':
+    (31) is an expression, with no sides; the sides expanded are (30)'s."""
+    left30, right30 = _second()[0] ** 2 + _second()[2] ** 2, _rotated()[0] ** 2 + _rotated()[2] ** 2
+    a1p, a3p, b1, b3, zp = d.ap[0], d.ap[2], d.b1, d.b3, d.Zkp
+    printed31 = (a1p**2 + a3p**2) * zp**2 + 2 * (a1p * d.b1p + a3p * d.b3p) * zp + (b1**2 + b3**2)
+    left_is_30 = sp.expand(left30.xreplace(B_EQUALS_B) - printed31.xreplace(B_EQUALS_B)) == 0
+    a1, a3, zk = d.a[0], d.a[2], d.Zk
+    printed32 = (a1**2 + a3**2) * zk**2 + 2 * (a1 * b1 + a3 * b3) * zk + (b1**2 + b3**2)
+    right_is_30 = sp.expand(sp.expand(right30 - printed32).subs(sp.sin(d.theta)**2, 1 - sp.cos(d.theta)**2)) == 0
+    return Evidence(False, left_is_30 and right_is_30, "the left and right sides of (30)",
+                    f"(31) is printed as an expression, not an equation, so it has no sides; the left side the text "
+                    f"expands into (31) is (30)'s, (a'_1 Z'_k + b'_1)^2 + (a'_3 Z'_k + b'_3)^2 with b' = b ({left_is_30}), "
+                    f"and the right side it expands into (32) is (30)'s ({right_is_30}). Repair: (30) for (31), twice.",
+                    {"point": {}, "published": "the sides of (31), an expression",
+                     "model": "the sides of (30), expanded in (31) and (32)"}, repairs=("(30) for (31)",))
 
 
 CLAIMS = [
@@ -158,12 +176,16 @@ CLAIMS = [
           f"(a1'*Zk' + b1')^2 + (a3'*Zk' + b3')^2 = ({ROW1})^2 + ({ROW3})^2",
           _model(lambda: sp.Eq(_second()[0] ** 2 + _second()[2] ** 2, _rotated()[0] ** 2 + _rotated()[2] ** 2)),
           try_latex_parser=False, seed_lines=(299, 304)),
+    claim("eq31.sides", "Appendix A, the sides of (31)", SECTION,
+          r"then the left hand side of equation (31) equals to … And the right hand side of (31) equals to", None,
+          lambda: PropertyTarget(check=_sides_of_31), seed_lines=(338, 343), finding=F_SIDES_31),
     claim("eq31", "(31)", SECTION,
-          r"\text{then the left hand side of equation (31) equals to } (a_1^{\prime 2} + a_3^{\prime 2})Z_k^{\prime 2} + 2(a_1^{\prime}b_1^{\prime} + a_3^{\prime}b_3^{\prime})Z_k^{\prime} + (b_1^2 + b_3^2)",
+          r"(a_1^{\prime 2} + a_3^{\prime 2})Z_k^{\prime 2} + 2(a_1^{\prime}b_1^{\prime} + a_3^{\prime}b_3^{\prime})Z_k^{\prime} + (b_1^2 + b_3^2)",
           "(a1'*Zk' + b1')^2 + (a3'*Zk' + b3')^2 = (a1'^2 + a3'^2)*Zk'^2 + 2*(a1'*b1' + a3'*b3')*Zk' + (b1^2 + b3^2)",
           _model(lambda: sp.Eq(_second()[0] ** 2 + _second()[2] ** 2, _sq(_second())), definitions=B_EQUALS_B),
           composed="(31) prints only the expansion of the left-hand side of (30) (with b'_1 = b_1, b'_3 = b_3, as the "
-                   "text before it says); the claim states the two equal.",
+                   "text before it says, which calls it the left side 'of equation (31)': lzk.eq31.sides); the claim "
+                   "states the two equal.",
           try_latex_parser=False, seed_lines=(338, 340)),
     claim("eq32", "(32)", SECTION,
           r"= (a_1 Z_k + b_1)^2 (\cos^2 \theta + \sin^2 \theta) + (a_3 Z_k + b_3)^2 (\sin^2 \theta + \cos^2 \theta) + 2\cos \theta \cdot (a_1 Z_k + b_1) \cdot \sin \theta \cdot (a_3 Z_k + b_3) - 2\cos \theta \cdot (a_1 Z_k + b_1) \cdot \sin \theta \cdot (a_3 Z_k + b_3) = (a_1^2 + a_3^2) Z_k^2 + 2(a_1 b_1 + a_3 b_3) Z_k + (b_1^2 + b_3^2)",

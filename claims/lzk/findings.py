@@ -26,6 +26,10 @@ F_REFS = Finding(
                                "(29) are the X and Z rows of (20) ((24) and (26) with the sides exchanged), (10) is "
                                "Section 3's z_1 and (24) the X row. One digit repairs each: (20) for (10); (20) or "
                                "(26) for (24).", "misprint")
+F_SIDES_31 = Finding(
+    "lzk.eq31-sides", "Appendix A expands 'the left hand side of equation (31)' into (31) and 'the right hand side of (31)' "
+                      "into (32); (31) is an expression with no sides, and both are the sides of (30): (30) for (31).",
+    "misprint")
 F_EQ13 = Finding(
     "lzk.eq13-b3", "(13) states z_1 = (c_1 − c_1 cos θ + c_2 sin θ)/(a_1 b_3 − a_3 b_1 cos θ + a_3 b_2 sin θ): the "
                    "factor b_3 of (10) is lost from the numerator (the equation between the two fractions still "

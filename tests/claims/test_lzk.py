@@ -56,6 +56,7 @@ VERDICTS = {
     'lzk.eq29': 'confirmed',
     'lzk.eq29.from': 'discrepancy',
     'lzk.eq30': 'confirmed',
+    'lzk.eq31.sides': 'discrepancy',
     'lzk.eq31': 'confirmed',
     'lzk.eq32': 'confirmed',
     'lzk.eq33': 'confirmed',

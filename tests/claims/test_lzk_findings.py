@@ -300,3 +300,14 @@ def test_eq21_third_row_is_the_z_row_of_r_transpose():
     lhs = R.T * (z * sp.Matrix([e1, e2, 1]) - sp.Matrix([tx, ty, tz])) - sp.Matrix([0, 0, zc])
     a3p, b3p = r[2] * e1 + r[5] * e2 + r[8], -(r[2] * tx + r[5] * ty + r[8] * tz + zc)  # a'_3, b'_3 as defined
     assert sp.expand(lhs[2] - (a3p * z + b3p)) == 0
+
+
+def test_eq31_sides_are_those_of_30():
+    """lzk.eq31-sides: the expansion printed as (31) is (30)'s left side with b' = b, and (32)'s is (30)'s right side."""
+    a1p, a3p, b1, b3, z, zp, a1, a3, th = sp.symbols("a'_1 a'_3 b_1 b_3 Z_k Z'_k a_1 a_3 theta")
+    left30 = (a1p * zp + b1)**2 + (a3p * zp + b3)**2
+    right30 = (sp.cos(th) * (a1 * z + b1) + sp.sin(th) * (a3 * z + b3))**2 \
+        + (-sp.sin(th) * (a1 * z + b1) + sp.cos(th) * (a3 * z + b3))**2
+    printed31 = (a1p**2 + a3p**2) * zp**2 + 2 * (a1p * b1 + a3p * b3) * zp + (b1**2 + b3**2)
+    printed32 = (a1**2 + a3**2) * z**2 + 2 * (a1 * b1 + a3 * b3) * z + (b1**2 + b3**2)
+    assert sp.expand(left30 - printed31) == 0 and sp.simplify(right30 - printed32) == 0
