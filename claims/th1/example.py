@@ -41,7 +41,9 @@ CLAIMS = [
            notes="Checked against Solution 1 pushed forward through (12); F = 1 is inferred (not printed)."),
     _claim("example.table", "example, input", "One such numerical example follows:; " + A_TABLE, ex.table_check,
            seed_lines=(256, 261), finding=F_EX_TABLE, composed="the sentence that introduces the example and its table",
-           notes="The printed table as the example's input: its real roots against Solutions 1 and 2."),
+           notes="The table as the example's input: its real roots against Solutions 1 and 2. Its a4 = .027 is "
+                 "restored to .026 (a further slip, th1.example.pure_parameters' finding th1.example-a4), so that the "
+                 "verdict is on the precision alone; the roots of the table exactly as printed are given too."),
     _claim("example.solution1", "example, Solution 1",
            r"\Delta x = .9; \Delta y = .9; \Delta z = 1; \theta = 1^{\circ}; n_{1} = \cos 90^{\circ}; "
            r"n_{2} = \cos 90^{\circ}; n_{3} = \cos 0^{\circ}; a/A = \cos 60^{\circ}; b/A = \cos 60^{\circ}; "

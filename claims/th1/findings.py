@@ -21,8 +21,9 @@ F_PHI_SIGN = Finding(
                          "−φ, i.e. I − R = (I + R)ᵀ, the inverse of the rotation I + R (to first order); flip the "
                          "sign of each right-hand side. The numerical example follows (17): by (12) its Solution 1 "
                          "(1° about +z) has a2 = .026, a4 = .058, the printed a2 and a4 exchanged, so in the model "
-                         "(4) the example's table is a rotation about -z and its solutions' axes are reversed.",
-                         "misprint")
+                         "(4) the example's table is a rotation about -z and its solutions' axes are reversed. The "
+                         "sign is the same in all six forms and in the example: an error of convention, not a slip.",
+                         "error")
 F_EQ18 = Finding(
     "th1.eq18-k", "The pure-translation formulas (18) are built on a wrong 1 + c̄ = (a1a8F − a1 + 1)/((a1a8 − a2a7)F) "
                   "(resp. (a5a7F − a5 + 1)/((a5a7 − a4a8)F)); (12) with φ = 0 gives 1 + c̄ = a8/(a1a8 − a2a7) = "

@@ -96,15 +96,17 @@ def _nearest(sols: list[dict], dx: float) -> dict:
 @lru_cache(maxsize=None)
 def reproduce() -> dict:
     """Both reproductions; every comparison under the sign convention of (17) (φ opposite to (4))."""
-    printed_sols = solutions(PRINTED_A)
+    printed_sols, corrected_sols = solutions(PRINTED_A), solutions(CORRECTED_A)
     fwd = forward_pure_parameters(-1)
     fwd_sols = solutions(fwd)
     return {
         "forward_a": fwd, "forward_a_eq4": forward_pure_parameters(+1),
-        "corrected_roots": [s["dx"] for s in solutions(CORRECTED_A)],
+        "corrected_roots": [s["dx"] for s in corrected_sols],
         "printed_roots": [s["dx"] for s in printed_sols], "forward_roots": [s["dx"] for s in fwd_sols],
         "from_printed": {1: compare(SOLUTION1, quantities(_nearest(printed_sols, 0.9))),
                          2: compare(SOLUTION2, quantities(_nearest(printed_sols, 0.707)))},
+        "from_corrected": {1: compare(SOLUTION1, quantities(_nearest(corrected_sols, 0.9))),
+                           2: compare(SOLUTION2, quantities(_nearest(corrected_sols, 0.707)))},
         "from_forward": {1: compare(SOLUTION1, quantities(_nearest(fwd_sols, 0.9))),
                          2: compare(SOLUTION2, quantities(_nearest(fwd_sols, 0.707)))},
         "from_forward_eq4": {1: compare(SOLUTION1, quantities(_nearest(fwd_sols, 0.9), +1)),
@@ -169,27 +171,28 @@ def real_roots_with(coefficients_h, a=None, focal: float = FOCAL) -> list[float]
 
 
 def _spread(k: int) -> str:
-    cloud = rounding_cloud()
+    cloud = rounding_cloud(centre=CORRECTED_A)
     col = 1 if k == 1 else 0
     return f"[{np.nanmin(cloud[:, col]):.3f}, {np.nanmax(cloud[:, col]):.3f}]"
 
 
 def table_check() -> Evidence:
-    """The printed (3-decimal) a_i as the example's input: do they give the printed Solutions 1 and 2?"""
+    """The table (3 decimals) as the example's input, with a4 = .026 restored (the table's own slip is
+    th1.example.pure_parameters' finding): does it give the printed Solutions 1 and 2?"""
     r = reproduce()
-    fp = r["from_printed"]
-    bad = {k: fp[k].mismatches for k in (1, 2) if fp[k].mismatches}
-    details = (f"From the printed a_i (F = 1) the derived sextic has the real roots "
-               f"{', '.join(f'{x:.4f}' for x in r['printed_roots'])} (Solution 1's unrounded a_i give "
-               f"{', '.join(f'{x:.6f}' for x in r['forward_roots'])}). The solution nearest Solution 1: {_table(fp[1])}; "
-               f"nearest Solution 2: {_table(fp[2])}. With the a_i anywhere within ±0.0005 of the printed values the "
+    fc = r["from_corrected"]
+    bad = {k: fc[k].mismatches for k in (1, 2) if fc[k].mismatches}
+    details = (f"With a4 = .026 restored (printed .027, th1.example-a4) the table's a_i (F = 1) give the derived sextic "
+               f"the real roots {', '.join(f'{x:.4f}' for x in r['corrected_roots'])} (Solution 1's unrounded a_i give "
+               f"{', '.join(f'{x:.6f}' for x in r['forward_roots'])}). The solution nearest Solution 1: {_table(fc[1])}; "
+               f"nearest Solution 2: {_table(fc[2])}. With the a_i anywhere within ±0.0005 of the table's values the "
                f"two roots move over {_spread(1)} and {_spread(2)}, so three decimals cannot determine the printed "
-               f"solutions; with a4 = .026 (Solution 1's correctly rounded value) the real roots are "
-               f"{', '.join(f'{x:.4f}' for x in r['corrected_roots'])}.")
-    cex = {"point": {"a": "printed", "F": FOCAL},
+               f"solutions. The table exactly as printed (a4 = .027) gives the roots "
+               f"{', '.join(f'{x:.4f}' for x in r['printed_roots'])}.")
+    cex = {"point": {"a": "the table's, a4 = .026", "F": FOCAL},
            "note": "; ".join(f"Solution {k}: " + ", ".join(m) for k, m in bad.items())} if bad else None
     return Evidence(holds=not bad, proved=False,
-                    derived=rf"\text{{real roots }}\Delta x'' = {', '.join(f'{x:.4f}' for x in r['printed_roots'])}",
+                    derived=rf"\text{{real roots }}\Delta x'' = {', '.join(f'{x:.4f}' for x in r['corrected_roots'])}",
                     details=details, counterexample=cex, assumptions=ASSUMPTIONS)
 
 

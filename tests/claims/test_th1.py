@@ -110,7 +110,7 @@ def test_sextic_is_irreducible_degree_six_in_the_h_combinations():
 def test_phi_in_17_has_the_opposite_sign(results):
     for k in ("phi1.1", "phi1.2", "phi2.1", "phi2.2", "phi3.1", "phi3.2"):
         r = results[f"th1.eq17.{k}"]
-        assert r.up_to is None and r.cause == "misprint" and r.finding == "th1.eq17-phi-sign"
+        assert r.up_to is None and r.cause == "error" and r.finding == "th1.eq17-phi-sign"
         assert f"flip the sign of $\\varphi_{{{k[3]}}}$" in r.repairs
         left, right = _values(r.counterexample)
         assert float(left) == pytest.approx(-float(right), rel=1e-12)
