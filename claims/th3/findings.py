@@ -41,6 +41,12 @@ NORMALISED = Finding("th3.a33-normalisation",
                      "A_13 = A_23 A_12 and k_13 = k_23 k_12 hold only up to the varying (3,3) factor (the products "
                      "k A are right); the uniqueness conclusions are unaffected.", "error")
 
+BPDP = Finding("th3.III2-BpDp", "III.2 defines G' as the intersection of A'D' and B'D', two lines through D' that meet at "
+               "D', and says it coincides with none of A'..D'; G = AD ∩ BC gives B'C' for B'D'.", "misprint")
+
+AGC = Finding("th3.III2-AGC", "III.2 fixes E' for E on AD by 'the three points A, G, C, which are colinear with E'; A, G "
+              "and E lie on AD, and C does not (no three of A..D are collinear): A, G, D.", "misprint")
+
 NOT_PARALLEL = Finding("th3.III2-parallel", "III.2's 'Obviously, A'D' is also not parallel to B'C'' is false: when the "
                        "intersection G of AD and BC is imaged at infinity at t2 (its object point on the camera's "
                        "focal plane), A'D' and B'C' are parallel although A..D are in front; the construction of G' "
@@ -78,6 +84,9 @@ CENTRES = Finding("th3.circle-centres", "Step (ii)'s geometry after (69) is wron
 K_DROPPED = Finding("th3.eq71-72-k", "(71)-(72) substitute (70) into (66), (68) but drop the factors k_21², k_23² of "
                     "(66), (68) (the right sides are d_1/k_21², d_2/k_23²); (73)-(80) only change g by k_23/k_21, so "
                     "Λ21 ∝ Λ23 still follows.", "misprint")
+
+CITES_78 = Finding("th3.eq73-cites-78", "The step to λ1^(2,1) = g λ1^(2,3) says 'Substituting (78) into (73)'; (78) is "
+                   "about λ2, which (73) does not contain; (77) λ3^(2,1) = g λ3^(2,3) gives the display.", "misprint")
 
 LAMBDA2_SIGN = Finding("th3.eq78-sign", "(78) prints −λ_2^(2,1) = g λ_2^(2,3); (75) with g > 0 and non-negative singular "
                        "values gives λ_2^(2,1) = g λ_2^(2,3).", "misprint")

@@ -246,11 +246,64 @@ def _not_parallel() -> Evidence:
                     f"no three collinear, AD and BC meet at G, all four in front at t2 (depths {depths}, k = {H[2, 2]}), "
                     f"but G has depth (H G)_3 = {(H * G)[2]} at t2, so A'D' and B'C' are parallel "
                     f"(A' = {list(A2)}, D' = {list(D2)}, B' = {list(B2)}, C' = {list(C2)}). The construction of G' then "
-                    f"fails for this pairing; the seed also prints B'D' for B'C'.",
+                    f"fails for this pairing.",
                     {"point": {"R": "[[4/5,0,3/5],[0,1,0],[-3/5,0,4/5]]", "Delta": "(0, 0, 1)", "plane": "z = 1",
                                "A, B, C, D": "(-1/2, 7/12), (-1/2, -7/12), (1/2, -5/12), (1/2, 5/12)"}},
                     assumptions=("the plane not through the camera centre", "A, B, C, D in front at t1 and t2, k > 0",
                                  "no three of A, B, C, D collinear", "AD not parallel to BC"))
+
+
+def _construction_points():
+    """A, B, C, D in front at t1 and t2 (plane z = 1, R about the y axis with cos = 4/5, sin = 3/5, Δ = (0, 0, 1)), no
+    three collinear, AD not parallel to BC, and G = AD ∩ BC; with their images at t2 (homogeneous)."""
+    R = sp.Matrix([[sp.Rational(4, 5), 0, sp.Rational(3, 5)], [0, 1, 0], [sp.Rational(-3, 5), 0, sp.Rational(4, 5)]])
+    H = p2.homography(R, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1]))
+    A, B, C, D = (sp.Matrix([x, y, 1]) for x, y in ((0, 0), (0, 1), (1, 0), (2, 1)))
+    G = A.cross(D).cross(B.cross(C))
+    pts = {"A": A, "B": B, "C": C, "D": D}
+    assert all((H * p)[2] > 0 for p in pts.values()) and H[2, 2] > 0
+    assert all(sp.Matrix.hstack(*t).det() != 0 for t in ((A, B, C), (A, B, D), (A, C, D), (B, C, D)))
+    return pts, G / G[2], {k: H * p for k, p in pts.items()}
+
+
+def _same_point(p, q) -> bool:
+    return p.cross(q) == sp.zeros(3, 1)
+
+
+def _g_prime() -> Evidence:
+    """III.2: 'the point lying on the intersection of A'D' and B'D', denoted by G', does not coincide with any one among
+    A', B', C' and D''. Two lines through D' meet at D'."""
+    _, _, img = _construction_points()
+    Gp = img["A"].cross(img["D"]).cross(img["B"].cross(img["D"]))
+    fixed = img["A"].cross(img["D"]).cross(img["B"].cross(img["C"]))
+    coincides = [k + "'" for k, p in img.items() if _same_point(Gp, p)]
+    fixed_free = not any(_same_point(fixed, p) for p in img.values())
+    return Evidence(not coincides, True, r"A'D' \cap B'D' = D'; \quad A'D' \cap B'C' \notin \{A', B', C', D'\}",
+                    f"A'D' and B'D' are two lines through D' (A', B', D' not collinear), so they meet at D': at the point "
+                    f"below their intersection coincides with {', '.join(coincides)}. With B'C' (the image of BC, as G = "
+                    f"AD ∩ BC) it coincides with none of the four: {fixed_free}. Repair: B'C' for B'D'.",
+                    {"point": {"R": "[[4/5,0,3/5],[0,1,0],[-3/5,0,4/5]]", "Delta": "(0, 0, 1)", "plane": "z = 1",
+                               "A, B, C, D": "(0, 0), (0, 1), (1, 0), (2, 1)"},
+                     "published": "A'D' ∩ B'D' = D'", "model": "G' = A'D' ∩ B'C', none of A', B', C', D'"},
+                    assumptions=("A, B, C, D in front at t1 and t2, k > 0", "no three of A, B, C, D collinear",
+                                 "AD not parallel to BC"), repairs=("B'C' for B'D'",))
+
+
+def _e_on_ad() -> Evidence:
+    """III.2: for E on AD, 'the correspondences of the three points A, G, C, which are colinear with E, are fixed'."""
+    pts, G, _ = _construction_points()
+    A, C, D = pts["A"], pts["C"], pts["D"]
+    E = (A + 2 * D) / 3                                          # on AD, not A, G or D
+    collinear = {k: sp.Matrix.hstack(A, G, q).det() == 0 and sp.Matrix.hstack(A, E, q).det() == 0
+                 for k, q in (("C", C), ("D", D))}
+    return Evidence(collinear["C"], True, r"A, G, D \text{ (and E) lie on } AD; \; C \text{ does not}",
+                    f"G = AD ∩ BC = {list(G[:2])} lies on AD, and so does E = {list(E[:2])}: A, G, D collinear with E: "
+                    f"{collinear['D']}; A, G, C collinear with E: {collinear['C']} (C on AD would make A, C, D "
+                    f"collinear, which the set-up excludes). Repair: D for C.",
+                    {"point": {"A, B, C, D": "(0, 0), (0, 1), (1, 0), (2, 1)", "G": str(list(G[:2])), "E": str(list(E[:2]))},
+                     "published": "A, G, C collinear with E", "model": "A, G, D collinear with E; C is not on AD"},
+                    assumptions=("no three of A, B, C, D collinear", "AD not parallel to BC", "E on AD"),
+                    repairs=("D for C",))
 
 
 def _projection():
@@ -508,6 +561,10 @@ CLAIMS = [
           None, lambda: PropertyTarget(check=_collinear_images), section=SEC32, seed_lines=(1656, 1658)),
     claim("III2.not_parallel", "III.2 A'D' ∦ B'C'", r"we can assume without losing generality that the line passing through points A,D, denoted by \overrightarrow{AD}, is not parallel to \overrightarrow{BC}. Obviously, \overrightarrow{A'D'} is also not parallel to \overrightarrow{B'C'} in this case.",
           None, lambda: PropertyTarget(check=_not_parallel), section=SEC32, seed_lines=(1675, 1675), finding=F.NOT_PARALLEL),
+    claim("III2.G_prime", "III.2 G'", r"Similarly, the point lying on the intersection of \overrightarrow{A'D'} and \overrightarrow{B'D'}, denoted by G', does not coincide with any one among A', B', C' and D'.",
+          None, lambda: PropertyTarget(check=_g_prime), section=SEC32, seed_lines=(1675, 1675), finding=F.BPDP),
+    claim("III2.E_on_AD", "III.2 E on AD", r"If E lies on either one of \overrightarrow{AD} and \overrightarrow{BC}, say \overrightarrow{AD}, the corresponding point E' of E is fixed, since the correspondences of the three points A, G, C, which are colinear with E, are fixed.",
+          None, lambda: PropertyTarget(check=_e_on_ad), section=SEC32, seed_lines=(1675, 1675), finding=F.AGC),
     claim("III2.cross_ratio", "III.2 cross ratio", "the cross ratios for the two sets of four points, one at t_1 and the other at t_2, are the same",
           None, _iii2("cross_ratio", "cross ratio of four collinear image points equal at t1 and t2"), section=SEC32,
           seed_lines=(1671, 1673)),

@@ -256,6 +256,33 @@ def _eq77_80() -> Evidence:
                     "(there Λ21 ∝ Λ23) and fails in family (b) (th3.IV.concentric), where Λ21 ∝ Λ23 fails too (th3.step_ii).")
 
 
+def _eq73_substituted() -> Evidence:
+    """'Substituting (78) into (73) gives' λ1² + (gα/γ λ3')² = (g λ1')² + (gα/γ λ3')²: (78) is about λ2, which (73)
+    does not contain; (77) λ3 = g λ3' gives the display. Judged as a citation: does the display follow from it?"""
+    l, m, g, al, ga = sc.lam21, sc.lam23, sc.g_, sc.alpha, sc.gamma
+    eq73 = l[0]**2 + (l[2] * al / ga)**2 - g**2 * (m[0]**2 + (m[2] * al / ga)**2)     # h d1/d2 = g² by g's definition
+    display = l[0]**2 + (g * al / ga * m[2])**2 - ((g * m[0])**2 + (g * al / ga * m[2])**2)
+    cites = {"(77)": {l[2]: g * m[2]}, "(78)": {l[1]: -g * m[1]}}
+    follows = {lab: sp.expand(eq73.xreplace(sub) - display) == 0 for lab, sub in cites.items()}
+    # λ1 = 7, λ3 = 4, λ1' = 8, λ3' = 1, g = α = γ = 1 (λ2 in [4, 7], λ2' in [1, 8], each ordered as (44)-(45)): (73)
+    # holds, (78) says nothing about these values, and the display fails (λ3 != g λ3')
+    pt = {l[0]: 7, l[2]: 4, m[0]: 8, m[2]: 1, g: 1, al: 1, ga: 1}
+    left, right = l[0]**2 + (g * al / ga * m[2])**2, (g * m[0])**2 + (g * al / ga * m[2])**2
+    assert eq73.xreplace(pt) == 0
+    return Evidence(follows["(78)"], True, "the display is (73) with (77) substituted",
+                    f"With h d1/d2 = g² (g's definition), (73) with (77) λ3 = g λ3' substituted is the display: "
+                    f"{follows['(77)']}; (78) is about λ2, which (73) does not contain, so substituting it leaves (73) as "
+                    f"it is; the display is (73) with (78) substituted: {follows['(78)']}. At λ1 = 7, λ3 = 4, λ1' = 8, "
+                    f"λ3' = 1, g = α = γ = 1 (73) holds and (78) is silent, but the display's sides are "
+                    f"{left.xreplace(pt)} and {right.xreplace(pt)}. (On the proof's premises the display holds, through (77).) "
+                    f"Repair: (77) for (78).",
+                    {"point": {"lambda1": "7", "lambda3": "4", "lambda1'": "8", "lambda3'": "1", "g": "1", "alpha": "1",
+                               "gamma": "1"},
+                     "left": str(left.xreplace(pt)), "right": str(right.xreplace(pt)),
+                     "note": "(73) holds here and (78) does not involve these values: the display does not follow from them"},
+                    repairs=("(77) for (78)",))
+
+
 def _frame_normal(w, delta):
     """After (59): V^T (w V (δ, 0, 1)^T) = w (δ, 0, 1)^T, from V^T V = I (the model's rotation)."""
     u = sp.Matrix([delta, 0, 1])
@@ -409,7 +436,8 @@ CLAIMS = [
     claim("eq44_45", "(44)-(45)", r"\lambda_1^{(2,1)} \ge \lambda_2^{(2,1)} \ge \lambda_3^{(2,1)}; \lambda_1^{(2,3)} \ge \lambda_2^{(2,3)} \ge \lambda_3^{(2,3)}; If any of the equality signs in (44) holds … the solution for the motion parameters and the orientation of the object surface at t_2 are unique according to Theorem I in [2] … solution for the motion parameters must also be unique",
           None, lambda: PropertyTarget(check=_multiple_first), seed_lines=(1793, 1805), finding=F.MULTIPLE,
           transcription="The ordering (44)-(45) itself is a labelling (columns of U, V permuted); the claim checked is the case "
-                        "analysis that follows it. 'the inequality signs in (34) and (35)' in the seed means (44) and (45)."),
+                        "analysis that follows it. 'the inequality signs in (34) and (35)' in the seed means (44) and (45): a further "
+                        "slip, restored because the claim is already a discrepancy (th3.multiple-singular-values)."),
     claim("eq46_49", "(46)-(49)", r"\frac{\Delta}{d_2} \stackrel{\Delta}{=} \begin{bmatrix} a_2 \\ b_2 \\ c_2 \end{bmatrix} \stackrel{\Delta}{=} w v_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix}; \overrightarrow{d_{i}} \stackrel{\triangle}{=} \begin{bmatrix} a_{1}' \\ b_{1}' \\ c_{1}' \end{bmatrix} \stackrel{\triangle}{=} w v_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix}; \frac{1}{d_2!} \stackrel{\Delta}{=} \begin{bmatrix} a_2! \\ b_2! \\ c_2! \end{bmatrix} \stackrel{\Delta}{=} w! v_{23} \begin{bmatrix} -\delta! \\ 0 \\ 1 \end{bmatrix}",
           None, lambda: PropertyTarget(check=_printed_normals), seed_lines=(1805, 1826), finding=F.W_IN_48,
           transcription="(46) is lost in the seed; reconstructed from (47) and the sum before (52): d1 = w V21 (δ, 0, 1). "
@@ -471,6 +499,8 @@ CLAIMS = [
     claim("eq77_80", "(77)-(80)", r"Let g = \left(\frac{d_1}{d_2}h\right)^{\frac{1}{2}}; \lambda_3^{(2,1)} = g \cdot \lambda_3^{(2,3)}; \lambda_1^{(2,1)} = g \lambda_1^{(2,3)}; ^{\Lambda}_{21} = g ^{\Lambda}_{23}",
           None, lambda: PropertyTarget(check=_eq77_80), seed_lines=(2003, 2029),
           transcription="'^{Λ}_{21}' is Λ_21 (layout)."),
+    claim("eq73.substituted", "(73) with (77)", r"Substituting (78) into (73) gives [\lambda_1^{(2,1)}]^2 + [\frac{g\alpha}{\gamma} \lambda_3^{(2,3)}]^2 = [g\lambda_1^{(2,3)}]^2 + [\frac{g\alpha}{\gamma} \lambda_3^{(2,3)}]^2",
+          None, lambda: PropertyTarget(check=_eq73_substituted), seed_lines=(2016, 2018), finding=F.CITES_78),
     claim("eq78", "(78)", r"-\lambda_2^{(2,1)} = g \lambda_2^{(2,3)}", "-lambda2 = g*lambda2'",
           lambda: Target(derived=sp.Eq(sc.lam21[1], sc.g_ * sc.lam23[1]), scene=sc.scale_scene()), seed_lines=(2012, 2014),
           finding=F.LAMBDA2_SIGN, transcription="λ_2^(2,1) is lambda2, λ_2^(2,3) is lambda2'."),

@@ -405,3 +405,31 @@ def test_eq48_needs_w_prime():
         (w, _, _), (wp, deltap, V23) = consts
         printed48 = w * V23 * mp.matrix([deltap, 0, 1])
         assert abs(mp.norm(printed48) - 1) > 0.01 and abs(mp.norm(printed48) - w / wp) < 1e-40
+
+
+def test_III2_g_prime_and_e_on_ad_letters():
+    """th3.III2-BpDp and th3.III2-AGC with exact points of a random projective map of the plane: lines A'D' and B'D'
+    meet at D' (G' as printed), A'D' and B'C' at the image of G = AD ∩ BC; A, G, C are not collinear, A, G, D are."""
+    rng = random.Random("test/th3/III2")
+    while True:
+        H = sp.Matrix(3, 3, lambda i, j: sp.Rational(rng.randint(-9, 9), 7) + (1 if i == j else 0))
+        if H.det() != 0:
+            break
+    A, B, C, D = (sp.Matrix([sp.Rational(rng.randint(-20, 20), 10), sp.Rational(rng.randint(-20, 20), 10), 1])
+                  for _ in range(4))
+    assert all(sp.Matrix.hstack(*t).det() != 0 for t in ((A, B, C), (A, B, D), (A, C, D), (B, C, D)))
+    G = A.cross(D).cross(B.cross(C))
+    Ai, Bi, Ci, Di = (H * p for p in (A, B, C, D))
+    meet = lambda p, q, r, t: p.cross(q).cross(r.cross(t))
+    assert meet(Ai, Di, Bi, Di).cross(Di) == sp.zeros(3, 1)            # the printed G' is D'
+    assert meet(Ai, Di, Bi, Ci).cross(H * G) == sp.zeros(3, 1)          # B'C' gives the image of G
+    assert sp.Matrix.hstack(A, G, C).det() != 0 and sp.Matrix.hstack(A, G, D).det() == 0
+
+
+def test_eq73_substituted_needs_77_not_78():
+    """th3.eq73-cites-78: the display after (78) is (73) with (77) substituted (h d1/d2 = g²); (78) leaves (73) as is."""
+    l1, l2, l3, m1, m2, m3, g, al, ga = sp.symbols("l1 l2 l3 m1 m2 m3 g alpha gamma", positive=True)
+    eq73 = l1**2 + (l3 * al / ga)**2 - g**2 * (m1**2 + (m3 * al / ga)**2)
+    display = l1**2 + (g * al / ga * m3)**2 - (g * m1)**2 - (g * al / ga * m3)**2
+    assert sp.expand(eq73.subs(l3, g * m3) - display) == 0
+    assert eq73.subs(l2, -g * m2) == eq73 and sp.expand(eq73 - display) != 0
