@@ -46,6 +46,11 @@ EQ59_W = Finding(
     "where w²h belongs (h is fixed by (58)). The conclusion, which involves only that product, is unaffected.",
     "misprint")
 
+U_INDEX = Finding(
+    "th2.eq52-U1", "The proof that s is unique says 'when U_1 changes its sign, V_i will also, where i = 1, 2, 3'; "
+    "A V_i = λ_i U_i ties each V_i to its own U_i, so flipping U_1 flips V_1 only. With U_i (the seed's 1 for i) it "
+    "holds, and so does s = det U det V = sgn det A.", "transcription")
+
 EQ63_LAMBDA = Finding(
     "th2.eq63-lambda", "The left side of (63) substituted has λ3/λ2 where (61) gives λ1/λ2 (the text's conclusion "
     "λ1 = -sλ3 needs λ1).", "misprint")

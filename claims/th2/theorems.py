@@ -19,7 +19,7 @@ from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.numeric import evaluate
 
 from .common import ABC, ABC_ROW, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
-from .findings import EQ54_SIGN, EQ59_W, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, LONGEST_AXIS, PRIMES, SAME_FACE
+from .findings import EQ54_SIGN, EQ59_W, U_INDEX, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, LONGEST_AXIS, PRIMES, SAME_FACE
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
 FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"
@@ -390,15 +390,50 @@ def _two_circular_sections() -> Evidence:
 
 
 def _s_unique() -> Evidence:
-    """s = det U det V equals sgn det A on Theorem II's scene (so it does not depend on the SVD chosen)."""
+    """'when U_1 changes its sign, V_i will also, where i = 1, 2, 3': at an exact point of Theorem II's scene, the SVDs
+    with U_1 flipped; and s = det U det V = sgn det A at 24 points (so s does not depend on the SVD chosen)."""
     sc = fr.scene("II")
-    A = fa.A_SYM
-    dets = [(evaluate(A.det(), p), p[d.s]) for p in sc.points(24, nu.DPS)]
-    ok = all(mp.sign(da) == sg for da, sg in dets)
-    return Evidence(ok, False, r"s = \operatorname{sgn}\det A",
-                    f"On {len(dets)} motions of Theorem II's scene (both signs of s drawn) s = sgn det A at "
-                    f"{sum(mp.sign(da) == sg for da, sg in dets)}/{len(dets)} (det A = s λ1 λ2 λ3 with λ3 > 0): the sign "
-                    f"flips of U_i and V_i go together, as the text says.", assumptions=sc.hypotheses)
+    p = sc.exact_points(1)[0]
+    U, V = (sp.Matrix(3, 3, lambda i, j: sp.sympify(sc.values[M[i, j]]).xreplace(p)) for M in (d.U, d.V))
+    L = sp.diag(*(sp.sympify(sc.values[x]).xreplace(p) for x in d.lam))
+    A = U * L * V.T
+    F1 = sp.diag(-1, 1, 1)
+    printed = A == (U * F1) * L * (-V).T               # U_1 flipped, every V_i flipped
+    each = A == (U * F1) * L * (V * F1).T               # U_1 flipped, V_1 flipped: A V_1 = λ1 U_1 with λ1 != 0
+    dets = [(evaluate(fa.A_SYM.det(), q), q[d.s]) for q in sc.points(24, nu.DPS)]
+    s_ok = all(mp.sign(da) == sg for da, sg in dets)
+    return Evidence(printed and s_ok, False, r"U_i \to -U_i \iff V_i \to -V_i \; (i = 1, 2, 3); \; s = \operatorname{sgn}\det A",
+                    f"At an exact motion of Theorem II's scene, flipping U_1 and every V_i gives A again: {printed}; "
+                    f"flipping U_1 and V_1 only does: {each} (A V_i = λ_i U_i with λ_i != 0 ties each V_i to its own "
+                    f"U_i). Read as 'when U_i changes its sign, V_i will also' (the seed's 1 for i), the sentence holds, "
+                    f"and so does its conclusion: s = sgn det A at {sum(mp.sign(da) == sg for da, sg in dets)}/"
+                    f"{len(dets)} motions of the scene (both signs of s drawn; det A = s λ1 λ2 λ3, λ3 > 0).",
+                    {"point": {str(x): str(sp.sympify(sc.values[x]).xreplace(p)) for x in d.lam},
+                     "published": "U_1 -> -U_1 with V -> -V: U diag(-1, 1, 1) Λ (-V)^T != A",
+                     "model": "U_1 -> -U_1 with V_1 -> -V_1 only: U diag(-1, 1, 1) Λ (V diag(-1, 1, 1))^T = A"},
+                    assumptions=sc.hypotheses, repairs=("U_i for U_1",))
+
+
+def _general(case: str, fact: str, text: str, k_positive: bool = True) -> Evidence:
+    """A step of Theorem ``case``'s proof about its SVD frame, counted on random general motions (:func:`frame_facts`):
+    on the frame scene it would hold by construction, since that scene is built in this frame."""
+    t = nu.frame_facts(case, k_positive=k_positive)
+    hits = getattr(t, fact)
+    motions = {"II": "R, Δ and the plane drawn freely (distinct singular values)", "I": "Δ = q R (a, b, c) drawn "
+               "(λ1 = λ2 != λ3)"}[case]
+    return Evidence(hits == t.instances, False, text,
+                    f"On {t.instances} random motions of Theorem {case} ({motions}; four points in front at t1 and t2, "
+                    f"k {'>' if k_positive else '<'} 0), with U, V from the SVD of A = H/k at 50 digits and k = H_33: "
+                    f"{text} in {hits}/{t.instances}. (The theorem's own scene is built in this frame, where the step "
+                    f"holds by construction; these motions assume nothing of it.)",
+                    None if hits == t.instances else {"point": t.example}, assumptions=fr.scene(case).hypotheses)
+
+
+def _both_signs_k1() -> Evidence:
+    """(27) k λ1 = +1 or -1, before the proof fixes k > 0: on Theorem I's general motions with k > 0 and with k < 0."""
+    pos, neg = _general("I", "k", "|k| λ1 = 1"), _general("I", "k", "|k| λ1 = 1", k_positive=False)
+    return Evidence(pos.holds and neg.holds, False, "k λ1 = \\pm 1", pos.details + " With k < 0: " + neg.details,
+                    pos.counterexample or neg.counterexample, assumptions=pos.assumptions)
 
 
 def _circle_perpendicular() -> Evidence:
@@ -625,9 +660,10 @@ CLAIMS = [
           try_latex_parser=True, seed_lines=(697, 699)),
     claim("nonzero", "(26) factors", r"\lambda_1 and k cannot be zero since were \lambda_1 or k to be zero, the 1st and 2nd columns of (25) would be zero, which contradicts the fact that R' is orthonormal. Obviously, w cannot vanish either, otherwise, a, b and c would vanish, which contradicts (3).",
           None, _prop(_nonzero_k_lambda_w), seed_lines=(701, 701)),
-    claim("eq26.x", "(26) Δx'", r"Similarly, one can show that \Delta x' = 0", "Deltax' = 0", _on("I", _t1f("dp")), seed_lines=(703, 703)),
-    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I", _t1f("k")),
-          transcription="'+1 or -1' transcribed as (k λ1)^2 = 1.", seed_lines=(703, 705)),
+    claim("eq26.x", "(26) Δx'", r"Similarly, one can show that \Delta x' = 0", None,
+          _prop(lambda: _general("I", "translation", "Δ' = U^T Δ has Δx' = Δy' = 0")), seed_lines=(703, 703)),
+    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", None,
+          _prop(lambda: _both_signs_k1()), seed_lines=(703, 705)),
     claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1", _on("I", _eq28),
           transcription="'+1 or -1' transcribed as a square equal to 1.", seed_lines=(707, 707)),
     claim("eq29", "(29)", r"z' = k(a_7x + a_8y + z)", "z' = k*(a7*x + a8*y + z)",
@@ -635,10 +671,10 @@ CLAIMS = [
           try_latex_parser=True, seed_lines=(711, 714)),
     claim("k_positive", "(29) k > 0", "We show that k has to be positive: … For x = 0 and y = 0, z' = kz. Since the object must be in front of the camera, z and z' are both positive, which implies that k is positive.",
           None, _prop(_k_positive), seed_lines=(709, 716), finding=K_POSITIVE),
-    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I", _t1f("k")), try_latex_parser=True,
+    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", None, _prop(lambda: _general("I", "k", "k λ1 = 1")),
           seed_lines=(718, 720)),
     claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & & \\ & 1 & & \\ & & s \end{bmatrix}",
-          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _on("I", _t1f("Rp")),
+          None, _prop(lambda: _general("I", "rotation", "R' = U^T R V = diag(1, 1, s), s = det U det V")),
           transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727)),
     claim("eq30.frame", "(30) R'", r"Since R' = URV^T",
           f"{FRAME} = {mat('U')}*{mat('R')}*{mat_t('V')}",
@@ -745,11 +781,13 @@ CLAIMS = [
     claim("eq46", "(46)", r"R' = \begin{bmatrix} k\lambda_1 - \delta \cdot \Delta x' & 0 & -\Delta x' \\ -\delta \cdot \Delta y' & k\lambda_2 & -\Delta y' \\ -\delta \cdot \Delta z' & 0 & k\lambda_3 - \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1 - delta*Deltax', 0, -Deltax'], [-delta*Deltay', k*lambda2, -Deltay'], [-delta*Deltaz', 0, k*lambda3 - Deltaz']])",
           _on("II", _t2f("Rp", "dp", "k")), notes="R' = U^T R V (44), Δ' = w U^T Δ (45).", seed_lines=(914, 917)),
-    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0", _on("II", _t2f("dp")), seed_lines=(921, 925)),
-    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2", _on("II", _t2f("k")), seed_lines=(932, 932)),
+    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", None,
+          _prop(lambda: _general("II", "translation", "Δy' = (U^T Δ)_2 = 0")), seed_lines=(921, 925)),
+    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", None, _prop(lambda: _general("II", "k", "k λ2 = 1")),
+          seed_lines=(932, 932)),
     claim("eq49", "(49)", r"R' = \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix}",
-          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _on("II", _t2f("Rp")),
-          seed_lines=(932, 935)),
+          None, _prop(lambda: _general("II", "rotation", "R' = U^T R V has (49)'s form, α = R'_11, β = R'_13, "
+                                          "s = det U det V")), seed_lines=(932, 935)),
     claim("eq50", "(50)", r"\alpha = \frac{\lambda_1}{\lambda_2} - \delta \cdot \Delta x' = s(k\lambda_3 - \Delta z')",
           "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II", _t2f("alpha", "beta")),
           transcription="The chain of equalities as two components.", seed_lines=(939, 940)),
@@ -758,7 +796,9 @@ CLAIMS = [
           transcription="The chain of equalities as three components; ± as the square.", seed_lines=(942, 943)),
     claim("eq52", "(52)", r"s = \det(U)\det(V)", f"s = {det('U')}*{det('V')}", _on("II", _svd("s")), seed_lines=(945, 945)),
     claim("eq52.unique", "(52) s unique", r"Therefore, when U_1 changes its sign, V_i will also, where i = 1, 2, 3. Hence the sign of det(U)det(V) remains fixed. Thus, s is unique.",
-          None, _prop(_s_unique), seed_lines=(957, 957)),
+          None, _prop(_s_unique), seed_lines=(957, 957), finding=U_INDEX,
+          transcription="Judged as printed, with U_1; the reading U_i (the seed's 1 for i, as 'V_i ... i = 1, 2, 3' "
+                        "asks) is judged in the details."),
     claim("eq53", "(53)", r"\alpha - \frac{\lambda_1}{\lambda_2} = \beta \cdot \delta", "alpha - lambda1/lambda2 = beta*delta",
           _on("II", _t2f("alpha", "beta")), try_latex_parser=True, seed_lines=(959, 961)),
     claim("eq54", "(54)", r"\delta(\alpha + s \frac{\lambda_3}{\lambda_2}) = \beta", "delta*(alpha + s*lambda3/lambda2) = beta",
@@ -788,9 +828,9 @@ CLAIMS = [
     claim("eq63.substituted", "(63) substituted", r"\frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2} = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{-s\lambda_3}{\lambda_2}",
           f"{FRAC}*lambda3/lambda2 = {FRAC}*(-s*lambda3)/lambda2",
           lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale", no_repair=(
-              "two slips: this claim's λ3 for λ1 on the left, and (59)'s wh for w²h in both fractions (th2.eq59-w); "
-              "a condition holds up to a constant factor here, and the two fractions differ by a varying one. With λ1 "
-              "on the left and w²h it holds (tests/claims/test_th2_findings.py)")),
+              "two slips, so no single edit repairs it: this claim's λ3 for λ1 on the left, and (59)'s wh for w²h in "
+              "both fractions (th2.eq59-w); a condition holds up to a constant factor here, and the two fractions "
+              "differ by a varying one. With λ1 on the left and w²h it holds (tests/claims/test_th2.py)")),
           seed_lines=(1034, 1036), finding=EQ63_LAMBDA,
           notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62); the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------

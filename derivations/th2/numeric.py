@@ -79,7 +79,8 @@ def _in_front(R, t, n, rng, need=4):
 
 
 def random_motion(rng: random.Random, case: str = "II", k_positive: bool = True) -> Motion:
-    """A motion of ``case``: "II" general, "I" Δ = q R n, "III" Δ = 0, "III-" Δ = -2 R n/|n|^2."""
+    """A motion of ``case``: "II" general, "I" Δ = q R n, "III" Δ = 0, "III-" Δ = -2 R n/|n|^2; "II-" and "I-" with
+    det A < 0 (seen from behind at t2): Δ = -c R n/|n|^2 + e with e small and random, and c > 1, e = 0."""
     with mp.workdps(DPS):
         while True:
             R = _rotation(rng)
@@ -92,6 +93,9 @@ def random_motion(rng: random.Random, case: str = "II", k_positive: bool = True)
                 t = mp.matrix([0, 0, 0])
             elif case == "III-":
                 t = -2 * (R * n) / (n.T * n)[0]
+            elif case in ("II-", "I-"):
+                e = mp.matrix([rng.uniform(-0.3, 0.3) for _ in range(3)]) if case == "II-" else mp.zeros(3, 1)
+                t = -mp.mpf(rng.uniform(1.2, 3)) * (R * n) / (n.T * n)[0] + e
             else:
                 raise ValueError(f"unknown case {case!r}")
             m = Motion(R, t, n, [])
@@ -261,3 +265,48 @@ def tally(case: str, n: int = 40, seed: int = 1, k_positive: bool = True) -> Tal
                               "singular values": mp.nstr(mp.matrix(lam).T, 12), "k": mp.nstr(m.k, 8),
                               "consistent candidates": len(good)})
     return Tally(n, ncand, tuple(sorted(set(counts))), found, agree, sdet, fails)
+
+
+@dataclass
+class FrameFacts:
+    """The SVD-frame facts of a theorem's proof, counted on random general motions of its case (see :func:`frame_facts`)."""
+    instances: int
+    k: int          # |k| λ_m = 1: λ2 (Theorem II) or the repeated λ1 = λ2 (Theorem I), k = H_33 (the scale of A)
+    rotation: int   # R' = U^T R V has the printed form: (49) for II, diag(1, 1, s) (30) for I
+    translation: int  # the components of U^T Δ the proof says vanish: Δy' (47) for II, Δx', Δy' (26) for I
+    s_negative: int   # motions with s = det U det V = -1 (where (49)'s -sβ, sα and (30)'s s are tested)
+    example: dict
+
+
+@lru_cache(maxsize=None)
+def frame_facts(case: str, n: int = 40, seed: int = 7, k_positive: bool = True) -> FrameFacts:
+    """Random motions of ``case`` ("II": R, Δ, n drawn freely; "I": Δ = q R n), four points in front and k of the sign
+    ``k_positive`` says, the SVD of A = H/k computed at 50 digits: how often |k| λ_m = 1, R' = U^T R V has the proof's
+    form (α, β read off R'), and the proof's components of Δ' = U^T Δ vanish. Nothing of the frame is assumed: U, V
+    come from the numeric SVD. Every second motion is drawn with det A < 0 (case "II-", "I-"), where s = -1."""
+    rng = random.Random(f"th2/frame/{case}/{seed}/{k_positive}")
+    k1 = rot = tr = neg = 0
+    example = None
+    with mp.workdps(DPS):
+        for i in range(n):
+            m = random_motion(rng, case + "-" * (i % 2), k_positive)
+            lam, U, V = svd(m.A)
+            if case == "I":
+                lam, U, V = double_first(lam, U, V)
+            s = mp.sign(mp.det(U) * mp.det(V))
+            neg += s < 0
+            Rp, dp = U.T * m.R * V, U.T * m.t
+            if case == "II":
+                al, be = Rp[0, 0], Rp[0, 2]
+                form = mp.matrix([[al, 0, be], [0, 1, 0], [-s * be, 0, s * al]])
+                k1 += abs(abs(m.k) * lam[1] - 1) < TOL
+                tr += abs(dp[1]) < TOL
+            else:
+                form = mp.diag([1, 1, s])
+                k1 += abs(abs(m.k) * lam[0] - 1) < TOL
+                tr += abs(dp[0]) < TOL and abs(dp[1]) < TOL
+            rot += mp.norm(Rp - form) < TOL
+            if example is None:
+                example = {"R'": mp.nstr(Rp, 8), "k": mp.nstr(m.k, 12), "singular values": mp.nstr(mp.matrix(lam).T, 12),
+                           "U^T Delta": mp.nstr(dp.T, 8)}
+    return FrameFacts(n, k1, rot, tr, neg, example)

@@ -322,3 +322,17 @@ def test_eq59_w_squared_from_the_world_form_of_58():
     R, Delta = Um * Rp * Vm.T, Um * dprime / w
     assert mp.norm(Delta - h * R * n) < 1e-40                        # (58) holds
     assert abs(-beta - w * h * (al * de + beta)) > 0.05              # the printed (59) does not
+
+
+def test_eq52_flipping_U1_flips_V1_only():
+    """th2.eq52-U1 at 50 digits: for a random A with distinct singular values, U_1 -> -U_1 keeps A = U Λ V^T only
+    with V_1 -> -V_1 (A V_1 = λ1 U_1); flipping every V_i, as printed, gives another matrix."""
+    rng = random.Random("test/th2/eq52")
+    A = mp.matrix([[mp.mpf(rng.uniform(-1, 1)) for _ in range(3)] for _ in range(3)])
+    U, S, Vt = mp.svd_r(A)
+    assert min(abs(S[i] - S[j]) for i in range(3) for j in range(i)) > 1e-3 and min(S) > 1e-3
+    F = mp.diag([-1, 1, 1])
+    L = mp.diag(S)
+    assert mp.norm(U * F * L * (F * Vt) - A) < 1e-40                  # V_1 flipped with U_1
+    assert mp.norm(U * F * L * (-Vt) - A) > 1e-3                      # every V_i flipped: not A
+    assert mp.sign(mp.det(U) * mp.det(Vt)) == mp.sign(mp.det(A))        # s = sgn det A

@@ -16,8 +16,8 @@ from eqaudit.derivations.th2.theorems import lam, s
 from eqaudit.published import published_statement
 
 FRAME_PROOFS = ["th2.eq13", "th2.eq14", "th2.eq15", "th2.eq22", "th2.eq25", "th2.eq28", "th2.eq34", "th2.eq36.s",
-                "th2.eq37.AV", "th2.eq39", "th2.eq40", "th2.theorem2.abc", "th2.eq43", "th2.eq46", "th2.eq49",
-                "th2.eq50", "th2.eq51"]
+                "th2.eq37.AV", "th2.eq39", "th2.eq40", "th2.theorem2.abc", "th2.eq43", "th2.eq46", "th2.eq50",
+                "th2.eq51"]
 RADICALS = ["th2.eq36.s", "th2.theorem2.abc"]
 STATEMENTS = ["th2.theorem2.abc"]   # judged on frames.statement_scene
 
@@ -27,7 +27,6 @@ MUTANTS = [  # (claim, printed text, planted typo)
     ("th2.theorem2.Delta", "be = -dd/abs(dd)*sqrt(1 - al^2)", "be = -sqrt(1 - al^2)"),
     ("th2.theorem2.abc", "dd = delta/abs(delta)*sqrt(", "dd = sqrt("),
     ("th2.eq36.s", "/abs(", "/("),
-    ("th2.eq49", "-s*beta, 0, s*alpha", "-beta, 0, s*alpha"),  # holds for s = +1 only
     ("th2.eq14", "k^2*", "k*"),
     ("th2.eq43", "k*Matrix", "2*k*Matrix"),
     ("th2.eq25", "k*lambda3 - w*Deltaz'", "k*lambda3 + w*Deltaz'"),
@@ -107,3 +106,22 @@ def test_field_values_and_contradictory_positives():
     assert f.is_zero(sp.Abs(y + 1) - x**2) and not f.is_zero(y - x)
     with pytest.raises(ValueError):
         algebra.Field((x,), {}, positive=(x, -x))
+
+
+def test_eq49_form_is_tested_on_both_signs_of_s(results):
+    """(49) is judged on general motions (its frame scene has its form built in); half are drawn with det A < 0, where
+    s = -1 and the printed -sβ, sα differ from -β, α: there R' = U^T R V has the printed form and not the other."""
+    import random
+    import mpmath as mp
+    from eqaudit.derivations.th2 import numeric as nu
+    t = nu.frame_facts("II")
+    assert t.rotation == t.instances and t.s_negative >= t.instances // 3
+    assert results["th2.eq49"].verdict == "confirmed_numerically"
+    rng = random.Random("test/th2/eq49")
+    with mp.workdps(nu.DPS):
+        m = nu.random_motion(rng, "II-")
+        lam, U, V = nu.svd(m.A)
+        s = mp.sign(mp.det(U) * mp.det(V))
+        Rp = U.T * m.R * V
+        assert s == -1 and abs(Rp[2, 0] + s * Rp[0, 2]) < nu.TOL and abs(Rp[2, 0] + Rp[0, 2]) > 1e-3
+        assert abs(Rp[2, 2] - s * Rp[0, 0]) < nu.TOL and abs(Rp[1, 1] - 1) < nu.TOL
