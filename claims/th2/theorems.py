@@ -525,8 +525,10 @@ def _necessity_solved():
 
 
 def _readoff():
-    v = fr.readoff_values()
-    return lambda: Target(derived=[fa.eq(d.beta, v[d.beta]), fa.eq(d.lam[2], v[d.lam[2]])], scene=fr.readoff_scene())
+    def target():
+        v = fr.readoff_values()
+        return Target(derived=[fa.eq(d.beta, v[d.beta]), fa.eq(d.lam[2], v[d.lam[2]])], scene=fr.readoff_scene())
+    return target
 
 
 def _eq63_residual():

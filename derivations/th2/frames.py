@@ -196,16 +196,17 @@ def display58() -> tuple:
     """The hypothetical (58) Δ = h R (a, b, c) in the SVD frame: the two non-trivial rows of U^T (Δ - h R (a, b, c)).
 
     The solution's world form ((41) (a, b, c) = w V (δ, 0, 1), (56) Δ = w^{-1} U Δ', (57) R = U R' V^T, with R' of (49)
-    and Δ' of (55)), U and V rational rotations; U^T U = V^T V = I is left to cancellation, so the rows are
-    w^{-1} Δ' - w h R' (δ, 0, 1): rows 1 and 3 (row 2 is 0 = 0).
+    and Δ' of (55)) for rotations U, V: U^T Δ - h U^T R (a, b, c) = (U^T U) Δ'/w - w h (U^T U) R' (V^T V) (δ, 0, 1), with
+    U^T U = V^T V = I checked by cancellation on rational rotations, so the rows are those of w^{-1} Δ' - w h R' (δ, 0, 1):
+    rows 1 and 3 (row 2 is 0 = 0).
     """
     Rp = sp.Matrix([[alpha, 0, beta], [0, 1, 0], [-s * beta, 0, s * alpha]])
     dprime = sp.Matrix([-beta, 0, lam[2] / lam[1] - s * alpha])
     Um, Vm = _rot(uq), _rot(vq)
-    R, Dl, n = Um * Rp * Vm.T, Um * dprime / w, w * Vm * sp.Matrix([delta, 0, 1])
-    rows = (Um.T * (Dl - h * R * n)).applyfunc(sp.cancel)
+    UtU, VtV = ((M.T * M).applyfunc(sp.cancel) for M in (Um, Vm))
+    rows = UtU * dprime / w - h * UtU * Rp * VtV * (w * sp.Matrix([delta, 0, 1]))
     assert rows[1] == 0 and not rows.free_symbols & set(uq + vq)
-    return rows[0], rows[2]
+    return sp.factor(rows[0]), sp.factor(rows[2])
 
 
 @lru_cache(maxsize=None)
