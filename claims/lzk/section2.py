@@ -95,6 +95,15 @@ def _angle_from_one_correspondence() -> Evidence:
                             f"{mpmath.nstr(worst, 3)} at 50 digits. The paper states the claim but prints no formula for θ.")
 
 
+MODEL_DEFINITION = ("A definition of the camera model (Tsai's, whose calibration software [4] the paper uses; not in the "
+                    "seeds): checked against eqaudit.models.camera, the engine's statement of that model, on which every "
+                    "later claim is judged. The confirmation says the display states that model (a flipped sign, a "
+                    "swapped factor or a wrong power would not), not that the model is derived.")
+MOTION_DEFINITION = ("A definition: the turntable's motion is the rotation R_θ about the axis through T_c, and the camera's "
+                     "pose the rigid map C = R P + T; checked against the model's rigid motions, on which every later "
+                     "claim is judged, not derived.")
+
+
 CLAIMS = [
     claim("sensor", "Section 2, display 1", SECTION,
           r"\left[\begin{array}{c} x_b \\ y_b \end{array}\right] = \left[\begin{array}{c} \frac{s_x x_y}{d_x'} \\ \frac{y_y}{d_y} \end{array}\right] + \left[\begin{array}{c} c_x \\ c_y \end{array}\right].",
@@ -105,7 +114,7 @@ CLAIMS = [
                         "as free symbols (the scene draws them freely).",
           readings=(Reading("x_y, y_y as printed", "Matrix([xb, yb]) = Matrix([sx*xy/dx', yy/dy]) + Matrix([cx, cy])",
                             "the undefined x_y, y_y taken as symbols of their own"),),
-          try_latex_parser=False, seed_lines=(21, 23)),
+          notes=MODEL_DEFINITION, try_latex_parser=False, seed_lines=(21, 23)),
 ]
 
 for _i in (1, 2):
@@ -124,21 +133,22 @@ CLAIMS += [
           r"\left[\begin{array}{c} x_v \\ y_v \end{array}\right] = \left[\begin{array}{c} x_u \\ y_u \end{array}\right] - \left[\begin{array}{c} D_x \\ D_y \end{array}\right]",
           "Matrix([xv, yv]) = Matrix([xu, yu]) - Matrix([Dx, Dy])",
           _sensor(lambda: sp.Eq(sp.Matrix([s.xv, s.yv]), sp.Matrix([s.xu, s.yu]) - sp.Matrix([s.xv, s.yv]) * radial_factor(s.xv, s.yv, s.k1, s.k2))),
-          try_latex_parser=False, seed_lines=(35, 35)),
+          notes=MODEL_DEFINITION, try_latex_parser=False, seed_lines=(35, 35)),
     claim("distortion.D", "Section 2, display 4", SECTION,
           r"D_x = x_v(k_1r^2 + k_2r^4) \text{ and } D_y = y_v(k_1r^2 + k_2r^4), r = \sqrt{x_v^2 + y_v^2}",
           "Matrix([Dx, Dy]) = Matrix([xv*(k1*r^2 + k2*r^4), yv*(k1*r^2 + k2*r^4)]); r = sqrt(xv^2 + yv^2)",
           _sensor(lambda: sp.Eq(sp.Matrix([s.Dx, s.Dy]), sp.Matrix([s.xv, s.yv]) * radial_factor(s.xv, s.yv, s.k1, s.k2))),
-          try_latex_parser=False, seed_lines=(39, 43)),
+          notes=MODEL_DEFINITION, try_latex_parser=False, seed_lines=(39, 43)),
     claim("undistort", "Section 2, display 5", SECTION,
           r"x_{u_1} = x_{v_1} + D_{x_1} \text{ and } y_{u_1} = y_{v_1} + D_{y_1}",
           "Matrix([xu, yu]) = Matrix([xv + Dx, yv + Dy])",
           _sensor(lambda: sp.Eq(sp.Matrix([s.xu, s.yu]), sp.Matrix([s.xv, s.yv]) * (1 + radial_factor(s.xv, s.yv, s.k1, s.k2)))),
-          transcription="The image index is dropped (the same formula holds for both images).", try_latex_parser=False, seed_lines=(51, 52)),
+          transcription="The image index is dropped (the same formula holds for both images).", notes=MODEL_DEFINITION,
+          try_latex_parser=False, seed_lines=(51, 52)),
     claim("projection", "Section 2, display 6", SECTION, r"x_u = \frac{fX_k}{Z_k} \text{ and } y_u = \frac{fY_k}{Z_k}",
           "Matrix([xu1, yu1]) = Matrix([f*Xk/Zk, f*Yk/Zk])",
           _model(lambda: sp.Eq(sp.Matrix([d.xu1, d.yu1]), sp.Matrix([d.project_x(d.Xk, d.Zk), d.project_x(d.Yk, d.Zk)]))),
-          try_latex_parser=False, seed_lines=(59, 60)),
+          notes=MODEL_DEFINITION, try_latex_parser=False, seed_lines=(59, 60)),
     claim("eq1", "(1)", SECTION,
           r"C = Z_k \begin{bmatrix} \frac{x_{u_1}}{f} \\ \frac{y_{u_1}}{f} \\ 1 \end{bmatrix} = Z_k \cdot E",
           f"{C1} = Zk*{E1}", _model(lambda: sp.Eq(sp.Matrix([d.Xk, d.Yk, d.Zk]), _camera_point(d.Zk, d.xu1, d.yu1))),
@@ -153,7 +163,7 @@ CLAIMS += [
           f"Matrix([{C1}, {C2}]) = Matrix([{R_}*{P1} + {T}, {R_}*{P2} + {T}])",
           _model(lambda: sp.Eq(sp.Matrix([d.Xk, d.Yk, d.Zk, d.Xkp, d.Ykp, d.Zkp]),
                                sp.Matrix([d.R * sp.Matrix([d.Xw, d.Yw, d.Zw]) + d.T, d.R * sp.Matrix([d.Xwp, d.Ywp, d.Zwp]) + d.T]))),
-          try_latex_parser=False, seed_lines=(75, 76)),
+          notes=MOTION_DEFINITION, try_latex_parser=False, seed_lines=(75, 76)),
     claim("eq3", "(3)", SECTION, r"P = R^{-1}(Z_k \cdot E - T) = R^T(Z_k \cdot E - T)",
           f"{P1} = {RT}*(Zk*{E1} - {T})",
           _model(lambda: sp.Eq(sp.Matrix([d.Xw, d.Yw, d.Zw]), _inverse_extrinsics(d.Zk * sp.Matrix([d.xu1 / d.f, d.yu1 / d.f, 1])))),
@@ -176,7 +186,8 @@ CLAIMS += [
     claim("rotation", "Section 2, P' = T_c + R_θ (P − T_c)", SECTION, r"P' = T_c + R_{\theta} \cdot (P - T_c).",
           f"{P2} = {TC} + {RTH}*({P1} - {TC})",
           _model(lambda: sp.Eq(sp.Matrix([d.Xwp, d.Ywp, d.Zwp]), d.Tc + d.turntable_rotation() * (sp.Matrix([d.Xw, d.Yw, d.Zw]) - d.Tc))),
-          hypotheses=("Assumption 1", "the axis passes through T_c = (X_c, 0, Z_c)"), try_latex_parser=False, seed_lines=(95, 95)),
+          hypotheses=("Assumption 1", "the axis passes through T_c = (X_c, 0, Z_c)"), notes=MOTION_DEFINITION,
+          try_latex_parser=False, seed_lines=(95, 95)),
     claim("eq5", "(5)", SECTION, r"R^T \cdot (Z_k' \cdot E' - T) = T_c + R_\theta \cdot (R^T \cdot (Z_k \cdot E - T) - T_c).(5)",
           f"{RT}*(Zk'*{E2} - {T}) = {TC} + {RTH}*({RT}*(Zk*{E1} - {T}) - {TC})",
           _model(lambda: sp.Eq(d.world_point(d.Zkp, d.Ep), d.Tc + d.turntable_rotation() * (d.world_point(d.Zk, d.E) - d.Tc))),

@@ -493,7 +493,9 @@ CLAIMS = [
           "Matrix([x'', y'', z'']) = k0*Matrix([lambda1*(v11*x + v21*y + v31*z), lambda2*(v12*x + v22*y + v32*z), lambda3*(v13*x + v23*y + v33*z)])",
           _svd_step(), seed_lines=(1452, 1472),
           transcription="diag(λ1, λ2, λ3) is printed as a column and each row λ_j V_j^T J as two cells (layout); J = (x, y, z)^T "
-                        "and (x'', y'', z'') = U^T (x', y', z') by (19), whose third rows are lost."),
+                        "and (x'', y'', z'') = U^T (x', y', z') by (19), whose third rows are lost. V_j is the jth column "
+                        "of V: the definition after (19) prints 'the ith column of V, j = 1, 2, 3', with i bound "
+                        "nowhere there (garbled), read as j."),
     claim("eq20", "(20)", r"\begin{bmatrix} 0 \\ 0 \\ 0 \end{bmatrix} = k \begin{bmatrix} \lambda_1 & {v_1}^T J \\ \lambda_2 & {v_2}^T J \\ \lambda_3 & {v_3}^T J \end{bmatrix}",
           "Matrix([0, 0, 0]) = k0*Matrix([lambda1*(v11*x + v21*y + v31*z), lambda2*(v12*x + v22*y + v32*z), lambda3*(v13*x + v23*y + v33*z)])",
           _origin_step(), seed_lines=(1474, 1481),

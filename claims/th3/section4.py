@@ -236,24 +236,30 @@ def _eq73_76() -> Evidence:
 
 
 def _eq77_80() -> Evidence:
-    """(77)-(80): g = (d_1 h/d_2)^{1/2} and (74)-(76) give λ_j^(2,1) = g λ_j^(2,3) for non-negative singular values."""
-    S = sc.scale_scene()
-    l, m, g = sc.lam21, sc.lam23, sc.g_
-    # (76), (75) with h/d_2 = g²/d_1 and (73) with (77) substituted, on the scene where λ = g λ'
-    sub = {s_: S.values[s_] for s_ in l}
-    eqs = [l[2]**2 - g**2 * m[2]**2, l[1]**2 - g**2 * m[1]**2, l[0]**2 - g**2 * m[0]**2]
-    holds = all(is_zero(e.xreplace(sub)) for e in eqs)
-    # and the converse: λ, λ', g > 0 with λ² = g² λ'² leave only λ = g λ'
-    lp, mp_, gp = sp.symbols("lp mp gp", positive=True)
-    only = sp.solve(sp.Eq(lp**2, gp**2 * mp_**2), lp) == [gp * mp_]
-    ok = holds and only
+    """(77)-(80): g = (d_1 h/d_2)^{1/2} and (73)-(76) give λ_j^(2,1) = g λ_j^(2,3) for non-negative singular values.
+
+    From the coefficient equations as the paper states them (th3.eq73_76 checks them on the ellipses): (76) and (75)
+    solved for λ3², λ2², and (73) with (77) for λ1², each with h = g² d_2/d_1; then the positive root."""
+    l, al, ga = sc.lam21, sc.alpha, sc.gamma
+    m = sp.symbols("lambda'_1:4", positive=True)      # the singular values λ^(2,3), non-zero in Theorem II's case
+    d1, d2, h = sp.symbols("d_1 d_2 h", positive=True)
+    g = sp.sqrt(d1 * h / d2)
+    eq76 = sp.Eq((l[2] / ga)**2 / d1, h / d2 * (m[2] / ga)**2)
+    eq75 = sp.Eq(l[1]**2 / d1, h / d2 * m[1]**2)
+    eq73 = sp.Eq(l[0]**2 + (l[2] * al / ga)**2, h * d1 / d2 * (m[0]**2 + (m[2] * al / ga)**2))
+    pos = sp.Symbol("L", positive=True)
+    roots = {j: sp.solve(e.subs(l[j], pos), pos) for e, j in ((eq76, 2), (eq75, 1))}
+    roots[0] = sp.solve(eq73.subs(l[2], g * m[2]).subs(l[0], pos), pos)
+    ok = all(len(r) == 1 and sp.simplify(r[0] - g * m[j]) == 0 for j, r in roots.items())
     return Evidence(ok, ok, r"\Lambda_{21} = g \Lambda_{23}, \quad g = (d_1 h / d_2)^{1/2}",
-                    "Proved symbolically: with h/d_2 = g²/d_1, (76) and (74) give λ3² = g² λ3'², (75) λ2² = g² λ2'², and "
-                    "(73) with (77) λ1² = g² λ1'²; for λ, λ', g > 0 the only root is λ_j = g λ_j' (77), (79), so Λ21 = g Λ23 "
-                    "(80). (78) is printed with a minus sign, th3.eq78. The algebra is right; what it rests on is not always: "
-                    "step (ii)'s hypothesis (both orientations common) holds in both special families of th3.threeviews, but "
-                    "(71), (72) are proportional only if two circles of (66), (68) are concentric, which holds in family (a) "
-                    "(there Λ21 ∝ Λ23) and fails in family (b) (th3.IV.concentric), where Λ21 ∝ Λ23 fails too (th3.step_ii).")
+                    "Proved symbolically from (73)-(76) as printed, with g = (d_1 h/d_2)^{1/2}: (76) and (75) have the "
+                    "single positive root λ3 = g λ3' (77) and λ2 = g λ2' ((78) prints it with a minus sign, th3.eq78), and "
+                    "(73) with (77) substituted λ1 = g λ1' (79), so Λ21 = g Λ23 (80) for positive singular values "
+                    f"(roots {', '.join(f'λ{j + 1} = {sp.sstr(r)}' for j, r in sorted(roots.items()))}). The algebra is "
+                    "right; what it rests on is not always: step (ii)'s hypothesis (both orientations common) holds in "
+                    "both special families of th3.threeviews, but (71), (72) are proportional only if two circles of "
+                    "(66), (68) are concentric, which holds in family (a) (there Λ21 ∝ Λ23) and fails in family (b) "
+                    "(th3.IV.concentric), where Λ21 ∝ Λ23 fails too (th3.step_ii).")
 
 
 def _eq73_substituted() -> Evidence:
