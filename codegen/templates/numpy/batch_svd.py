@@ -6,65 +6,93 @@ SIMD_RANK_RTOL = 2.0 ** -20    # EQ_SIMD_RANK_RTOL
 _JACOBI_PLANES = ((0, 1, 2), (0, 2, 1), (1, 2, 0))   # (p, q, the third index o)
 
 
-def _jacobi_rotate(g, V, p, q, o, t, tv):
-    """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices g (entries (N,),
-    keyed (i, j), i <= j), updating the columns V[p], V[q] ((3, N) each), in place: the operations
-    of the C blocks' EQ_SOA_ROTATE in its order (c = (|d| + r) / q, s = g2 / q, t = g2 / (|d| + r)
-    with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))),
-    skipped where g_pq^2 <= EPS^2 |g_pp g_qq| (eq_gram_rotate's test; bench/FINDINGS.md F21).  The
-    flag idle, 1.0 there and 0.0 elsewhere, and busy = 1 - idle give EQ_SOA_ROTATE's identity
-    (c = 1, s = t = +0, g_pq kept) without a masked store: busy multiplies |d| + r and g2, idle is
-    then added to |d| + r and to q^2 (so both are 1 and c = 1), and + 0.0 turns g2's -0.0 into the
-    +0.0 that s and t get.  Where busy, g_pq != 0 and x 1.0, + 0.0 change no bit: the C's values.
-    t holds seven (N,) temporaries, tv two (3, N)."""
-    gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
-    op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
-    d, g2, rr, ww, idle, c, s = t
+def _pair(rows, i, j):
+    """Rows i < j of rows as one (2, ...) view, so that one operation updates both."""
+    return rows[i:j + 1:j - i]
+
+
+def _jacobi_rotate(gram, V, p, q, o, t, tv, idle):
+    """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices gram ((6, N):
+    g00, g11, g22, then g01, g02, g12), updating the columns V[p], V[q] ((3, N) each), in place: the
+    C blocks' EQ_SOA_ROTATE, skipped where g_pq^2 <= EPS^2 |g_pp g_qq| (eq_gram_rotate's test;
+    bench/FINDINGS.md F21).  Where no matrix skips it, _jacobi_rotation runs on all; where at most
+    a quarter rotate, on theirs alone (gathered, then written back), the others left as they are,
+    which is what EQ_SOA_ROTATE's identity (c = 1, s = t = +0, g_pq kept) does to them but for the
+    sign of a zero off the diagonal, which no later step reads (V holds no -0.0: it starts as I, and
+    c >= 1/sqrt(2) makes c v zero only where v is +0); else on all with the flags of the skipped
+    ones.  t holds seven (N,) temporaries, tv two (3, N), idle (N,) bools."""
+    vpq, n = _pair(V, p, q), len(idle)
+    gam2, lim = t[:2]
+    numpy.multiply(gram[p + q + 2], gram[p + q + 2], out=gam2)   # g_pq
+    numpy.multiply(gram[p], gram[q], out=lim)
+    numpy.abs(lim, out=lim)
+    lim *= EPS * EPS
+    numpy.less_equal(gam2, lim, out=idle)
+    rotated = n - numpy.count_nonzero(idle)
+    if rotated == n:
+        _jacobi_rotation(gram, vpq, p, q, o, t, tv)
+    elif 4 * rotated <= n:
+        lanes = numpy.flatnonzero(~idle)
+        g, v = numpy.take(gram, lanes, axis=1), numpy.take(vpq, lanes, axis=-1)
+        _jacobi_rotation(g, v, p, q, o, t[:, :rotated], tv[..., :rotated])
+        gram[:, lanes], vpq[..., lanes] = g, v
+    else:
+        flags = t[6]
+        numpy.copyto(flags, idle)
+        _jacobi_rotation(gram, vpq, p, q, o, t, tv, flags)
+
+
+def _jacobi_rotation(gram, vpq, p, q, o, t, tv, idle=None):
+    """EQ_SOA_ROTATE, in place, its operations in its order: with d = g_qq - g_pp,
+    g2 = 2 g_pq sign(d), r = sqrt(d^2 + 4 g_pq^2) and q = sqrt(2 r (|d| + r)): c = (|d| + r) / q,
+    s = g2 / q, t = g2 / (|d| + r); g_pp - t g_pq, g_qq + t g_pq, g_pq = 0, and (g_op, g_oq) and
+    the columns (v_p, v_q) of V to (c x_p - s x_q, c x_q + s x_p).  gram ((6, K)) as in
+    _jacobi_rotate, vpq ((2, 3, K)) the columns p, q of V; t seven (K,) temporaries, tv two
+    (3, K).  idle, if given (t[6]), is 1.0 where the rotation is skipped and 0.0 elsewhere: there
+    |d| + r and q^2 are multiplied by 0 and then given 1 (c = 1), g2 by 0 and given +0.0 (s = t =
+    +0), g_pq kept: EQ_SOA_ROTATE's identity, without a masked store (the other values, x 1.0 and
+    + 0.0, are unchanged)."""
+    gpp, gqq, gam = gram[p], gram[q], gram[p + q + 2]
+    x = _pair(gram, o + p + 2, o + q + 2)                    # (g_op, g_oq)
+    d, g2, rr, qq, c, s, ms = t
     numpy.subtract(gqq, gpp, out=d)
     numpy.copysign(2.0, d, out=g2)     # 2 sign(d), +2 at d = 0: the diagonal never holds -0.0
     g2 *= gam
-    numpy.multiply(d, d, out=rr)
-    numpy.multiply(g2, g2, out=c)      # 4 g_pq^2, the bits of 4.0 * gam * gam
-    rr += c
+    numpy.square(t[:2], out=t[2:4])    # d^2, 4 g_pq^2 (the bits of 4.0 * gam * gam)
+    numpy.add(rr, qq, out=rr)
     numpy.sqrt(rr, out=rr)
-    numpy.abs(d, out=ww)
+    ww = numpy.abs(d, out=d)
     ww += rr                           # |d| + r
-    numpy.multiply(gam, gam, out=s)
-    numpy.multiply(gpp, gqq, out=c)
-    numpy.abs(c, out=c)
-    c *= EPS * EPS
-    numpy.less_equal(s, c, out=idle, casting="unsafe")
-    busy = numpy.subtract(1.0, idle, out=d)
     rr += rr
-    ww *= busy                         # |d| + r, 0 where idle
-    numpy.multiply(rr, ww, out=s)
-    s += idle
-    numpy.sqrt(s, out=s)               # q, 1 where idle
-    ww += idle                         # 1 where idle
-    numpy.divide(ww, s, out=c)         # c, 1 where idle
-    g2 *= busy
-    g2 += 0.0                          # g2, +0.0 where idle
-    numpy.divide(g2, s, out=s)         # s, +0.0 where idle
-    numpy.divide(g2, ww, out=g2)       # t, +0.0 where idle
+    if idle is None:
+        numpy.multiply(rr, ww, out=qq)
+    else:
+        busy = numpy.subtract(1.0, idle, out=qq)
+        ww *= busy
+        g2 *= busy
+        g2 += 0.0
+        numpy.multiply(rr, ww, out=qq)
+        qq += idle
+        ww += idle
+    numpy.sqrt(qq, out=qq)
+    numpy.divide(t[:2], qq, out=t[4:6])   # c, s: (|d| + r, g2) / q
+    numpy.divide(g2, ww, out=g2)       # t
     g2 *= gam                          # t g_pq
     gpp -= g2
     gqq += g2
-    gam *= idle
-    gam += 0.0
-    numpy.multiply(s, oq, out=rr)      # (g_op, g_oq) <- (c g_op - s g_oq, s g_op + c g_oq)
-    numpy.multiply(s, op, out=ww)
-    op *= c
-    op -= rr
-    oq *= c
-    oq += ww
-    vp, vq = V[p], V[q]
-    sq, sp = tv
-    numpy.multiply(s, vq, out=sq)
-    numpy.multiply(s, vp, out=sp)
-    vp *= c
-    vp -= sq
-    vq *= c
-    vq += sp
+    if idle is None:
+        gam[...] = 0.0
+    else:
+        gam *= idle
+    numpy.negative(s, out=ms)
+    ss = t[6:4:-1]                     # (-s, s)
+    tx = t[2:4]
+    numpy.multiply(ss, x[::-1], out=tx)   # (-s x_q, s x_p)
+    x *= c
+    x += tx
+    numpy.multiply(ss[:, None], vpq[::-1], out=tv)
+    vpq *= c
+    vpq += tv
 
 
 def _order(cols, p, q):
@@ -97,20 +125,22 @@ def _svd3_jacobi_soa(a, big):
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
     t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
-    gram = numpy.empty((6, n))
-    g = dict(zip(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)), gram))   # g[i, j]: entry (i, j) of A^T A, i <= j
-    for i, gi in enumerate((gram[:3], gram[3:5], gram[5:])):   # column i of A with columns i, ..., 2
-        _dot3(a[i::3, None], [a[3 * r + i:3 * r + 3] for r in range(3)], gi, t[:len(gi)])
+    gram = numpy.empty((6, n))                               # A^T A: g00, g11, g22, then g01, g02, g12
+    rows = [a[3 * r:3 * r + 3] for r in range(3)]            # rows[r][k]: entry (r, k)
+    _dot3(rows, rows, gram[:3], t[:3])
+    _dot3([x[0, None] for x in rows], [x[1:] for x in rows], gram[3:5], t[:2])
+    _dot3([x[1] for x in rows], [x[2] for x in rows], gram[5], t[0])
     cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
     V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
+    idle = numpy.empty(n, dtype=bool)
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
-            _jacobi_rotate(g, V, p, q, o, t, tv)
+            _jacobi_rotate(gram, V, p, q, o, t, tv, idle)
     ok = (big >= 2.0 ** -100) & (big <= 2.0 ** 100)
     e2 = EPS * EPS
     for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
-        ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
+        ok &= gram[p + q + 2] * gram[p + q + 2] <= e2 * numpy.abs(gram[p] * gram[q])
     W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
     for j in range(3):                                       # rows r of A times column j of V
         _dot3((a[0::3], a[1::3], a[2::3]), V[j, :, None], W[j], tv[0])
