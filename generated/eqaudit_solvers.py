@@ -51,6 +51,16 @@ def _stack(*cols):
     return numpy.moveaxis(out, 0, -1)   # contiguous writes, and a column of the view is contiguous
 
 
+def _empty(shape):
+    """numpy.empty(shape) (float64) starting on a 64-byte boundary, a cache line: NumPy aligns to 16
+    bytes, and an operation on operands that straddle cache lines takes up to twice as long (AVX-512
+    loads and stores); the rows of an (..., N) array are aligned where N is a multiple of 8."""
+    size = int(numpy.prod(shape))
+    buf = numpy.empty(size + 7)
+    skip = -buf.ctypes.data % 64 // 8
+    return buf[skip:skip + size].reshape(shape)
+
+
 def svd3(A):
     """A = U diag(s) V^T over a (..., 3, 3) batch, s descending (LAPACK via numpy.linalg.svd)."""
     U, s, Vt = numpy.linalg.svd(A)
@@ -596,13 +606,14 @@ def _svd3_jacobi_soa(a, big):
     their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
-    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
-    gram = numpy.empty((6, n))                               # A^T A: g00, g11, g22, then g01, g02, g12
+    t, tv = _empty((7, n)), _empty((2, 3, n))               # the rotations' temporaries, else scratch rows
+    gram = _empty((6, n))                                    # A^T A: g00, g11, g22, then g01, g02, g12
     rows = [a[3 * r:3 * r + 3] for r in range(3)]            # rows[r][k]: entry (r, k)
     _dot3(rows, rows, gram[:3], t[:3])
     _dot3([x[0, None] for x in rows], [x[1:] for x in rows], gram[3:5], t[:2])
     _dot3([x[1] for x in rows], [x[2] for x in rows], gram[5], t[0])
-    cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
+    cols = _empty((3, 7, n))                                 # per column j: its norm, W[:, j], V[:, j]
+    cols[...] = 0.0
     V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
     idle = numpy.empty(n, dtype=bool)
@@ -623,7 +634,7 @@ def _svd3_jacobi_soa(a, big):
     _order(cols, 1, 2)
     _order(cols, 0, 1)
     ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
-    U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
+    U = _empty((3, 3, n))                                    # U[j, r]: entry (r, j), as W and V
     u1, u2, u3 = U
     tmp, nz, proj, n2, side, dropped, p = t                  # nz: the norm, 1 where it is 0
     numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
@@ -662,7 +673,8 @@ def svd3_jacobi(A):
     on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1, components
     of A V that U diag(sv) drops above EQ_SVD_RTOL |A| / 4) are recomputed by svd3."""
-    a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
+    a = _empty((9, A.size // 9))                             # a[3 r + k]: entry (r, k) of every A
+    numpy.copyto(a, A.reshape(-1, 9).T)
     U, sv, V = _svd3_jacobi_soa(a, numpy.abs(a).max(axis=0))
     return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
             V.transpose(2, 0, 1).reshape(A.shape))
@@ -999,7 +1011,8 @@ def _planar_block(x, npts, out, status):
     """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)) and status ((B,)), the
     solutions unrefined; returns the rows near the fold that have a solution, and their k A ((9, K))."""
     n = len(x)
-    a = numpy.array(x[:, :9].T, order="C")                  # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    a = _empty((9, n))                                      # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    numpy.copyto(a, x[:, :9].T)
     rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
     finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
     tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
@@ -1022,7 +1035,7 @@ def _planar_block(x, npts, out, status):
         # s = det U det V (Part II, Theorem I)
         s = (U11*U22*U33 - U11*U23*U32 - U12*U21*U33 + U12*U23*U31 + U13*U21*U32 - U13*U22*U31)*(V11*V22*V33 - V11*V23*V32 - V12*V21*V33 + V12*V23*V31 + V13*V21*V32 - V13*V22*V31)
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
+        sol = _empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
         # eqaudit.derivations.th2.theorems.theorem2_solutions, in place
         theorem20_rows = numpy.empty((35,) + l1.shape)

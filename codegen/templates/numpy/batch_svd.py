@@ -124,13 +124,14 @@ def _svd3_jacobi_soa(a, big):
     their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
-    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
-    gram = numpy.empty((6, n))                               # A^T A: g00, g11, g22, then g01, g02, g12
+    t, tv = _empty((7, n)), _empty((2, 3, n))               # the rotations' temporaries, else scratch rows
+    gram = _empty((6, n))                                    # A^T A: g00, g11, g22, then g01, g02, g12
     rows = [a[3 * r:3 * r + 3] for r in range(3)]            # rows[r][k]: entry (r, k)
     _dot3(rows, rows, gram[:3], t[:3])
     _dot3([x[0, None] for x in rows], [x[1:] for x in rows], gram[3:5], t[:2])
     _dot3([x[1] for x in rows], [x[2] for x in rows], gram[5], t[0])
-    cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
+    cols = _empty((3, 7, n))                                 # per column j: its norm, W[:, j], V[:, j]
+    cols[...] = 0.0
     V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
     idle = numpy.empty(n, dtype=bool)
@@ -151,7 +152,7 @@ def _svd3_jacobi_soa(a, big):
     _order(cols, 1, 2)
     _order(cols, 0, 1)
     ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
-    U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
+    U = _empty((3, 3, n))                                    # U[j, r]: entry (r, j), as W and V
     u1, u2, u3 = U
     tmp, nz, proj, n2, side, dropped, p = t                  # nz: the norm, 1 where it is 0
     numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
@@ -190,7 +191,8 @@ def svd3_jacobi(A):
     on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1, components
     of A V that U diag(sv) drops above EQ_SVD_RTOL |A| / 4) are recomputed by svd3."""
-    a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
+    a = _empty((9, A.size // 9))                             # a[3 r + k]: entry (r, k) of every A
+    numpy.copyto(a, A.reshape(-1, 9).T)
     U, sv, V = _svd3_jacobi_soa(a, numpy.abs(a).max(axis=0))
     return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
             V.transpose(2, 0, 1).reshape(A.shape))

@@ -46,6 +46,16 @@ def _stack(*cols):
     return numpy.moveaxis(out, 0, -1)   # contiguous writes, and a column of the view is contiguous
 
 
+def _empty(shape):
+    """numpy.empty(shape) (float64) starting on a 64-byte boundary, a cache line: NumPy aligns to 16
+    bytes, and an operation on operands that straddle cache lines takes up to twice as long (AVX-512
+    loads and stores); the rows of an (..., N) array are aligned where N is a multiple of 8."""
+    size = int(numpy.prod(shape))
+    buf = numpy.empty(size + 7)
+    skip = -buf.ctypes.data % 64 // 8
+    return buf[skip:skip + size].reshape(shape)
+
+
 def svd3(A):
     """A = U diag(s) V^T over a (..., 3, 3) batch, s descending (LAPACK via numpy.linalg.svd)."""
     U, s, Vt = numpy.linalg.svd(A)

@@ -109,7 +109,8 @@ def _planar_block(x, npts, out, status):
     """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)) and status ((B,)), the
     solutions unrefined; returns the rows near the fold that have a solution, and their k A ((9, K))."""
     n = len(x)
-    a = numpy.array(x[:, :9].T, order="C")                  # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    a = _empty((9, n))                                      # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    numpy.copyto(a, x[:, :9].T)
     rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
     finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
     tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
@@ -131,7 +132,7 @@ def _planar_block(x, npts, out, status):
         equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
         #@sign@
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
+        sol = _empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
         #@theorem2@
         first[15] = second[15] = 2.0
