@@ -176,7 +176,7 @@ def _svd3_jacobi_soa(a, big):
         dropped += numpy.abs(p, out=p)
     ok &= dropped <= 0.25 * SVD_RTOL * big
     u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
-    U, sv, V = U.transpose(1, 0, 2), nrm.copy(), V.transpose(1, 0, 2)
+    U, sv, V = U.transpose(1, 0, 2), nrm, V.transpose(1, 0, 2)
     redo = numpy.flatnonzero(~ok)
     if len(redo):
         Ur, sr, Vr = svd3(a[:, redo].T.reshape(-1, 3, 3))
