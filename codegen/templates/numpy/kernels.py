@@ -4,6 +4,8 @@ library ``eqaudit_solvers.h``.  Each solver takes an array of shape (..., n_in) 
 holding the number of solutions or a negative error code.  Degenerate instances get a
 status, never an exception; malformed arguments raise TypeError / ValueError.
 """
+import math
+
 import numpy
 
 ERR_NONFINITE = -1
@@ -50,7 +52,7 @@ def _empty(shape):
     """numpy.empty(shape) (float64) starting on a 64-byte boundary, a cache line: NumPy aligns to 16
     bytes, and an operation on operands that straddle cache lines takes up to twice as long (AVX-512
     loads and stores); the rows of an (..., N) array are aligned where N is a multiple of 8."""
-    size = int(numpy.prod(shape))
+    size = math.prod(shape)
     buf = numpy.empty(size + 7)
     skip = -buf.ctypes.data % 64 // 8
     return buf[skip:skip + size].reshape(shape)

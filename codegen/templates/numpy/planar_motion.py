@@ -69,7 +69,7 @@ def _planar_keep(sol, pts):
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
-BLOCK = 5000   # rows per block: a block's SVD arrays stay in the core's L2 cache, and a call's fresh memory small
+BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays stay in the L2 cache, a call's fresh memory small
 
 
 def planar_motion(inp, npts=0):
@@ -84,7 +84,8 @@ def planar_motion(inp, npts=0):
     x = x.reshape(-1, x.shape[-1])
     n = len(x)
     out, status = numpy.empty((n, 32)), numpy.empty(n, dtype=int)
-    size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
+    blocks = -(-n // BLOCK)   # the fewest blocks of at most BLOCK rows, of equal size (the last one shorter),
+    size = 8 * -(-n // (8 * blocks)) if n else 1   # a multiple of 8, so that their rows stay aligned (_empty)
     near, kA = [numpy.empty(0, dtype=int)], [numpy.empty((9, 0))]   # per block: its rows near the fold, their k A
     for lo in range(0, n, size):
         b = slice(lo, lo + size)
