@@ -83,7 +83,7 @@ def planar_motion(inp, npts=0):
     shape = x.shape[:-1]
     x = x.reshape(-1, x.shape[-1])
     n = len(x)
-    out, status = numpy.empty((n, 32)), numpy.empty(n, dtype=int)
+    out, status = _empty((n, 32)), numpy.empty(n, dtype=int)
     blocks = -(-n // BLOCK)   # the fewest blocks of at most BLOCK rows, of equal size (the last one shorter),
     size = 8 * -(-n // (8 * blocks)) if n else 1   # a multiple of 8, so that their rows stay aligned (_empty)
     near, kA = [numpy.empty(0, dtype=int)], [numpy.empty((9, 0))]   # per block: its rows near the fold, their k A
