@@ -80,14 +80,15 @@ def _two_prod(a, b):
     return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
 
 
-def dot2(terms, c=0.0):
-    """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
-    scalars, broadcast together) as if computed in twice the precision (Dot2, like eq_dot2)."""
+def dot2(x, y, c=0.0):
+    """c + the sum of x[k] y[k] over k, in that order, element-wise (arrays broadcast together) as
+    if computed in twice the precision (Dot2, like eq_dot2); every product and its error in one
+    pass over the stacked terms, then the sums."""
+    p, pe = _two_prod(x, y)
     s, e = c, 0.0
-    for x, y in terms:
-        p, pe = _two_prod(x, y)
-        s, t = _two_sum(s, p)
-        e = e + (t + pe)
+    for pk, pek in zip(p, pe):
+        s, t = _two_sum(s, pk)
+        e = e + (t + pek)
     return s + e
 
 

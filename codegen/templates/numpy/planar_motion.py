@@ -2,7 +2,7 @@ REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 
 
 
 _REFINE_PAIRS = numpy.array(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))).T   # the rows (i, j) of R^T R = I
-_REFINE_C = numpy.array([[0.0]] * 9 + [[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # c: 0, -delta_ij, -1
+_REFINE_C = numpy.array([[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # -delta_ij at the pairs, -1
 
 
 def _planar_refine(a, o):
@@ -12,22 +12,23 @@ def _planar_refine(a, o):
     precision (dot2); o keeps the step where it is a polish.  The operations of the C, in its order."""
     (I, J), delta = _REFINE_PAIRS, numpy.eye(3)
     R, t, n = o[:9], o[9:12], o[12:15]
-    tr, nc = t.repeat(3, axis=0), numpy.tile(n, (3, 1))      # t_i and n_j at entry 3 i + j
+    Rc, count = R.reshape(3, 3, -1), o.shape[1]              # Rc[k, i]: entry (k, i) of R
+    # the residuals in twice the precision (dot2): E = R + t n^T - kappa A from c = R (the C's first
+    # term, R x 1, is exact: its sum is R + 0.0 and its error +0.0), then R^T R - I at the pairs and
+    # n^T n - 1, three terms each
+    xe, ye = _empty((2, 2, 9, count))                        # E's terms: t_i n_j, -kappa A_ij
+    tr, nc = xe[0], ye[0]                                    # t_i and n_j at entry 3 i + j
+    tr.reshape(3, 3, count)[...], nc.reshape(3, 3, count)[...] = t[:, None], n[None]
     kappa = ((R + tr * nc) * a).sum(axis=0) / (a * a).sum(axis=0)   # summed over the entries in order
-    Rc = R.reshape(3, 3, -1)                                 # Rc[k, i]: entry (k, i) of R
-    ci, cj = numpy.concatenate((Rc[:, I], n[:, None]), axis=1), numpy.concatenate((Rc[:, J], n[:, None]), axis=1)
-    # the residuals, one dot2 of three terms per row: E = R + t n^T - kappa A (rows 0-8), then
-    # R^T R - I at the pairs and n^T n - 1 (rows 9-15)
-    res = dot2(((numpy.concatenate((R, ci[0])), numpy.concatenate((numpy.ones_like(R), cj[0]))),
-                (numpy.concatenate((tr, ci[1])), numpy.concatenate((nc, cj[1]))),
-                (numpy.concatenate((numpy.broadcast_to(-kappa, R.shape), ci[2])), numpy.concatenate((a, cj[2])))),
-               _REFINE_C)
-    E, O = res[:9], res[9:]
+    xe[1], ye[1] = -kappa, a
+    xo, yo = _empty((2, 3, 7, count))                        # term k: R_ki R_kj at the pairs, n_k n_k
+    xo[:, :6], yo[:, :6], xo[:, 6], yo[:, 6] = Rc[:, I], Rc[:, J], n, n
+    E, O = dot2(xe, ye, R + 0.0), dot2(xo, yo, _REFINE_C)
     Ec, Ac = E.reshape(3, 3, -1), a.reshape(3, 3, -1)
     RtE = Rc[0, :, None] * Ec[0, None] + Rc[1, :, None] * Ec[1, None] + Rc[2, :, None] * Ec[2, None]
     RtA = Rc[0, :, None] * Ac[0, None] + Rc[1, :, None] * Ac[1, None] + Rc[2, :, None] * Ac[2, None]
     b = Rc[0] * t[0] + Rc[1] * t[1] + Rc[2] * t[2]                # R^T t
-    M, rhs = numpy.zeros((7, 7, o.shape[1])), numpy.empty((7, o.shape[1]))
+    M, rhs = numpy.zeros((7, 7, count)), numpy.empty((7, count))
     dI, dJ = delta[I][:, :, None], delta[J][:, :, None]      # row (i, j), column k: (i == k), (j == k)
     # row (i, j): -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A) = -O + S(R^T E)
     M[:6, :3] = -(dI * n[J][:, None] + n[I][:, None] * dJ)
