@@ -227,6 +227,30 @@ def test_numpy_jacobi_skipped_rotations_bit_for_bit(lib):
         for x, y in ((U, Uc), (s, sc), (V, Vc)):
             assert np.array_equal(np.ascontiguousarray(x).view(np.uint64), np.ascontiguousarray(y).view(np.uint64)), isa
 
+
+def test_numpy_jacobi_rotation_ways_bit_for_bit(lib, monkeypatch):
+    """_jacobi_rotate runs a rotation one of three ways by how many matrices skip it: none (all
+    rotated), most (the rotated ones gathered, the others left as they are) or some (all, with the
+    skipped ones' flags).  On motions, whose sweeps take each way (the first none skip, the last
+    most), U, s, V are every variant's bits, the signs of zeros included."""
+    npm = numpy_solvers()
+    A = motions(40 * SIMD_W, seed=20).A
+    rotation, ways = npm._jacobi_rotation, set()
+
+    def spy(gram, vpq, p, q, o, t, tv, idle=None):
+        ways.add("flags" if idle is not None else "gathered" if gram.shape[1] < len(A) else "all")
+        rotation(gram, vpq, p, q, o, t, tv, idle)
+
+    monkeypatch.setattr(npm, "_jacobi_rotation", spy)
+    U, s, V = npm.svd3_jacobi(A)
+    assert ways == {"all", "gathered", "flags"}
+    for isa in _isas(lib):
+        Uc, sc, Vc, st = lib.svd3_batch(A, isa)
+        assert np.all(st == 0), isa
+        for x, y in ((U, Uc), (s, sc), (V, Vc)):
+            assert np.array_equal(np.ascontiguousarray(x).view(np.uint64), np.ascontiguousarray(y).view(np.uint64)), isa
+
+
 def test_numpy_batch_statuses_match_c(lib, cases):
     """The NumPy batch on svd3_jacobi: the C batch's statuses and solutions (in either order)."""
     _, X = cases
