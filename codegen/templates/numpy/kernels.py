@@ -122,8 +122,9 @@ def _solve_columns(A, b):
     """solve on systems stored by entry: A[i, j] ((n, n, K)) and b[i] ((n, K)) hold entry (i, j)
     of the K matrices and i of the right-hand sides; (x (n, K), ok (K,)), the same bits as solve."""
     n, count = b.shape
-    ok = numpy.isfinite(A).all(axis=(0, 1)) & numpy.isfinite(b).all(axis=0)
-    ea, eb = _max_exponent(numpy.abs(A).max(axis=(0, 1))), _max_exponent(numpy.abs(b).max(axis=0))
+    big, bmax = numpy.abs(A).max(axis=(0, 1)), numpy.abs(b).max(axis=0)   # NaN where an entry is NaN
+    ok = numpy.isfinite(big) & numpy.isfinite(bmax)
+    ea, eb = _max_exponent(big), _max_exponent(bmax)
     m = numpy.empty((n, n + 1, count))                       # m[i, j]: entry (i, j) of every [A | b]
     m[:, :n], m[:, n] = A, b
     r = numpy.flatnonzero(ea)   # the systems out of range (rare), scaled by 2^-e
@@ -135,7 +136,9 @@ def _solve_columns(A, b):
     r = numpy.flatnonzero(~ok)
     if r.size:
         m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
-    big = numpy.abs(m[:, :n]).max(axis=(0, 1))
+    r = numpy.flatnonzero((ea != 0) | ~ok)   # big: max |A_ij| of the systems solved, where changed
+    if r.size:
+        big[r] = numpy.abs(m[:, :n, r]).max(axis=(0, 1))
     flat, at = m.reshape(-1), numpy.arange((n + 1) * count).reshape(n + 1, count)   # at: row 0's flat indices
     for k in range(n):
         col = numpy.abs(m[k:, k])    # the first largest, as eq_solve: a row replaces it only if larger
