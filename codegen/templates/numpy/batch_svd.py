@@ -131,8 +131,8 @@ def _svd3_jacobi_soa(a, big):
     _dot3([x[0, None] for x in rows], [x[1:] for x in rows], gram[3:5], t[:2])
     _dot3([x[1] for x in rows], [x[2] for x in rows], gram[5], t[0])
     cols = _empty((3, 7, n))                                 # per column j: its norm, W[:, j], V[:, j]
-    cols[...] = 0.0
-    V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
+    V = cols[:, 4:]                                          # V[j, r]: entry (r, j), from I
+    V[...] = 0.0
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
     idle = numpy.empty(n, dtype=bool)
     for _ in range(SIMD_SWEEPS):
