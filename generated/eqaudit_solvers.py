@@ -970,8 +970,12 @@ def _planar_keep(sol, pts):
         v = [nv[0] * X + nv[1] * Y + nv[2] for X, Y in pts]
         sgn = numpy.copysign(1.0, v[0] + 0.0)
         keep = numpy.logical_and.reduce([sgn * vi > 0.0 for vi in v])
-    t *= sgn * nn + undetermined                             # t sgn nn and n sgn / nn; 1 where n = 0
-    nv *= sgn / (nn + undetermined)
+    f, g = sgn * nn, sgn / nn                                # t sgn nn and n sgn / nn; where n = 0,
+    if undetermined.any():                                   # sgn nn + 1 = 1 and sgn / (nn + 1) = sgn
+        f[undetermined] += 1.0
+        g[undetermined] = sgn[undetermined]
+    t *= f
+    nv *= g
     if len(pts):   # depth at t2 has the sign of (H m)_3, H = R + t n^T, m = (X, Y, 1)
         depth2 = [sol[6] * X + sol[7] * Y + sol[8] + sol[11] * (nv[0] * X + nv[1] * Y + nv[2]) for X, Y in pts]
         keep &= numpy.logical_and.reduce([z > 0.0 for z in depth2])
