@@ -1026,14 +1026,14 @@ def _planar_block(x, npts, out, status):
     a = _empty((9, n))                                      # a[3 r + k]: entry (r, k) of k A (signed, scaled)
     numpy.copyto(a, x[:, :9].T)
     rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
-    finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
+    big = numpy.abs(a).max(axis=0)                           # max |A_ij|, NaN where an entry is NaN
+    finite = numpy.isfinite(big) & numpy.isfinite(rest).all(axis=0)
     tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
     if not finite.all():
-        a[:, ~finite] = 1.0
+        a[:, ~finite], big[~finite] = 1.0, 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
             a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
-        big = numpy.abs(a).max(axis=0)
         e = _max_exponent(big)
         far = numpy.flatnonzero(e)
         if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the
