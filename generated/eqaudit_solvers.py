@@ -1012,7 +1012,7 @@ def planar_motion(inp, npts=0):
         two = status[one] == 2
         rows, slot = numpy.concatenate((one, one[two])), numpy.repeat((0, 16), (len(one), two.sum()))
         cols = slot[:, None] + numpy.arange(16)
-        o = out[rows[:, None], cols].T
+        o = numpy.ascontiguousarray(out[rows[:, None], cols].T)   # per value, contiguous rows
         with numpy.errstate(all="ignore"):
             _planar_refine(numpy.concatenate((a, a[:, two]), axis=1), o)
         out[rows[:, None], cols] = o.T
