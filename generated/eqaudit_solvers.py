@@ -501,14 +501,14 @@ def _pair(rows, i, j):
 
 def _jacobi_rotate(gram, V, p, q, o, t, tv, idle):
     """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices gram ((6, N):
-    g00, g11, g22, then g01, g02, g12), updating the columns V[p], V[q] ((3, N) each), in place: the
-    C blocks' EQ_SOA_ROTATE, skipped where g_pq^2 <= EPS^2 |g_pp g_qq| (eq_gram_rotate's test;
-    bench/FINDINGS.md F21).  Where no matrix skips it, _jacobi_rotation runs on all; where at most
-    a quarter rotate, on theirs alone (gathered, then written back), the others left as they are,
-    which is what EQ_SOA_ROTATE's identity (c = 1, s = t = +0, g_pq kept) does to them but for the
-    sign of a zero off the diagonal, which no later step reads (V holds no -0.0: it starts as I, and
-    c >= 1/sqrt(2) makes c v zero only where v is +0); else on all with the flags of the skipped
-    ones.  t holds seven (N,) temporaries, tv two (3, N), idle (N,) bools."""
+    g00, g11, g22, then g_ij (i < j) in row i + j + 2), updating the columns V[p], V[q] ((3, N)
+    each), in place: the C blocks' EQ_SOA_ROTATE, skipped where g_pq^2 <= EPS^2 |g_pp g_qq|
+    (eq_gram_rotate's test; bench/FINDINGS.md F21).  Where no matrix skips it, _jacobi_rotation
+    runs on all; where at most a quarter rotate, on theirs alone (gathered, then written back), the
+    others left as they are, which is what EQ_SOA_ROTATE's identity (c = 1, s = t = +0, g_pq kept)
+    does to them but for the sign of a zero off the diagonal, which no later step reads (V holds no
+    -0.0: it starts as I, and c >= 1/sqrt(2) makes c v zero only where v is +0); else on all with
+    the flags of the skipped ones.  t holds seven (N,) temporaries, tv two (3, N), idle (N,) bools."""
     vpq, n = _pair(V, p, q), len(idle)
     gam2, lim = t[:2]
     numpy.multiply(gram[p + q + 2], gram[p + q + 2], out=gam2)   # g_pq
@@ -982,7 +982,7 @@ def _planar_keep(sol, pts):
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
-BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays stay in the L2, a call's fresh memory small
+BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays fit in L2, a call's fresh memory small
 
 
 def planar_motion(inp, npts=0):

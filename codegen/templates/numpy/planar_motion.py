@@ -74,7 +74,7 @@ def _planar_keep(sol, pts):
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
-BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays stay in the L2, a call's fresh memory small
+BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays fit in L2, a call's fresh memory small
 
 
 def planar_motion(inp, npts=0):
