@@ -72,12 +72,19 @@ def _two_sum(a, b):
 
 
 def _two_prod(a, b):
-    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma)."""
+    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma), the
+    split's halves and e = ((a1 b1 - p) + a1 b2 + a2 b1) + a2 b2 updated in place."""
     p = a * b
-    ca, cb = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1
-    a1, b1 = ca - (ca - a), cb - (cb - b)
+    a1, b1 = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1: c a - (c a - a), the high half
+    a1 -= a1 - a
+    b1 -= b1 - b
     a2, b2 = a - a1, b - b1
-    return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
+    e = a1 * b1
+    e -= p
+    e += a1 * b2
+    e += a2 * b1
+    e += a2 * b2
+    return p, e
 
 
 def dot2(x, y, c=0.0):
