@@ -167,7 +167,8 @@ def _solve_columns(A, b):
             s -= m[i, j] * x[j]
         x[i] = s / m[i, i]
     r = numpy.flatnonzero(ea != eb)
-    x[:, r] = _scale2(x[:, r], (eb - ea)[r])
+    if r.size:
+        x[:, r] = _scale2(x[:, r], (eb - ea)[r])
     ok &= numpy.isfinite(x).all(axis=0)
     return x, ok
 
