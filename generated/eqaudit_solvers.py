@@ -9,6 +9,8 @@ library ``eqaudit_solvers.h``.  Each solver takes an array of shape (..., n_in) 
 holding the number of solutions or a negative error code.  Degenerate instances get a
 status, never an exception; malformed arguments raise TypeError / ValueError.
 """
+import math
+
 import numpy
 
 ERR_NONFINITE = -1
@@ -51,6 +53,16 @@ def _stack(*cols):
     return numpy.moveaxis(out, 0, -1)   # contiguous writes, and a column of the view is contiguous
 
 
+def _empty(shape):
+    """numpy.empty(shape) (float64) starting on a 64-byte boundary, a cache line: NumPy aligns to 16
+    bytes, and an operation on operands that straddle cache lines takes up to twice as long (AVX-512
+    loads and stores); the rows of an (..., N) array are aligned where N is a multiple of 8."""
+    size = math.prod(shape)
+    buf = numpy.empty(size + 7)
+    skip = -buf.ctypes.data % 64 // 8
+    return buf[skip:skip + size].reshape(shape)
+
+
 def svd3(A):
     """A = U diag(s) V^T over a (..., 3, 3) batch, s descending (LAPACK via numpy.linalg.svd)."""
     U, s, Vt = numpy.linalg.svd(A)
@@ -65,22 +77,30 @@ def _two_sum(a, b):
 
 
 def _two_prod(a, b):
-    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma)."""
+    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma), the
+    split's halves and e = ((a1 b1 - p) + a1 b2 + a2 b1) + a2 b2 updated in place."""
     p = a * b
-    ca, cb = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1
-    a1, b1 = ca - (ca - a), cb - (cb - b)
+    a1, b1 = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1: c a - (c a - a), the high half
+    a1 -= a1 - a
+    b1 -= b1 - b
     a2, b2 = a - a1, b - b1
-    return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
+    e = a1 * b1
+    e -= p
+    e += a1 * b2
+    e += a2 * b1
+    e += a2 * b2
+    return p, e
 
 
-def dot2(terms, c=0.0):
-    """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
-    scalars, broadcast together) as if computed in twice the precision (Dot2, like eq_dot2)."""
+def dot2(x, y, c=0.0):
+    """c + the sum of x[k] y[k] over k, in that order, element-wise (arrays broadcast together) as
+    if computed in twice the precision (Dot2, like eq_dot2); every product and its error in one
+    pass over the stacked terms, then the sums."""
+    p, pe = _two_prod(x, y)
     s, e = c, 0.0
-    for x, y in terms:
-        p, pe = _two_prod(x, y)
-        s, t = _two_sum(s, p)
-        e = e + (t + pe)
+    for pk, pek in zip(p, pe):
+        s, t = _two_sum(s, pk)
+        e = e + (t + pek)
     return s + e
 
 
@@ -114,8 +134,9 @@ def _solve_columns(A, b):
     """solve on systems stored by entry: A[i, j] ((n, n, K)) and b[i] ((n, K)) hold entry (i, j)
     of the K matrices and i of the right-hand sides; (x (n, K), ok (K,)), the same bits as solve."""
     n, count = b.shape
-    ok = numpy.isfinite(A).all(axis=(0, 1)) & numpy.isfinite(b).all(axis=0)
-    ea, eb = _max_exponent(numpy.abs(A).max(axis=(0, 1))), _max_exponent(numpy.abs(b).max(axis=0))
+    big, bmax = numpy.abs(A).max(axis=(0, 1)), numpy.abs(b).max(axis=0)   # NaN where an entry is NaN
+    ok = numpy.isfinite(big) & numpy.isfinite(bmax)
+    ea, eb = _max_exponent(big), _max_exponent(bmax)
     m = numpy.empty((n, n + 1, count))                       # m[i, j]: entry (i, j) of every [A | b]
     m[:, :n], m[:, n] = A, b
     r = numpy.flatnonzero(ea)   # the systems out of range (rare), scaled by 2^-e
@@ -127,7 +148,9 @@ def _solve_columns(A, b):
     r = numpy.flatnonzero(~ok)
     if r.size:
         m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
-    big = numpy.abs(m[:, :n]).max(axis=(0, 1))
+    r = numpy.flatnonzero((ea != 0) | ~ok)   # big: max |A_ij| of the systems solved, where changed
+    if r.size:
+        big[r] = numpy.abs(m[:, :n, r]).max(axis=(0, 1))
     flat, at = m.reshape(-1), numpy.arange((n + 1) * count).reshape(n + 1, count)   # at: row 0's flat indices
     for k in range(n):
         col = numpy.abs(m[k:, k])    # the first largest, as eq_solve: a row replaces it only if larger
@@ -149,7 +172,8 @@ def _solve_columns(A, b):
             s -= m[i, j] * x[j]
         x[i] = s / m[i, i]
     r = numpy.flatnonzero(ea != eb)
-    x[:, r] = _scale2(x[:, r], (eb - ea)[r])
+    if r.size:
+        x[:, r] = _scale2(x[:, r], (eb - ea)[r])
     ok &= numpy.isfinite(x).all(axis=0)
     return x, ok
 
@@ -478,65 +502,93 @@ SIMD_RANK_RTOL = 2.0 ** -20    # EQ_SIMD_RANK_RTOL
 _JACOBI_PLANES = ((0, 1, 2), (0, 2, 1), (1, 2, 0))   # (p, q, the third index o)
 
 
-def _jacobi_rotate(g, V, p, q, o, t, tv):
-    """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices g (entries (N,),
-    keyed (i, j), i <= j), updating the columns V[p], V[q] ((3, N) each), in place: the operations
-    of the C blocks' EQ_SOA_ROTATE in its order (c = (|d| + r) / q, s = g2 / q, t = g2 / (|d| + r)
-    with d = g_qq - g_pp, r = sqrt(d^2 + 4 g_pq^2), g2 = 2 g_pq sign(d), q = sqrt(2 r (|d| + r))),
-    skipped where g_pq^2 <= EPS^2 |g_pp g_qq| (eq_gram_rotate's test; bench/FINDINGS.md F21).  The
-    flag idle, 1.0 there and 0.0 elsewhere, and busy = 1 - idle give EQ_SOA_ROTATE's identity
-    (c = 1, s = t = +0, g_pq kept) without a masked store: busy multiplies |d| + r and g2, idle is
-    then added to |d| + r and to q^2 (so both are 1 and c = 1), and + 0.0 turns g2's -0.0 into the
-    +0.0 that s and t get.  Where busy, g_pq != 0 and x 1.0, + 0.0 change no bit: the C's values.
-    t holds seven (N,) temporaries, tv two (3, N)."""
-    gam, gpp, gqq = g[p, q], g[p, p], g[q, q]
-    op, oq = g[min(o, p), max(o, p)], g[min(o, q), max(o, q)]
-    d, g2, rr, ww, idle, c, s = t
+def _pair(rows, i, j):
+    """Rows i < j of rows as one (2, ...) view, so that one operation updates both."""
+    return rows[i:j + 1:j - i]
+
+
+def _jacobi_rotate(gram, V, p, q, o, t, tv, idle):
+    """One Jacobi rotation of every matrix in the plane (p, q) of the Gram matrices gram ((6, N):
+    g00, g11, g22, then g_ij (i < j) in row i + j + 2), updating the columns V[p], V[q] ((3, N)
+    each), in place: the C blocks' EQ_SOA_ROTATE, skipped where g_pq^2 <= EPS^2 |g_pp g_qq|
+    (eq_gram_rotate's test; bench/FINDINGS.md F21).  Where no matrix skips it, _jacobi_rotation
+    runs on all; where at most a quarter rotate, on theirs alone (gathered, then written back), the
+    others left as they are, which is what EQ_SOA_ROTATE's identity (c = 1, s = t = +0, g_pq kept)
+    does to them but for the sign of a zero off the diagonal, which no later step reads (V holds no
+    -0.0: it starts as I, and c >= 1/sqrt(2) makes c v zero only where v is +0); else on all with
+    the flags of the skipped ones.  t holds seven (N,) temporaries, tv two (3, N), idle (N,) bools."""
+    vpq, n = _pair(V, p, q), len(idle)
+    gam2, lim = t[:2]
+    numpy.multiply(gram[p + q + 2], gram[p + q + 2], out=gam2)   # g_pq
+    numpy.multiply(gram[p], gram[q], out=lim)
+    numpy.abs(lim, out=lim)
+    lim *= EPS * EPS
+    numpy.less_equal(gam2, lim, out=idle)
+    rotated = n - numpy.count_nonzero(idle)
+    if rotated == n:
+        _jacobi_rotation(gram, vpq, p, q, o, t, tv)
+    elif 4 * rotated <= n:
+        lanes = numpy.flatnonzero(~idle)
+        g, v = numpy.take(gram, lanes, axis=1), numpy.take(vpq, lanes, axis=-1)
+        _jacobi_rotation(g, v, p, q, o, t[:, :rotated], tv[..., :rotated])
+        gram[:, lanes], vpq[..., lanes] = g, v
+    else:
+        flags = t[6]
+        numpy.copyto(flags, idle)
+        _jacobi_rotation(gram, vpq, p, q, o, t, tv, flags)
+
+
+def _jacobi_rotation(gram, vpq, p, q, o, t, tv, idle=None):
+    """EQ_SOA_ROTATE, in place, its operations in its order: with d = g_qq - g_pp,
+    g2 = 2 g_pq sign(d), r = sqrt(d^2 + 4 g_pq^2) and q = sqrt(2 r (|d| + r)): c = (|d| + r) / q,
+    s = g2 / q, t = g2 / (|d| + r); g_pp - t g_pq, g_qq + t g_pq, g_pq = 0, and (g_op, g_oq) and
+    the columns (v_p, v_q) of V to (c x_p - s x_q, c x_q + s x_p).  gram ((6, K)) as in
+    _jacobi_rotate, vpq ((2, 3, K)) the columns p, q of V; t seven (K,) temporaries, tv two
+    (3, K).  idle, if given (t[6]), is 1.0 where the rotation is skipped and 0.0 elsewhere: there
+    |d| + r and q^2 are multiplied by 0 and then given 1 (c = 1), g2 by 0 and given +0.0 (s = t =
+    +0), g_pq kept: EQ_SOA_ROTATE's identity, without a masked store (the other values, x 1.0 and
+    + 0.0, are unchanged)."""
+    gpp, gqq, gam = gram[p], gram[q], gram[p + q + 2]
+    x = _pair(gram, o + p + 2, o + q + 2)                    # (g_op, g_oq)
+    d, g2, rr, qq, c, s, ms = t
     numpy.subtract(gqq, gpp, out=d)
     numpy.copysign(2.0, d, out=g2)     # 2 sign(d), +2 at d = 0: the diagonal never holds -0.0
     g2 *= gam
-    numpy.multiply(d, d, out=rr)
-    numpy.multiply(g2, g2, out=c)      # 4 g_pq^2, the bits of 4.0 * gam * gam
-    rr += c
+    numpy.square(t[:2], out=t[2:4])    # d^2, 4 g_pq^2 (the bits of 4.0 * gam * gam)
+    numpy.add(rr, qq, out=rr)
     numpy.sqrt(rr, out=rr)
-    numpy.abs(d, out=ww)
+    ww = numpy.abs(d, out=d)
     ww += rr                           # |d| + r
-    numpy.multiply(gam, gam, out=s)
-    numpy.multiply(gpp, gqq, out=c)
-    numpy.abs(c, out=c)
-    c *= EPS * EPS
-    numpy.less_equal(s, c, out=idle, casting="unsafe")
-    busy = numpy.subtract(1.0, idle, out=d)
     rr += rr
-    ww *= busy                         # |d| + r, 0 where idle
-    numpy.multiply(rr, ww, out=s)
-    s += idle
-    numpy.sqrt(s, out=s)               # q, 1 where idle
-    ww += idle                         # 1 where idle
-    numpy.divide(ww, s, out=c)         # c, 1 where idle
-    g2 *= busy
-    g2 += 0.0                          # g2, +0.0 where idle
-    numpy.divide(g2, s, out=s)         # s, +0.0 where idle
-    numpy.divide(g2, ww, out=g2)       # t, +0.0 where idle
+    if idle is None:
+        numpy.multiply(rr, ww, out=qq)
+    else:
+        busy = numpy.subtract(1.0, idle, out=qq)
+        ww *= busy
+        g2 *= busy
+        g2 += 0.0
+        numpy.multiply(rr, ww, out=qq)
+        qq += idle
+        ww += idle
+    numpy.sqrt(qq, out=qq)
+    numpy.divide(t[:2], qq, out=t[4:6])   # c, s: (|d| + r, g2) / q
+    numpy.divide(g2, ww, out=g2)       # t
     g2 *= gam                          # t g_pq
     gpp -= g2
     gqq += g2
-    gam *= idle
-    gam += 0.0
-    numpy.multiply(s, oq, out=rr)      # (g_op, g_oq) <- (c g_op - s g_oq, s g_op + c g_oq)
-    numpy.multiply(s, op, out=ww)
-    op *= c
-    op -= rr
-    oq *= c
-    oq += ww
-    vp, vq = V[p], V[q]
-    sq, sp = tv
-    numpy.multiply(s, vq, out=sq)
-    numpy.multiply(s, vp, out=sp)
-    vp *= c
-    vp -= sq
-    vq *= c
-    vq += sp
+    if idle is None:
+        gam[...] = 0.0
+    else:
+        gam *= idle
+    numpy.negative(s, out=ms)
+    ss = t[6:4:-1]                     # (-s, s)
+    tx = t[2:4]
+    numpy.multiply(ss, x[::-1], out=tx)   # (-s x_q, s x_p)
+    x *= c
+    x += tx
+    numpy.multiply(ss[:, None], vpq[::-1], out=tv)
+    vpq *= c
+    vpq += tv
 
 
 def _order(cols, p, q):
@@ -568,21 +620,24 @@ def _svd3_jacobi_soa(a, big):
     their max |A_ij| (NaN where an entry is not finite): (U (3, 3, N), sv (3, N), V (3, 3, N)),
     entry (i, j) of every U in U[i, j]; see svd3_jacobi."""
     n = a.shape[1]
-    t, tv = numpy.empty((7, n)), numpy.empty((2, 3, n))     # the rotations' temporaries, else scratch rows
-    gram = numpy.empty((6, n))
-    g = dict(zip(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)), gram))   # g[i, j]: entry (i, j) of A^T A, i <= j
-    for i, gi in enumerate((gram[:3], gram[3:5], gram[5:])):   # column i of A with columns i, ..., 2
-        _dot3(a[i::3, None], [a[3 * r + i:3 * r + 3] for r in range(3)], gi, t[:len(gi)])
-    cols = numpy.zeros((3, 7, n))                            # per column j: its norm, W[:, j], V[:, j]
-    V = cols[:, 4:]                                          # V[j, r]: entry (r, j)
+    t, tv = _empty((7, n)), _empty((2, 3, n))               # the rotations' temporaries, else scratch rows
+    gram = _empty((6, n))                                    # A^T A: g00, g11, g22, then g01, g02, g12
+    rows = [a[3 * r:3 * r + 3] for r in range(3)]            # rows[r][k]: entry (r, k)
+    _dot3(rows, rows, gram[:3], t[:3])
+    _dot3([x[0, None] for x in rows], [x[1:] for x in rows], gram[3:5], t[:2])
+    _dot3([x[1] for x in rows], [x[2] for x in rows], gram[5], t[0])
+    cols = _empty((3, 7, n))                                 # per column j: its norm, W[:, j], V[:, j]
+    V = cols[:, 4:]                                          # V[j, r]: entry (r, j), from I
+    V[...] = 0.0
     V[0, 0] = V[1, 1] = V[2, 2] = 1.0
+    idle = numpy.empty(n, dtype=bool)
     for _ in range(SIMD_SWEEPS):
         for p, q, o in _JACOBI_PLANES:
-            _jacobi_rotate(g, V, p, q, o, t, tv)
+            _jacobi_rotate(gram, V, p, q, o, t, tv, idle)
     ok = (big >= 2.0 ** -100) & (big <= 2.0 ** 100)
     e2 = EPS * EPS
     for p, q, _ in _JACOBI_PLANES:                           # converged by eq_svd3's test
-        ok &= g[p, q] * g[p, q] <= e2 * numpy.abs(g[p, p] * g[q, q])
+        ok &= gram[p + q + 2] * gram[p + q + 2] <= e2 * numpy.abs(gram[p] * gram[q])
     W, nrm = cols[:, 1:4], cols[:, 0]                        # W = A V, W[j, r]: entry (r, j)
     for j in range(3):                                       # rows r of A times column j of V
         _dot3((a[0::3], a[1::3], a[2::3]), V[j, :, None], W[j], tv[0])
@@ -593,7 +648,7 @@ def _svd3_jacobi_soa(a, big):
     _order(cols, 1, 2)
     _order(cols, 0, 1)
     ok &= nrm[2] > SIMD_RANK_RTOL * nrm[0]
-    U = numpy.empty((3, 3, n))                               # U[j, r]: entry (r, j), as W and V
+    U = _empty((3, 3, n))                                    # U[j, r]: entry (r, j), as W and V
     u1, u2, u3 = U
     tmp, nz, proj, n2, side, dropped, p = t                  # nz: the norm, 1 where it is 0
     numpy.equal(nrm[0], 0.0, out=nz, casting="unsafe")
@@ -617,7 +672,7 @@ def _svd3_jacobi_soa(a, big):
         dropped += numpy.abs(p, out=p)
     ok &= dropped <= 0.25 * SVD_RTOL * big
     u3 *= numpy.copysign(1.0, side, out=side)                # side 0 only where sv3 = 0: flagged
-    U, sv, V = U.transpose(1, 0, 2), nrm.copy(), V.transpose(1, 0, 2)
+    U, sv, V = U.transpose(1, 0, 2), nrm, V.transpose(1, 0, 2)
     redo = numpy.flatnonzero(~ok)
     if len(redo):
         Ur, sr, Vr = svd3(a[:, redo].T.reshape(-1, 3, 3))
@@ -632,7 +687,8 @@ def svd3_jacobi(A):
     on contiguous per-entry arrays.  The rows the C blocks flag (a non-finite entry, max |A|
     outside [2^-100, 2^100], the sweeps not converged, sv3 <= EQ_SIMD_RANK_RTOL sv1, components
     of A V that U diag(sv) drops above EQ_SVD_RTOL |A| / 4) are recomputed by svd3."""
-    a = numpy.ascontiguousarray(A.reshape(-1, 9).T)          # a[3 r + k]: entry (r, k) of every A
+    a = _empty((9, A.size // 9))                             # a[3 r + k]: entry (r, k) of every A
+    numpy.copyto(a, A.reshape(-1, 9).T)
     U, sv, V = _svd3_jacobi_soa(a, numpy.abs(a).max(axis=0))
     return (U.transpose(2, 0, 1).reshape(A.shape), sv.T.reshape(A.shape[:-1]),
             V.transpose(2, 0, 1).reshape(A.shape))
@@ -862,7 +918,7 @@ REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 
 
 
 _REFINE_PAIRS = numpy.array(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))).T   # the rows (i, j) of R^T R = I
-_REFINE_C = numpy.array([[0.0]] * 9 + [[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # c: 0, -delta_ij, -1
+_REFINE_C = numpy.array([[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # -delta_ij at the pairs, -1
 
 
 def _planar_refine(a, o):
@@ -872,22 +928,23 @@ def _planar_refine(a, o):
     precision (dot2); o keeps the step where it is a polish.  The operations of the C, in its order."""
     (I, J), delta = _REFINE_PAIRS, numpy.eye(3)
     R, t, n = o[:9], o[9:12], o[12:15]
-    tr, nc = t.repeat(3, axis=0), numpy.tile(n, (3, 1))      # t_i and n_j at entry 3 i + j
+    Rc, count = R.reshape(3, 3, -1), o.shape[1]              # Rc[k, i]: entry (k, i) of R
+    # the residuals in twice the precision (dot2): E = R + t n^T - kappa A from c = R (the C's first
+    # term, R x 1, is exact: its sum is R + 0.0 and its error +0.0), then R^T R - I at the pairs and
+    # n^T n - 1, three terms each
+    xe, ye = _empty((2, 2, 9, count))                        # E's terms: t_i n_j, -kappa A_ij
+    tr, nc = xe[0], ye[0]                                    # t_i and n_j at entry 3 i + j
+    tr.reshape(3, 3, count)[...], nc.reshape(3, 3, count)[...] = t[:, None], n[None]
     kappa = ((R + tr * nc) * a).sum(axis=0) / (a * a).sum(axis=0)   # summed over the entries in order
-    Rc = R.reshape(3, 3, -1)                                 # Rc[k, i]: entry (k, i) of R
-    ci, cj = numpy.concatenate((Rc[:, I], n[:, None]), axis=1), numpy.concatenate((Rc[:, J], n[:, None]), axis=1)
-    # the residuals, one dot2 of three terms per row: E = R + t n^T - kappa A (rows 0-8), then
-    # R^T R - I at the pairs and n^T n - 1 (rows 9-15)
-    res = dot2(((numpy.concatenate((R, ci[0])), numpy.concatenate((numpy.ones_like(R), cj[0]))),
-                (numpy.concatenate((tr, ci[1])), numpy.concatenate((nc, cj[1]))),
-                (numpy.concatenate((numpy.broadcast_to(-kappa, R.shape), ci[2])), numpy.concatenate((a, cj[2])))),
-               _REFINE_C)
-    E, O = res[:9], res[9:]
+    xe[1], ye[1] = -kappa, a
+    xo, yo = _empty((2, 3, 7, count))                        # term k: R_ki R_kj at the pairs, n_k n_k
+    xo[:, :6], yo[:, :6], xo[:, 6], yo[:, 6] = Rc[:, I], Rc[:, J], n, n
+    E, O = dot2(xe, ye, R + 0.0), dot2(xo, yo, _REFINE_C)
     Ec, Ac = E.reshape(3, 3, -1), a.reshape(3, 3, -1)
     RtE = Rc[0, :, None] * Ec[0, None] + Rc[1, :, None] * Ec[1, None] + Rc[2, :, None] * Ec[2, None]
     RtA = Rc[0, :, None] * Ac[0, None] + Rc[1, :, None] * Ac[1, None] + Rc[2, :, None] * Ac[2, None]
     b = Rc[0] * t[0] + Rc[1] * t[1] + Rc[2] * t[2]                # R^T t
-    M, rhs = numpy.zeros((7, 7, o.shape[1])), numpy.empty((7, o.shape[1]))
+    M, rhs = numpy.zeros((7, 7, count)), numpy.empty((7, count))
     dI, dJ = delta[I][:, :, None], delta[J][:, :, None]      # row (i, j), column k: (i == k), (j == k)
     # row (i, j): -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A) = -O + S(R^T E)
     M[:6, :3] = -(dI * n[J][:, None] + n[I][:, None] * dJ)
@@ -921,15 +978,19 @@ def _planar_keep(sol, pts):
         v = [nv[0] * X + nv[1] * Y + nv[2] for X, Y in pts]
         sgn = numpy.copysign(1.0, v[0] + 0.0)
         keep = numpy.logical_and.reduce([sgn * vi > 0.0 for vi in v])
-    t *= sgn * nn + undetermined                             # t sgn nn and n sgn / nn; 1 where n = 0
-    nv *= sgn / (nn + undetermined)
+    f, g = sgn * nn, sgn / nn                                # t sgn nn and n sgn / nn; where n = 0,
+    if undetermined.any():                                   # sgn nn + 1 = 1 and sgn / (nn + 1) = sgn
+        f[undetermined] += 1.0
+        g[undetermined] = sgn[undetermined]
+    t *= f
+    nv *= g
     if len(pts):   # depth at t2 has the sign of (H m)_3, H = R + t n^T, m = (X, Y, 1)
         depth2 = [sol[6] * X + sol[7] * Y + sol[8] + sol[11] * (nv[0] * X + nv[1] * Y + nv[2]) for X, Y in pts]
         keep &= numpy.logical_and.reduce([z > 0.0 for z in depth2])
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
-BLOCK = 5000   # rows per block: a block's SVD arrays stay in the core's L2 cache, and a call's fresh memory small
+BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays fit in L2, a call's fresh memory small
 
 
 def planar_motion(inp, npts=0):
@@ -943,8 +1004,9 @@ def planar_motion(inp, npts=0):
     shape = x.shape[:-1]
     x = x.reshape(-1, x.shape[-1])
     n = len(x)
-    out, status = numpy.empty((n, 32)), numpy.empty(n, dtype=int)
-    size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
+    out, status = _empty((n, 32)), numpy.empty(n, dtype=int)
+    blocks = -(-n // BLOCK)   # the fewest blocks of at most BLOCK rows, of equal size (the last one shorter),
+    size = 8 * -(-n // (8 * blocks)) if n else 1   # a multiple of 8, so that their rows stay aligned (_empty)
     near, kA = [numpy.empty(0, dtype=int)], [numpy.empty((9, 0))]   # per block: its rows near the fold, their k A
     for lo in range(0, n, size):
         b = slice(lo, lo + size)
@@ -958,7 +1020,7 @@ def planar_motion(inp, npts=0):
         two = status[one] == 2
         rows, slot = numpy.concatenate((one, one[two])), numpy.repeat((0, 16), (len(one), two.sum()))
         cols = slot[:, None] + numpy.arange(16)
-        o = out[rows[:, None], cols].T
+        o = numpy.ascontiguousarray(out[rows[:, None], cols].T)   # per value, contiguous rows
         with numpy.errstate(all="ignore"):
             _planar_refine(numpy.concatenate((a, a[:, two]), axis=1), o)
         out[rows[:, None], cols] = o.T
@@ -969,16 +1031,17 @@ def _planar_block(x, npts, out, status):
     """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)) and status ((B,)), the
     solutions unrefined; returns the rows near the fold that have a solution, and their k A ((9, K))."""
     n = len(x)
-    a = numpy.array(x[:, :9].T, order="C")                  # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    a = _empty((9, n))                                      # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    numpy.copyto(a, x[:, :9].T)
     rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
-    finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
+    big = numpy.abs(a).max(axis=0)                           # max |A_ij|, NaN where an entry is NaN
+    finite = numpy.isfinite(big) & numpy.isfinite(rest).all(axis=0)
     tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
     if not finite.all():
-        a[:, ~finite] = 1.0
+        a[:, ~finite], big[~finite] = 1.0, 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
             a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
-        big = numpy.abs(a).max(axis=0)
         e = _max_exponent(big)
         far = numpy.flatnonzero(e)
         if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the
@@ -992,7 +1055,7 @@ def _planar_block(x, npts, out, status):
         # s = det U det V (Part II, Theorem I)
         s = (U11*U22*U33 - U11*U23*U32 - U12*U21*U33 + U12*U23*U31 + U13*U21*U32 - U13*U22*U31)*(V11*V22*V33 - V11*V23*V32 - V12*V21*V33 + V12*V23*V31 + V13*V21*V32 - V13*V22*V31)
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
+        sol = _empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
         # eqaudit.derivations.th2.theorems.theorem2_solutions, in place
         theorem20_rows = numpy.empty((35,) + l1.shape)

@@ -4,6 +4,8 @@ library ``eqaudit_solvers.h``.  Each solver takes an array of shape (..., n_in) 
 holding the number of solutions or a negative error code.  Degenerate instances get a
 status, never an exception; malformed arguments raise TypeError / ValueError.
 """
+import math
+
 import numpy
 
 ERR_NONFINITE = -1
@@ -46,6 +48,16 @@ def _stack(*cols):
     return numpy.moveaxis(out, 0, -1)   # contiguous writes, and a column of the view is contiguous
 
 
+def _empty(shape):
+    """numpy.empty(shape) (float64) starting on a 64-byte boundary, a cache line: NumPy aligns to 16
+    bytes, and an operation on operands that straddle cache lines takes up to twice as long (AVX-512
+    loads and stores); the rows of an (..., N) array are aligned where N is a multiple of 8."""
+    size = math.prod(shape)
+    buf = numpy.empty(size + 7)
+    skip = -buf.ctypes.data % 64 // 8
+    return buf[skip:skip + size].reshape(shape)
+
+
 def svd3(A):
     """A = U diag(s) V^T over a (..., 3, 3) batch, s descending (LAPACK via numpy.linalg.svd)."""
     U, s, Vt = numpy.linalg.svd(A)
@@ -60,22 +72,30 @@ def _two_sum(a, b):
 
 
 def _two_prod(a, b):
-    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma)."""
+    """a b = p + e exactly (Dekker's TwoProduct with Veltkamp's split: NumPy has no fma), the
+    split's halves and e = ((a1 b1 - p) + a1 b2 + a2 b1) + a2 b2 updated in place."""
     p = a * b
-    ca, cb = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1
-    a1, b1 = ca - (ca - a), cb - (cb - b)
+    a1, b1 = 134217729.0 * a, 134217729.0 * b   # 2^27 + 1: c a - (c a - a), the high half
+    a1 -= a1 - a
+    b1 -= b1 - b
     a2, b2 = a - a1, b - b1
-    return p, ((a1 * b1 - p) + a1 * b2 + a2 * b1) + a2 * b2
+    e = a1 * b1
+    e -= p
+    e += a1 * b2
+    e += a2 * b1
+    e += a2 * b2
+    return p, e
 
 
-def dot2(terms, c=0.0):
-    """c + the sum of x y over the pairs (x, y) of terms, in that order, element-wise (arrays or
-    scalars, broadcast together) as if computed in twice the precision (Dot2, like eq_dot2)."""
+def dot2(x, y, c=0.0):
+    """c + the sum of x[k] y[k] over k, in that order, element-wise (arrays broadcast together) as
+    if computed in twice the precision (Dot2, like eq_dot2); every product and its error in one
+    pass over the stacked terms, then the sums."""
+    p, pe = _two_prod(x, y)
     s, e = c, 0.0
-    for x, y in terms:
-        p, pe = _two_prod(x, y)
-        s, t = _two_sum(s, p)
-        e = e + (t + pe)
+    for pk, pek in zip(p, pe):
+        s, t = _two_sum(s, pk)
+        e = e + (t + pek)
     return s + e
 
 
@@ -109,8 +129,9 @@ def _solve_columns(A, b):
     """solve on systems stored by entry: A[i, j] ((n, n, K)) and b[i] ((n, K)) hold entry (i, j)
     of the K matrices and i of the right-hand sides; (x (n, K), ok (K,)), the same bits as solve."""
     n, count = b.shape
-    ok = numpy.isfinite(A).all(axis=(0, 1)) & numpy.isfinite(b).all(axis=0)
-    ea, eb = _max_exponent(numpy.abs(A).max(axis=(0, 1))), _max_exponent(numpy.abs(b).max(axis=0))
+    big, bmax = numpy.abs(A).max(axis=(0, 1)), numpy.abs(b).max(axis=0)   # NaN where an entry is NaN
+    ok = numpy.isfinite(big) & numpy.isfinite(bmax)
+    ea, eb = _max_exponent(big), _max_exponent(bmax)
     m = numpy.empty((n, n + 1, count))                       # m[i, j]: entry (i, j) of every [A | b]
     m[:, :n], m[:, n] = A, b
     r = numpy.flatnonzero(ea)   # the systems out of range (rare), scaled by 2^-e
@@ -122,7 +143,9 @@ def _solve_columns(A, b):
     r = numpy.flatnonzero(~ok)
     if r.size:
         m[:, :n, r], m[:, n, r] = numpy.eye(n)[:, :, None], 0.0
-    big = numpy.abs(m[:, :n]).max(axis=(0, 1))
+    r = numpy.flatnonzero((ea != 0) | ~ok)   # big: max |A_ij| of the systems solved, where changed
+    if r.size:
+        big[r] = numpy.abs(m[:, :n, r]).max(axis=(0, 1))
     flat, at = m.reshape(-1), numpy.arange((n + 1) * count).reshape(n + 1, count)   # at: row 0's flat indices
     for k in range(n):
         col = numpy.abs(m[k:, k])    # the first largest, as eq_solve: a row replaces it only if larger
@@ -144,7 +167,8 @@ def _solve_columns(A, b):
             s -= m[i, j] * x[j]
         x[i] = s / m[i, i]
     r = numpy.flatnonzero(ea != eb)
-    x[:, r] = _scale2(x[:, r], (eb - ea)[r])
+    if r.size:
+        x[:, r] = _scale2(x[:, r], (eb - ea)[r])
     ok &= numpy.isfinite(x).all(axis=0)
     return x, ok
 

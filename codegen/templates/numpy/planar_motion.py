@@ -2,7 +2,7 @@ REFINE_ERROR = 3e-14   # as EQ_REFINE_ERROR: refine where eps l2 / sqrt(gap (l1 
 
 
 _REFINE_PAIRS = numpy.array(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))).T   # the rows (i, j) of R^T R = I
-_REFINE_C = numpy.array([[0.0]] * 9 + [[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # c: 0, -delta_ij, -1
+_REFINE_C = numpy.array([[-1.0], [0.0], [0.0], [-1.0], [0.0], [-1.0], [-1.0]])   # -delta_ij at the pairs, -1
 
 
 def _planar_refine(a, o):
@@ -12,22 +12,23 @@ def _planar_refine(a, o):
     precision (dot2); o keeps the step where it is a polish.  The operations of the C, in its order."""
     (I, J), delta = _REFINE_PAIRS, numpy.eye(3)
     R, t, n = o[:9], o[9:12], o[12:15]
-    tr, nc = t.repeat(3, axis=0), numpy.tile(n, (3, 1))      # t_i and n_j at entry 3 i + j
+    Rc, count = R.reshape(3, 3, -1), o.shape[1]              # Rc[k, i]: entry (k, i) of R
+    # the residuals in twice the precision (dot2): E = R + t n^T - kappa A from c = R (the C's first
+    # term, R x 1, is exact: its sum is R + 0.0 and its error +0.0), then R^T R - I at the pairs and
+    # n^T n - 1, three terms each
+    xe, ye = _empty((2, 2, 9, count))                        # E's terms: t_i n_j, -kappa A_ij
+    tr, nc = xe[0], ye[0]                                    # t_i and n_j at entry 3 i + j
+    tr.reshape(3, 3, count)[...], nc.reshape(3, 3, count)[...] = t[:, None], n[None]
     kappa = ((R + tr * nc) * a).sum(axis=0) / (a * a).sum(axis=0)   # summed over the entries in order
-    Rc = R.reshape(3, 3, -1)                                 # Rc[k, i]: entry (k, i) of R
-    ci, cj = numpy.concatenate((Rc[:, I], n[:, None]), axis=1), numpy.concatenate((Rc[:, J], n[:, None]), axis=1)
-    # the residuals, one dot2 of three terms per row: E = R + t n^T - kappa A (rows 0-8), then
-    # R^T R - I at the pairs and n^T n - 1 (rows 9-15)
-    res = dot2(((numpy.concatenate((R, ci[0])), numpy.concatenate((numpy.ones_like(R), cj[0]))),
-                (numpy.concatenate((tr, ci[1])), numpy.concatenate((nc, cj[1]))),
-                (numpy.concatenate((numpy.broadcast_to(-kappa, R.shape), ci[2])), numpy.concatenate((a, cj[2])))),
-               _REFINE_C)
-    E, O = res[:9], res[9:]
+    xe[1], ye[1] = -kappa, a
+    xo, yo = _empty((2, 3, 7, count))                        # term k: R_ki R_kj at the pairs, n_k n_k
+    xo[:, :6], yo[:, :6], xo[:, 6], yo[:, 6] = Rc[:, I], Rc[:, J], n, n
+    E, O = dot2(xe, ye, R + 0.0), dot2(xo, yo, _REFINE_C)
     Ec, Ac = E.reshape(3, 3, -1), a.reshape(3, 3, -1)
     RtE = Rc[0, :, None] * Ec[0, None] + Rc[1, :, None] * Ec[1, None] + Rc[2, :, None] * Ec[2, None]
     RtA = Rc[0, :, None] * Ac[0, None] + Rc[1, :, None] * Ac[1, None] + Rc[2, :, None] * Ac[2, None]
     b = Rc[0] * t[0] + Rc[1] * t[1] + Rc[2] * t[2]                # R^T t
-    M, rhs = numpy.zeros((7, 7, o.shape[1])), numpy.empty((7, o.shape[1]))
+    M, rhs = numpy.zeros((7, 7, count)), numpy.empty((7, count))
     dI, dJ = delta[I][:, :, None], delta[J][:, :, None]      # row (i, j), column k: (i == k), (j == k)
     # row (i, j): -(a n^T + n a^T) - (b dn^T + dn b^T) + dkappa S(R^T A) = -O + S(R^T E)
     M[:6, :3] = -(dI * n[J][:, None] + n[I][:, None] * dJ)
@@ -61,15 +62,19 @@ def _planar_keep(sol, pts):
         v = [nv[0] * X + nv[1] * Y + nv[2] for X, Y in pts]
         sgn = numpy.copysign(1.0, v[0] + 0.0)
         keep = numpy.logical_and.reduce([sgn * vi > 0.0 for vi in v])
-    t *= sgn * nn + undetermined                             # t sgn nn and n sgn / nn; 1 where n = 0
-    nv *= sgn / (nn + undetermined)
+    f, g = sgn * nn, sgn / nn                                # t sgn nn and n sgn / nn; where n = 0,
+    if undetermined.any():                                   # sgn nn + 1 = 1 and sgn / (nn + 1) = sgn
+        f[undetermined] += 1.0
+        g[undetermined] = sgn[undetermined]
+    t *= f
+    nv *= g
     if len(pts):   # depth at t2 has the sign of (H m)_3, H = R + t n^T, m = (X, Y, 1)
         depth2 = [sol[6] * X + sol[7] * Y + sol[8] + sol[11] * (nv[0] * X + nv[1] * Y + nv[2]) for X, Y in pts]
         keep &= numpy.logical_and.reduce([z > 0.0 for z in depth2])
     return (keep | undetermined) & numpy.isfinite(sol).all(axis=0)
 
 
-BLOCK = 5000   # rows per block: a block's SVD arrays stay in the core's L2 cache, and a call's fresh memory small
+BLOCK = 5000   # rows per block (a multiple of 8): a block's SVD arrays fit in L2, a call's fresh memory small
 
 
 def planar_motion(inp, npts=0):
@@ -83,8 +88,9 @@ def planar_motion(inp, npts=0):
     shape = x.shape[:-1]
     x = x.reshape(-1, x.shape[-1])
     n = len(x)
-    out, status = numpy.empty((n, 32)), numpy.empty(n, dtype=int)
-    size = -(-n // -(-n // BLOCK)) if n else 1   # the fewest blocks of at most BLOCK rows, of equal size
+    out, status = _empty((n, 32)), numpy.empty(n, dtype=int)
+    blocks = -(-n // BLOCK)   # the fewest blocks of at most BLOCK rows, of equal size (the last one shorter),
+    size = 8 * -(-n // (8 * blocks)) if n else 1   # a multiple of 8, so that their rows stay aligned (_empty)
     near, kA = [numpy.empty(0, dtype=int)], [numpy.empty((9, 0))]   # per block: its rows near the fold, their k A
     for lo in range(0, n, size):
         b = slice(lo, lo + size)
@@ -98,7 +104,7 @@ def planar_motion(inp, npts=0):
         two = status[one] == 2
         rows, slot = numpy.concatenate((one, one[two])), numpy.repeat((0, 16), (len(one), two.sum()))
         cols = slot[:, None] + numpy.arange(16)
-        o = out[rows[:, None], cols].T
+        o = numpy.ascontiguousarray(out[rows[:, None], cols].T)   # per value, contiguous rows
         with numpy.errstate(all="ignore"):
             _planar_refine(numpy.concatenate((a, a[:, two]), axis=1), o)
         out[rows[:, None], cols] = o.T
@@ -109,16 +115,17 @@ def _planar_block(x, npts, out, status):
     """planar_motion on the rows x ((B, 10 + 2 npts)) into out ((B, 32)) and status ((B,)), the
     solutions unrefined; returns the rows near the fold that have a solution, and their k A ((9, K))."""
     n = len(x)
-    a = numpy.array(x[:, :9].T, order="C")                  # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    a = _empty((9, n))                                      # a[3 r + k]: entry (r, k) of k A (signed, scaled)
+    numpy.copyto(a, x[:, :9].T)
     rest = numpy.array(x[:, 9:].T, order="C")               # tol, then the points
-    finite = numpy.isfinite(a).all(axis=0) & numpy.isfinite(rest).all(axis=0)
+    big = numpy.abs(a).max(axis=0)                           # max |A_ij|, NaN where an entry is NaN
+    finite = numpy.isfinite(big) & numpy.isfinite(rest).all(axis=0)
     tol, pts = rest[0], rest[1:].reshape(npts, 2, n)
     if not finite.all():
-        a[:, ~finite] = 1.0
+        a[:, ~finite], big[~finite] = 1.0, 1.0
     with numpy.errstate(all="ignore"):   # non-finite rows are flagged by the status, not by warnings
         if npts:   # the sign of A: (k A m)_3 > 0 at the first point (its depth at t2)
             a *= numpy.where(a[6] * pts[0, 0] + a[7] * pts[0, 1] + a[8] < 0.0, -1.0, 1.0)
-        big = numpy.abs(a).max(axis=0)
         e = _max_exponent(big)
         far = numpy.flatnonzero(e)
         if len(far):   # 2^-e A with max |A_ij| in [1/2, 1), as eq_planar_signed: exact, and the
@@ -131,7 +138,7 @@ def _planar_block(x, npts, out, status):
         equal12, equal23 = l1 - l2 <= tol * l1, l2 - l3 <= tol * l1
         #@sign@
         case3, case1 = equal12 & equal23, equal12 ^ equal23
-        sol = numpy.empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
+        sol = _empty((32, n))   # sol[16 m + k]: value k of solution m (R, t, n, the case)
         first, second = sol[:16], sol[16:]
         #@theorem2@
         first[15] = second[15] = 2.0
