@@ -31,8 +31,8 @@ VARYING = ("the two sides differ by the factor (R0^T A R0)_33, which varies from
            "printed matrices can supply it")
 
 
-def _four(derived, no_repair="", lost=""):
-    return lambda: Target(derived=derived(), scene=sc.four_scene(), no_repair=no_repair, lost=lost)
+def _four(derived, no_repair=""):
+    return lambda: Target(derived=derived(), scene=sc.four_scene(), no_repair=no_repair)
 
 
 CASE = "the seed confuses the case of x and X (a transcription slip): the reading restores it"
@@ -417,11 +417,11 @@ CLAIMS = [
           notes="(4), kA = R + Δ(a b c), is th2.eq9."),
     claim("eq5", "(5)-(6)", r"From (3), we have … M … (5) … where … M",
           f"{_printed_M()}*Matrix([a1, a2, a3, a4, a5, a6, a7, a8]) = Matrix([X1', Y1', X2', Y2', X3', Y3', X4', Y4'])",
-          _four(_system, lost="(5) and (6), the linear system M a = X' for a_1..a_8 (the seed keeps only 'M')"),
-          seed_lines=(1283, 1299),
-          transcription="(5) and (6) are lost in the seed (only 'M' survives). The formula is a reconstruction from what the "
-                        "text says they are, the linear system (3) gives for a_1..a_8 with each denominator cleared (row "
-                        "2i-1 for X'_i, row 2i for Y'_i); it is not judged, being made from the derivation."),
+          _four(_system), seed_lines=(1283, 1299),
+          transcription="The seed keeps (5)'s two vectors and (6)'s 64 cells as a broken layout (bullets, the matrix as "
+                        "tab-separated cells, sub- and superscripts as separate tokens, the case of x/X and two primes of "
+                        "rows 6-7 lost in the cells); reconstructed from the cells row by row: row 2i-1 "
+                        "[X_i, Y_i, 1, 0, 0, 0, -X_i X'_i, -Y_i X'_i], row 2i [0, 0, 0, X_i, Y_i, 1, -X_i Y'_i, -Y_i Y'_i]."),
     claim("eq9", "(9)", r"X_0' = a_3 = a_3^{(0)}, Y_0' = a_6 = a_6^{(0)}", "Matrix([X0', Y0']) = Matrix([a3, a6])",
           _four(forms.origin_image), seed_lines=(1323, 1328),
           transcription="a_i and a_i^(0) are the same model values (the reference parameters solve (5))."),

@@ -13,7 +13,7 @@ from claims.th3 import section4 as s4
 VERDICTS = {
     "th3.eq0": "confirmed",
     "th3.eq3": "discrepancy",
-    "th3.eq5": "unverifiable",
+    "th3.eq5": "confirmed",
     "th3.eq9": "confirmed",
     "th3.eq12": "unverifiable",
     "th3.lemma1": "confirmed",
@@ -204,10 +204,9 @@ def test_derived_is_never_a_placeholder(results):
 
 
 def test_lost_systems_are_unverifiable_and_check_a_transcription(claims, results):
-    """(5) and (12) are lost in the seed: not judged (their formulas are reconstructions from the derivation), but a
+    """(12)'s D and B are lost in the seed: not judged (its formula is a reconstruction from the derivation), but a
     reader's transcription of the printed text is judged against the derivation."""
-    for cid in ("th3.eq5", "th3.eq12"):
-        assert results[cid].verdict == "unverifiable" and f"eqaudit check {cid}" in results[cid].summary
+    assert results["th3.eq12"].verdict == "unverifiable" and "eqaudit check th3.eq12" in results["th3.eq12"].summary
     good = claims["th3.eq12"].formula
     assert judge(claims["th3.eq12"], good).verdict == "confirmed"
     bad = good.replace("Y1*e1]", "-Y1*e1]", 1)
