@@ -62,7 +62,7 @@ THREE_VIEWS = Finding("th3.three-views",
                       "views 1 and 3 share the centre, or when V23 is V21 with columns 1 and 3 interchanged and "
                       "δ' = 1/δ, both plane orientations are common to the two motions and two solutions remain. The "
                       "proof fails on exactly these: step (i), both orientations common ⇒ V21 = V23 diag(±1), misses "
-                      "the second (w, w' fix the normals only up to independent scales; step (ii), Λ21 = g Λ23, rests "
+                      "the second (w, w' fix the unit normals only up to independent signs; step (ii), Λ21 = g Λ23, rests "
                       "on it), and step (iii)'s contradiction is none on the first (Λ13 ∝ I makes t1 -> t3 a pure "
                       "rotation, Part II's Theorem III, which says nothing about the plane).",
                       "error")

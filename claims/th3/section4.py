@@ -139,10 +139,11 @@ def _eq50_51() -> Evidence:
                     f"diag(±1) in {rot.same_frame}/{rot.instances}. Family (b) (V23 = V21 with columns 1 and 3 interchanged, "
                     f"δ' = 1/δ): {'/'.join(map(str, swp.common_normals))} orientations common in all {swp.instances}, but V21 = V23 diag(±1) in {swp.same_frame}/"
                     f"{swp.instances}: there V23 (δ', 0, 1) = V21 (1, 0, 1/δ) ∥ d1 while V23 (-δ', 0, 1) ∥ -d2, so with one "
-                    f"w' for both normals (48)-(49) give d1' ∥ d1 and d2' ∥ -d2: neither (50) nor (51) holds for any common "
-                    f"scale, and V1^(2,1) ∥ V3^(2,3) and V3^(2,1) ∥ V1^(2,3) (computed from the SVDs) in {swp.swapped_frame}/"
+                    f"w' for both normals (48)-(49) give d1' ∥ d1 and d2' ∥ -d2: neither (50) nor (51) holds for either "
+                    f"sign of w', and V1^(2,1) ∥ V3^(2,3) and V3^(2,1) ∥ V1^(2,3) (computed from the SVDs) in {swp.swapped_frame}/"
                     f"{swp.instances}, not V3^(2,1) = ±V3^(2,3) as (52) with (57) would give. Equal orientations fix the normals "
-                    f"only up to independent scales (w is 'some normalizing constant'), so step (i) misses this case.",
+                    f"only up to independent signs (w, w' normalise each pair to unit length, each with its own sign), so step (i) "
+                    f"misses this case.",
                     {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}}, assumptions=VIEWS_SETUP)
 
 
