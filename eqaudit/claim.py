@@ -81,6 +81,9 @@ class Target:
     printed formula is not in the seeds, only what survives of it: the claim is then
     ``unverifiable`` (its formula, a reconstruction, would be checked against the derivation it was
     made from), and ``eqaudit check`` judges a reader's transcription against the derivation.
+    ``built_in`` (when set) says what of the claim the scene's construction builds in: a proof on the
+    scene then proves nothing, and agreement counts as ``confirmed_numerically``, earned at the scene's
+    unbuilt points (:attr:`eqaudit.scene.Scene.unbuilt`, required).
     """
 
     derived: sp.Basic | list
@@ -93,10 +96,13 @@ class Target:
     extra_symbols: tuple[sp.Symbol, ...] = ()
     no_repair: str = ""  # when set: why a single-edit repair search is pointless here (it is skipped)
     lost: str = ""
+    built_in: str = ""
 
     def __post_init__(self):
         if self.defined_up_to not in UP_TO:
             raise ValueError(f"defined_up_to must be one of {UP_TO}, not {self.defined_up_to!r}")
+        if self.built_in and self.scene.unbuilt is None:
+            raise ValueError(f"scene {self.scene.name} builds the claim in ({self.built_in}) but has no unbuilt points")
 
     @property
     def namespace(self) -> Namespace:

@@ -34,7 +34,11 @@ class Scene:
     ``values`` gives every claim symbol as an expression of ``params`` (the forward
     model); ``draw(rng)`` returns one admissible parameter point as exact rationals
     (redrawing internally until the stated ``hypotheses`` hold).  Angles enter as
-    ``2*atan(t)`` of a rational ``t``, so symbolic substitution stays rational.
+    ``2*atan(t)`` of a rational ``t``, so symbolic substitution stays rational.  ``unbuilt``
+    (optional) gives points of the same model drawn without the scene's construction, every
+    claim symbol's value computed numerically (e.g. a motion's SVD frame from its SVD rather
+    than drawn in it): a published statement must agree there too, so that what the
+    construction builds in is tested.
     """
 
     name: str
@@ -43,6 +47,7 @@ class Scene:
     draw: Callable[[random.Random], Mapping[sp.Symbol, sp.Rational]]
     hypotheses: tuple[str, ...] = ()
     admissible: Callable[[Mapping[sp.Symbol, sp.Rational]], bool] | None = None   # the draw's screen, if stated
+    unbuilt: Callable[[], list[dict[sp.Symbol, mpmath.mpf]]] | None = None
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self):

@@ -17,3 +17,31 @@ def test_a_scene_refuses_a_value_for_a_parameter():
         Scene("bad", (a,), {a: -a, b: 2 * a}, lambda rng: {a: sp.Integer(1)})
     ok = Scene("ok", (a,), {a: a, b: 2 * a}, lambda rng: {a: sp.Rational(random.Random(0).randint(1, 5))})
     assert ok.points(1, 30)[0][b] == 2 * ok.points(1, 30)[0][a]
+
+
+def _built_in_claim(unbuilt_y, built_in=""):
+    """y = 2 x on a scene that builds y = 2 x in; its unbuilt points give y = unbuilt_y(x)."""
+    import mpmath
+    from eqaudit import Claim, Target
+    x, y, t = sp.symbols("x y t")
+    unbuilt = [{t: mpmath.mpf(v), x: mpmath.mpf(v), y: mpmath.mpf(unbuilt_y(v))} for v in ("0.3", "1.7", "2.9")]
+    scene = Scene("toy", (t,), {t: t, x: t, y: 2 * t}, lambda rng: {t: sp.Rational(rng.randint(1, 9), 7)},
+                  unbuilt=lambda: unbuilt)
+    target = Target(derived=sp.Eq(y, 2 * x), scene=scene, built_in=built_in)
+    return Claim(id="toy.eq1", source="test", label="(1)", section="S", latex="y = 2x", formula="y = 2*x",
+                 target=lambda: target)
+
+
+def test_a_statement_must_agree_where_the_scene_does_not_build_it_in():
+    """On the scene y = 2x holds by construction; at unbuilt points where y = 3x it is a discrepancy there, and
+    where y = 2x holds too it is confirmed (with a proof) or, if the target says the scene builds it in, only
+    confirmed numerically."""
+    from eqaudit.verdict import judge
+    wrong = judge(_built_in_claim(lambda v: 3 * float(v)))
+    assert wrong.verdict == "discrepancy" and "drawn without" in wrong.summary and wrong.counterexample["left"]
+    assert judge(_built_in_claim(lambda v: 2 * float(v))).verdict == "confirmed"
+    built = judge(_built_in_claim(lambda v: 2 * float(v), built_in="y = 2x is how y is drawn"))
+    assert built.verdict == "confirmed_numerically" and "by its construction" in built.summary
+    with pytest.raises(ValueError, match="no unbuilt points"):
+        from eqaudit import Target
+        Target(derived=sp.Integer(0), scene=Scene("bare", (), {}, lambda rng: {}), built_in="x")

@@ -39,6 +39,9 @@ def _on(case, derived, prove=True, **kw):
     return lambda: Target(derived=derived(), scene=fr.scene(case), prove_on_model=prove, **kw)
 
 
+BUILT_I = ("Theorem I's scene is drawn in the SVD frame with R' = diag(1, 1, s), Δ' = (0, 0, r - s) and D = diag(1, 1, r), "
+           "so k λ1 = 1")
+BUILT_II = ("Theorem II's scene is drawn in the SVD frame with R' of (49)'s form, Δ'_y = 0 and D_22 = 1, so k λ2 = 1")
 K_NEGATIVE = ("the formula holds where k > 0; where k < 0 (every point used in front of the camera, the plane's point "
               "on the optical axis behind it at t1 or t2: th2.k_positive) the same formula holds for -A, whose SVD is "
               "(-U) Λ V^T. No edit of one symbol repairs that: the sign of A must be fixed first, by the depth of a "
@@ -414,28 +417,6 @@ def _s_unique() -> Evidence:
                     assumptions=sc.hypotheses, repairs=("U_i for U_1",))
 
 
-def _general(case: str, fact: str, text: str, k_positive: bool = True) -> Evidence:
-    """A step of Theorem ``case``'s proof about its SVD frame, counted on random general motions (:func:`frame_facts`):
-    on the frame scene it would hold by construction, since that scene is built in this frame."""
-    t = nu.frame_facts(case, k_positive=k_positive)
-    hits = getattr(t, fact)
-    motions = {"II": "R, Δ and the plane drawn freely (distinct singular values)", "I": "Δ = q R (a, b, c) drawn "
-               "(λ1 = λ2 != λ3)"}[case]
-    return Evidence(hits == t.instances, False, text,
-                    f"On {t.instances} random motions of Theorem {case} ({motions}; four points in front at t1 and t2, "
-                    f"k {'>' if k_positive else '<'} 0), with U, V from the SVD of A = H/k at 50 digits and k = H_33: "
-                    f"{text} in {hits}/{t.instances}. (The theorem's own scene is built in this frame, where the step "
-                    f"holds by construction; these motions assume nothing of it.)",
-                    None if hits == t.instances else {"point": t.example}, assumptions=fr.scene(case).hypotheses)
-
-
-def _both_signs_k1() -> Evidence:
-    """(27) k λ1 = +1 or -1, before the proof fixes k > 0: on Theorem I's general motions with k > 0 and with k < 0."""
-    pos, neg = _general("I", "k", "|k| λ1 = 1"), _general("I", "k", "|k| λ1 = 1", k_positive=False)
-    return Evidence(pos.holds and neg.holds, False, "k λ1 = \\pm 1", pos.details + " With k < 0: " + neg.details,
-                    pos.counterexample or neg.counterexample, assumptions=pos.assumptions)
-
-
 def _circle_perpendicular() -> Evidence:
     """λ1 = λ2 != λ3: the only plane on which Λ^2 - μ^2 I vanishes is z_n = 0 (μ = λ1), whose axis is the longest
     only if λ3 < λ1; the forward model R = I, Δ = (0, 0, 1), plane z = 1 gives λ3 > λ1."""
@@ -658,25 +639,27 @@ CLAIMS = [
     claim("eq25", "(25)", r"R' = \begin{bmatrix} k\lambda_1 & 0 & -w \cdot \Delta x' \\ 0 & k\lambda_1 & -w \cdot \Delta y' \\ 0 & 0 & k\lambda_3 - w \cdot \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1, 0, -w*Deltax'], [0, k*lambda1, -w*Deltay'], [0, 0, k*lambda3 - w*Deltaz']])",
           _on("I", _t1f("Rp", "dp")), notes="R' = U^T R V (23), Δ' = U^T Δ (24).", seed_lines=(690, 693)),
-    claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0", _on("I", _t1f("dp")),
+    claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0",
+          _on("I", _t1f("dp"), built_in=BUILT_I),
           try_latex_parser=True, seed_lines=(697, 699)),
     claim("nonzero", "(26) factors", r"\lambda_1 and k cannot be zero since were \lambda_1 or k to be zero, the 1st and 2nd columns of (25) would be zero, which contradicts the fact that R' is orthonormal. Obviously, w cannot vanish either, otherwise, a, b and c would vanish, which contradicts (3).",
           None, _prop(_nonzero_k_lambda_w), seed_lines=(701, 701)),
-    claim("eq26.x", "(26) Δx'", r"Similarly, one can show that \Delta x' = 0", None,
-          _prop(lambda: _general("I", "translation", "Δ' = U^T Δ has Δx' = Δy' = 0")), seed_lines=(703, 703)),
-    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", None,
-          _prop(lambda: _both_signs_k1()), seed_lines=(703, 705)),
-    claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1", _on("I", _eq28),
+    claim("eq26.x", "(26) Δx'", r"Similarly, one can show that \Delta x' = 0", "Deltax' = 0",
+          _on("I", _t1f("dp"), built_in=BUILT_I), seed_lines=(703, 703)),
+    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I", _t1f("k"), built_in=BUILT_I),
+          transcription="'+1 or -1' transcribed as (k λ1)^2 = 1.", seed_lines=(703, 705)),
+    claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1",
+          _on("I", _eq28, built_in=BUILT_I),
           transcription="'+1 or -1' transcribed as a square equal to 1.", seed_lines=(707, 707)),
     claim("eq29", "(29)", r"z' = k(a_7x + a_8y + z)", "z' = k*(a7*x + a8*y + z)",
           lambda: Target(derived=sp.Eq(d.zp, (d.homography() * sp.Matrix([d.x, d.y, d.z]))[2]), scene=d.MOTION),
           try_latex_parser=True, seed_lines=(711, 714)),
     claim("k_positive", "(29) k > 0", "We show that k has to be positive: … For x = 0 and y = 0, z' = kz. Since the object must be in front of the camera, z and z' are both positive, which implies that k is positive.",
           None, _prop(_k_positive), seed_lines=(709, 716), finding=K_POSITIVE),
-    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", None, _prop(lambda: _general("I", "k", "k λ1 = 1")),
-          seed_lines=(718, 720)),
+    claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I", _t1f("k"), built_in=BUILT_I),
+          try_latex_parser=True, seed_lines=(718, 720)),
     claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & & \\ & 1 & & \\ & & s \end{bmatrix}",
-          None, _prop(lambda: _general("I", "rotation", "R' = U^T R V = diag(1, 1, s), s = det U det V")),
+          f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _on("I", _t1f("Rp"), built_in=BUILT_I),
           transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727)),
     claim("eq30.frame", "(30) R'", r"Since R' = URV^T",
           f"{FRAME} = {mat('U')}*{mat('R')}*{mat_t('V')}",
@@ -783,13 +766,13 @@ CLAIMS = [
     claim("eq46", "(46)", r"R' = \begin{bmatrix} k\lambda_1 - \delta \cdot \Delta x' & 0 & -\Delta x' \\ -\delta \cdot \Delta y' & k\lambda_2 & -\Delta y' \\ -\delta \cdot \Delta z' & 0 & k\lambda_3 - \Delta z' \end{bmatrix}",
           f"{FRAME} = Matrix([[k*lambda1 - delta*Deltax', 0, -Deltax'], [-delta*Deltay', k*lambda2, -Deltay'], [-delta*Deltaz', 0, k*lambda3 - Deltaz']])",
           _on("II", _t2f("Rp", "dp", "k")), notes="R' = U^T R V (44), Δ' = w U^T Δ (45).", seed_lines=(914, 917)),
-    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", None,
-          _prop(lambda: _general("II", "translation", "Δy' = (U^T Δ)_2 = 0")), seed_lines=(921, 925)),
-    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", None, _prop(lambda: _general("II", "k", "k λ2 = 1")),
+    claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0",
+          _on("II", _t2f("dp"), built_in=BUILT_II), seed_lines=(921, 925)),
+    claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2", _on("II", _t2f("k"), built_in=BUILT_II),
           seed_lines=(932, 932)),
     claim("eq49", "(49)", r"R' = \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix}",
-          None, _prop(lambda: _general("II", "rotation", "R' = U^T R V has (49)'s form, α = R'_11, β = R'_13, "
-                                          "s = det U det V")), seed_lines=(932, 935)),
+          f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _on("II", _t2f("Rp"), built_in=BUILT_II),
+          seed_lines=(932, 935)),
     claim("eq50", "(50)", r"\alpha = \frac{\lambda_1}{\lambda_2} - \delta \cdot \Delta x' = s(k\lambda_3 - \Delta z')",
           "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II", _t2f("alpha", "beta")),
           transcription="The chain of equalities as two components.", seed_lines=(939, 940)),

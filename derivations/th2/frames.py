@@ -16,12 +16,14 @@ import random
 from dataclasses import dataclass
 from functools import lru_cache
 
+import mpmath as mp
 import sympy as sp
 
 from eqaudit import Scene, rational, symbols
 from eqaudit.models.rigid import half_angle, quaternion_rotation
 from eqaudit.models import planar as model
 from eqaudit.models.planar import pa, pb, pc, X, Y
+from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.derivations.th2.theorems import (Rs, T, U, V, Xp, Yp, a_, alpha, beta, delta, delta_n, k, lam, s, w, x, xn, xnp, xp,
                     y, yp, z, zp)
 
@@ -175,15 +177,67 @@ class FrameScene(Scene):
     positive: tuple = ()
 
 
+UNBUILT = 12  # general motions per theorem on which a frame claim must agree too
+
+
+@lru_cache(maxsize=None)
+def unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
+    """Every claim symbol of :func:`frame_values` at ``n`` general motions of Theorem ``case`` ("I" or "II"), at 50
+    digits: R, Δ and the plane drawn (half with det A < 0, where s = -1), the frame from the numeric SVD of A = H/k
+    (det U = +1, the repeated value first for Theorem I), w and δ read off V^T (a, b, c) = w (δ, 0, 1) (w (0, 0, 1)),
+    α, β off R' = U^T R V, and the image point one of the motion's points in front. Nothing of the frame is drawn."""
+    rng = random.Random(f"th2/unbuilt/{case}")
+    out = []
+    with mp.workdps(nu.DPS):
+        for i in range(n):
+            m = nu.random_motion(rng, case + "-" * (i % 2))
+            lam_, Um, Vm = nu.svd(m.A)
+            if case == "I":
+                lam_, Um, Vm = nu.double_first(lam_, Um, Vm)
+            if mp.det(Um) < 0:   # the frame scene's convention: U a rotation, det V = s (A unchanged)
+                for r in range(3):
+                    Um[r, 2], Vm[r, 2] = -Um[r, 2], -Vm[r, 2]
+            sv = mp.sign(mp.det(Vm))
+            nv = Vm.T * m.n
+            wv = nv[2]
+            Xv, Yv = m.points[0]
+            ray = mp.matrix([Xv, Yv, 1])
+            p = ray / (m.n.T * ray)[0]
+            q = m.H * p
+            pn, qn = Vm.T * p, Vm.T * q
+            Rp = Um.T * m.R * Vm
+            dprime = wv * (Um.T * m.t) if case == "II" else Um.T * m.t
+            A = m.A
+            pt = {lam[j]: lam_[j] for j in range(3)}
+            pt.update({s: sv, w: wv, k: m.k, pa: m.n[0], pb: m.n[1], pc: m.n[2], X: Xv, Y: Yv, x: p[0], y: p[1],
+                       z: p[2], xp: q[0], yp: q[1], zp: q[2], Xp: q[0] / q[2], Yp: q[1] / q[2]})
+            pt.update({U[j]: Um[j // 3, j % 3] for j in range(9)})
+            pt.update({V[j]: Vm[j // 3, j % 3] for j in range(9)})
+            pt.update({Rs[j]: m.R[j // 3, j % 3] for j in range(9)})
+            pt.update({T[j]: m.t[j] for j in range(3)})
+            pt.update({a_[j]: A[j // 3, j % 3] for j in range(8)})
+            pt.update({delta_n[j]: dprime[j] for j in range(3)})
+            pt.update({xn[j]: pn[j] for j in range(3)})
+            pt.update({xnp[j]: qn[j] for j in range(3)})
+            if case == "II":
+                pt.update({alpha: Rp[0, 0], beta: Rp[0, 2], delta: nv[0] / nv[2]})
+            missing = set(frame_values(case)) - set(pt)
+            assert not missing, missing
+            out.append(pt)
+    return tuple(out)
+
+
 @lru_cache(maxsize=None)
 def scene(case: str) -> Scene:
-    """The scene of Theorem ``case``: motions with that multiplicity of singular values."""
+    """The scene of Theorem ``case``: motions with that multiplicity of singular values, drawn in their SVD frame;
+    for Theorems I and II also general motions (:func:`unbuilt_points`), on which the frame is not built in."""
     params = scene_params(case)
     signs = "s = det U det V = +1" if case == "III0" else "s = det U det V drawn as +1 and -1"
     hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2", signs, "F = 1")
     cases = ({s: sp.Integer(1)},) if case == "III0" else ({s: sp.Integer(1)}, {s: sp.Integer(-1)})
+    unbuilt = (lambda: list(unbuilt_points(case))) if case in ("I", "II") else None
     return FrameScene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp, cases=cases,
-                      positive=POSITIVE[case])
+                      positive=POSITIVE[case], unbuilt=unbuilt)
 
 
 # --- Theorem II's proof by contradiction, (58)-(63) ------------------------------------
@@ -278,23 +332,41 @@ def step68_scene() -> Scene:
                  hypotheses=("(64): |x'_n| = k λ1 |x_n|", "(67): |x'_n - Δ'| = |x_n|", "k λ1 != 1 (not forced by the algebra of the step)"))
 
 
+tab = symbols("t_ab")[0]
+
+
 @lru_cache(maxsize=None)
 def readoff_values() -> dict:
-    """β and λ3 solved from (58)'s two rows in the SVD frame (:func:`display58`).
+    """h and λ3 solved from (58)'s two rows in the SVD frame (:func:`display58`).
 
-    α, δ, s, w, h, λ2 are free; the two rows fix β and λ3, so (58) holds.
+    R' of (49) orthogonal: α = cos, β = sin of the half-angle parameter t_ab; δ, s, w, λ2 free; row 1 fixes h and
+    row 3 λ3, so (58) holds.
     """
-    sol = sp.solve(display58(), [beta, lam[2]], dict=True)[0]
-    vals = {v: v for v in (alpha, delta, s, w, h, lam[1])}
-    vals.update({beta: sp.factor(sol[beta]), lam[2]: sp.factor(sol[lam[2]])})
+    ca, sa = half_angle(tab)
+    rows = [r.xreplace({alpha: ca, beta: sa}) for r in display58()]
+    hv = sp.solve(rows[0], h)[0]
+    l3 = sp.solve(rows[1].xreplace({h: hv}), lam[2])[0]
+    vals = {v: v for v in (tab, delta, s, w, lam[1])}
+    vals.update({alpha: ca, beta: sa, h: sp.factor(hv), lam[2]: sp.factor(l3)})
     return vals
 
 
+@lru_cache(maxsize=None)
+def _readoff_check():
+    return sp.lambdify((tab, delta, s, w, lam[1]), [readoff_values()[v] for v in (h, lam[2])], "math")
+
+
 def _readoff_draw(rng: random.Random) -> dict:
+    """(58)'s points with 0 < λ3 < λ2 and h defined (αδ + β away from 0)."""
+    f = _readoff_check()
     while True:
-        p = {alpha: rational(rng, -1, 1), delta: rational(rng, 0.2, 2), s: rng.choice([sp.Integer(1), sp.Integer(-1)]),
-             w: rational(rng, 0.5, 2), h: rational(rng, -2, 2), lam[1]: rational(rng, 0.5, 2)}
-        if abs(1 + p[w]**2 * p[h]) > sp.Rational(1, 20):
+        p = {tab: rational(rng, -0.9, 0.9), delta: rational(rng, 0.2, 2), s: rng.choice([sp.Integer(1), sp.Integer(-1)]),
+             w: rational(rng, 0.5, 2), lam[1]: rational(rng, 0.5, 2)}
+        try:
+            hv, l3 = f(*(float(p[q]) for q in (tab, delta, s, w, lam[1])))
+        except ZeroDivisionError:
+            continue
+        if abs(hv) < 20 and 0.05 < l3 < 0.95 * float(p[lam[1]]):
             return p
 
 
@@ -303,7 +375,8 @@ def readoff_scene() -> Scene:
     """Points where the display before (59) holds (the proof's hypothetical (58) in the SVD frame)."""
     vals = readoff_values()
     return Scene("th2.display58", tuple(k_ for k_ in vals if vals[k_] == k_), vals, _readoff_draw,
-                 hypotheses=("(58) Δ = h R (a, b, c) for the solution (41), (55)-(57), R' of (49)",))
+                 hypotheses=("(58) Δ = h R (a, b, c) for the solution (41), (55)-(57), R' of (49) orthogonal "
+                             "(α² + β² = 1)", "0 < λ3 < λ2"))
 
 
 # --- the theorems' statements: either sign of k --------------------------------------------

@@ -137,7 +137,7 @@ def judge_statement(claim: Claim, target: Target, statement: Statement, parser: 
                   derived=derived_latex(target), points=len(points), digits=compare.DIGITS, latex_parser=parser)
     agreement = _agreement(claim, target, statement, comp, points, common)
     if agreement is not None:
-        return agreement, []
+        return _on_unbuilt(claim, target, statement, agreement, common), []
     found = f" The published value is {_difference(comp)} at every point." if comp.relation in ("sign", "scale") else ""
     tried, edits = 0, []
     if target.no_repair:
@@ -157,6 +157,43 @@ def judge_statement(claim: Claim, target: Target, statement: Statement, parser: 
     return base_result(claim, "discrepancy", summary="Disagrees with the derivation." + found + fix + note,
                        repairs=[e.description for e in edits], repairs_tried=tried,
                        counterexample=counterexample(statement, target, comp, points), **common), edits
+
+
+def _on_unbuilt(claim, target, statement, agreement: Result, common: dict) -> Result:
+    """``agreement`` if the statement also agrees at the scene's unbuilt points (:attr:`Scene.unbuilt`), else a
+    discrepancy there: what the scene's construction builds in is then what the statement gets wrong."""
+    if target.scene.unbuilt is None:
+        return agreement
+    extra = target.scene.unbuilt()
+    conv = next((c for c in target.conventions if agreement.up_to and c.name in agreement.up_to), None)
+    if conv is not None:   # agreement under a stated convention: the statement as that convention reads it
+        statement = Statement(conv.rewrite(statement.main), statement.definitions)
+    with mpmath.workdps(compare.DPS):
+        comp = compare.numeric(statement, target, extra)
+    if comp.relation == "equal" or (comp.relation in ("sign", "scale") and _allowed(target, comp.relation)):
+        if target.built_in:   # the scene's proof is of what the scene assumes: only the unbuilt points count
+            return base_result(claim, "confirmed_numerically", up_to=agreement.up_to,
+                               summary=f"Holds on the scene by its construction ({target.built_in}), so no proof is "
+                                       f"counted; agrees at {len(extra)} points drawn without that construction.",
+                               **common)
+        agreement.summary += f" It agrees also at {len(extra)} points drawn without the scene's construction."
+        return agreement
+    agree = [not isinstance(v, str) and all(close(m, p, compare.DIGITS) for m, p in v) for v in comp.values]
+    bad = agree.index(False)
+    used = set().union(*(e.free_symbols for e in statement.equations()))
+    cex = {"point": {"motion": f"drawn without the scene's construction, #{bad + 1} of {len(extra)}"},
+           "symbols": {alias(x.name): fmt(extra[bad][x], 20) for x in sorted(used & set(extra[bad]), key=lambda x: x.name)},
+           "assumptions": list(target.scene.hypotheses)}
+    vals = comp.values[bad]
+    if not isinstance(vals, str):
+        m, p = next((m, p) for m, p in vals if not close(m, p, compare.DIGITS))
+        cex.update({"model": fmt(m), "published": fmt(p)} if compare.derived_is_quantity(target)
+                   else {"left": fmt(m), "right": fmt(p)})
+    return base_result(claim, "discrepancy", counterexample=cex,
+                       summary=f"Agrees on the scene, which is built in the frame the statement describes, but not at "
+                               f"{agree.count(False)} of {len(extra)} points drawn without that construction: what the "
+                               f"scene builds in is what the statement gets wrong. Repair search not run (it uses the "
+                               f"scene's points).", **common)
 
 
 def _agreement(claim, target, statement, comp, points, common) -> Result | None:

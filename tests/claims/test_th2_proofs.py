@@ -15,7 +15,7 @@ from eqaudit import algebra, compare
 from eqaudit.derivations.th2.theorems import lam, s
 from eqaudit.published import published_statement
 
-FRAME_PROOFS = ["th2.eq13", "th2.eq14", "th2.eq15", "th2.eq22", "th2.eq25", "th2.eq28", "th2.eq34", "th2.eq36.s",
+FRAME_PROOFS = ["th2.eq13", "th2.eq14", "th2.eq15", "th2.eq22", "th2.eq25", "th2.eq34", "th2.eq36.s",
                 "th2.eq37.AV", "th2.eq39", "th2.eq40", "th2.theorem2.abc", "th2.eq43", "th2.eq46", "th2.eq50",
                 "th2.eq51"]
 RADICALS = ["th2.eq36.s", "th2.theorem2.abc"]
@@ -27,6 +27,7 @@ MUTANTS = [  # (claim, printed text, planted typo)
     ("th2.theorem2.Delta", "be = -dd/abs(dd)*sqrt(1 - al^2)", "be = -sqrt(1 - al^2)"),
     ("th2.theorem2.abc", "dd = delta/abs(delta)*sqrt(", "dd = sqrt("),
     ("th2.eq36.s", "/abs(", "/("),
+    ("th2.eq49", "-s*beta, 0, s*alpha", "-beta, 0, s*alpha"),  # holds for s = +1 only
     ("th2.eq14", "k^2*", "k*"),
     ("th2.eq43", "k*Matrix", "2*k*Matrix"),
     ("th2.eq25", "k*lambda3 - w*Deltaz'", "k*lambda3 + w*Deltaz'"),
@@ -108,20 +109,16 @@ def test_field_values_and_contradictory_positives():
         algebra.Field((x,), {}, positive=(x, -x))
 
 
-def test_eq49_form_is_tested_on_both_signs_of_s(results):
-    """(49) is judged on general motions (its frame scene has its form built in); half are drawn with det A < 0, where
-    s = -1 and the printed -sβ, sα differ from -β, α: there R' = U^T R V has the printed form and not the other."""
-    import random
-    import mpmath as mp
-    from eqaudit.derivations.th2 import numeric as nu
-    t = nu.frame_facts("II")
-    assert t.rotation == t.instances and t.s_negative >= t.instances // 3
-    assert results["th2.eq49"].verdict == "confirmed_numerically"
-    rng = random.Random("test/th2/eq49")
-    with mp.workdps(nu.DPS):
-        m = nu.random_motion(rng, "II-")
-        lam, U, V = nu.svd(m.A)
-        s = mp.sign(mp.det(U) * mp.det(V))
-        Rp = U.T * m.R * V
-        assert s == -1 and abs(Rp[2, 0] + s * Rp[0, 2]) < nu.TOL and abs(Rp[2, 0] + Rp[0, 2]) > 1e-3
-        assert abs(Rp[2, 2] - s * Rp[0, 0]) < nu.TOL and abs(Rp[1, 1] - 1) < nu.TOL
+def test_frame_steps_are_judged_where_the_frame_is_not_built_in(claims, results):
+    """(49) and the other steps that state the frame's form hold on the frame scene by construction: they are
+    confirmed only numerically, at general motions whose SVD is computed (half with det A < 0, so s = -1 is tested),
+    where (49) with -β for -sβ fails."""
+    from eqaudit.derivations.th2 import frames as fr
+    for cid in ("th2.eq26", "th2.eq26.x", "th2.eq27", "th2.eq28", "th2.eq30", "th2.eq30.k", "th2.eq47", "th2.eq48.k",
+                "th2.eq49"):
+        assert results[cid].verdict == "confirmed_numerically" and "by its construction" in results[cid].summary
+    pts = fr.unbuilt_points("II")
+    assert sum(p[s] < 0 for p in pts) >= len(pts) // 3
+    statement, target = _statement(claims["th2.eq49"], claims["th2.eq49"].formula.replace("-s*beta", "-beta", 1))
+    with mpmath.workdps(compare.DPS):
+        assert compare.numeric(statement, target, list(pts)).relation != "equal"
