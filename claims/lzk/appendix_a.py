@@ -13,7 +13,7 @@ from eqaudit.derivations.lzk import section2 as d
 from eqaudit.derivations.lzk import section3 as d3
 
 from .common import claim
-from .findings import F_EQ21, F_REFS, F_SIDES_31
+from .findings import F_CITES_10, F_CITES_24, F_EQ21, F_SIDES_31
 from .section2 import RT, RTH, T, TC
 
 SECTION = "A Proof of Theorem 2.1"
@@ -165,12 +165,12 @@ CLAIMS = [
           f"a1'*Zk' + b1' = {ROW1}", _model(lambda: sp.Eq(_second()[0], _rotated()[0])),
           try_latex_parser=False, seed_lines=(289, 289)),
     claim("eq28.from", "Appendix A, the step to (28)", SECTION, "From equation (10), it follows that", None,
-          lambda: PropertyTarget(check=_eq28_from), seed_lines=(287, 287), finding=F_REFS),
+          lambda: PropertyTarget(check=_eq28_from), seed_lines=(287, 287), finding=F_CITES_10),
     claim("eq29", "(29)", SECTION, r"a_3'Z_k' + b_3' = (-\sin\theta) \cdot (a_1Z_k + b_1) + \cos\theta \cdot (a_3Z_k + b_3).",
           f"a3'*Zk' + b3' = {ROW3}", _model(lambda: sp.Eq(_second()[2], _rotated()[2])),
           try_latex_parser=False, seed_lines=(294, 294)),
     claim("eq29.from", "Appendix A, the step to (29)", SECTION, "From equation (24), it follows that", None,
-          lambda: PropertyTarget(check=_eq29_from), seed_lines=(292, 292), finding=F_REFS),
+          lambda: PropertyTarget(check=_eq29_from), seed_lines=(292, 292), finding=F_CITES_24),
     claim("eq30", "(30)", SECTION,
           r"(a_1'Z_k' + b_1')^2 + (a_3'Z_k' + b_3')^2 = [\cos\theta \cdot (a_1Z_k + b_1) + \sin\theta \cdot (a_3Z_k + b_3)]^2 + [(-\sin\theta) \cdot (a_1Z_k + b_1) + \cos\theta \cdot (a_3Z_k + b_3)]^2",
           f"(a1'*Zk' + b1')^2 + (a3'*Zk' + b3')^2 = ({ROW1})^2 + ({ROW3})^2",

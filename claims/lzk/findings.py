@@ -21,11 +21,12 @@ F_B3 = Finding(
 F_EQ21 = Finding(
     "lzk.eq21-row3", "The third row of (21) prints a_1' Z_1' + b_1', with Z'_1 defined nowhere; reconstructed as "
                      "a_3' Z'_k + b_3', the third row of a' Z'_k + b' that (26) uses.", "transcription")
-F_REFS = Finding(
-    "lzk.appendix-references", "Appendix A derives (28) 'from equation (10)' and (29) 'from equation (24)': (28) and "
-                               "(29) are the X and Z rows of (20) ((24) and (26) with the sides exchanged), (10) is "
-                               "Section 3's z_1 and (24) the X row. One digit repairs each: (20) for (10); (20) or "
-                               "(26) for (24).", "misprint")
+F_CITES_10 = Finding(
+    "lzk.eq28-cites-10", "Appendix A derives (28) 'from equation (10)', Section 3's z_1; (28) is the X row of (20) ((24) "
+                         "with the sides exchanged): one digit repairs it, (20) for (10).", "misprint")
+F_CITES_24 = Finding(
+    "lzk.eq29-cites-24", "Appendix A derives (29) 'from equation (24)', the X row of (20); (29) is its Z row ((26) with "
+                         "the sides exchanged): one digit repairs it, (20) or (26) for (24).", "misprint")
 F_SIDES_31 = Finding(
     "lzk.eq31-sides", "Appendix A expands 'the left hand side of equation (31)' into (31) and 'the right hand side of (31)' "
                       "into (32); (31) is an expression with no sides, and both are the sides of (30): (30) for (31).",

@@ -242,7 +242,7 @@ def test_radical_counterexample_on_the_model(results):
     assert abs(_mp(r.counterexample["model"]) - v["x"]) < DIGITS
 
 
-# --- lzk.appendix-references: (28), (29) are rows of (20) -----------------------------------------------------------
+# --- lzk.eq28-cites-10, lzk.eq29-cites-24: (28), (29) are rows of (20) -----------------------------------------------------------
 
 def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(results):
     a1, a3, b1, b3, a1p, a3p, b1p, b3p, z, zp, th = sp.symbols("a_1 a_3 b_1 b_3 a'_1 a'_3 b'_1 b'_3 Z_k Z'_k theta")
@@ -257,9 +257,10 @@ def test_appendix_steps_follow_from_24_and_26_not_from_the_cited_equations(resul
     assert results["lzk.eq28.from"].repairs == ["cite (20) for (10)"]
     assert results["lzk.eq29.from"].repairs == ["cite (20) for (24)", "cite (26) for (24)"]
     c, sn = sp.Rational(3, 5), sp.Rational(4, 5)
-    for cid, step, cited in (("lzk.eq28.from", eq28, None), ("lzk.eq29.from", eq29, eq24)):
+    for cid, step, cited, finding in (("lzk.eq28.from", eq28, None, findings.F_CITES_10),
+                                      ("lzk.eq29.from", eq29, eq24, findings.F_CITES_24)):
         r = results[cid]
-        assert (r.verdict, r.finding) == ("discrepancy", findings.F_REFS.id)
+        assert (r.verdict, r.finding) == ("discrepancy", finding.id)
         pt = {s_: sp.Rational(v) for s_ in step.free_symbols | (cited.free_symbols if cited is not None else set())
               for name, v in r.counterexample["point"].items() if s_.name == name}
         at = {sp.cos(th): c, sp.sin(th): sn}
