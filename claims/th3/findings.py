@@ -96,7 +96,8 @@ U23_LAST = Finding("th3.eq83-U21", "(83)'s first line ends in U_21^T, as (82) gi
 
 W_IN_48 = Finding("th3.eq48-w", "(48) prints the first t2 -> t3 normal as w V23 (δ', 0, 1), with the constant w that "
                   "makes (46)-(47)'s direction cosines unit; |w V23 (δ', 0, 1)| = (1 + δ'²)^½ / (1 + δ²)^½ is not 1 unless "
-                  "δ' = δ. (49) and the sentence after it give the second constant, w'.", "misprint")
+                  "δ' = δ. (49) and the sentence after it give the second constant, w': a lost prime.",
+                  "transcription")
 
 W_PRIMED = Finding("th3.w-after-61", "After (61) the t2 -> t1 normals in the V21 frame are printed "
                    "V21^T w V21 (±δ, 0, 1) = w' (±δ, 0, 1); V21^T V21 = I gives w, not w' (which belongs to t2 -> t3).",

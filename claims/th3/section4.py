@@ -448,7 +448,8 @@ CLAIMS = [
     claim("eq46_49", "(46)-(49)", r"\frac{\Delta}{d_2} \stackrel{\Delta}{=} \begin{bmatrix} a_2 \\ b_2 \\ c_2 \end{bmatrix} \stackrel{\Delta}{=} w v_{21} \begin{bmatrix} -\delta \\ 0 \\ 1 \end{bmatrix}; \overrightarrow{d_{i}} \stackrel{\triangle}{=} \begin{bmatrix} a_{1}' \\ b_{1}' \\ c_{1}' \end{bmatrix} \stackrel{\triangle}{=} w v_{23} \begin{bmatrix} \delta' \\ 0 \\ 1 \end{bmatrix}; \frac{1}{d_2!} \stackrel{\Delta}{=} \begin{bmatrix} a_2! \\ b_2! \\ c_2! \end{bmatrix} \stackrel{\Delta}{=} w! v_{23} \begin{bmatrix} -\delta! \\ 0 \\ 1 \end{bmatrix}",
           None, lambda: PropertyTarget(check=_printed_normals), seed_lines=(1805, 1826), finding=F.W_IN_48,
           transcription="(46) is lost in the seed; reconstructed from (47) and the sum before (52): d1 = w V21 (δ, 0, 1). "
-                        "The seed renders the arrows over d as 'Δ/' or '1/' and the primes of (49) as '!'."),
+                        "The seed renders the arrows over d as 'Δ/' or '1/' and the primes of (49) as '!'. (48)'s w, "
+                        "where (49) and the text have w', is judged as printed (a lost prime: th3.eq48-w)."),
     claim("eq50_51", "(50)-(51)", r"\overline{d_1} = \overline{d_1'}, \quad \overline{d_2} = \overline{d_2'}; \frac{1}{d_1} = \frac{1}{d_2}, \quad \frac{1}{d_2} = \frac{1}{d_1}; v_{21} = v_{23}; \begin{bmatrix} \pm 1 \\ & \pm 1 \\ & \pm 1 \end{bmatrix}",
           None, lambda: PropertyTarget(check=_eq50_51), seed_lines=(1783, 1836), finding=F.THREE_VIEWS,
           transcription="(51) is printed '1/d1 = 1/d2, 1/d2 = 1/d1' (arrows and primes lost); read as d1 = d2', d2 = d1'. "

@@ -259,19 +259,26 @@ def scale_scene() -> Scene:
 w_, wp_, delta_, deltap_ = symbols(r"w w' \delta \delta'")
 
 
+nu_, nup_ = symbols("u_n u'_n")
+
+
 @lru_cache(maxsize=None)
 def normals_scene() -> Scene:
-    """After (59): a rotation V (the columns V_j, symbols v_ij) and the normals w V (±δ, 0, 1)^T, w' V (±δ', 0, 1)^T."""
+    """After (59): a rotation V (the columns V_j, symbols v_ij) and the unit normals w V (±δ, 0, 1)^T, w' V (±δ', 0, 1)^T
+    of (46)-(49): δ = (1 - u²)/(2u) makes w = (1 + δ²)^{-1/2} = 2u/(1 + u²) rational (likewise δ', w' from u')."""
     V = d.rotation_q(v_)
-    free = tuple(v_) + (w_, wp_, delta_, deltap_)
+    free = tuple(v_) + (nu_, nup_)
     vals = {s: s for s in free}
     vals.update({Vs[m]: V[m] for m in range(9)})
+    for u, dl, ww in ((nu_, delta_, w_), (nup_, deltap_, wp_)):
+        vals.update({dl: (1 - u**2) / (2 * u), ww: 2 * u / (1 + u**2)})
 
     def draw(rng: random.Random) -> dict:
         p = {s: rational(rng, -1, 1) for s in v_}
-        p.update({s: rational(rng, 0.2, 2) for s in (w_, wp_, delta_, deltap_)})
+        p.update({s: rational(rng, 0.25, 0.9) for s in (nu_, nup_)})
         return p
-    return Scene("th3.normals", free, vals, draw, hypotheses=("V orthonormal (a rotation)", "w, w' > 0 normalising constants"))
+    return Scene("th3.normals", free, vals, draw, hypotheses=("V orthonormal (a rotation)",
+                                                              "w, w' > 0 the constants that make the normals unit"))
 
 
 tker = symbols("t_0")[0]
