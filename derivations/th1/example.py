@@ -64,7 +64,12 @@ class Comparison:
 
     @property
     def mismatches(self) -> list[str]:
-        return [f"{n}: printed {pr}, reproduced {v:.{d + 2}f}" for n, pr, v, d, ok in self.rows if not ok]
+        return self.mismatches_except(())
+
+    def mismatches_except(self, names) -> list[str]:
+        """The mismatches, leaving out the quantities ``names`` (another finding's slips)."""
+        return [f"{n}: printed {pr}, reproduced {v:.{d + 2}f}" for n, pr, v, d, ok in self.rows
+                if not ok and n not in names]
 
 
 def compare(printed, values: dict) -> Comparison:
@@ -181,13 +186,15 @@ def table_check() -> Evidence:
     th1.example.pure_parameters' finding): does it give the printed Solutions 1 and 2?"""
     r = reproduce()
     fc = r["from_corrected"]
-    bad = {k: fc[k].mismatches for k in (1, 2) if fc[k].mismatches}
+    own = {1: (), 2: ("θ",)}   # Solution 2's θ = 1.59° is th1.example.solution2's own slip (th1.example-solution2)
+    bad = {k: fc[k].mismatches_except(own[k]) for k in (1, 2) if fc[k].mismatches_except(own[k])}
     details = (f"With a4 = .026 restored (printed .027, th1.example-a4) the table's a_i (F = 1) give the derived sextic "
                f"the real roots {', '.join(f'{x:.4f}' for x in r['corrected_roots'])} (Solution 1's unrounded a_i give "
                f"{', '.join(f'{x:.6f}' for x in r['forward_roots'])}). The solution nearest Solution 1: {_table(fc[1])}; "
                f"nearest Solution 2: {_table(fc[2])}. With the a_i anywhere within ±0.0005 of the table's values the "
                f"two roots move over {_spread(1)} and {_spread(2)}, so three decimals cannot determine the printed "
-               f"solutions. The table exactly as printed (a4 = .027) gives the roots "
+               f"solutions (Solution 2's θ = 1.59°, th1.example-solution2's slip, is not counted here). The table "
+               f"exactly as printed (a4 = .027) gives the roots "
                f"{', '.join(f'{x:.4f}' for x in r['printed_roots'])}.")
     cex = {"point": {"a": "the table's, a4 = .026", "F": FOCAL},
            "note": "; ".join(f"Solution {k}: " + ", ".join(m) for k, m in bad.items())} if bad else None
