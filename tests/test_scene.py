@@ -24,7 +24,9 @@ def _built_in_claim(unbuilt_y, built_in=""):
     import mpmath
     from eqaudit import Claim, Target
     x, y, t = sp.symbols("x y t")
-    unbuilt = [{t: mpmath.mpf(v), x: mpmath.mpf(v), y: mpmath.mpf(unbuilt_y(v))} for v in ("0.3", "1.7", "2.9")]
+    with mpmath.workdps(50):
+        xs = [mpmath.mpf(v) for v in ("0.3", "1.7", "2.9")]
+        unbuilt = [{t: v, x: v, y: unbuilt_y(v)} for v in xs]
     scene = Scene("toy", (t,), {t: t, x: t, y: 2 * t}, lambda rng: {t: sp.Rational(rng.randint(1, 9), 7)},
                   unbuilt=lambda: unbuilt)
     target = Target(derived=sp.Eq(y, 2 * x), scene=scene, built_in=built_in)
@@ -37,10 +39,10 @@ def test_a_statement_must_agree_where_the_scene_does_not_build_it_in():
     where y = 2x holds too it is confirmed (with a proof) or, if the target says the scene builds it in, only
     confirmed numerically."""
     from eqaudit.verdict import judge
-    wrong = judge(_built_in_claim(lambda v: 3 * float(v)))
+    wrong = judge(_built_in_claim(lambda v: 3 * v))
     assert wrong.verdict == "discrepancy" and "drawn without" in wrong.summary and wrong.counterexample["left"]
-    assert judge(_built_in_claim(lambda v: 2 * float(v))).verdict == "confirmed"
-    built = judge(_built_in_claim(lambda v: 2 * float(v), built_in="y = 2x is how y is drawn"))
+    assert judge(_built_in_claim(lambda v: 2 * v)).verdict == "confirmed"
+    built = judge(_built_in_claim(lambda v: 2 * v, built_in="y = 2x is how y is drawn"))
     assert built.verdict == "confirmed_numerically" and "by its construction" in built.summary
     with pytest.raises(ValueError, match="no unbuilt points"):
         from eqaudit import Target
