@@ -47,3 +47,24 @@ def test_a_statement_must_agree_where_the_scene_does_not_build_it_in():
     with pytest.raises(ValueError, match="no unbuilt points"):
         from eqaudit import Target
         Target(derived=sp.Integer(0), scene=Scene("bare", (), {}, lambda rng: {}), built_in="x")
+
+
+def test_a_repair_must_hold_where_the_scene_does_not_build_it_in():
+    """z = 3x printed where the scene draws z = 2x: the repair (3x times 2/3) holds on the scene; at unbuilt points
+    where z = 5x it does not, so it is not reported there."""
+    import mpmath
+    from eqaudit import Claim, Target
+    from eqaudit.verdict import judge
+    x, z, t = sp.symbols("x z t")
+
+    def claim(unbuilt):
+        scene = Scene("toy2", (t,), {t: t, x: t, z: 2 * t}, lambda rng: {t: sp.Rational(rng.randint(1, 9), 7)},
+                      unbuilt=unbuilt)
+        target = Target(derived=sp.Eq(z, 2 * x), scene=scene)
+        return Claim(id="toy.eq2", source="test", label="(2)", section="S", latex="z = 3x", formula="z = 3*x",
+                     target=lambda: target)
+    with mpmath.workdps(50):
+        pts = [{t: v, x: v, z: 5 * v} for v in (mpmath.mpf(1) / 3, mpmath.mpf(7) / 5)]
+    assert judge(claim(None)).repairs == [r"multiply $3 x$ by $\frac{2}{3}$"]
+    with_unbuilt = judge(claim(lambda: pts))
+    assert with_unbuilt.verdict == "discrepancy" and with_unbuilt.repairs == []

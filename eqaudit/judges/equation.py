@@ -240,13 +240,15 @@ def find_repairs(statement: Statement, target: Target, points: list[dict], facto
 
     Candidates are screened in floating point at one point without being built
     (:mod:`eqaudit.screen`), then at three (9 digits), then confirmed at every point at full
-    precision; a relation the target allows (its ``defined_up_to``) counts as agreement.
+    precision, and at the scene's unbuilt points (:attr:`eqaudit.scene.Scene.unbuilt`) when it has
+    them; a relation the target allows (its ``defined_up_to``) counts as agreement.
     ``factors`` are constants to try as overall factors (the inverse of a factor the comparison
     found).  Returns (edits, single edits tried, a sentence on
     the pair search when it ran).
     """
     pool = repair_pool(statement, target)
     screen = [{k: float(v) for k, v in p.items()} for p in points[:3]]
+    every = points + (list(target.scene.unbuilt()) if target.scene.unbuilt is not None else [])
     cache_float, cache_mp = {}, {}
 
     screens: dict[Statement, Screen] = {}  # per statement edited: the original and the pair search's seeds
@@ -264,7 +266,7 @@ def find_repairs(statement: Statement, target: Target, points: list[dict], facto
         elif n:
             c = compare.numeric(edit.statement, target, screen[:n], 9, FLOAT, cache_float)
         else:
-            c = compare.numeric(edit.statement, target, points, compare.DIGITS, cache=cache_mp)
+            c = compare.numeric(edit.statement, target, every, compare.DIGITS, cache=cache_mp)
         if c.relation == "equal" or (c.relation in ("sign", "scale") and _allowed(target, c.relation)):
             return 0
         return compare.distance(c, 9 if n else compare.DIGITS)
