@@ -72,21 +72,27 @@ def frame_values(case: str) -> dict:
     t = Um * dw / w
     H = Um * D * Vm.T
     kk = H[2, 2]
-    A = H / kk
-    p = model.backproject_on_plane(X, Y, n, 1)
-    q = H * p
-    vals = {lam[i]: D[i, i] / kk for i in range(3)}
-    vals.update({s: s, w: w, k: kk, pa: n[0], pb: n[1], pc: n[2], X: X, Y: Y,
-                 x: p[0], y: p[1], z: p[2], xp: q[0], yp: q[1], zp: q[2], Xp: q[0] / q[2], Yp: q[1] / q[2]})
-    vals.update({U[i]: Um[i] for i in range(9)})
-    vals.update({V[i]: Vm[i] for i in range(9)})
-    vals.update({Rs[i]: R[i] for i in range(9)})
-    vals.update({T[i]: t[i] for i in range(3)})
-    vals.update({a_[i]: A[i // 3, i % 3] for i in range(8)})
     # the frame translation: (24) Δ' = U^T Δ in Theorems I and III, (45) Δ' = w U^T Δ in Theorem II
     dprime = dw if case == "II" else dw / w
-    vals.update({delta_n[i]: dprime[i] for i in range(3)})
+    return _claim_values([D[i, i] / kk for i in range(3)], s, w, Um, Vm, R, t, n, H, (X, Y),
+                         model.backproject_on_plane(X, Y, n, 1), dprime, extra)
+
+
+def _claim_values(lams, sign, scale, Um, Vm, R, t, n, H, image, p, dprime, extra) -> dict:
+    """Every claim symbol of Part II's proofs from one motion (R, Δ = t, the plane n, H = R + t n^T), its SVD
+    (singular values ``lams`` of A = H/k, U, V with det U det V = ``sign``), w = ``scale``, an image point and its
+    object point ``p`` on the plane, the frame translation Δ' and ``extra`` (α, β, δ); entries sympy or mpmath."""
+    kk = H[2, 2]
+    q = H * p
     pn, qn = Vm.T * p, Vm.T * q
+    vals = {lam[i]: lams[i] for i in range(3)}
+    vals.update({s: sign, w: scale, k: kk, pa: n[0], pb: n[1], pc: n[2], X: image[0], Y: image[1],
+                 x: p[0], y: p[1], z: p[2], xp: q[0], yp: q[1], zp: q[2], Xp: q[0] / q[2], Yp: q[1] / q[2]})
+    for sym, M in ((U, Um), (V, Vm), (Rs, R)):
+        vals.update({sym[i]: M[i // 3, i % 3] for i in range(9)})
+    vals.update({T[i]: t[i] for i in range(3)})
+    vals.update({a_[i]: (H / kk)[i // 3, i % 3] for i in range(8)})
+    vals.update({delta_n[i]: dprime[i] for i in range(3)})
     vals.update({xn[i]: pn[i] for i in range(3)})
     vals.update({xnp[i]: qn[i] for i in range(3)})
     vals.update(extra)
@@ -197,30 +203,14 @@ def unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
             if mp.det(Um) < 0:   # the frame scene's convention: U a rotation, det V = s (A unchanged)
                 for r in range(3):
                     Um[r, 2], Vm[r, 2] = -Um[r, 2], -Vm[r, 2]
-            sv = mp.sign(mp.det(Vm))
-            nv = Vm.T * m.n
-            wv = nv[2]
-            Xv, Yv = m.points[0]
-            ray = mp.matrix([Xv, Yv, 1])
-            p = ray / (m.n.T * ray)[0]
-            q = m.H * p
-            pn, qn = Vm.T * p, Vm.T * q
-            Rp = Um.T * m.R * Vm
-            dprime = wv * (Um.T * m.t) if case == "II" else Um.T * m.t
-            A = m.A
-            pt = {lam[j]: lam_[j] for j in range(3)}
-            pt.update({s: sv, w: wv, k: m.k, pa: m.n[0], pb: m.n[1], pc: m.n[2], X: Xv, Y: Yv, x: p[0], y: p[1],
-                       z: p[2], xp: q[0], yp: q[1], zp: q[2], Xp: q[0] / q[2], Yp: q[1] / q[2]})
-            pt.update({U[j]: Um[j // 3, j % 3] for j in range(9)})
-            pt.update({V[j]: Vm[j // 3, j % 3] for j in range(9)})
-            pt.update({Rs[j]: m.R[j // 3, j % 3] for j in range(9)})
-            pt.update({T[j]: m.t[j] for j in range(3)})
-            pt.update({a_[j]: A[j // 3, j % 3] for j in range(8)})
-            pt.update({delta_n[j]: dprime[j] for j in range(3)})
-            pt.update({xn[j]: pn[j] for j in range(3)})
-            pt.update({xnp[j]: qn[j] for j in range(3)})
-            if case == "II":
-                pt.update({alpha: Rp[0, 0], beta: Rp[0, 2], delta: nv[0] / nv[2]})
+            nv, Rp, ut = Vm.T * m.n, Um.T * m.R * Vm, Um.T * m.t
+            ray = mp.matrix([*m.points[0], 1])
+            if case == "II":   # (41) n = w V (δ, 0, 1), (45) Δ' = w U^T Δ
+                extra, dprime = {alpha: Rp[0, 0], beta: Rp[0, 2], delta: nv[0] / nv[2]}, nv[2] * ut
+            else:              # (19) n = w V_3, (24) Δ' = U^T Δ
+                extra, dprime = {}, ut
+            pt = _claim_values(lam_, mp.sign(mp.det(Vm)), nv[2], Um, Vm, m.R, m.t, m.n, m.H, m.points[0],
+                               ray / (m.n.T * ray)[0], dprime, extra)
             missing = set(frame_values(case)) - set(pt)
             assert not missing, missing
             out.append(pt)
