@@ -19,7 +19,8 @@ from eqaudit.derivations.th2 import numeric as nu
 from eqaudit.numeric import evaluate
 
 from .common import ABC, ABC_ROW, A_MAT, A_MAT_T, DELTA, DELTAP, claimer, col, det, mat, mat_t, row
-from .findings import EQ54_SIGN, EQ59_W, U_INDEX, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, LONGEST_AXIS, PRIMES, SAME_FACE
+from .findings import (EQ54_SIGN, EQ59_W, EQ63_LAMBDA, FRAME_TRANSPOSED, FRAMES_MIXED, K_POSITIVE, LONGEST_AXIS,
+                       PRIMES, SAME_FACE, U_INDEX)
 
 claim = claimer("th2", "III Computing actual motion parameters from pure parameters")
 FRAME = f"{mat_t('U')}*{mat('R')}*{mat('V')}"

@@ -265,4 +265,3 @@ def tally(case: str, n: int = 40, seed: int = 1, k_positive: bool = True) -> Tal
                               "singular values": mp.nstr(mp.matrix(lam).T, 12), "k": mp.nstr(m.k, 8),
                               "consistent candidates": len(good)})
     return Tally(n, ncand, tuple(sorted(set(counts))), found, agree, sdet, fails)
-
