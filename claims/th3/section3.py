@@ -218,13 +218,18 @@ def _collinear_images() -> Evidence:
                     "object points, and conversely.")
 
 
+def _tilted() -> sp.Matrix:
+    """H of III.2's examples: plane z = 1, R about the y axis with cos = 4/5, sin = 3/5, Δ = (0, 0, 1)."""
+    R = sp.Matrix([[sp.Rational(4, 5), 0, sp.Rational(3, 5)], [0, 1, 0], [sp.Rational(-3, 5), 0, sp.Rational(4, 5)]])
+    return p2.homography(R, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1]))
+
+
 def _not_parallel() -> Evidence:
     """III.2's 'Obviously, A'D' is also not parallel to B'C'': false when G = AD ∩ BC is imaged at infinity at t2.
 
     Plane z = 1, R about the y axis (sin = 3/5, cos = 4/5), Δ = (0, 0, 1): G = (3, 0) has depth 0 at t2 while
     A, B, C, D (lines through G and (0, ±1/2)) are in front at t1 and t2."""
-    R = sp.Matrix([[sp.Rational(4, 5), 0, sp.Rational(3, 5)], [0, 1, 0], [sp.Rational(-3, 5), 0, sp.Rational(4, 5)]])
-    H = p2.homography(R, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1]))
+    H = _tilted()
     G = sp.Matrix([3, 0, 1])
     half = sp.Rational(1, 2)
 
@@ -256,8 +261,7 @@ def _not_parallel() -> Evidence:
 def _construction_points():
     """A, B, C, D in front at t1 and t2 (plane z = 1, R about the y axis with cos = 4/5, sin = 3/5, Δ = (0, 0, 1)), no
     three collinear, AD not parallel to BC, and G = AD ∩ BC; with their images at t2 (homogeneous)."""
-    R = sp.Matrix([[sp.Rational(4, 5), 0, sp.Rational(3, 5)], [0, 1, 0], [sp.Rational(-3, 5), 0, sp.Rational(4, 5)]])
-    H = p2.homography(R, sp.Matrix([0, 0, 1]), sp.Matrix([0, 0, 1]))
+    H = _tilted()
     A, B, C, D = (sp.Matrix([x, y, 1]) for x, y in ((0, 0), (0, 1), (1, 0), (2, 1)))
     G = A.cross(D).cross(B.cross(C))
     pts = {"A": A, "B": B, "C": C, "D": D}
