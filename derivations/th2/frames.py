@@ -193,28 +193,29 @@ def unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
     (det U = +1, the repeated value first for Theorem I), w and δ read off V^T (a, b, c) = w (δ, 0, 1) (w (0, 0, 1)),
     α, β off R' = U^T R V, and the image point one of the motion's points in front. Nothing of the frame is drawn."""
     rng = random.Random(f"th2/unbuilt/{case}")
-    out = []
     with mp.workdps(nu.DPS):
-        for i in range(n):
-            m = nu.random_motion(rng, case + "-" * (i % 2))
-            lam_, Um, Vm = nu.svd(m.A)
-            if case == "I":
-                lam_, Um, Vm = nu.double_first(lam_, Um, Vm)
-            if mp.det(Um) < 0:   # the frame scene's convention: U a rotation, det V = s (A unchanged)
-                for r in range(3):
-                    Um[r, 2], Vm[r, 2] = -Um[r, 2], -Vm[r, 2]
-            nv, Rp, ut = Vm.T * m.n, Um.T * m.R * Vm, Um.T * m.t
-            ray = mp.matrix([*m.points[0], 1])
-            if case == "II":   # (41) n = w V (δ, 0, 1), (45) Δ' = w U^T Δ
-                extra, dprime = {alpha: Rp[0, 0], beta: Rp[0, 2], delta: nv[0] / nv[2]}, nv[2] * ut
-            else:              # (19) n = w V_3, (24) Δ' = U^T Δ
-                extra, dprime = {}, ut
-            pt = _claim_values(lam_, mp.sign(mp.det(Vm)), nv[2], Um, Vm, m.R, m.t, m.n, m.H, m.points[0],
-                               ray / (m.n.T * ray)[0], dprime, extra)
-            missing = set(frame_values(case)) - set(pt)
-            assert not missing, missing
-            out.append(pt)
-    return tuple(out)
+        return tuple(_unbuilt_values(case, nu.random_motion(rng, case + "-" * (i % 2))) for i in range(n))
+
+
+def _unbuilt_values(case: str, m: nu.Motion) -> dict:
+    """:func:`unbuilt_points`' values for one motion ``m``, at the current precision."""
+    lam_, Um, Vm = nu.svd(m.A)
+    if case == "I":
+        lam_, Um, Vm = nu.double_first(lam_, Um, Vm)
+    if mp.det(Um) < 0:   # the frame scene's convention: U a rotation, det V = s (A unchanged)
+        for r in range(3):
+            Um[r, 2], Vm[r, 2] = -Um[r, 2], -Vm[r, 2]
+    nv, Rp, ut = Vm.T * m.n, Um.T * m.R * Vm, Um.T * m.t
+    ray = mp.matrix([*m.points[0], 1])
+    if case == "II":   # (41) n = w V (δ, 0, 1), (45) Δ' = w U^T Δ
+        extra, dprime = {alpha: Rp[0, 0], beta: Rp[0, 2], delta: nv[0] / nv[2]}, nv[2] * ut
+    else:              # (19) n = w V_3, (24) Δ' = U^T Δ
+        extra, dprime = {}, ut
+    pt = _claim_values(lam_, mp.sign(mp.det(Vm)), nv[2], Um, Vm, m.R, m.t, m.n, m.H, m.points[0],
+                       ray / (m.n.T * ray)[0], dprime, extra)
+    missing = set(frame_values(case)) - set(pt)
+    assert not missing, missing
+    return pt
 
 
 @lru_cache(maxsize=None)
@@ -425,6 +426,29 @@ def _ordered(case: str, l1: float, l2: float, l3: float) -> bool:
 
 
 @lru_cache(maxsize=None)
+def statement_unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
+    """:func:`statement_values`' symbols at ``n`` general motions of Theorem ``case``, at 50 digits, as
+    :func:`unbuilt_points` draws them: half with k > 0 (half of those with det A < 0), half with k < 0 and the
+    camera on the patch's front side at t1 and t2 (det H > 0, as :func:`statement_scene` draws k < 0). The SVD is
+    of A = H/k itself, so σ = sgn k and s_f = σ s."""
+    rng = random.Random(f"th2/statement-unbuilt/{case}")
+    out = []
+    with mp.workdps(nu.DPS):
+        for i in range(n):
+            if i % 2 == 0:
+                m = nu.random_motion(rng, case + "-" * (i // 2 % 2))
+            else:
+                m = nu.random_motion(rng, case, k_positive=False)
+                while mp.det(m.H) <= 0:
+                    m = nu.random_motion(rng, case, k_positive=False)
+            pt = _unbuilt_values(case, m)
+            sign = mp.sign(m.k)
+            pt.update({sgn_k: sign, s_frame: sign * pt[s]})
+            out.append(pt)
+    return tuple(out)
+
+
+@lru_cache(maxsize=None)
 def statement_scene(case: str) -> Scene:
     """The motions a theorem's statement speaks of (case "I" or "II"): k of either sign.
 
@@ -438,4 +462,4 @@ def statement_scene(case: str) -> Scene:
     cases = tuple({s_frame: sp.Integer(a), sgn_k: sp.Integer(b)} for a in (1, -1) for b in (1, -1))
     positive = tuple(sgn_k * k if q == k else q for q in POSITIVE[case])   # |k|, the λ_i, ...: as the frame scene's
     return FrameScene(f"th2.statement{case}", statement_params(case), statement_values(case), _statement_draw(case),
-                      hypotheses=hyp, cases=cases, positive=positive)
+                      hypotheses=hyp, cases=cases, positive=positive, unbuilt=lambda: list(statement_unbuilt_points(case)))

@@ -122,3 +122,25 @@ def test_frame_steps_are_judged_where_the_frame_is_not_built_in(claims, results)
     statement, target = _statement(claims["th2.eq49"], claims["th2.eq49"].formula.replace("-s*beta", "-beta", 1))
     with mpmath.workdps(compare.DPS):
         assert compare.numeric(statement, target, list(pts)).relation != "equal"
+
+
+@pytest.mark.parametrize("case, cid", [("I", "th2.theorem1.abc"), ("II", "th2.theorem2.abc")])
+def test_statement_scenes_check_general_motions_of_either_sign_of_k(results, case, cid):
+    """The theorems' statements are also judged at general motions (R, Δ and the plane drawn, the SVD of A = H/k
+    computed), half with k < 0 seen from the patch's front side (det H > 0): the values there are that motion's."""
+    from eqaudit.derivations.th2 import frames as fr
+    from eqaudit.derivations.th2.theorems import Rs, T, U, V, a_, k
+    from eqaudit.models.planar import pa, pb, pc
+    pts = fr.statement_unbuilt_points(case)
+    assert [p[fr.sgn_k] for p in pts].count(-1) == len(pts) // 2
+    with mpmath.workdps(compare.DPS):
+        for p in pts:
+            mat = lambda vals: mpmath.matrix([vals[3 * i:3 * i + 3] for i in range(3)])  # noqa: E731
+            H = mat([p[x] for x in Rs]) + mpmath.matrix([p[x] for x in T]) * mpmath.matrix([[p[pa], p[pb], p[pc]]])
+            A = mat([p[x] for x in a_] + [1])
+            Um, Vm = mat([p[x] for x in U]), mat([p[x] for x in V])
+            assert mpmath.norm(H / H[2, 2] - A) < 1e-40 and mpmath.sign(p[k]) == mpmath.sign(H[2, 2]) == p[fr.sgn_k]
+            assert mpmath.norm(Um * mpmath.diag([p[x] for x in lam]) * Vm.T - A) < 1e-40
+            assert p[s] == mpmath.sign(mpmath.det(Um) * mpmath.det(Vm)) and p[fr.s_frame] == p[fr.sgn_k] * p[s]
+            assert p[k] > 0 or mpmath.det(H) > 0
+    assert f"also at {len(pts)} points drawn without" in results[cid].summary
