@@ -181,24 +181,28 @@ void eq_planar_motion_batch_isa(int isa, size_t n, int npts, const double *EQ_RE
             /* ok: A finite (and in range); with tol in [0, 1) and finite points, eq_planar_motion_check passes */
             const int lane = ok[l] && x[9] >= 0.0 && x[9] < 1.0 ? eq_planar_lane(s[0][l], s[1][l], s[2][l], x[9])
                                                                 : EQ_LANE_SCALAR;
-            for (k = 0; k < 32; ++k)
-                o[k] = sol[k][l];
-            if (lane == EQ_LANE_SCALAR || (npts == 0 && !done[l]) ||
-                (npts > 0 && !(eq_finite(x + 10, 2 * (size_t)npts) && eq_planar_points_clear(o, npts, x + 10) &&
-                               eq_planar_points_clear(o + 16, npts, x + 10)))) {
-                status[j] = eq_planar_motion(npts, x, out + 32 * j);
-                continue;
-            }
-            if (npts == 0) { /* normalised, both finite: the single call keeps both (A in range: Ak = A) */
-                memcpy(out + 32 * j, o, sizeof o);
+            if (npts == 0) { /* normalised (done: both finite), the single call keeps both (A in range: Ak = A) */
+                if (lane == EQ_LANE_SCALAR || !done[l]) {
+                    status[j] = eq_planar_motion(npts, x, out + 32 * j);
+                    continue;
+                }
+                for (k = 0; k < 32; ++k)
+                    out[32 * j + (size_t)k] = sol[k][l];
                 if (lane == EQ_LANE_REFINE) {
                     eq_planar_refine(x, out + 32 * j);
                     eq_planar_refine(x, out + 32 * j + 16);
                 }
                 status[j] = 2;
-            } else {
-                status[j] = eq_planar_kept(Ak + 9 * l, 2, lane == EQ_LANE_REFINE, npts, x + 10, o, out + 32 * j);
+                continue;
             }
+            for (k = 0; k < 32; ++k)
+                o[k] = sol[k][l];
+            if (lane == EQ_LANE_SCALAR || !(eq_finite(x + 10, 2 * (size_t)npts) &&
+                                            eq_planar_points_clear(o, npts, x + 10) &&
+                                            eq_planar_points_clear(o + 16, npts, x + 10)))
+                status[j] = eq_planar_motion(npts, x, out + 32 * j);
+            else
+                status[j] = eq_planar_kept(Ak + 9 * l, 2, lane == EQ_LANE_REFINE, npts, x + 10, o, out + 32 * j);
         }
     }
     eq_planar_motion_lanes(n - i, npts, in + w * i, out + 32 * i, status + i);
