@@ -13,6 +13,7 @@ from the single edits that come closest.
 from __future__ import annotations
 
 import re
+from collections import Counter
 from functools import lru_cache
 from typing import Callable, Iterator
 
@@ -162,6 +163,29 @@ def _entry(expr: sp.Basic, path: Path) -> str:
     return ""
 
 
+def _occurrence(expr: sp.Basic, path: Path, side: str, counts: dict) -> str:
+    """Which copy of the node at ``path`` of ``expr`` (one side of an equation) an edit changes, when the equation
+    has more than one: its side, and how many copies that side holds (``counts``: side -> Counter of the side's
+    nodes); inside a matrix entry, how many that entry holds."""
+    node, scope = expr, None
+    for i in path:
+        if isinstance(node, sp.MatrixBase) and scope is None:
+            scope = list(node)[i]
+            node = scope
+            continue
+        node = node.args[i]
+    if node.is_Number:
+        return ""
+    if scope is not None:
+        here = sum(1 for _, n in _nodes(scope) if n == node)
+        return "" if here == 1 else f" (one of its {here} occurrences in that entry)"
+    here, there = counts[side][node], counts["rhs" if side == "lhs" else "lhs"][node]
+    if here + there == 1:
+        return ""
+    name = "left" if side == "lhs" else "right"
+    return f" on the {name} side" if here == 1 else f" (one of its {here} occurrences on the {name} side)"
+
+
 def _symbols_below(expr: sp.Basic, out: dict) -> frozenset:
     """The symbols in ``expr``, recorded in ``out`` for every compound node below it."""
     if expr in out:
@@ -265,6 +289,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
             yield Edit(template, objects, "", st)
     for k, eq in enumerate(statement.equations()):
         sides = [("rhs", eq.rhs)] + ([] if (eq.lhs.is_Symbol and k > 0) else [("lhs", eq.lhs)])
+        counts = {side: Counter(node for _, node in _nodes(expr)) for side, expr in (("lhs", eq.lhs), ("rhs", eq.rhs))}
         for side, expr in sides:
             parents: dict[Path, sp.Basic] = {}
             for path, node in _nodes(expr):
@@ -283,7 +308,8 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
                     if key in seen:
                         continue
                     seen.add(key)
-                    edit.where = _entry(expr, path) + ("" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)")
+                    edit.where = (_entry(expr, path) + _occurrence(expr, path, side, counts)
+                                  + ("" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)"))
                     yield edit
 
 

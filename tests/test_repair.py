@@ -72,7 +72,8 @@ def test_two_typos_in_two_entries_are_repaired_by_a_pair_of_edits():
     r = judge(find(CLAIMS, "lzk.def.a"),
               formula="Matrix([a1, a2, a3]) = Matrix([r1*e1 + r4*e2 + r8, r2*e1 + r5*e2 + r8, r3*e1 + r6*e1 + r9])")
     assert r.verdict == "discrepancy" and "None of" in r.summary and "Pairs:" in r.summary
-    assert "replace $r_{8}$ by $r_{7}$ in entry 1, and replace $e_{1}$ by $e_{2}$ in entry 3" in r.repairs, r.repairs
+    assert ("replace $r_{8}$ by $r_{7}$ in entry 1, and replace $e_{1}$ by $e_{2}$ in entry 3 (one of its 2 occurrences in "
+            "that entry)") in r.repairs, r.repairs
 
 
 def test_when_no_pair_repairs_it_the_summary_says_what_was_searched():
