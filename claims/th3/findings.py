@@ -58,13 +58,15 @@ A21_INVERSE = Finding("th3.eq34-inverse", "(34) prints k_21^{-1} A_21 x' = x; in
 Z_PRIMED = Finding("th3.eq41-z", "(41) prints the t1 point as (x', y', z''); it is (x', y', z').", "misprint")
 
 THREE_VIEWS = Finding("th3.three-views",
-                      "Section IV's result (four correspondences in three views give a unique motion) is false: when "
-                      "views 1 and 3 share the centre, or when V23 is V21 with columns 1 and 3 interchanged and "
-                      "δ' = 1/δ, both plane orientations are common to the two motions and two solutions remain. The "
-                      "proof fails on exactly these: step (i), both orientations common ⇒ V21 = V23 diag(±1), misses "
-                      "the second (w, w' fix the unit normals only up to independent signs; step (ii), Λ21 = g Λ23, rests "
-                      "on it), and step (iii)'s contradiction is none on the first (Λ13 ∝ I makes t1 -> t3 a pure "
-                      "rotation, Part II's Theorem III, which says nothing about the plane).",
+                      "Section IV's result (four correspondences in three views give a unique motion) is false: "
+                      "both plane orientations are common to the two motions, and two solutions remain, in the two "
+                      "families where the normals' bisectors agree: V23 = V21 up to signs with δ' = δ (views 1 and 3 "
+                      "sharing the centre are such, with Λ23 ∝ Λ21, but Λ23 need not be), and V23 = V21 with columns "
+                      "1 and 3 interchanged with δ' = 1/δ. The proof fails on exactly these: step (i), both orientations "
+                      "common ⇒ V21 = V23 diag(±1), misses the second (w, w' fix the unit normals only up to independent "
+                      "signs); step (ii), Λ21 = g Λ23, fails on the first where Λ23 is not ∝ Λ21 (th3.circle-centres); "
+                      "and step (iii)'s contradiction is none where views 1 and 3 share the centre (Λ13 ∝ I makes "
+                      "t1 -> t3 a pure rotation, Part II's Theorem III, which says nothing about the plane).",
                       "error")
 
 MULTIPLE = Finding("th3.multiple-singular-values", "After (44)-(45): 'if any equality sign holds the solution is unique "
@@ -78,7 +80,8 @@ V23_LOST = Finding("th3.eq64-65-V23", "(64)-(65) (and the line before (64)) prin
 CENTRES = Finding("th3.circle-centres", "Step (ii)'s geometry after (69) is wrong: the circles a fixed plane cuts from the "
                   "ellipsoids (66) all have one centre, Q^{-1}n/(n^T Q^{-1}n), whatever d_1, so it does not approach the "
                   "z_n axis as d_1 grows, and circles of (66) and (68) with a common centre exist only when the two fixed "
-                  "centres coincide, which fails in the family V23 = V21 P13, δ' = 1/δ where both orientations are common.",
+                  "centres coincide. Where both orientations are common and (60) holds (V23 = V21 up to signs, δ' = δ) "
+                  "they do not unless Λ23 ∝ Λ21, so step (ii), Λ21 = g Λ23, is not proved, and is false there.",
                   "error")
 
 K_DROPPED = Finding("th3.eq71-72-k", "(71)-(72) substitute (70) into (66), (68) but drop the factors k_21², k_23² of "

@@ -48,7 +48,8 @@ def _pt(v):
 
 
 def _families():
-    return {"independent": nu.three_views(INSTANCES), "rotated": _special("rotated"), "swapped": _special("swapped")}
+    return {"independent": nu.three_views(INSTANCES), "rotated": _special("rotated"), "shared": _special("shared"),
+            "swapped": _special("swapped")}
 
 
 def _special(family):
@@ -58,21 +59,25 @@ def _special(family):
 
 def _three_views() -> Evidence:
     t = _families()
-    ind, rot, swp = t["independent"], t["rotated"], t["swapped"]
+    ind, rot, shr, swp = t["independent"], t["rotated"], t["shared"], t["swapped"]
     ok = all(x.common_normals == (1,) for x in t.values())
     return Evidence(ok, False, "one common plane orientation at t2 for independent motions; two in two special families",
                     f"Independent motions t2 -> t1, t2 -> t3 of {ind.instances} random planes (points in front in all views, "
                     f"k > 0): Theorem II gives two solutions for each pair in {ind.two_each}/{ind.instances}, the two pairs "
                     f"of normals have {'/'.join(map(str, ind.common_normals))} direction(s) in common, the true one in "
                     f"{ind.truth_is_common}/{ind.instances}: there the third view selects the solution. But the statement "
-                    f"fails in two families of distinct views: (a) views 1 and 3 from the same centre (t2 -> t3 is t2 -> t1 "
-                    f"followed by a rotation R_c about the origin, A13 ∝ R_c): {'/'.join(map(str, rot.common_normals))} "
-                    f"common normal(s) in {rot.instances}/{rot.instances}, and the second one has the four points in front "
-                    f"at t1, t2 and t3 in {rot.alternative_valid}/{rot.instances}; (b) A23 with V23 = V21 with columns 1 "
-                    f"and 3 interchanged and δ' = 1/δ (A13 not ∝ a rotation): {'/'.join(map(str, swp.common_normals))} "
-                    f"common normal(s), the second valid in {swp.alternative_valid}/{swp.instances}. (In both the same "
-                    f"H = A/λ2 serves both solutions, so the second plane has the points in front at all three times "
-                    f"as soon as it has them at t2.) Four correspondences in three views then leave two solutions.",
+                    f"fails in the two families of distinct views where both orientations are common (a pair of normals "
+                    f"V (±δ, 0, 1) fixes its bisectors V1, V3 and the angle between them): (a) V23 = V21 up to signs with "
+                    f"δ' = δ. Views 1 and 3 from the same centre are such (t2 -> t3 is t2 -> t1 followed by a rotation R_c "
+                    f"about the origin, A13 ∝ R_c, Λ23 ∝ Λ21): {'/'.join(map(str, rot.common_normals))} common normal(s) in "
+                    f"{rot.instances}/{rot.instances}, the second one with the four points in front at t1, t2 and t3 in "
+                    f"{rot.alternative_valid}/{rot.instances}; so are the motions A23 = U23 diag(λ1', 1, λ3') V21^T with "
+                    f"λ3' drawn and λ1' fixed by δ' = δ (Λ23 not ∝ Λ21): {'/'.join(map(str, shr.common_normals))} common "
+                    f"normal(s), the second valid in {shr.alternative_valid}/{shr.instances}. (b) V23 = V21 with columns 1 and "
+                    f"3 interchanged and δ' = 1/δ: {'/'.join(map(str, swp.common_normals))} common normal(s), the second "
+                    f"valid in {swp.alternative_valid}/{swp.instances}. (In each the same H = A/λ2 serves both solutions, so "
+                    f"the second plane has the points in front at all three times as soon as it has them at t2.) Four "
+                    f"correspondences in three views then leave two solutions.",
                     {"point": {"family": "views 1 and 3 share the centre", **(rot.example or {})}}, assumptions=VIEWS_SETUP)
 
 
@@ -92,14 +97,18 @@ def _step_iii() -> Evidence:
 
 
 def _step_ii() -> Evidence:
-    rot, swp = _special("rotated"), _special("swapped")
-    ok = rot.proportional == rot.instances and swp.proportional == swp.instances
+    rot, shr, swp = _special("rotated"), _special("shared"), _special("swapped")
+    ok = all(f.proportional == f.instances for f in (rot, shr, swp))
     return Evidence(ok, False, r"\Lambda_{21} = g \Lambda_{23} \text{ whenever both orientations are common}",
-                    f"Both orientations common in both families of th3.threeviews. (a) views 1 and 3 from one centre: "
-                    f"Λ21 ∝ Λ23 in {rot.proportional}/{rot.instances}. (b) V23 = V21 with columns 1 and 3 interchanged, "
-                    f"δ' = 1/δ: Λ21 ∝ Λ23 in {swp.proportional}/{swp.instances} (there δ' != δ, so the singular value "
-                    f"ratios differ). Step (ii) rests on step (i) (V21 = V23 diag(±1)), which fails in (b) (th3.eq50_51).",
-                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **(swp.example or {})}}, assumptions=VIEWS_SETUP)
+                    f"Both orientations common and step (i) holding (V21 = V23 diag(±1), (60)): where V23 = V21 and δ' = δ "
+                    f"with Λ23 drawn (family (a) of th3.threeviews, A23 = U23 diag(λ1', 1, λ3') V21^T), V21 = V23 diag(±1) "
+                    f"in {shr.same_frame}/{shr.instances} and Λ21 ∝ Λ23 in {shr.proportional}/{shr.instances}. Step (ii) "
+                    f"fails where step (i) holds: the concentric circles its proof finds after (69) do not exist there "
+                    f"(th3.IV.concentric). (Where views 1 and 3 share the centre, Λ21 ∝ Λ23 in {rot.proportional}/"
+                    f"{rot.instances}; in family (b), V23 = V21 P13 and δ' = 1/δ, where step (i) already fails "
+                    f"(th3.eq50_51), in {swp.proportional}/{swp.instances}.)",
+                    {"point": {"family": "V23 = V21, δ' = δ, Λ23 not ∝ Λ21", **(shr.example or {})}},
+                    assumptions=VIEWS_SETUP)
 
 
 def _multiple_first() -> Evidence:
@@ -132,11 +141,12 @@ def _printed_normals() -> Evidence:
 
 
 def _eq50_51() -> Evidence:
-    swp, rot = _special("swapped"), _special("rotated")
+    swp, rot, shr = _special("swapped"), _special("rotated"), _special("shared")
     ok = swp.same_frame == swp.instances and rot.same_frame == rot.instances and not swp.swapped_frame
     return Evidence(ok, False, "the two normal directions common ⇒ V21 = V23 diag(±1) only if δ' = δ",
-                    f"Both orientations common, family (a) of th3.threeviews (views 1 and 3 share the centre): V21 = V23 "
-                    f"diag(±1) in {rot.same_frame}/{rot.instances}. Family (b) (V23 = V21 with columns 1 and 3 interchanged, "
+                    f"Both orientations common, family (a) of th3.threeviews (δ' = δ): V21 = V23 diag(±1) in "
+                    f"{rot.same_frame}/{rot.instances} where views 1 and 3 share the centre and in {shr.same_frame}/"
+                    f"{shr.instances} with Λ23 drawn. Family (b) (V23 = V21 with columns 1 and 3 interchanged, "
                     f"δ' = 1/δ): {'/'.join(map(str, swp.common_normals))} orientations common in all {swp.instances}, but V21 = V23 diag(±1) in {swp.same_frame}/"
                     f"{swp.instances}: there V23 (δ', 0, 1) = V21 (1, 0, 1/δ) ∥ d1 while V23 (-δ', 0, 1) ∥ -d2, so with one "
                     f"w' for both normals (48)-(49) give d1' ∥ d1 and d2' ∥ -d2: neither (50) nor (51) holds for either "
@@ -327,16 +337,18 @@ def _centres() -> Evidence:
 
 
 def _concentric() -> Evidence:
-    same_b, worst, example = nu.concentric(SPECIAL, "swapped")
+    same_c, worst, example = nu.concentric(SPECIAL, "shared")
     same_a, _, _ = nu.concentric(SPECIAL, "rotated")
-    holds = same_b == SPECIAL
+    same_b, _, _ = nu.concentric(SPECIAL, "swapped")
+    holds = same_c == SPECIAL
     return Evidence(holds, False, r"c^{(2,1)} = c^{(2,3)} \iff (H_{21}^T H_{21})^{-1} n \parallel (H_{23}^T H_{23})^{-1} n",
                     f"Each family of circles (66), (68) on the plane has one fixed centre c = Q^{{-1}}n/(n^T Q^{{-1}}n), "
                     f"Q = H^T H (th3.IV.centres), so two concentric circles exist only if the two centres coincide. Under "
-                    f"step (ii)'s hypothesis (both orientations common) they do in family (a) of th3.threeviews "
-                    f"({same_a}/{SPECIAL}, views 1 and 3 share the centre) but not in family (b) (V23 = V21 P13, δ' = 1/δ): "
-                    f"{same_b}/{SPECIAL}, largest distance between the centres {worst}.",
-                    {"point": {"family": "V23 = V21 P13, δ' = 1/δ", **example}}, assumptions=VIEWS_SETUP)
+                    f"what the proof has asserted by then (both orientations common, and (60) V21 = V23 diag(±1): family "
+                    f"(a) of th3.threeviews) they do where views 1 and 3 share the centre ({same_a}/{SPECIAL}), but not "
+                    f"where Λ23 is not ∝ Λ21 (V23 = V21, δ' = δ): {same_c}/{SPECIAL}, largest distance between the centres "
+                    f"{worst}. (Nor in family (b), V23 = V21 P13, δ' = 1/δ, where (60) fails: {same_b}/{SPECIAL}.)",
+                    {"point": {"family": "V23 = V21, δ' = δ, Λ23 not ∝ Λ21", **example}}, assumptions=VIEWS_SETUP)
 
 
 def _svd_chain() -> Evidence:
@@ -435,7 +447,7 @@ CLAIMS = [
     claim("threeviews", "Section IV result", "We have thus proved that given four image point correspondences in three image frames, the solution for the motion parameters is unique.",
           None, lambda: PropertyTarget(check=_three_views), seed_lines=(2077, 2077), finding=F.THREE_VIEWS),
     claim("step_ii", "Section IV (ii)", r"(ii) Prove that \Lambda_{21} = g \Lambda_{23} for some constant g.",
-          None, lambda: PropertyTarget(check=_step_ii), seed_lines=(1788, 1788), inherited_from="th3.eq50_51",
+          None, lambda: PropertyTarget(check=_step_ii), seed_lines=(1788, 1788), inherited_from="th3.IV.concentric",
           notes="Under the proof's hypothesis (both solutions for the orientation at t2 the same for 2 -> 1 and 2 -> 3)."),
     claim("step_iii", "Section IV (iii)", r"(iii) Prove that \Lambda_{13} = g^{2} I. Then the three singular values for the motion from t_{1} to t_{3} are identical, which implies from [2] that the solution of the motion parameters for the motion from t_{1} to t_{3} is unique, contradicting to the assumption that there are two solutions.",
           None, lambda: PropertyTarget(check=_step_iii), seed_lines=(1789, 1789), finding=F.THREE_VIEWS,

@@ -221,8 +221,12 @@ def _second_motion(rng, m21: nu.Motion, family: str) -> nu.Motion | None:
     """A motion t2 -> t3 of the plane of ``m21`` (same points), of the given family; None if not in front.
 
     "independent": a random rigid motion; "rotated": the motion t2 -> t1 followed by a rotation R_c
-    about the origin (views 1 and 3 share the centre: A13 ∝ R_c); "swapped": the rigid motion of the
-    plane whose A23 = U23 Λ23 V23^T has V23 = V21 with columns 1 and 3 interchanged and δ' = 1/δ.
+    about the origin (views 1 and 3 share the centre: A13 ∝ R_c); "shared": the rigid motion of the
+    plane whose A23 = U23 Λ23 V23^T has V23 = V21 and δ' = δ with Λ23 drawn (not ∝ Λ21: "rotated" is
+    the case Λ23 ∝ Λ21); "swapped": the same with V23 = V21 with columns 1 and 3 interchanged and δ' = 1/δ.
+    These are the two ways both plane orientations can be common: the normals V (±δ, 0, 1) of a pair
+    fix its bisectors V1, V3 and the angle between them, so V23's first and third columns are V21's
+    (then δ' = δ) or V21's interchanged (then δ' = 1/δ).
     """
     if family == "independent":
         m = nu.random_motion(rng, "II")
@@ -230,12 +234,13 @@ def _second_motion(rng, m21: nu.Motion, family: str) -> nu.Motion | None:
     elif family == "rotated":
         Rc = nu._rotation(rng)
         m = nu.Motion(Rc * m21.R, Rc * m21.t, m21.n, m21.points)
-    elif family == "swapped":
+    elif family in ("shared", "swapped"):
         lam, _, V = nu.svd(m21.A)
         d2 = (lam[0]**2 - lam[1]**2) / (lam[1]**2 - lam[2]**2)
+        d2 = d2 if family == "shared" else 1 / d2       # δ'² of A23 = U23 diag(l1, 1, l3) (V P)^T
         l3 = mp.mpf(rng.uniform(0.2, 0.8))
-        l1 = mp.sqrt(1 + (1 - l3**2) / d2)
-        P = mp.matrix([[0, 0, 1], [0, 1, 0], [1, 0, 0]])
+        l1 = mp.sqrt(1 + d2 * (1 - l3**2))
+        P = mp.eye(3) if family == "shared" else mp.matrix([[0, 0, 1], [0, 1, 0], [1, 0, 0]])
         A23 = nu._rotation(rng) * mp.diag([l1, 1, l3]) * (V * P).T
         lamB, UB, VB = nu.svd(A23)
         sB = int(mp.sign(mp.det(UB) * mp.det(VB)))

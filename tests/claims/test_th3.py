@@ -162,6 +162,14 @@ def test_views_from_one_centre_keep_both_solutions():
     assert t.equal_13 == t.same_frame == t.instances and t.alternative_valid > 0
 
 
+def test_shared_frames_keep_both_solutions_and_break_step_ii():
+    # (a) beyond one centre: V23 = V21, δ' = δ with Λ23 drawn: two common normals, the true one and a second plane
+    # with the points in front; step (i) holds (V21 = V23 diag(±1)) and yet Λ21 is not ∝ Λ23 (step (ii) fails)
+    t = nu.three_views(s4.SPECIAL, "shared")
+    assert t.common_normals == (2,) and t.truth_is_common == t.same_frame == t.instances
+    assert t.proportional == t.equal_13 == 0 and t.alternative_valid > 0
+
+
 def test_swapped_frames_keep_both_solutions_and_break_step_i():
     # (b): V23 = V21 with columns 1 and 3 interchanged, δ' = 1/δ: two common normals, V21 != V23 diag(±1)
     t = nu.three_views(s4.SPECIAL, "swapped")
@@ -193,7 +201,9 @@ def test_findings_one_per_root_cause(claims, results):
     assert set(normalised["claims"]) == {"th3.IV.inverse", "th3.eq29.An", "th3.eq30", "th3.eq35", "th3.eq35.k", "th3.eq36", "th3.eq37",
                                          "th3.eq81", "th3.eq82", "th3.eq84_87"}
     three_views = next(f for f in found if f["id"] == "th3.three-views")   # the false result and the proof steps that
-    assert set(three_views["claims"]) == {"th3.threeviews", "th3.eq50_51", "th3.step_ii", "th3.step_iii"}   # fail on it
+    assert set(three_views["claims"]) == {"th3.threeviews", "th3.eq50_51", "th3.step_iii"}   # fail on it
+    centres = next(f for f in found if f["id"] == "th3.circle-centres")    # step (ii) fails with its concentric circles
+    assert {"th3.IV.concentric", "th3.step_ii"} <= set(centres["claims"])
 
 
 def test_derived_is_never_a_placeholder(results):

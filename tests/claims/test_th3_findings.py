@@ -328,15 +328,21 @@ def test_circle_centre_does_not_move_with_d1():
     assert centre == [{x: sp.Rational(2, 65), y: 0}]
 
 
-def test_circles_of_the_swapped_family_are_not_concentric():
-    """Family (b): the centre c of each circle family is a centre of symmetry of |H x|² on the plane (50 digits),
-    and the two centres differ, so no circle of (66) is concentric with one of (68)."""
-    rng = random.Random("test/th3/concentric")
+def _pair(seed: str, family: str):
+    rng = random.Random(seed)
+    m21 = nu2.random_motion(rng, "II")
+    m23 = None
+    while m23 is None:
+        m23 = nu._second_motion(rng, m21, family)
+    return m21, m23
+
+
+@pytest.mark.parametrize("family", ["swapped", "shared"])
+def test_circles_of_the_two_families_are_not_concentric(family):
+    """Families (b) and (a) with Λ23 not ∝ Λ21: the centre c of each circle family is a centre of symmetry of |H x|²
+    on the plane (50 digits), and the two centres differ, so no circle of (66) is concentric with one of (68)."""
     with mp.workdps(50):
-        m21 = nu2.random_motion(rng, "II")
-        m23 = None
-        while m23 is None:
-            m23 = nu._second_motion(rng, m21, "swapped")
+        m21, m23 = _pair("test/th3/concentric", family)
         n = m21.n
         u1 = nu._unit(nu._cross(n, mp.matrix([1, 0, 0])))
         u2 = nu._unit(nu._cross(n, u1))
@@ -349,6 +355,30 @@ def test_circles_of_the_swapped_family_are_not_concentric():
                 assert abs(mp.norm(H * (c + u))**2 - mp.norm(H * (c - u))**2) < 1e-35
             centres.append(c)
         assert mp.norm(centres[0] - centres[1]) > 1e-3
+
+
+def test_shared_frames_leave_a_second_plane_that_fits_both_motions():
+    """V23 = V21, δ' = δ, Λ23 not ∝ Λ21: besides the true normal, a second one common to both motions is a plane
+    both fit: H = A/λ2 maps its orthogonal complement isometrically (so R = H on it, extended by the cross product,
+    is a rotation and H - R = t m^T), and every point is on one side of it; the singular values are not proportional."""
+    with mp.workdps(50):
+        m21, m23 = _pair("test/th3/shared", "shared")
+        normals = [nu._normals(m.A)[0] for m in (m21, m23)]
+        second = [a for a in normals[0] if any(nu._parallel(a, b) for b in normals[1])
+                  and not nu._parallel(a, nu._unit(m21.n))]
+        assert len(second) == 1
+        m = second[0]
+        u1 = nu._unit(nu._cross(m, mp.matrix([1, 0, 0])))
+        u2 = nu._cross(m, u1)
+        for mo in (m21, m23):
+            sv = mp.svd_r(mo.A, compute_uv=False)
+            H = mo.A / sorted(sv)[1]
+            a, b = H * u1, H * u2
+            assert max(abs(mp.norm(a) - 1), abs(mp.norm(b) - 1), abs((a.T * b)[0])) < 1e-40
+        sides = [(m.T * mp.matrix([X, Y, 1]))[0] for X, Y in m21.points]
+        assert all(x > 0 for x in sides) or all(x < 0 for x in sides)
+        l21, l23 = (sorted(mp.svd_r(mo.A, compute_uv=False)) for mo in (m21, m23))
+        assert abs(l21[0] / l21[2] - l23[0] / l23[2]) > 1e-3
 
 
 def test_eq64_needs_V23_transposed():
