@@ -316,6 +316,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
 SINGLE_LIMIT = 8000    # single edits tried at most (a count, so the result never depends on the machine)
 PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pair search starts from
 PAIR_LIMIT = 1200      # pairs of edits the pair search may try per statement
+PAIR_PARTNERS = 48     # partial repairs tried first as the second edit of a seed (before the budget applies)
 
 
 TAUTOLOGY_OPS = 400    # larger edited statements are not tested for being identities (none is, in practice)
@@ -340,6 +341,26 @@ def tautology(statement: Statement) -> bool:
         return bool(pairs) and all(cancels(l - r) for l, r in pairs)
     except (ValueError, TypeError, ZeroDivisionError, sp.PolynomialError):   # not an identity it can show
         return False
+
+
+def _decoration(sym: sp.Symbol) -> str:
+    """A symbol's indices and primes without its letters (``Y'_0`` -> ``0'``)."""
+    return re.sub(r"[^0-9']", "", alias(sym.name))
+
+
+def parallel(a: Edit, b: Edit) -> bool:
+    """Whether ``b`` makes the slip ``a`` undoes once more: ``a``'s change of indices or primes in another family
+    (``Y'_0 -> Y_0``, ``X'_0 -> X_0``: a prime lost on both coordinates of a point), or ``a``'s factor multiplied
+    or divided in again (a square dropped: ``d_1 -> d_1/k``, then ``/k`` once more)."""
+    if a.template != b.template or len(a.objects) != 2 or len(b.objects) != 2:
+        return False
+    if a.template in ("multiply {} by {}", "divide {} by {}"):
+        return a.objects[1] == b.objects[1]
+    if a.template != "replace {} by {}":
+        return False
+    (x, y), (u, v) = a.objects, b.objects
+    return (all(isinstance(q, sp.Symbol) for q in (x, y, u, v)) and family(x) != family(u)
+            and (_decoration(x), _decoration(y)) == (_decoration(u), _decoration(v)))
 
 
 def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit, int], float],
@@ -375,19 +396,31 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
     if found or pair_limit <= 0 or not partial:
         return found, tried, ""
     partial.sort(key=lambda x: (x[0], x[1]))
-    pairs, complete = 0, True
-    for _, _, first in partial[:PAIR_SEEDS]:
+    rank = {(e.template, e.objects): r for r, (_, _, e) in enumerate(partial[:PAIR_PARTNERS])}
+    pairs, complete, kept = 0, True, set()
+
+    def keep(first: Edit, second: Edit) -> None:
+        key = difference(statement, second.statement)
+        if key not in kept and agrees(second):
+            kept.add(key)
+            both = f"{first.description}, and {second.description}".replace("{", "{{").replace("}", "}}")
+            found.append(Edit(both, (), "", second.statement))
+
+    for r, (_, _, first) in enumerate(partial[:PAIR_SEEDS]):   # first, two edits that each come closer, or alike
+        for second in edits_of(first.statement):
+            if rank.get((second.template, second.objects), -1) > r or parallel(first, second):
+                pairs += 1
+                keep(first, second)
+    for _, _, first in partial[:PAIR_SEEDS]:   # then each of them with any other edit, within the budget
         for second in edits_of(first.statement):
             if pairs >= pair_limit:
                 complete = False
                 break
             pairs += 1
-            if agrees(second):
-                both = f"{first.description}, and {second.description}".replace("{", "{{").replace("}", "}}")
-                found.append(Edit(both, (), "", second.statement))
+            keep(first, second)
         if not complete:
             break
     seeds = min(len(partial), PAIR_SEEDS)
-    scope = (f"{pairs} pairs of edits from the {seeds} single edits that come closest"
+    scope = (f"{pairs} pairs of edits from the {seeds} single edits that come closest (first with each other and with the same slip made elsewhere)"
              + ("" if complete else f" (the budget of {pair_limit} pairs ran out)"))
     return found, tried, (f" Pairs: {len(found)} of {scope} repair it." if found else f" No pair among {scope} repairs it either.")

@@ -4,6 +4,7 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
+from eqaudit import repair
 from eqaudit.cli import main
 from eqaudit.registry import builtin_claims, find
 from eqaudit.verdict import judge
@@ -134,3 +135,18 @@ def test_an_edit_that_makes_an_identity_is_no_repair():
     for cid in ("th3.eq35.k", "th3.eq37"):
         r = judge(find(CLAIMS, cid))
         assert r.verdict == "discrepancy" and r.repairs == [], (cid, r.repairs)
+
+
+def test_the_same_slip_made_twice_is_paired_first():
+    """A lost prime on both coordinates of a point (X'_0 for X_0 and Y'_0 for Y_0) is one slip made twice: the
+    two replacements are parallel, and a replacement in the same family or of another change is not; so are
+    two divisions by one factor (a dropped square)."""
+    X0, X0p, Y0, Y0p, Y1, Y1p = sp.symbols("X0 X0' Y0 Y0' Y1 Y1'")
+    edit = lambda old, new: repair.Edit("replace {} by {}", (old, new), "")  # noqa: E731
+    assert repair.parallel(edit(Y0p, Y0), edit(X0p, X0))
+    assert not repair.parallel(edit(Y0p, Y0), edit(Y1p, Y1))      # the same family
+    assert not repair.parallel(edit(Y0p, Y0), edit(X0, X0p))      # the opposite change
+    assert not repair.parallel(edit(Y0p, Y0), repair.Edit("multiply {} by {}", (X0p, X0), ""))
+    divide = lambda node, factor: repair.Edit("divide {} by {}", (node, factor), "")  # noqa: E731
+    assert repair.parallel(divide(Y0, X0), divide(Y0 / X0, X0))    # a square dropped: the factor divided in twice
+    assert not repair.parallel(divide(Y0, X0), divide(Y0 / X0, Y1))
