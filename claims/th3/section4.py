@@ -213,7 +213,12 @@ def _identities() -> Evidence:
 
 def _ellipse(lams, k, d_):
     """(71)/(72) from the model: (66)/(68) on the plane (70), β = 0, as a quadric in x_n, y_n."""
-    return lambda: Target(derived=sp.Eq(sp.expand(sc.section(lams, k) / k**2), d_ / k**2), scene=sc.ellipse_scene())
+    name, right = (x.name.replace("{", "").replace("}", "") for x in (k, d_))
+    return lambda: Target(derived=sp.Eq(sp.expand(sc.section(lams, k) / k**2), d_ / k**2), scene=sc.ellipse_scene(),
+                          no_repair=f"the repair restores the factor {name}² of (66)/(68), {right} -> "
+                                    f"{right}/{name}² on the right (a squared factor: two edits of one symbol, "
+                                    f"beyond the pairs the search starts from); with it the statement holds "
+                                    f"(tests/claims/test_th3_findings.py)")
 
 
 def _coefficients(lams):
@@ -321,17 +326,19 @@ def _centres() -> Evidence:
     x = c + s_ * sp.Matrix([0, 1, 0]) + t_ * sp.Matrix([g, 0, -a])
     q = sp.expand((x.T * Q * x)[0])
     centred = all(is_zero(sp.diff(q, v).subs({s_: 0, t_: 0})) for v in (s_, t_)) and is_zero((n.T * c)[0] - 1)
-    pt = {l1: 2, l2: 1, l3: sp.Rational(1, 2), a: sp.Rational(1, 2), g: 1, k: 1}
+    pt = {l1: 2, l2: 1, l3: sp.Rational(1, 2), a: 2, g: 1, k: 1}   # α/γ = δ = ((λ1² - λ2²)/(λ2² - λ3²))^½ = 2
     cx = sp.cancel(c[0]).xreplace(pt)
+    round_ = q.coeff(s_, 2).xreplace(pt) * (a**2 + g**2).xreplace(pt) == q.coeff(t_, 2).coeff(s_, 0).xreplace(pt)
     holds = not centred
     return Evidence(holds, centred, r"c = \frac{Q^{-1} n}{n^T Q^{-1} n} \text{ for every } d_1, \quad Q = k_{21}^2 \Lambda_{21}^2",
                     f"Proved symbolically: in the V21 frame the plane α x_n + γ z_n = 1 cuts the ellipsoid (66), x^T Q x = d_1 "
-                    f"with Q = k21² diag(λ²), in a circle centred at c = Q^{{-1}}n/(n^T Q^{{-1}} n) (the section's quadratic in "
-                    f"plane coordinates about c has no linear terms, and d_1 enters only its constant term). So the centre does "
-                    f"not move as d_1 grows and does not tend to the z_n axis: its distance from it is |c_x| = "
-                    f"(α/λ1²)/(α²/λ1² + γ²/λ3²), e.g. {cx} for λ = (2, 1, 1/2), α = 1/2, γ = 1, k21 = 1, for every d_1. "
-                    f"(The centres are on the x_n z_n plane, as stated.)",
-                    {"point": {"lambda": "(2, 1, 1/2)", "alpha": "1/2", "gamma": "1", "k21": "1", "distance": str(cx)}},
+                    f"with Q = k21² diag(λ²), in an ellipse centred at c = Q^{{-1}}n/(n^T Q^{{-1}} n) (the section's quadratic "
+                    f"in plane coordinates about c has no linear terms, and d_1 enters only its constant term), a circle "
+                    f"where α/γ = ±δ ((46)-(49)). So the centre does not move as d_1 grows and does not tend to the z_n axis: "
+                    f"its distance from it is |c_x| = (α/λ1²)/(α²/λ1² + γ²/λ3²), e.g. {cx} for λ = (2, 1, 1/2), α = 2, "
+                    f"γ = 1 (α/γ = δ = 2: {'a circle' if round_ else 'not a circle'}), k21 = 1, for every d_1. (The centres "
+                    f"are on the x_n z_n plane, as stated.)",
+                    {"point": {"lambda": "(2, 1, 1/2)", "alpha": "2", "gamma": "1", "k21": "1", "distance": str(cx)}},
                     assumptions=("(66) in the V21 frame: x^T Q x = d_1, Q = k21² diag(λ1², λ2², λ3²), λ_j, k21 > 0",
                                  "the plane (70) with β = 0 (its normal ⊥ y_n, as (46)-(49) give it), α != 0"))
 

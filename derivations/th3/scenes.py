@@ -225,23 +225,34 @@ def section(lams, k) -> sp.Expr:
     return k**2 * (lams[0]**2 * xn2**2 + lams[1]**2 * yn2**2 + lams[2]**2 * zn**2)
 
 
+gaps = symbols("e_1 e_3 e'_1 e'_3")   # λ1 = (1 + e_1) λ2, λ3 = e_3 λ2 (and the primed for λ^(2,3))
+
+
 @lru_cache(maxsize=None)
 def ellipse_scene() -> Scene:
     """(70)-(72): a point (x_n, y_n) of the plane α x_n + γ z_n = 1 (normal ⊥ y_n, by (46)-(49)), both ellipsoids.
 
-    d_1, d_2 are the values of (66), (68) at the point; λ' stands for λ^(2,3), λ for λ^(2,1).
+    d_1, d_2 are the values of (66), (68) at the point; λ' stands for λ^(2,3), λ for λ^(2,1).  The singular values
+    are those of motions: ordered as (44)-(45) and with k λ2 = 1 (Part II: the middle singular value of H = k A is
+    1), λ = (1 + e_1, 1, e_3)/k with e_1 > 0 and 0 < e_3 < 1.  α and γ are free ("any choice of α, β and γ", after
+    (70)).
     """
-    free = lam21 + lam23 + (k21, k23, alpha, gamma, xn2, yn2)
-    vals = {s: s for s in free}
-    vals[dd[0]], vals[dd[1]] = section(lam21, k21), section(lam23, k23)
+    free = gaps + (k21, k23, alpha, gamma, xn2, yn2)
+    vals = {q: q for q in free}
+    for lams, k, (e1, e3) in ((lam21, k21, gaps[:2]), (lam23, k23, gaps[2:])):
+        vals.update(zip(lams, ((1 + e1) / k, 1 / k, e3 / k)))
+    vals[dd[0]], vals[dd[1]] = section(lam21, k21).xreplace(vals), section(lam23, k23).xreplace(vals)
 
     def draw(rng: random.Random) -> dict:
-        p = {s: rational(rng, 0.1, 2) for s in lam21 + lam23 + (k21, k23)}
+        p = {k_: rational(rng, 0.3, 2) for k_ in (k21, k23)}
+        p.update({e: rational(rng, 0.05, 1.5) for e in gaps[::2]})
+        p.update({e: rational(rng, 0.05, 0.95) for e in gaps[1::2]})
         p.update({alpha: rational(rng, -1, 1), gamma: rational(rng, 0.2, 1.5), xn2: rational(rng, -1, 1),
                   yn2: rational(rng, -1, 1)})
         return p
     return Scene("th3.ellipses", free, vals, draw,
-                 hypotheses=("plane α x_n + γ z_n = 1 at t2 (β = 0: the normal (±δ, 0, 1) is ⊥ y_n)", "λ_j, k > 0"))
+                 hypotheses=("plane α x_n + γ z_n = 1 at t2 (β = 0: the normal (±δ, 0, 1) is ⊥ y_n)",
+                             "λ1 > λ2 > λ3 > 0 for both motions, (44)-(45)", "k λ2 = 1 (Part II), k > 0"))
 
 
 @lru_cache(maxsize=None)

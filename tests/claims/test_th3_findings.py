@@ -188,8 +188,11 @@ def test_eq23_24_with_the_printed_s_are_off_by_its_square(results):
     ("th3.eq25", "Xni' = (r11*X1' + r21*Y1' + r31)/(s*(X0*X1' + Y0*Y1' + 1))"),
     ("th3.eq26", "Yni' = (r12*X1' + r22*Y1' + r32)/(s*(X0*X1' + Y0*Y1' + 1))"),
 ])
-def test_eq25_26_with_unprimed_X0(claims, cid, fixed):
+def test_eq25_26_with_unprimed_X0(claims, results, cid, fixed):
+    """Unprimed X_0, Y_0 repair (25)-(26) (the model's R_0 at t_2 is the t_1 camera's), and the pair search finds
+    that pair of edits: the same lost prime in two families."""
     assert judge(claims[cid], fixed).verdict in ("confirmed", "confirmed_numerically")
+    assert results[cid].repairs == ["replace $Y'_{0}$ by $Y_{0}$, and replace $X'_{0}$ by $X_{0}$"]
     v = _exact(sc.camera_scene())
     J = sp.Matrix([v[d.Xps[1]], v[d.Yps[1]], 1])
     R0 = sc.r0.xreplace(v)
@@ -320,12 +323,14 @@ def test_normals_in_the_V21_frame_keep_w(claims):
 
 
 def test_circle_centre_does_not_move_with_d1():
-    """(66) on the plane (70), λ = (2, 1, 1/2), α = 1/2, γ = 1: the ellipse q(x_n, y_n) = d_1 has its centre at
-    x_n = 2/65, y_n = 0 whatever d_1 (d_1 is only the constant term), not on the z_n axis."""
+    """(66) on the plane (70), λ = (2, 1, 1/2), α = 2, γ = 1 (α/γ = δ = 2, a circular section): q(x_n, y_n) = d_1
+    is a circle of the plane (its quadratic part is a multiple of the plane's metric (1 + α²/γ²) dx² + dy²), centred
+    at x_n = 1/10, y_n = 0 whatever d_1 (d_1 is only the constant term), not on the z_n axis."""
     x, y, dv = sp.symbols("x y d")
-    q = 4 * x**2 + y**2 + sp.Rational(1, 4) * (1 - x / 2)**2 - dv
+    q = sp.expand(4 * x**2 + y**2 + sp.Rational(1, 4) * (1 - 2 * x)**2 - dv)
+    assert q.coeff(x, 2) == (1 + 2**2) * q.coeff(y, 2) and q.coeff(x, 1).coeff(y, 1) == 0
     centre = sp.solve([sp.diff(q, x), sp.diff(q, y)], [x, y], dict=True)
-    assert centre == [{x: sp.Rational(2, 65), y: 0}]
+    assert centre == [{x: sp.Rational(1, 10), y: 0}]
 
 
 def _pair(seed: str, family: str):
