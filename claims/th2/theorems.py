@@ -124,11 +124,27 @@ def _singular_values_sq(H):
     return sorted(set((H.T * H / H[2, 2]**2).eigenvals()))
 
 
+def _repeated_needs_parallel() -> bool:
+    """Necessity of Theorem I's condition, for every motion: H = R + Δ n^T = R M with M = I + u n^T, u = R^T Δ,
+    so A^T A ∝ M^T M, whose characteristic polynomial is (μ - 1)(μ² - (2 + 2p + q) μ + (1 + p)²), p = n·u,
+    q = |u|²|n|². A repeated root is 1 = a root of the quadratic, where 1 - (2 + 2p + q) + (1 + p)² = -|u × n|², or a
+    double root of it, where the discriminant q (4 + 4p + q) vanishes, and 4 + 4p + q = (2 + p)² + |u × n|²: each
+    needs u × n = 0 (or u = 0, Theorem III), i.e. Δ ∥ R n. Every step is a polynomial identity, checked by expansion."""
+    u, mu = sp.Matrix(sp.symbols("u1:4", real=True)), sp.Symbol("mu")
+    n = d.N
+    M = sp.eye(3) + u * n.T
+    p, q = (n.T * u)[0], (u.T * u)[0] * (n.T * n)[0]
+    cross = (u.cross(n).T * u.cross(n))[0]
+    quad = mu**2 - (2 + 2 * p + q) * mu + (1 + p)**2
+    identities = ((M.T * M).charpoly(mu).as_expr() - (mu - 1) * quad,
+                  quad.subs(mu, 1) + cross,
+                  (2 + 2 * p + q)**2 - 4 * (1 + p)**2 - q * (4 + 4 * p + q),
+                  4 + 4 * p + q - (2 + p)**2 - cross)
+    return all(sp.expand(e) == 0 for e in identities)
+
+
 def _theorem1_condition() -> Evidence:
-    # necessity: on Theorem I's scene, Δ × R (a, b, c) cancels to 0
-    sc = fr.scene("I")
-    cr = (d.T.cross(d.Rs * d.N)).xreplace({k_: v for k_, v in sc.values.items() if k_ not in sc.params})
-    necessary = all(algebra.is_zero(e) for e in cr)
+    necessary = _repeated_needs_parallel()
     # sufficiency: Δ = q R n gives R + Δ n^T = R (I + q n n^T), so A^T A ∝ (I + q n n^T)^2
     q = sp.Symbol("q", real=True)
     Rm, nn = quaternion_rotation(*sp.symbols("q0:4", real=True)), d.N
@@ -138,7 +154,10 @@ def _theorem1_condition() -> Evidence:
     R, t, n, Hx = _exact_reflection_motion()
     sv = _singular_values_sq(Hx)
     holds = False
-    details = (f"Necessity proved: on Theorem I's scene Δ × R(a, b, c) cancels to 0 ({necessary}). "
+    details = (f"Necessity proved for every motion ({necessary}): with u = R^T Δ, A^T A ∝ (I + u n^T)^T (I + u n^T), "
+               f"whose eigenvalues are 1 and the roots of μ² - (2 + 2 n·u + |u|²|n|²) μ + (1 + n·u)²; by polynomial "
+               f"identities a repeated one needs u × n = 0 (|u × n|² = |u|²|n|² - (n·u)² is what separates them), "
+               f"i.e. Δ ∥ R(a, b, c). "
                f"Sufficiency: with Δ = q R n, R + Δ n^T = R (I + q n n^T) ({same}) and I + q n n^T has eigenvalues "
                f"{sorted(map(str, ev))}, so the multiplicity is two only if 1 + q|n|^2 != ±1: it fails for "
                f"q|n|^2 = -2 (n·R^TΔ = -2), where the singular values are all equal. Exact counterexample: "
@@ -169,7 +188,9 @@ def _k_positive() -> Evidence:
                f"both times. On {tl.instances} random motions with k < 0 (four points in front at both times) the "
                f"printed Theorem II returns {'/'.join(map(str, tl.consistent_counts))} consistent solution(s) and the "
                f"true motion is among them in {tl.truth_found}/{tl.instances}.")
-    return Evidence(not (in_front and kk < 0), False, "k > 0 only if the patch's point on the optical axis is in front at t1 and t2",
+    return Evidence(not (in_front and kk < 0), False,
+                    "k = z'/z of the patch's point on the optical axis: k > 0 iff that point is on one side of the camera "
+                    "at t1 and t2",
                     details, {"point": {"R": "[[-3/5,0,4/5],[0,1,0],[-4/5,0,-3/5]]", "Delta": "0", "plane": "z = 1", "k": str(kk)},
                                "symbols": {"k": str(kk)}},
                     assumptions=IN_FRONT)

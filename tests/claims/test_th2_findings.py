@@ -71,6 +71,21 @@ def test_same_face_exact_counterexample_of_theorem1_condition():
     assert mp.det(H) == -1 and (Rn.T * (R * mp.matrix([0.3, -0.2, 1]) + t))[0] == -1
 
 
+def test_theorem1_necessity_a_repeated_singular_value_needs_translation_along_the_normal():
+    """The proof of necessity is by polynomial identities for every motion; numerically, a motion with Δ ∥ R n has a
+    repeated singular value and one with a component of R^T Δ across n has three distinct ones."""
+    from eqaudit.claims.th2.theorems import _repeated_needs_parallel
+    assert _repeated_needs_parallel()
+    rng = random.Random("test/th2/necessity")
+    with mp.workdps(50):
+        R, n = nu._rotation(rng), mp.matrix([0.2, -0.1, 0.7])
+        across = mp.matrix([0.3, 0.5, 0.1])   # not ∥ n
+        for t, repeated in ((mp.mpf("0.8") * R * n, True), (R * across, False)):
+            lam = sorted(mp.svd_r(R + t * n.T, compute_uv=False))
+            gaps = (lam[1] - lam[0], lam[2] - lam[1])
+            assert (min(gaps) < mp.mpf(10) ** -40) == repeated and max(gaps) > mp.mpf(10) ** -3
+
+
 def test_same_face_theorem3_R_fails_exactly_for_det_A_negative(claims):
     """On Theorem III's scene R = λ1^{-1}A holds where s = +1 and fails where s = -1, where the derived R holds."""
     sc = fr.scene("III")
