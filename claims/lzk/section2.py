@@ -55,16 +55,22 @@ def _hyp(name):
     return lambda: Target(derived=d.depth_divisors()[name], scene=d.SCENE, defined_up_to="scale")
 
 
-def _zprime_unused() -> Evidence:
+def _zprime_holds() -> Evidence:
+    """Hypothesis 2, Z'_k != 0: a condition the proof divides by, or else one that every configuration the theorem
+    speaks of (the point in front of the camera in both views) meets, so that stating it excludes nothing."""
     divisors = d.depth_divisors()
     used = any(v.has(d.Zkp) for v in divisors.values())
-    zp = d.depth()[1].subs(d.kp, d.a2 / d.a2p)
-    factors = [str(f) for f, _ in sp.factor_list(sp.numer(sp.together(zp)))[1]]
+    ratio = sp.factor(sp.cancel((d.depth()[1] / d.depth()[0]).subs(d.kp, d.a2 / d.a2p)))
+    depths = [pt[d.Zkp] for pt in d.SCENE.points(24, 30)]
+    met = all(z > 0 for z in depths)
     return Evidence(
-        holds=not used, proved=True, derived="divisors of the proof: " + ", ".join(f"${sp.latex(v)}$" for v in divisors.values()),
-        details="The proof never divides by Z'_k, so this hypothesis is not used; Z'_k = (a_2/a'_2) Z_k, so given the "
-                f"other hypotheses it only excludes a_2 = 0 (numerator factors: {', '.join(factors)}), which a point in "
-                "front of the camera in both views never meets.")
+        holds=used or met, proved=False,
+        derived="divisors of the proof: " + ", ".join(f"${sp.latex(v)}$" for v in divisors.values()),
+        details=f"The proof {'divides' if used else 'never divides'} by Z'_k. Z'_k / Z_k = {ratio} (symbolic): with "
+                f"Z_k != 0 and a'_2 != 0 the hypothesis excludes only a_2 = 0 (k' = 0), where the point would be in "
+                f"the camera's centre plane at t2; every point in front in both views meets it (Z'_k > 0 at "
+                f"{sum(1 for z in depths if z > 0)}/{len(depths)} points of the scene), so it is redundant with the "
+                f"point being in front, and true.")
 
 
 def _axis_meets_the_floor() -> Evidence:
@@ -207,7 +213,7 @@ CLAIMS += [
           notes="Compared with the factor the proof divides the quadratic in Z_k by (its other root, Z_k = 0, is the camera centre).",
           try_latex_parser=False, seed_lines=(103, 103)),
     claim("theorem2.1.hyp2", "Theorem 2.1, hypothesis 2", SECTION, r"Z'_k \neq 0", None,
-          lambda: PropertyTarget(check=_zprime_unused), seed_lines=(103, 103)),
+          lambda: PropertyTarget(check=_zprime_holds), seed_lines=(103, 103)),
     claim("theorem2.1.hyp3", "Theorem 2.1, hypothesis 3", SECTION, r"a'_2 \neq 0", "a2'", _hyp("a'_2"),
           notes="Compared with the denominator of k' = a_2/a'_2 from (27).", try_latex_parser=False, seed_lines=(103, 103)),
     claim("theorem2.1.hyp4", "Theorem 2.1, hypothesis 4", SECTION, r"a'_1 + a'_3 - k'^2(a''_1 + a''_3) \neq 0",

@@ -32,7 +32,7 @@ VERDICTS = {
     'lzk.theorem2.1': 'confirmed',
     "lzk.theorem2.1.Zk'": 'confirmed',
     'lzk.theorem2.1.hyp1': 'confirmed',
-    'lzk.theorem2.1.hyp2': 'confirmed',
+    'lzk.theorem2.1.hyp2': 'confirmed_numerically',
     'lzk.theorem2.1.hyp3': 'confirmed',
     'lzk.theorem2.1.hyp4': 'discrepancy',
     'lzk.def.e': 'confirmed',
