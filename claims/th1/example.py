@@ -26,16 +26,22 @@ def _claim(key, label, latex, check, **kw):
                  target=lambda: PropertyTarget(check=check), try_latex_parser=False, **kw)
 
 
+PRINTED_14 = ("Eq. (14) is judged with (15)'s coefficients as printed (a symbol defined earlier means what its "
+              "definition prints), so it inherits the d4 misprint; the details give the derived sextic's result, which "
+              "the example's own numbers follow (th1.example.solution1).")
+
 A_TABLE = r"a_1 = .976; a_2 = .058; a_3 = .059; a_4 = .027; a_5 = .976; a_6 = .059; a_7 = .047; a_8 = .047"
 
 CLAIMS = [
     _claim("sec3.two_real_roots", "after (17)",
            "For all the numerical examples we have tried, only two real roots are found for Eq. (14).",
-           rt.two_real_roots_check, seed_lines=(256, 256),
-           hypotheses=("first-order rigid model (12); random admissible motions and planes",)),
+           lambda: rt.two_real_roots_check(printed_coefficients()), seed_lines=(256, 256),
+           hypotheses=("first-order rigid model (12); random admissible motions and planes",),
+           inherited_from="th1.eq15.d4", notes=PRINTED_14),
     _claim("sec3.root_solutions", "after (17)",
            "Since Eq. (14) is a sixth-order polynomial equation, we can have potentially 6 real roots which give us 6 "
-           "solutions for the motion parameters.", chk.solutions_from_roots_check, seed_lines=(256, 256)),
+           "solutions for the motion parameters.", lambda: chk.solutions_from_roots_check(printed_coefficients()),
+           seed_lines=(256, 256), inherited_from="th1.eq15.d4", notes=PRINTED_14),
     _claim("example.pure_parameters", "example, a_i", A_TABLE, ex.pure_parameters_check, seed_lines=(258, 261),
            finding=F_EX_A4,
            notes="Checked against Solution 1 pushed forward through (12); F = 1 is inferred (not printed)."),

@@ -77,27 +77,40 @@ def first_order_check() -> Evidence:
                     assumptions=("Δz != 0, 1 + cΔz > 0 (the patch stays in front of the camera)",))
 
 
-def solutions_from_roots_check() -> Evidence:
-    """'potentially 6 real roots which give us 6 solutions': each real root of (14), back-substituted by (17),
-    is a solution of (12), i.e. reproduces every pure parameter (measured on random admissible motions)."""
+def solutions_from_roots_check(printed_coefficients) -> Evidence:
+    """'potentially 6 real roots which give us 6 solutions': each real root of (14), with the coefficients
+    ``printed_coefficients`` (15) prints, back-substituted by (17), is a solution of (12), i.e. reproduces every
+    pure parameter (measured on random admissible motions); the derived sextic's roots are measured too."""
     import numpy as np
     from eqaudit.derivations.th1 import roots
-    rng = np.random.default_rng(16)
-    worst, count = 0.0, 0
-    for _ in range(200):
-        m = roots.draw_motion(rng)
-        a = roots.pure_parameters(m)
-        for x in roots.real_roots(roots.sextic_roots(a, m["F"])):
-            sol = roots.back_substitute(x, a, m["F"])
-            back = roots.pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
-                                          "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": m["F"]})
-            worst = max(worst, float(np.max(np.abs(back - a))))
-            count += 1
-    holds = worst < 1e-8
-    return Evidence(holds, False, rf"\max_i |a_i(\text{{solution}}) - a_i| = {worst:.1e}",
-                    f"200 random admissible motions, {count} real roots: every root back-substituted by (17) (rational "
-                    f"in Δx'', one solution per root) reproduces all eight a_i by (12) to {worst:.1e}, so k real "
+
+    def worst_over(solve) -> tuple[float, int, dict | None]:
+        rng = np.random.default_rng(16)
+        worst, count, first = 0.0, 0, None
+        for _ in range(200):
+            m = roots.draw_motion(rng)
+            a = roots.pure_parameters(m)
+            for x in solve(a, m["F"]):
+                sol = roots.back_substitute(x, a, m["F"])
+                back = roots.pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
+                                              "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": m["F"]})
+                err = float(np.max(np.abs(back - a)))
+                if err >= 1e-8 and first is None:
+                    first = {"motion": {k: np.round(v, 6).tolist() for k, v in m.items()}, "root": x,
+                             "max |a_i(solution) - a_i|": f"{err:.3g}"}
+                worst, count = max(worst, err), count + 1
+        return worst, count, first
+
+    printed, n_printed, first = worst_over(roots.roots_with(printed_coefficients))
+    derived, n_derived, _ = worst_over(lambda a, focal: roots.real_roots(roots.sextic_roots(a, focal)))
+    holds = printed < 1e-8 and derived < 1e-8
+    return Evidence(holds, False, rf"\max_i |a_i(\text{{solution}}) - a_i| = {derived:.1e}",
+                    f"200 random admissible motions. With (15)'s coefficients as printed (d4 included, th1.eq15.d4) "
+                    f"the {n_printed} real roots of (14), back-substituted by (17), reproduce the eight a_i by (12) "
+                    f"only to {printed:.1e}: they are not solutions. With the derived sextic (d4 corrected) its "
+                    f"{n_derived} real roots do, to {derived:.1e} (rational in Δx'', one solution per root), so k real "
                     f"roots give k solutions (at most 6).",
+                    {"point": first} if first else None,
                     assumptions=("first-order rigid model (12)", "1 + cΔz > 0, patch visible"))
 
 

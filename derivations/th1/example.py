@@ -169,8 +169,7 @@ def real_roots_with(coefficients_h, a=None, focal: float = FOCAL) -> list[float]
     """Real roots of Σ d_k Δx''^k with the given d_k (expressions in h2, h3, h6, a10, a50, a1, a5) at pure
     parameters ``a`` (default: Solution 1's, computed forward)."""
     a = forward_pure_parameters(-1) if a is None else a
-    hv = {p.h2: a[1] + a[3], p.h3: a[2] / focal + a[6] * focal, p.h6: a[5] / focal + a[7] * focal,
-          p.a10: a[0] - 1, p.a50: a[4] - 1, p.a1: a[0], p.a5: a[4]}
+    hv = dict(zip(roots.H_SYMBOLS, roots.h_values(a, focal)))
     coeffs = [float(sp.sympify(c).xreplace(hv)) for c in coefficients_h]
     return roots.real_roots(np.roots(coeffs[::-1]))
 

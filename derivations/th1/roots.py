@@ -49,6 +49,36 @@ def pure_parameters(motion: dict) -> np.ndarray:
     return np.array(_forward()(*motion["phi"], *motion["delta"], *motion["plane"], motion["F"]), dtype=float)
 
 
+H_SYMBOLS = (p.h2, p.h3, p.h6, p.a10, p.a50, p.a1, p.a5)
+
+
+def h_values(a, focal) -> tuple:
+    """(h2, h3, h6, a10, a50, a1, a5), the quantities (15)'s coefficients are written in, at pure parameters ``a``."""
+    return (a[1] + a[3], a[2] / focal + a[6] * focal, a[5] / focal + a[7] * focal, a[0] - 1, a[4] - 1, a[0], a[4])
+
+
+def roots_with(coefficients_h):
+    """(a, focal) -> the real roots of Σ d_k Δx''^k with the given d_k (expressions in :data:`H_SYMBOLS`, e.g. (15)
+    as printed) at pure parameters a."""
+    f = sp.lambdify(H_SYMBOLS, list(coefficients_h), "math")
+    return lambda a, focal: real_roots(np.roots(np.array(f(*h_values(a, focal)), dtype=float)[::-1]))
+
+
+def printed_root_counts(coefficients_h, n: int = 500, seed: int = 14) -> tuple[dict, dict | None]:
+    """Real roots per instance of Σ d_k Δx''^k (:func:`roots_with`) on the first ``n`` instances
+    :func:`root_statistics` draws, and the first with another count than two."""
+    solve = roots_with(coefficients_h)
+    rng = np.random.default_rng(seed)
+    counts, exception = {}, None
+    for _ in range(n):
+        m = draw_motion(rng)
+        roots = solve(pure_parameters(m), m["F"])
+        counts[len(roots)] = counts.get(len(roots), 0) + 1
+        if len(roots) != 2 and exception is None:
+            exception = {"motion": {k: np.round(v, 6).tolist() for k, v in m.items()}, "real_roots": roots}
+    return dict(sorted(counts.items())), exception
+
+
 def sextic_roots(a, focal) -> np.ndarray:
     """All six complex roots of the derived sextic (14) at pure parameters ``a`` and focal length ``focal``."""
     return np.roots(np.array(_coefficients()(*a, focal), dtype=float))
@@ -188,16 +218,23 @@ def _distribution() -> str:
             f"the eigenvalue construction below (no sextic) in {s.eigen_found}/{s.instances}")
 
 
-def two_real_roots_check() -> Evidence:
-    """'For all the numerical examples we have tried, only two real roots are found for Eq. (14).'"""
+def two_real_roots_check(printed_coefficients) -> Evidence:
+    """'For all the numerical examples we have tried, only two real roots are found for Eq. (14).', (14) with the
+    coefficients ``printed_coefficients`` (15) prints (a symbol defined earlier means what its definition prints);
+    the derived sextic's count is given too."""
     s = root_statistics()
     swap = swap_identity()
-    holds = s.real_roots == {2: s.instances} and swap and s.eigen_found == s.instances
+    printed, first = printed_root_counts(printed_coefficients)
+    derived = s.real_roots == {2: s.instances} and swap and s.eigen_found == s.instances
+    holds = printed == {2: sum(printed.values())} and derived
     return Evidence(holds=holds, proved=False, derived=rf"\text{{real roots per instance: {s.real_roots}}}",
-                    details=(f"{_distribution()}. The swap (Δx'', Δy'', a'', b'', c̄, φ) -> (a''/c̄, b''/c̄, c̄Δx'', "
-                             f"c̄Δy'', c̄, φ + n × t) leaves every pure parameter of (12) unchanged "
-                             f"(symbolic: {swap}). {STRUCTURE}"),
-                    counterexample=s.first_exception)
+                    details=(f"Eq. (14) with (15)'s coefficients as printed (d4 included, th1.eq15.d4) has "
+                             f"{printed} real roots per instance on the first {sum(printed.values())} of the random "
+                             f"instances below. The derived sextic (d4 corrected, as the example was computed: "
+                             f"th1.example.solution1): {_distribution()}. The swap (Δx'', Δy'', a'', b'', c̄, φ) -> "
+                             f"(a''/c̄, b''/c̄, c̄Δx'', c̄Δy'', c̄, φ + n × t) leaves every pure parameter of (12) "
+                             f"unchanged (symbolic: {swap}). {STRUCTURE}"),
+                    counterexample={"point": first} if printed != {2: sum(printed.values())} else s.first_exception)
 
 
 def at_most_two_check() -> Evidence:

@@ -55,8 +55,8 @@ VERDICTS = {
     "th1.eq18.b.2": "discrepancy",
     "th1.eq18.c.1": "discrepancy",
     "th1.eq18.c.2": "discrepancy",
-    "th1.sec3.two_real_roots": "confirmed_numerically",
-    "th1.sec3.root_solutions": "confirmed_numerically",
+    "th1.sec3.two_real_roots": "discrepancy",
+    "th1.sec3.root_solutions": "discrepancy",
     "th1.example.pure_parameters": "discrepancy",
     "th1.example.table": "discrepancy",
     "th1.example.solution1": "discrepancy",
@@ -183,8 +183,12 @@ def test_24_needs_flipped_lambda7_lambda8_and_another_order():
     assert lie.ORDER_22 not in orders and lie.ORDER_22[::-1] not in orders
 
 
-def test_flows_solve_their_ode():
+def test_flows_solve_their_ode(monkeypatch):
     assert lie.flow_ode_holds()
+    # a flow that is not its operator's (X1's flow with the time doubled) fails the ODE, and (22) <=> (23) with it
+    wrong = [H.xreplace({lie.t: 2 * lie.t}) if k == 0 else H for k, H in enumerate(lie.flows())]
+    monkeypatch.setattr(lie, "flows", lambda: wrong)
+    assert not lie.flow_ode_holds() and not lie.equivalence_check().holds
 
 
 @pytest.mark.parametrize("claim_id, corrected", [
@@ -214,6 +218,23 @@ def test_first_order_error_grows_as_theta_squared():
     errs = dict(chk.first_order_errors((1, 10)))
     assert errs[1] < 5e-4 < errs[10]                  # below the example's rounding at 1°, above it at 10°
     assert 50 < errs[10] / errs[1] < 150              # ≈ (10/1)² = 100
+
+
+def test_printed_14_has_other_root_counts_and_its_roots_are_not_solutions(results):
+    """(14) with (15)'s printed d4 has 0, 4 or 6 real roots on some random motions, and a real root of it,
+    back-substituted by (17), does not reproduce the a_i; the claims about Eq. (14) inherit th1.eq15.d4."""
+    from eqaudit.claims.th1.example import printed_coefficients
+    counts, first = rt.printed_root_counts(printed_coefficients(), n=200)
+    assert set(counts) - {2} and first is not None and len(first["real_roots"]) != 2
+    m = first["motion"]
+    a = rt.pure_parameters({k: np.array(v) if k != "F" else v for k, v in m.items()})
+    x = rt.roots_with(printed_coefficients())(a, m["F"])[0]
+    sol = rt.back_substitute(x, a, m["F"])
+    back = rt.pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
+                               "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": m["F"]})
+    assert np.max(np.abs(back - a)) > 1e-4
+    for cid in ("th1.sec3.two_real_roots", "th1.sec3.root_solutions"):
+        assert (results[cid].verdict, results[cid].inherited_from) == ("discrepancy", "th1.eq15.d4")
 
 
 def test_example_was_computed_with_the_corrected_d4():
