@@ -125,10 +125,16 @@ def composition(order, signs=(1,) * 8) -> sp.Matrix:
     The operator product of (22), exp(λ8 X8) ··· exp(λ1 X1) applied to the coordinate function X, is the point
     map Φ1 ∘ Φ2 ∘ ··· ∘ Φ8 (Φ8 acts first), i.e. ``order = (1, 2, ..., 8)``.
     """
+    H = product(order, signs)
+    return sp.Matrix(H / H[2, 2])
+
+
+def product(order, signs=(1,) * 8) -> sp.Matrix:
+    """Π_k exp(s_k λ_k G_k) in the listed ``order``, not normalised (:func:`composition`)."""
     H = sp.eye(3)
     for k in order:
         H = H * flows()[k - 1].xreplace({t: signs[k - 1] * LAM[k - 1]})
-    return sp.Matrix(H / H[2, 2])
+    return H
 
 
 def as_pure_parameters(H: sp.Matrix) -> list[sp.Expr]:
@@ -210,16 +216,21 @@ def _sl3() -> str:
 
 
 def equivalence_check() -> Evidence:
-    """(22) ⇔ (23): the composition in (22)'s order is a homography, i.e. a map of the form (23)."""
-    H = composition(ORDER_22)
-    a = as_pure_parameters(H)
-    T1, T2 = transformation(a)
-    q = H * sp.Matrix([X, Y, 1])
-    holds = sp.cancel(T1 - q[0] / q[2]) == 0 and sp.cancel(T2 - q[1] / q[2]) == 0
+    """(22) ⇔ (23) near the identity: each exp(λ_k X_k) is the homography exp(λ_k G_k) (its flow ODE, symbolically),
+    so the composition in (22)'s order is a homography, of the form (23) where its (3, 3) entry is not 0; and
+    λ -> a(λ) has an invertible Jacobian at λ = 0, so every map (23) near the identity is such a composition."""
+    flows_ok = flow_ode_holds()
+    normalisable = sp.cancel(product(ORDER_22)[2, 2]) != 0
+    a = as_pure_parameters(composition(ORDER_22))
+    jac = sp.Matrix([[sp.diff(e, lam) for lam in LAM] for e in a]).xreplace({lam: 0 for lam in LAM})
+    rank = jac.rank()
+    holds = flows_ok and normalisable and rank == 8
     return Evidence(holds, holds, ", ".join(f"a_{i + 1} = {sp.latex(sp.factor(e))}" for i, e in enumerate(a)),
-                    "Each exp(λ_k X_k) is the homography exp(λ_k G_k) (its flow ODE is checked symbolically: "
-                    f"{flow_ode_holds()}); the product in (22)'s order, normalised to H33 = 1, is of the form (23) with "
-                    "the a_i shown.")
+                    f"Each exp(λ_k X_k) is the homography exp(λ_k G_k): its flow solves the ODE of X_k "
+                    f"(symbolically: {flows_ok}); so the product in (22)'s order is a homography, of the form (23) "
+                    f"with the a_i shown wherever its (3, 3) entry is not 0 (not identically 0: {normalisable}). "
+                    f"Conversely the Jacobian ∂a/∂λ at λ = 0 has rank {rank} of 8, so every map (23) near the identity "
+                    f"is such a composition (the inverse function theorem).")
 
 
 def order_check(printed: list[sp.Expr]) -> Evidence:

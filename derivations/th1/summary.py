@@ -33,8 +33,19 @@ def uniqueness_check() -> Evidence:
                     "uniqueness directly, without the canonical coordinates of (22)-(24).")
 
 
+def _eq25_is_linear_in_beta() -> bool:
+    """Section IV's equations (25), Δf = Σ β_i X_i f at each picked point, are linear in the unknowns β_i: their
+    Hessian in β vanishes (f a generic smooth function)."""
+    beta = sp.symbols("beta1:9")
+    f = sp.Function("f")
+    fx, fy = sp.diff(f(X, Y), X), sp.diff(f(X, Y), Y)
+    rhs = sum(b * (xi * fx + eta * fy) for b, (xi, eta) in zip(beta, lie.operators()))
+    return all(sp.diff(rhs, u, v) == 0 for u in beta for v in beta) and any(sp.diff(rhs, u) != 0 for u in beta)
+
+
 def linear_check() -> Evidence:
-    """The a_i from corresponding points by a linear solve: 4 generic pairs already give a unique solution."""
+    """Result 3: Section IV's method solves (25), linear in the β_i; and, as the remark adds, the a_i follow from
+    corresponding points by a linear solve of (10): 4 generic pairs already give a unique solution."""
     rng = random.Random(seed_of("th1.sec5.linear"))
     a_true = [1 + rational(rng, -0.3, 0.3), *[rational(rng, -0.3, 0.3) for _ in range(3)],
               1 + rational(rng, -0.3, 0.3), *[rational(rng, -0.3, 0.3) for _ in range(3)]]
@@ -48,9 +59,13 @@ def linear_check() -> Evidence:
         rhs += [x1, y1]
     M = sp.Matrix(rows)
     sol = list(M.LUsolve(sp.Matrix(rhs))) if M.det() != 0 else None
-    holds = sol is not None and sol == a_true
+    linear25 = _eq25_is_linear_in_beta()
+    holds = sol is not None and sol == a_true and linear25
     return Evidence(holds, holds, r"a = M^{-1} b\ (8 \times 8,\ \text{exact})",
-                    "(10) times its denominator is linear in a1..a8: a1X + a2Y + a3 − a7XX' − a8YX' = X', "
-                    "a4X + a5Y + a6 − a7XY' − a8YY' = Y'. With 4 generic point pairs the 8 × 8 system has "
-                    f"det = {M.det()} ≠ 0 (exact rationals) and returns the true a_i; (25) is linear in the β_i as well. "
-                    "So linear equations suffice; 4 pairs (not 8) are already enough (cf. Part III).")
+                    f"Section IV's method: (25) at 8 or more points is a system linear in the β_i (its Hessian in β "
+                    f"vanishes, symbolically: {linear25}), solved by least squares; (25) holds to first order in β "
+                    f"only (th1.eq25), so that method gives the a_i to that order. The remark: (10) times its "
+                    f"denominator is linear in a1..a8: a1X + a2Y + a3 − a7XX' − a8YX' = X', a4X + a5Y + a6 − a7XY' − "
+                    f"a8YY' = Y'. With 4 generic point pairs the 8 × 8 system has det = {M.det()} ≠ 0 (exact "
+                    f"rationals) and returns the true a_i. So linear equations suffice; 4 pairs (not 8) are already "
+                    f"enough (cf. Part III).")
