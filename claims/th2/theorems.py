@@ -124,6 +124,17 @@ def _singular_values_sq(H):
     return sorted(set((H.T * H / H[2, 2]**2).eigenvals()))
 
 
+def _reflection_breaks_the_condition() -> bool:
+    """Whether :func:`_exact_reflection_motion` is an admissible motion (k > 0, points of the plane in front at t1
+    and t2) with Δ along the t2 normal (Δ ∥ R n, Δ != 0) and three equal singular values: then a translation along
+    the normal need not give multiplicity two (Theorem I), and Δ != 0 can give three (Theorem III)."""
+    R, t, n, H = _exact_reflection_motion()
+    along = any(e != 0 for e in t) and all(e == 0 for e in t.cross(R * n))
+    points = [sp.Matrix([x, y, 1]) for x, y in ((0, 0), (sp.Rational(1, 2), -1), (-1, sp.Rational(1, 3)))]
+    in_front = all(p_[2] > 0 and (H * p_)[2] > 0 for p_ in points)   # on the plane z = 1: x = (x, y, 1)
+    return along and in_front and H[2, 2] > 0 and len(_singular_values_sq(H)) == 1
+
+
 def _repeated_needs_parallel() -> bool:
     """Necessity of Theorem I's condition, for every motion: H = R + Δ n^T = R M with M = I + u n^T, u = R^T Δ,
     so A^T A ∝ M^T M, whose characteristic polynomial is (μ - 1)(μ² - (2 + 2p + q) μ + (1 + p)²), p = n·u,
@@ -153,7 +164,7 @@ def _theorem1_condition() -> Evidence:
     ev = M.eigenvals()
     R, t, n, Hx = _exact_reflection_motion()
     sv = _singular_values_sq(Hx)
-    holds = False
+    holds = necessary and same and not _reflection_breaks_the_condition()
     details = (f"Necessity proved for every motion ({necessary}): with u = R^T Δ, A^T A ∝ (I + u n^T)^T (I + u n^T), "
                f"whose eigenvalues are 1 and the roots of μ² - (2 + 2 n·u + |u|²|n|²) μ + (1 + n·u)²; by polynomial "
                f"identities a repeated one needs u × n = 0 (|u × n|² = |u|²|n|² - (n·u)² is what separates them), "
@@ -163,7 +174,7 @@ def _theorem1_condition() -> Evidence:
                f"q|n|^2 = -2 (n·R^TΔ = -2), where the singular values are all equal. Exact counterexample: "
                f"R = diag(1, -1, -1), Δ = (0, 0, 2), plane z = 1 (every point (x, y, 1) goes to (x, -y, 1), in front "
                f"of the camera at t1 and t2, k = 1): translation along the normal at t2, yet λ^2 = {sv}.")
-    return Evidence(holds and necessary, necessary, "λ1 = λ2 != λ3  ⇔  Δ = q R(a, b, c) with q != 0 and q|n|^2 != -2",
+    return Evidence(holds, necessary, "λ1 = λ2 != λ3  ⇔  Δ = q R(a, b, c) with q != 0 and q|n|^2 != -2",
                     details, {"point": {"R": "diag(1,-1,-1)", "Delta": "(0,0,2)", "plane": "z = 1", "singular values": "1, 1, 1"},
                               "symbols": {"q": "-2", "n.R^T Delta": "-2", "k": "1"}},
                     assumptions=IN_FRONT)
@@ -235,7 +246,8 @@ def _theorem3_condition() -> Evidence:
     Rm = quaternion_rotation(*sp.symbols("q0:4", real=True))
     H0 = d.homography(Rm, sp.zeros(3, 1))
     suff = all(algebra.is_zero(e) for e in H0.T * H0 - sp.eye(3))
-    return Evidence(False, suff, "λ1 = λ2 = λ3 ⇔ Δ = 0, or Δ = -2 R n/|n|^2 (det A < 0)",
+    return Evidence(suff and not _reflection_breaks_the_condition(), suff,
+                    "λ1 = λ2 = λ3 ⇔ Δ = 0, or Δ = -2 R n/|n|^2 (det A < 0)",
                     f"Sufficiency proved (Δ = 0: (R + 0)^T (R + 0) = I, {suff}). Necessity fails: R = diag(1,-1,-1), "
                     f"Δ = (0, 0, 2), plane z = 1 moves every point (x, y, 1) to (x, -y, 1) (in front at t1 and t2, k = 1) "
                     f"with λ^2 = {sv} and Δ != 0; there the t2 plane is (Rn)·x' = 1 + n·R^TΔ = -1, so the camera sees the patch "
@@ -396,22 +408,35 @@ def _coefficients_step() -> Evidence:
 def _two_circular_sections() -> Evidence:
     """Planes through the centre cutting a circle from x^T Λ^2 x = const (λ1 > λ2 > λ3 > 0): exactly two.
 
-    A plane section is a circle of radius 1/μ iff Λ^2 - μ^2 I vanishes on the plane.  For μ = λ1 or λ3 that form is
-    semidefinite with a one-dimensional kernel (no plane); for μ = λ2 it is diag(+, 0, -) and vanishes exactly on the
+    A plane section is a circle of radius 1/μ iff Λ^2 - μ^2 I vanishes on the plane (a totally isotropic plane of
+    that form). A form on R³ with no zero eigenvalue has no such plane (its isotropic subspaces have dimension <= 1),
+    so μ is a λ_j; for μ = λ1 or λ3 the form is semidefinite with a one-dimensional kernel, whose isotropic vectors are
+    the kernel only (no plane); for μ = λ2 it is diag(+, 0, -), whose isotropic planes contain the kernel e2: the
     planes spanned by e2 and (1, 0, ζ) with ζ^2 = (λ1^2 - λ2^2)/(λ2^2 - λ3^2).
     """
     l1, l2, l3 = d.lam
+    p_, q_, r_ = sp.symbols("p q r", positive=True)
+    ordered = {l1: r_ + q_ + p_, l2: r_ + q_, l3: r_}   # λ1 > λ2 > λ3 > 0
     zeta = sp.Symbol("zeta", real=True)
-    forms = {name: sp.diag(l1**2 - mu**2, l2**2 - mu**2, l3**2 - mu**2) for name, mu in (("λ1", l1), ("λ2", l2), ("λ3", l3))}
+    signs = {}
+    for name, mu in (("λ1", l1), ("λ2", l2), ("λ3", l3)):
+        diag = [sp.factor((lj**2 - mu**2).xreplace(ordered)) for lj in (l1, l2, l3)]
+        signs[name] = tuple(0 if e == 0 else (1 if e.is_positive else -1 if e.is_negative else None) for e in diag)
+    semidefinite = all(signs[k].count(0) == 1 and len(set(signs[k]) - {0}) == 1 for k in ("λ1", "λ3"))
+    indefinite = sorted(signs["λ2"]) == [-1, 0, 1] and signs["λ2"][1] == 0    # diag(+, 0, -), kernel e2
+    middle = sp.diag(l1**2 - l2**2, 0, l3**2 - l2**2)
     v = sp.Matrix([1, 0, zeta])
-    middle = forms["λ2"]
     roots = sp.solve((v.T * middle * v)[0], zeta)
-    mixed = (v.T * middle * sp.Matrix([0, 1, 0]))[0]
-    ok = len(roots) == 2 and mixed == 0 and middle[1, 1] == 0 and sp.factor(roots[0]**2 - d.circular_section_delta()) == 0
+    e3_isotropic = middle[2, 2] == 0
+    ok = (semidefinite and indefinite and not e3_isotropic and len(roots) == 2
+          and sp.factor(roots[0]**2 - d.circular_section_delta()) == 0)
     return Evidence(ok, ok, r"\text{two planes: } n' \propto (\delta, 0, 1),\ \delta = \pm\left(\frac{\lambda_1^2-\lambda_2^2}{\lambda_2^2-\lambda_3^2}\right)^{1/2}",
-                    f"The form Λ^2 - μ^2 I must vanish on the plane; for μ = λ1 it is diag(0, -, -) and for μ = λ3 "
-                    f"diag(+, +, 0), semidefinite with a one-dimensional kernel, so no plane; for μ = λ2 it vanishes on span(e2, "
-                    f"(1, 0, ζ)) exactly for ζ in {roots} (symbolic): two orientations, with ζ^2 = δ^2 of Theorem II.")
+                    f"The form Λ^2 - μ^2 I must vanish on the plane. With no zero eigenvalue it has no such plane "
+                    f"(a form on R³ with no zero eigenvalue has isotropic subspaces of dimension <= 1), so μ is a λ_j. "
+                    f"The signs of its diagonal under λ1 > λ2 > λ3 > 0 (symbolic): μ = λ1 {signs['λ1']}, μ = λ3 "
+                    f"{signs['λ3']}, semidefinite with a one-dimensional kernel, so no plane ({semidefinite}); μ = λ2 "
+                    f"{signs['λ2']}, whose isotropic planes contain the kernel e2, and the other vector is (1, 0, ζ) "
+                    f"(e3 is not isotropic) with ζ in {roots}: two orientations, with ζ^2 = δ^2 of Theorem II.")
 
 
 def _s_unique() -> Evidence:

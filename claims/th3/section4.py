@@ -386,12 +386,12 @@ def _eq83_printed() -> Evidence:
     right = nu.eq83(20)
     return Evidence(good == 20, False, r"A_{13} = g^{-1} U_{23} S U_{21}^T",
                     f"(82) with (60), (80) gives A13 = A23 A21^{{-1}} = g^{{-1}} U23 S U21^T (its first line prints U21^T): "
-                    f"true in {right}/20 random instances with V21 = V23 S, Λ21 = g Λ23. The later lines of (83) end in "
-                    f"U23^T instead: U23 S g^{{-1}} U23^T = A13 in {good}/20 (largest difference {worst}). Either way its "
-                    f"singular values are equal (th3.eq84_87 on their value).",
-                    {"point": {"family": "random U23, U21, V23, S = diag(±1), g, Λ23", "largest |A13 - U23 S U23^T/g|": worst}},
-                    assumptions=("U21, U23, V23 rotations, Λ23 > 0 diagonal, g > 0", "(60): V21 = V23 S",
-                                 "(80): Λ21 = g Λ23"))
+                    f"true in {right}/20 three views where V21 = V23 S and Λ21 = g Λ23 (views 1 and 3 from one "
+                    f"centre, points in front, k > 0). The later lines of (83) end in U23^T instead: U23 S g^{{-1}} "
+                    f"U23^T = A13 in {good}/20 (largest difference {worst}). Either way its singular values are equal "
+                    f"(th3.eq84_87 on their value).",
+                    {"point": {"family": "views 1 and 3 from one centre", "largest |A13 - U23 S U23^T/g|": worst}},
+                    assumptions=VIEWS_SETUP + ("(60): V21 = V23 S", "(80): Λ21 = g Λ23"))
 
 
 def _eq84_87() -> Evidence:
@@ -399,14 +399,14 @@ def _eq84_87() -> Evidence:
     good, example = nu.lambda13(20)
     return Evidence(good == 20, False, r"\Lambda_{13} = g^{-1} I / |(A_{23} A_{21}^{-1})_{33}|",
                     f"With V21 = V23 S (S = diag(±1)) and Λ21 = g Λ23, A23 A21^{{-1}} = g^{{-1}} U23 S U21^T and all its "
-                    f"singular values equal 1/g ({unnormalised}/20 random instances). But Λ13 are the singular values "
+                    f"singular values equal 1/g ({unnormalised}/20 such three views). But Λ13 are the singular values "
                     f"of the pure-parameter matrix A13, normalised to (A13)_33 = 1 by (4): A13 = A23 A21^{{-1}} / "
                     f"(A23 A21^{{-1}})_33 (th3.a33-normalisation), so the three equal singular values are "
                     f"g^{{-1}}/|(A23 A21^{{-1}})_33|; Λ13 = g^{{-1}} I in {good}/20 instances with A21, A23 normalised. "
                     f"The conclusion that follows, three equal singular values, holds.",
                     {"point": example} if example else None,
-                    assumptions=("A21, A23 pure-parameter matrices ((A)_33 = 1, (4))", "(60): V21 = V23 S",
-                                 "(80): Λ21 = g Λ23"))
+                    assumptions=VIEWS_SETUP + ("A21, A23 pure-parameter matrices ((A)_33 = 1, (4))",
+                                               "(60): V21 = V23 S", "(80): Λ21 = g Λ23"))
 
 
 CLAIMS = [

@@ -343,13 +343,17 @@ def multiple_first(n: int = 20) -> dict:
 
 
 def _step_ii_pair(rng: random.Random) -> tuple:
-    """Random A23 = U23 Λ23 V23^T and A21 = U21 (g Λ23) (V23 S)^T, the hypotheses (60) V21 = V23 S and
-    (80) Λ21 = g Λ23 of Section IV's step (ii): (U23, U21, S, g, A23, A21)."""
-    U23, U21, V23 = (nu._rotation(rng) for _ in range(3))
-    S = mp.diag([rng.choice([-1, 1]) for _ in range(3)])
-    g = mp.mpf(rng.uniform(0.5, 2))
-    L23 = mp.diag(sorted([mp.mpf(rng.uniform(0.2, 2)) for _ in range(3)], reverse=True))
-    return U23, U21, S, g, U23 * L23 * V23.T, U21 * (g * L23) * (V23 * S).T
+    """Two motions of one plane where the hypotheses (60) V21 = V23 S and (80) Λ21 = g Λ23 of Section IV's step (ii)
+    hold: views 1 and 3 from one centre (:func:`_second_motion`'s "rotated"), the points in front at t1, t2, t3,
+    k21, k23 > 0; the SVDs computed, S and g read off them: (U23, U21, S, g, A23, A21)."""
+    m21 = nu.random_motion(rng, "II")
+    m23 = None
+    while m23 is None:
+        m23 = _second_motion(rng, m21, "rotated")
+    lam21, U21, V21 = nu.svd(m21.A)
+    lam23, U23, V23 = nu.svd(m23.A)
+    S = mp.diag([mp.sign((_col(V23, j).T * _col(V21, j))[0]) for j in range(3)])
+    return U23, U21, S, lam21[0] / lam23[0], m23.A, m21.A
 
 
 @lru_cache(maxsize=None)
