@@ -205,10 +205,11 @@ def _ellipsoid():
 def _identities() -> Evidence:
     t = nu.three_views(INSTANCES)
     ok = t.identities == t.instances
-    return Evidence(ok, False, "(d1 + d2) ∥ V3, d1 × d2 ∥ V2 and ∥ V1 × V3",
+    return Evidence(ok, False, "(d1 + d2) ∥ V3, d1 × d2 ∥ V2 and = 2 w² δ V1 × V3",
                     f"For the two Theorem II normals d1, d2 = w V21 (±δ, 0, 1) of {t.instances} random instances: "
-                    f"(52) (d1+d2)/|d1+d2| = ±V3, (54) d1 × d2 ∥ V1 × V3 and (55) (d1×d2)/|d1×d2| = ±V2 hold in "
-                    f"{t.identities}/{t.instances}; (56) follows as V1 = ±V2 × V3.")
+                    f"(52) (d1+d2)/|d1+d2| = ±V3, (54) d1 × d2 = 2 w² δ V1 × V3 (scaled to w = 1: the coefficient "
+                    f"2δ too) and (55) (d1×d2)/|d1×d2| = ±V2 hold in {t.identities}/{t.instances}; (56) follows as "
+                    f"V1 = ±V2 × V3.")
 
 
 def _ellipse(lams, k, d_):

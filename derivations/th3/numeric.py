@@ -171,15 +171,18 @@ def _col(M, j):
     return mp.matrix([M[0, j], M[1, j], M[2, j]])
 
 
-def _section4_identities(n1, n2, V) -> bool:
-    """(52) (d1+d2)/|d1+d2| = ±V3, (55) (d1×d2)/|d1×d2| = ±V2, (54) d1×d2 ∥ V1×V3, for d_i = V (±δ, 0, 1)."""
+def _section4_identities(n1, n2, V, lam) -> bool:
+    """(52) (d1+d2)/|d1+d2| = ±V3, (55) (d1×d2)/|d1×d2| = ±V2, and (54) d1×d2 = 2 w² δ V1×V3, for the two normals
+    d_i of a motion scaled to w V (±δ, 0, 1) with w = 1 (their V3 component), δ of (46)-(49) from the singular
+    values ``lam`` (V a rotation: V1 × V3 = -V2)."""
     V1, V2, V3 = (_col(V, c) for c in range(3))
-    # scale each normal so that its V3 component is 1 (w = 1 in (46), (47))
     d1 = n1 / (V3.T * n1)[0]
     d2 = n2 / (V3.T * n2)[0]
     s = _unit(d1 + d2)
     c = _unit(_cross(d1, d2))
-    return _parallel(s, V3) and _parallel(c, V2) and _parallel(_cross(d1, d2), _cross(V1, V3))
+    a = (V1.T * d1)[0]                  # ±δ
+    coefficient = mp.norm(_cross(d1, d2) - 2 * a * _cross(V1, V3)) < TOL and abs(abs(a) - _delta(lam)) < TOL
+    return _parallel(s, V3) and _parallel(c, V2) and coefficient
 
 
 def _delta(lam):
@@ -280,8 +283,8 @@ def three_views(n: int = 20, family: str = "independent") -> ViewsTally:
             others = [a for a in common if not _parallel(a, _unit(m21.n))]
             valid = bool(others) and all(_same_side(a, m21.points) for a in others)
             alt += valid
-            ident += _section4_identities(nA[0], nA[1], V21)
-            ident23 += _section4_identities(nB[0], nB[1], V23)
+            ident += _section4_identities(nA[0], nA[1], V21, lamA)
+            ident23 += _section4_identities(nB[0], nB[1], V23, lamB)
             printed += _printed_normals(nA, lamA, V21) and _printed_normals(nB, lamB, V23)
             n48 = _norm48(lamA, lamB, V23)
             unit48 += abs(n48 - 1) < TOL
