@@ -165,25 +165,38 @@ def _entry(expr: sp.Basic, path: Path) -> str:
 
 def _occurrence(expr: sp.Basic, path: Path, side: str, counts: dict) -> str:
     """Which copy of the node at ``path`` of ``expr`` (one side of an equation) an edit changes, when the equation
-    has more than one: its side, and how many copies that side holds (``counts``: side -> Counter of the side's
-    nodes); inside a matrix entry, how many that entry holds."""
-    node, scope = expr, None
+    has more than one (``counts``: side -> Counter of the side's nodes): the side, if the other side has copies
+    too, and the smallest enclosing term that holds no other copy and occurs once; inside a matrix entry, counted
+    in that entry."""
+    chain, node, scope = [], expr, None
     for i in path:
-        if isinstance(node, sp.MatrixBase) and scope is None:
-            scope = list(node)[i]
-            node = scope
+        if isinstance(node, sp.MatrixBase):
+            if scope is not None:
+                return ""
+            scope = node = list(node)[i]
+            chain = [scope]
             continue
         node = node.args[i]
+        chain.append(node)
     if node.is_Number:
         return ""
     if scope is not None:
         here = sum(1 for _, n in _nodes(scope) if n == node)
-        return "" if here == 1 else f" (one of its {here} occurrences in that entry)"
-    here, there = counts[side][node], counts["rhs" if side == "lhs" else "lhs"][node]
+        there = 0
+        total = Counter(n for _, n in _nodes(scope))
+    else:
+        here, there = counts[side][node], counts["rhs" if side == "lhs" else "lhs"][node]
+        total = counts[side]
     if here + there == 1:
         return ""
     name = "left" if side == "lhs" else "right"
-    return f" on the {name} side" if here == 1 else f" (one of its {here} occurrences on the {name} side)"
+    where = f" on the {name} side" if there and scope is None else ""
+    if here == 1:
+        return where
+    for term in reversed(chain[:-1]):   # the nearest enclosing term with this copy only, itself unique
+        if total[term] == 1 and sum(1 for _, n in _nodes(term) if n == node) == 1:
+            return f" in ${sp.latex(term)}$" + where
+    return f" (one of its {here} copies{' in that entry' if scope is not None else where})"
 
 
 def _symbols_below(expr: sp.Basic, out: dict) -> frozenset:
@@ -316,7 +329,7 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
 SINGLE_LIMIT = 8000    # single edits tried at most (a count, so the result never depends on the machine)
 PAIR_SEEDS = 24        # partial repairs (closest to the derivation) that the pair search starts from
 PAIR_LIMIT = 1200      # pairs of edits the pair search may try per statement
-PAIR_PARTNERS = 48     # partial repairs tried first as the second edit of a seed (before the budget applies)
+PAIR_PARTNERS = 48     # closest single edits paired with each other first (outside the budget)
 
 
 TAUTOLOGY_OPS = 400    # larger edited statements are not tested for being identities (none is, in practice)
@@ -349,18 +362,21 @@ def _decoration(sym: sp.Symbol) -> str:
 
 
 def parallel(a: Edit, b: Edit) -> bool:
-    """Whether ``b`` makes the slip ``a`` undoes once more: ``a``'s change of indices or primes in another family
-    (``Y'_0 -> Y_0``, ``X'_0 -> X_0``: a prime lost on both coordinates of a point), or ``a``'s factor multiplied
-    or divided in again (a square dropped: ``d_1 -> d_1/k``, then ``/k`` once more)."""
-    if a.template != b.template or len(a.objects) != 2 or len(b.objects) != 2:
-        return False
-    if a.template in ("multiply {} by {}", "divide {} by {}"):
-        return a.objects[1] == b.objects[1]
-    if a.template != "replace {} by {}":
+    """Whether ``b`` undoes ``a``'s slip in another family: the same change of indices or primes (``Y'_0 -> Y_0``,
+    ``X'_0 -> X_0``: a prime lost on both coordinates of a point)."""
+    if a.template != "replace {} by {}" or b.template != a.template:
         return False
     (x, y), (u, v) = a.objects, b.objects
     return (all(isinstance(q, sp.Symbol) for q in (x, y, u, v)) and family(x) != family(u)
             and (_decoration(x), _decoration(y)) == (_decoration(u), _decoration(v)))
+
+
+def _overlap(a: tuple, b: tuple) -> bool:
+    """Whether two edit sites (equation, side, path, new node) touch one subtree: one path is the other's prefix."""
+    if a[:2] != b[:2]:
+        return False
+    n = min(len(a[2]), len(b[2]))
+    return a[2][:n] == b[2][:n]
 
 
 def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit, int], float],
@@ -381,7 +397,7 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
         return mismatch(edit, 1) == 0 and mismatch(edit, 3) == 0 and mismatch(edit, 0) == 0 \
             and (identities or not tautology(edit.statement))
 
-    found, partial, tried = [], [], 0
+    found, partial, singles, tried = [], [], [], 0
     base = mismatch(Edit("", (), "", statement), 1)
     for edit in edits_of(statement):
         if tried == limit:
@@ -393,10 +409,11 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
                 found.append(edit)
         elif m < base:
             partial.append((m, tried, edit))
+        if edit.site is not None:
+            singles.append(edit)
     if found or pair_limit <= 0 or not partial:
         return found, tried, ""
     partial.sort(key=lambda x: (x[0], x[1]))
-    rank = {(e.template, e.objects): r for r, (_, _, e) in enumerate(partial[:PAIR_PARTNERS])}
     pairs, complete, kept = 0, True, set()
 
     def keep(first: Edit, second: Edit) -> None:
@@ -406,14 +423,18 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
             both = f"{first.description}, and {second.description}".replace("{", "{{").replace("}", "}}")
             found.append(Edit(both, (), "", second.statement))
 
-    for r, (_, _, first) in enumerate(partial[:PAIR_SEEDS]):   # first, two edits that each come closer, or alike
+    closest = [e for _, _, e in partial[:PAIR_PARTNERS]]
+    for r, first in enumerate(closest[:PAIR_SEEDS]):   # first, two edits that each come closer, or alike
+        alike = [e for e in singles if parallel(first, e)]
+        for second in dict.fromkeys(closest[r + 1:] + alike):
+            if first.site is None or second.site is None or _overlap(first.site, second.site):
+                continue
+            pairs += 1
+            keep(first, Edit(second.template, second.objects, second.where, base=first.statement, site=second.site))
+    budget = pairs + pair_limit
+    for first in closest[:PAIR_SEEDS]:   # then each of them with any other edit, within the budget
         for second in edits_of(first.statement):
-            if rank.get((second.template, second.objects), -1) > r or parallel(first, second):
-                pairs += 1
-                keep(first, second)
-    for _, _, first in partial[:PAIR_SEEDS]:   # then each of them with any other edit, within the budget
-        for second in edits_of(first.statement):
-            if pairs >= pair_limit:
+            if pairs >= budget:
                 complete = False
                 break
             pairs += 1
@@ -421,6 +442,6 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
         if not complete:
             break
     seeds = min(len(partial), PAIR_SEEDS)
-    scope = (f"{pairs} pairs of edits from the {seeds} single edits that come closest (first with each other and with the same slip made elsewhere)"
-             + ("" if complete else f" (the budget of {pair_limit} pairs ran out)"))
+    scope = (f"{pairs} pairs of edits from the {seeds} single edits that come closest (first with each other and "
+             f"with the same slip made elsewhere)" + ("" if complete else f" (the budget of {pair_limit} pairs ran out)"))
     return found, tried, (f" Pairs: {len(found)} of {scope} repair it." if found else f" No pair among {scope} repairs it either.")

@@ -73,8 +73,8 @@ def test_two_typos_in_two_entries_are_repaired_by_a_pair_of_edits():
     r = judge(find(CLAIMS, "lzk.def.a"),
               formula="Matrix([a1, a2, a3]) = Matrix([r1*e1 + r4*e2 + r8, r2*e1 + r5*e2 + r8, r3*e1 + r6*e1 + r9])")
     assert r.verdict == "discrepancy" and "None of" in r.summary and "Pairs:" in r.summary
-    assert ("replace $r_{8}$ by $r_{7}$ in entry 1, and replace $e_{1}$ by $e_{2}$ in entry 3 (one of its 2 occurrences in "
-            "that entry)") in r.repairs, r.repairs
+    assert "replace $r_{8}$ by $r_{7}$ in entry 1, and replace $e_{1}$ by $e_{2}$ in entry 3 in $e_{1} r_{6}$" in r.repairs, \
+        r.repairs   # entry 3 has two e_1: the one of the term e_1 r_6 (r_6 belongs with e_2)
 
 
 def test_when_no_pair_repairs_it_the_summary_says_what_was_searched():
@@ -139,14 +139,10 @@ def test_an_edit_that_makes_an_identity_is_no_repair():
 
 def test_the_same_slip_made_twice_is_paired_first():
     """A lost prime on both coordinates of a point (X'_0 for X_0 and Y'_0 for Y_0) is one slip made twice: the
-    two replacements are parallel, and a replacement in the same family or of another change is not; so are
-    two divisions by one factor (a dropped square)."""
+    two replacements are parallel, and a replacement in the same family or of another change is not."""
     X0, X0p, Y0, Y0p, Y1, Y1p = sp.symbols("X0 X0' Y0 Y0' Y1 Y1'")
     edit = lambda old, new: repair.Edit("replace {} by {}", (old, new), "")  # noqa: E731
     assert repair.parallel(edit(Y0p, Y0), edit(X0p, X0))
     assert not repair.parallel(edit(Y0p, Y0), edit(Y1p, Y1))      # the same family
     assert not repair.parallel(edit(Y0p, Y0), edit(X0, X0p))      # the opposite change
     assert not repair.parallel(edit(Y0p, Y0), repair.Edit("multiply {} by {}", (X0p, X0), ""))
-    divide = lambda node, factor: repair.Edit("divide {} by {}", (node, factor), "")  # noqa: E731
-    assert repair.parallel(divide(Y0, X0), divide(Y0 / X0, X0))    # a square dropped: the factor divided in twice
-    assert not repair.parallel(divide(Y0, X0), divide(Y0 / X0, Y1))

@@ -68,9 +68,9 @@ def _zprime_holds() -> Evidence:
         derived="divisors of the proof: " + ", ".join(f"${sp.latex(v)}$" for v in divisors.values()),
         details=f"The proof {'divides' if used else 'never divides'} by Z'_k. Z'_k / Z_k = {ratio} (symbolic): with "
                 f"Z_k != 0 and a'_2 != 0 the hypothesis excludes only a_2 = 0 (k' = 0), where the point would be in "
-                f"the camera's centre plane at t2; every point in front in both views meets it (Z'_k > 0 at "
-                f"{sum(1 for z in depths if z > 0)}/{len(depths)} points of the scene), so it is redundant with the "
-                f"point being in front, and true.")
+                f"the camera's centre plane at t2. The theorem speaks of points in front of the camera in both views, "
+                f"where Z'_k > 0 (the scene draws only such points: Z'_k > 0 at {sum(1 for z in depths if z > 0)}/"
+                f"{len(depths)}), so the hypothesis is implied by that setting: redundant, and true.")
 
 
 def _axis_meets_the_floor() -> Evidence:

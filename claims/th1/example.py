@@ -28,7 +28,8 @@ def _claim(key, label, latex, check, **kw):
 
 PRINTED_14 = ("Eq. (14) is judged with (15)'s coefficients as printed (a symbol defined earlier means what its "
               "definition prints), so it inherits the d4 misprint; the details give the derived sextic's result, which "
-              "the example's own numbers follow (th1.example.solution1).")
+              "the example's own numbers follow (th1.example.solution1). The example's claims are values of the "
+              "motion, judged against the motion itself, not statements about Eq. (14).")
 
 A_TABLE = r"a_1 = .976; a_2 = .058; a_3 = .059; a_4 = .027; a_5 = .976; a_6 = .059; a_7 = .047; a_8 = .047"
 

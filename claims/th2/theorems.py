@@ -560,10 +560,8 @@ def _readoff():
 
 
 def _eq63_residual():
-    """(51)'s condition -Δx' - s δ Δz' = 0 with the premises the text substitutes, (61) and (62) as printed."""
-    frac = d.w * fr.h / (1 + d.w * fr.h * (1 + d.delta**2))
-    l1, l2, l3 = d.lam
-    return sp.factor(-frac * d.delta * l1 / l2 - d.s * d.delta * frac * l3 / l2)
+    v = fr.necessity_values()
+    return sp.factor(-v[d.delta_n[0]] - d.s * d.delta * v[d.delta_n[2]])
 
 
 def _t1_normal():
@@ -861,11 +859,14 @@ CLAIMS = [
           inherited_from="th2.eq59", notes="It follows from (59), (60) as printed: wh for w²h is theirs."),
     claim("eq63.substituted", "(63) substituted", r"\frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{\lambda_3}{\lambda_2} = \frac{\text{wh}\delta}{1 + \text{wh}(1 + \delta^2)} \frac{-s\lambda_3}{\lambda_2}",
           f"{FRAC}*lambda3/lambda2 = {FRAC}*(-s*lambda3)/lambda2",
-          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale"),
+          lambda: Target(derived=_eq63_residual(), scene=fr.necessity_scene(), defined_up_to="scale", no_repair=(
+              "two slips, so no single edit repairs it: this claim's λ3 for λ1 on the left, and (59)'s wh for w²h in "
+              "both fractions (th2.eq59-w), which it takes from (61), (62); a condition holds up to a constant factor "
+              "here, and the two fractions differ by a varying one. With λ1 on the left it follows from (61), (62) as "
+              "printed, and with w²h as well it holds (tests/claims/test_th2.py)")),
           seed_lines=(1034, 1036), finding=EQ63_LAMBDA,
-          notes="Judged as the step the text takes: (61) and (62) as printed substituted into (51)'s -Δx' = s δ Δz', "
-                "compared as a condition (up to a constant factor). Their wh for (58)'s w²h is th2.eq59-w's, which "
-                "(63) inherits; its own slip is λ3 for λ1 on the left, and the text's conclusion λ1 = -sλ3 needs λ1."),
+          notes="Compared, as a condition, with -Δx' - s δ Δz' after substituting (61), (62) in the world form of "
+                "(58), as (59)-(62) are judged; the text's conclusion λ1 = -sλ3 needs λ1 on the left."),
     # --- Theorem III -----------------------------------------------------------------------
     claim("theorem3.R", "Theorem III, R", r"R = \lambda_1^{-1}A", f"{mat('R')} = {A_MAT}/lambda1", _on("III", lambda: [fa.theorem3_R()], no_repair=(
               "with k > 0, R = λ1^{-1}A fails only where det A < 0 (s = -1): there R = λ1^{-1}A (I - 2 n n^T/|n|^2) "

@@ -125,17 +125,20 @@ def test_eq54_repaired_by_flipping_alpha(results):
     assert any("alpha" in e for e in results["th2.eq54"].repairs)
 
 
-def test_eq63_is_the_step_from_the_printed_61_62_and_needs_lambda1_on_the_left(claims, results):
-    """(63) substituted is the text's step from (61), (62) as printed (wh): it holds (as a condition, up to its scale)
-    with λ1 on the left, the single edit the repair search finds, and not with (58)'s w²h, which the premises lack."""
+def test_eq63_needs_lambda1_on_the_left_and_w_squared(claims):
+    """(63) substituted holds (as a condition, up to its scale) with λ1 on the left and (58)'s w²h in the fractions,
+    and with neither fix alone; with λ1 on the left and wh it is what (61), (62) as printed give."""
     frac = {p: f"{p}*delta/(1 + {p}*(1 + delta^2))" for p in ("w*h", "w^2*h")}
     cl = claims["th2.eq63.substituted"]
     verdicts = {(left, p): judge(cl, f"{frac[p]}*{left}/lambda2 = {frac[p]}*(-s*lambda3)/lambda2").verdict
                 for left in ("lambda1", "lambda3") for p in frac}
-    assert verdicts == {("lambda1", "w*h"): "confirmed_up_to", ("lambda1", "w^2*h"): "discrepancy",
+    assert verdicts == {("lambda1", "w^2*h"): "confirmed_up_to", ("lambda1", "w*h"): "discrepancy",
                         ("lambda3", "w^2*h"): "discrepancy", ("lambda3", "w*h"): "discrepancy"}
-    r = results["th2.eq63.substituted"]
-    assert r.verdict == "discrepancy" and len(r.repairs) == 1 and "lambda_{1}" in r.repairs[0], r.repairs
+    w, h, dl, s_, l1, l2, l3 = d.w, fr.h, d.delta, d.s, *d.lam
+    printed61 = w * h * dl / (1 + w * h * (1 + dl**2)) * l1 / l2       # (61), (62) as printed
+    printed62 = w * h / (1 + w * h * (1 + dl**2)) * l3 / l2
+    left = w * h * dl / (1 + w * h * (1 + dl**2)) * (l1 + s_ * l3) / l2   # λ1 on the left, minus the right side
+    assert sp.simplify(-printed61 - s_ * dl * printed62 + left) == 0
 
 
 def test_theorem2_two_of_eight_sign_choices_and_truth_found():
