@@ -225,33 +225,47 @@ def section(lams, k) -> sp.Expr:
     return k**2 * (lams[0]**2 * xn2**2 + lams[1]**2 * yn2**2 + lams[2]**2 * zn**2)
 
 
-gaps = symbols("e_1 e_3 e'_1 e'_3")   # λ1 = (1 + e_1) λ2, λ3 = e_3 λ2 (and the primed for λ^(2,3))
+delta_e, slopes, sigma_e = symbols(r"\delta")[0], symbols("m m'"), symbols(r"\sigma")[0]
+
+
+def _circular_values(m, k):
+    """Singular values (λ1, λ2, λ3) of k A for which the plane with normal (±δ, 0, 1) cuts circles from (66): kλ2 = 1,
+    (λ1² - λ2²)/(λ2² - λ3²) = δ², λ1 > λ2 > λ3 > 0. With u = kλ1, b = kλ3 that is the circle u² + δ²b² = 1 + δ²,
+    met rationally by the line through (1, 1) of slope parameter m: u = 1 + t, δ b = δ - m t, t = 2(δm - 1)/(1 + m²)
+    (u > 1 and 0 < b < 1 for 1/δ < m < (1 + (1 + δ²)^½)/δ)."""
+    t = 2 * (delta_e * m - 1) / (1 + m**2)
+    return (1 + t) / k, 1 / k, (delta_e - m * t) / (delta_e * k)
 
 
 @lru_cache(maxsize=None)
 def ellipse_scene() -> Scene:
-    """(70)-(72): a point (x_n, y_n) of the plane α x_n + γ z_n = 1 (normal ⊥ y_n, by (46)-(49)), both ellipsoids.
+    """(70)-(72): a point (x_n, y_n) of the plane α x_n + γ z_n = 1, both ellipsoids.
 
-    d_1, d_2 are the values of (66), (68) at the point; λ' stands for λ^(2,3), λ for λ^(2,1).  The singular values
-    are those of motions: ordered as (44)-(45) and with k λ2 = 1 (Part II: the middle singular value of H = k A is
-    1), λ = (1 + e_1, 1, e_3)/k with e_1 > 0 and 0 < e_3 < 1.  α and γ are free ("any choice of α, β and γ", after
-    (70)).
+    d_1, d_2 are the values of (66), (68) at the point; λ' stands for λ^(2,3), λ for λ^(2,1).  What the proof has by
+    then: the plane is the object surface at t2, its normal (α, 0, γ) one of (46)-(49)'s (±δ, 0, 1), common to both
+    motions, so α = σ δ γ (σ = ±1) and δ' = δ (step (i), (60)); the singular values are those of motions, ordered as
+    (44)-(45) with k λ2 = 1 (:func:`_circular_values`).
     """
-    free = gaps + (k21, k23, alpha, gamma, xn2, yn2)
+    free = (delta_e,) + slopes + (k21, k23, sigma_e, gamma, xn2, yn2)
     vals = {q: q for q in free}
-    for lams, k, (e1, e3) in ((lam21, k21, gaps[:2]), (lam23, k23, gaps[2:])):
-        vals.update(zip(lams, ((1 + e1) / k, 1 / k, e3 / k)))
+    for lams, k, m in ((lam21, k21, slopes[0]), (lam23, k23, slopes[1])):
+        vals.update(zip(lams, _circular_values(m, k)))
+    vals[alpha] = sigma_e * delta_e * gamma
     vals[dd[0]], vals[dd[1]] = section(lam21, k21).xreplace(vals), section(lam23, k23).xreplace(vals)
 
     def draw(rng: random.Random) -> dict:
-        p = {k_: rational(rng, 0.3, 2) for k_ in (k21, k23)}
-        p.update({e: rational(rng, 0.05, 1.5) for e in gaps[::2]})
-        p.update({e: rational(rng, 0.05, 0.95) for e in gaps[1::2]})
-        p.update({alpha: rational(rng, -1, 1), gamma: rational(rng, 0.2, 1.5), xn2: rational(rng, -1, 1),
-                  yn2: rational(rng, -1, 1)})
-        return p
+        while True:
+            p = {delta_e: rational(rng, 0.3, 2.5), sigma_e: sp.Integer(rng.choice([1, -1]))}
+            lo, hi = 1 / float(p[delta_e]), (1 + (1 + float(p[delta_e])**2) ** 0.5) / float(p[delta_e])
+            p.update({m: rational(rng, lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo)) for m in slopes})
+            p.update({k_: rational(rng, 0.3, 2) for k_ in (k21, k23)})
+            p.update({gamma: rational(rng, 0.2, 1.5), xn2: rational(rng, -1, 1), yn2: rational(rng, -1, 1)})
+            thirds = [float(_circular_values(m, 1)[2].xreplace(p)) for m in slopes]
+            if all(0.05 < b < 0.95 for b in thirds):
+                return p
     return Scene("th3.ellipses", free, vals, draw,
-                 hypotheses=("plane α x_n + γ z_n = 1 at t2 (β = 0: the normal (±δ, 0, 1) is ⊥ y_n)",
+                 hypotheses=("the plane α x_n + γ z_n = 1 at t2 with normal (±δ, 0, 1): α = ±δγ ((46)-(49))",
+                             "both orientations common, δ' = δ ((60))",
                              "λ1 > λ2 > λ3 > 0 for both motions, (44)-(45)", "k λ2 = 1 (Part II), k > 0"))
 
 
