@@ -35,7 +35,7 @@ class Edit:
     the screen's values.
     """
 
-    __slots__ = ("template", "objects", "where", "base", "site", "_statement", "values")
+    __slots__ = ("template", "objects", "where", "base", "site", "_statement", "values", "locate")
 
     def __init__(self, template: str, objects: tuple, where: str, statement: Statement | None = None,
                  base: Statement | None = None, site: tuple | None = None):
@@ -43,6 +43,7 @@ class Edit:
         self.objects, self.where = objects, where
         self.base, self.site, self._statement = base, site, statement
         self.values = None
+        self.locate = None   # (expr, path, side, equation, suffix): :func:`_occurrence`'s words, made when described
 
     @property
     def statement(self) -> Statement:
@@ -56,7 +57,17 @@ class Edit:
 
     @property
     def description(self) -> str:
-        return self.template.format(*(f"${sp.latex(o)}$" for o in self.objects)) + self.where
+        where = self.where
+        if self.locate is not None:
+            *args, suffix = self.locate
+            where += _occurrence(*args) + suffix
+        return self.template.format(*(f"${sp.latex(o)}$" for o in self.objects)) + where
+
+    def on(self, base: Statement) -> "Edit":
+        """The same node edit (site and wording) made on ``base``, a statement of the same shape."""
+        moved = Edit(self.template, self.objects, self.where, base=base, site=self.site)
+        moved.locate = self.locate
+        return moved
 
 
 def family(sym: sp.Symbol) -> str:
@@ -163,11 +174,11 @@ def _entry(expr: sp.Basic, path: Path) -> str:
     return ""
 
 
-def _occurrence(expr: sp.Basic, path: Path, side: str, counts: dict) -> str:
-    """Which copy of the node at ``path`` of ``expr`` (one side of an equation) an edit changes, when the equation
-    has more than one (``counts``: side -> Counter of the side's nodes): the side, if the other side has copies
-    too, and the smallest enclosing term that holds no other copy and occurs once; inside a matrix entry, counted
-    in that entry."""
+def _occurrence(expr: sp.Basic, path: Path, side: str, eq: sp.Eq) -> str:
+    """Which copy of the node at ``path`` of ``expr`` (the ``side`` of ``eq``) an edit changes, when the equation has
+    more than one: the side, if the other side has copies too, and the smallest enclosing term that holds no other
+    copy and occurs once; inside a matrix entry, counted in that entry."""
+    counts = {s_: Counter(n for _, n in _nodes(e)) for s_, e in (("lhs", eq.lhs), ("rhs", eq.rhs))}
     chain, node, scope = [], expr, None
     for i in path:
         if isinstance(node, sp.MatrixBase):
@@ -302,7 +313,6 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
             yield Edit(template, objects, "", st)
     for k, eq in enumerate(statement.equations()):
         sides = [("rhs", eq.rhs)] + ([] if (eq.lhs.is_Symbol and k > 0) else [("lhs", eq.lhs)])
-        counts = {side: Counter(node for _, node in _nodes(expr)) for side, expr in (("lhs", eq.lhs), ("rhs", eq.rhs))}
         for side, expr in sides:
             parents: dict[Path, sp.Basic] = {}
             for path, node in _nodes(expr):
@@ -321,8 +331,9 @@ def candidates(statement: Statement, pool: list[sp.Symbol], factors: tuple = ())
                     if key in seen:
                         continue
                     seen.add(key)
-                    edit.where = (_entry(expr, path) + _occurrence(expr, path, side, counts)
-                                  + ("" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)"))
+                    edit.where = _entry(expr, path)
+                    edit.locate = (expr, path, side, eq,
+                                   "" if k == 0 else f" (in the definition of ${sp.latex(eq.lhs)}$)")
                     yield edit
 
 
@@ -430,7 +441,7 @@ def search(statement: Statement, pool: list[sp.Symbol], mismatch: Callable[[Edit
             if first.site is None or second.site is None or _overlap(first.site, second.site):
                 continue
             pairs += 1
-            keep(first, Edit(second.template, second.objects, second.where, base=first.statement, site=second.site))
+            keep(first, second.on(first.statement))
     budget = pairs + pair_limit
     for first in closest[:PAIR_SEEDS]:   # then each of them with any other edit, within the budget
         for second in edits_of(first.statement):
