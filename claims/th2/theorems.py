@@ -49,6 +49,9 @@ K_NEGATIVE = ("the formula holds where k > 0; where k < 0 (every point used in f
               "point used ((k A m)_3 > 0 at m = (X, Y, 1))")
 
 
+AFTER_29 = ("A step after (29), which asserts k > 0: judged under k > 0, as the proof has it by then. Where k < 0 "
+            "(th2.k_positive) k = -1/λ instead and R' changes with it (Theorem I: diag(-1, -1, s)); Theorem {} then "
+            "holds for -A.")
 STEP_AFTER_29 = ("Also ({}), where the proof derives the same formula after (29) has asserted k > 0: as that step "
                  "it is judged under k > 0, and confirmed.")
 SIGN_OF_K = {**{d.U[i]: sp.sign(d.k) * d.U[i] for i in range(9)}, d.s: sp.sign(d.k) * d.s}
@@ -654,7 +657,7 @@ CLAIMS = [
     claim("theorem1.abc", "Theorem I, (a, b, c)", r"\begin{bmatrix} a \\ b \\ c \end{bmatrix} = w V_3",
           f"{ABC} = w*{col('V', 3)}", _world("I", "normal", _t1), notes="Also (19).", seed_lines=(616, 616)),
     claim("theorem1.count", "Theorem I, uniqueness", "the solution for the motion and geometrical parameters is unique aside from a common scale factor for the translation parameters",
-          None, _count("I", 1, 2, "Δ = q R n, the repeated singular value on either side of the third"), seed_lines=(612, 612)),
+          None, _count("I", 1, 2, "Δ = q R n, the repeated singular value on either side of the third, k > 0, half with det A < 0"), seed_lines=(612, 612)),
     claim("theorem1.condition", "Theorem I, condition", "a necessary and sufficient condition for the multiplicity of the singular values of A to be 2 is that the motion can be realized by rotating the object around the origin and then translating it along the normal direction of the object surface",
           None, _prop(_theorem1_condition), seed_lines=(628, 628), finding=SAME_FACE),
     claim("eq17_18", "(17)-(18)", r"d = x_n^{12} + y_n^{12} + z_n^{12}, d = k^{2}(\lambda_{1}^{2}x_{n}^{2} + \lambda_{2}^{2}y_{n}^{2} + \lambda_{3}^{2}z_{n}^{2})",
@@ -704,10 +707,11 @@ CLAIMS = [
     claim("k_positive", "(29) k > 0", "We show that k has to be positive: … For x = 0 and y = 0, z' = kz. Since the object must be in front of the camera, z and z' are both positive, which implies that k is positive.",
           None, _prop(_k_positive), seed_lines=(709, 716), finding=K_POSITIVE),
     claim("eq30.k", "(30) k", r"k = \frac{1}{\lambda_1}", "k = 1/lambda1", _on("I", _t1f("k"), built_in=BUILT_I),
-          try_latex_parser=True, seed_lines=(718, 720)),
+          try_latex_parser=True, seed_lines=(718, 720), notes=AFTER_29.format("I")),
     claim("eq30", "(30)", r"R' = \begin{bmatrix} 1 & & & \\ & 1 & & \\ & & s \end{bmatrix}",
           f"{FRAME} = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, s]])", _on("I", _t1f("Rp"), built_in=BUILT_I),
-          transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727)),
+          transcription="The stray '&' in the first and second rows of the printed diagonal matrix are dropped.", seed_lines=(722, 727),
+          notes=AFTER_29.format("I")),
     claim("eq30.frame", "(30) R'", r"Since R' = URV^T",
           f"{FRAME} = {mat('U')}*{mat('R')}*{mat_t('V')}",
           _on("I", _t1f("Rp"), prove=False, no_repair=(
@@ -796,7 +800,7 @@ CLAIMS = [
           transcription="± transcribed as the square.", seed_lines=(866, 866)),
     claim("theorem2.sign", "Theorem II, sgn β", r"sgn(\beta) = -sgn(\delta)", None, _prop(_beta_sign), seed_lines=(870, 870)),
     claim("theorem2.count", "Theorem II, two solutions", "there are exactly two solutions for the motion and geometrical parameters aside from a scale factor for the translation and geometrical parameters",
-          None, _count("II", 2, 8, "distinct singular values, k > 0"), seed_lines=(853, 853)),
+          None, _count("II", 2, 8, "distinct singular values, k > 0, half with det A < 0"), seed_lines=(853, 853)),
     claim("theorem2.condition", "Theorem II, condition", "a necessary and sufficient condition for distinct singular values is that the motion can be decomposed into rotation around an axis through the origin followed by translation along a direction different from the normal direction of the object surface at time t_2",
           None, _prop(_theorem2_condition), seed_lines=(872, 872)),
     claim("two_sections", "Theorem II, two planes", r"It is easy to verify using basic analytical geometry that a plane can be oriented in only two possible directions (see Fig. 5) in order to cut a circle out of an ellipsoid whose three principal axes are of different lengths.",
@@ -816,10 +820,10 @@ CLAIMS = [
     claim("eq47", "(47)", r"k\lambda_2 \cdot \Delta y' = 0", "k*lambda2*Deltay' = 0",
           _on("II", _t2f("dp"), built_in=BUILT_II), seed_lines=(921, 925)),
     claim("eq48.k", "(48) k", r"k = 1/\lambda_2", "k = 1/lambda2", _on("II", _t2f("k"), built_in=BUILT_II),
-          seed_lines=(932, 932)),
+          seed_lines=(932, 932), notes=AFTER_29.format("II")),
     claim("eq49", "(49)", r"R' = \begin{bmatrix} \alpha & 0 & \beta \\ 0 & 1 & 0 \\ -s\beta & 0 & s\alpha \end{bmatrix}",
           f"{FRAME} = Matrix([[alpha, 0, beta], [0, 1, 0], [-s*beta, 0, s*alpha]])", _on("II", _t2f("Rp"), built_in=BUILT_II),
-          seed_lines=(932, 935)),
+          seed_lines=(932, 935), notes=AFTER_29.format("II")),
     claim("eq50", "(50)", r"\alpha = \frac{\lambda_1}{\lambda_2} - \delta \cdot \Delta x' = s(k\lambda_3 - \Delta z')",
           "Matrix([alpha, alpha]) = Matrix([lambda1/lambda2 - delta*Deltax', s*(k*lambda3 - Deltaz')])", _on("II", _t2f("alpha", "beta")),
           transcription="The chain of equalities as two components.", seed_lines=(939, 940)),

@@ -235,13 +235,15 @@ class Tally:
 
 @lru_cache(maxsize=None)
 def tally(case: str, n: int = 40, seed: int = 1, k_positive: bool = True) -> Tally:
-    """Run the printed theorem and the derived solutions on ``n`` random motions of ``case``."""
+    """Run the printed theorem and the derived solutions on ``n`` random motions of ``case``; for Theorems I and II
+    with k > 0 every second motion has det A < 0 (``case + "-"``, seen from behind at t2), so that s = -1 is run."""
     rng = random.Random(f"th2/{case}/{seed}")
     counts, found, agree, sdet, fails, ncand = [], 0, 0, 0, [], 0
     theorem = "III" if case.startswith("III") else case
+    both = k_positive and case in ("I", "II")
     with mp.workdps(DPS):
-        for _ in range(n):
-            m = random_motion(rng, case, k_positive)
+        for i in range(n):
+            m = random_motion(rng, case + "-" * (both and i % 2), k_positive)
             A = m.A
             lam, U, V = svd(A)
             if theorem == "I":
