@@ -34,10 +34,11 @@ PM = ("The printed ± signs are read as the solution the scene's motion belongs 
 IN_FRONT = ("the object in front of the camera: the points used have z > 0 and z' > 0", "F = 1 (as the paper sets it)")
 
 
-def _on(case, derived, prove=True, **kw):
+def _on(case, derived, prove=True, before_29=False, **kw):
     """A target on Theorem ``case``'s scene: the published statement is checked on the model,
-    and ``derived()`` (facts of :mod:`eqaudit.derivations.th2.facts`) is the correct statement shown with it."""
-    return lambda: Target(derived=derived(), scene=fr.scene(case), prove_on_model=prove, **kw)
+    and ``derived()`` (facts of :mod:`eqaudit.derivations.th2.facts`) is the correct statement shown with it; a step
+    ``before_29`` (the proof's k > 0) must also hold at general motions with k < 0."""
+    return lambda: Target(derived=derived(), scene=fr.scene(case, before_29), prove_on_model=prove, **kw)
 
 
 BUILT_I = ("Theorem I's scene is drawn in the SVD frame with R' = diag(1, 1, s), Δ' = (0, 0, r - s) and D = diag(1, 1, r), "
@@ -690,16 +691,17 @@ CLAIMS = [
           f"{FRAME} = Matrix([[k*lambda1, 0, -w*Deltax'], [0, k*lambda1, -w*Deltay'], [0, 0, k*lambda3 - w*Deltaz']])",
           _on("I", _t1f("Rp", "dp")), notes="R' = U^T R V (23), Δ' = U^T Δ (24).", seed_lines=(690, 693)),
     claim("eq26", "(26)", r"k\lambda_1 w \cdot \Delta y' = 0", "k*lambda1*w*Deltay' = 0",
-          _on("I", _t1f("dp"), built_in=BUILT_I),
+          _on("I", _t1f("dp"), before_29=True, built_in=BUILT_I),
           try_latex_parser=True, seed_lines=(697, 699)),
     claim("nonzero", "(26) factors", r"\lambda_1 and k cannot be zero since were \lambda_1 or k to be zero, the 1st and 2nd columns of (25) would be zero, which contradicts the fact that R' is orthonormal. Obviously, w cannot vanish either, otherwise, a, b and c would vanish, which contradicts (3).",
           None, _prop(_nonzero_k_lambda_w), seed_lines=(701, 701)),
     claim("eq26.x", "(26) Δx'", r"Similarly, one can show that \Delta x' = 0", "Deltax' = 0",
-          _on("I", _t1f("dp"), built_in=BUILT_I), seed_lines=(703, 703)),
-    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1", _on("I", _t1f("k"), built_in=BUILT_I),
+          _on("I", _t1f("dp"), before_29=True, built_in=BUILT_I), seed_lines=(703, 703)),
+    claim("eq27", "(27)", r"k\lambda_1 = +1 \text{ or } -1", "(k*lambda1)^2 = 1",
+          _on("I", _t1f("k"), before_29=True, built_in=BUILT_I),
           transcription="'+1 or -1' transcribed as (k λ1)^2 = 1.", seed_lines=(703, 705)),
     claim("eq28", "(28)", r"k\lambda_3 - w\Delta z' = +1 \text{ or } -1", "(k*lambda3 - w*Deltaz')^2 = 1",
-          _on("I", _eq28, built_in=BUILT_I),
+          _on("I", _eq28, before_29=True, built_in=BUILT_I),
           transcription="'+1 or -1' transcribed as a square equal to 1.", seed_lines=(707, 707)),
     claim("eq29", "(29)", r"z' = k(a_7x + a_8y + z)", "z' = k*(a7*x + a8*y + z)",
           lambda: Target(derived=sp.Eq(d.zp, (d.homography() * sp.Matrix([d.x, d.y, d.z]))[2]), scene=d.MOTION),

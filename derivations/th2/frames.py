@@ -197,6 +197,16 @@ def unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
         return tuple(_unbuilt_values(case, nu.random_motion(rng, case + "-" * (i % 2))) for i in range(n))
 
 
+@lru_cache(maxsize=None)
+def early_points(case: str, n: int = UNBUILT) -> tuple:
+    """:func:`unbuilt_points` for the proof's steps before (29), which asserts k > 0: half the motions with k < 0 (the
+    points in front at t1 and t2, either sign of det A), half with k > 0 (half of those with det A < 0)."""
+    rng = random.Random(f"th2/early/{case}")
+    with mp.workdps(nu.DPS):
+        return tuple(_unbuilt_values(case, nu.random_motion(rng, case, k_positive=False) if i % 2 else
+                                     nu.random_motion(rng, case + "-" * (i // 2 % 2))) for i in range(n))
+
+
 def _unbuilt_values(case: str, m: nu.Motion) -> dict:
     """:func:`unbuilt_points`' values for one motion ``m``, at the current precision."""
     lam_, Um, Vm = nu.svd(m.A)
@@ -219,15 +229,18 @@ def _unbuilt_values(case: str, m: nu.Motion) -> dict:
 
 
 @lru_cache(maxsize=None)
-def scene(case: str) -> Scene:
+def scene(case: str, before_29: bool = False) -> Scene:
     """The scene of Theorem ``case``: motions with that multiplicity of singular values, drawn in their SVD frame;
-    for Theorems I and II also general motions (:func:`unbuilt_points`), on which the frame is not built in."""
+    for Theorems I and II also general motions (:func:`unbuilt_points`), on which the frame is not built in, with k
+    of either sign for the steps ``before_29`` (:func:`early_points`)."""
     params = scene_params(case)
     signs = "s = det U det V = +1" if case == "III0" else "s = det U det V drawn as +1 and -1"
     hyp = HYPOTHESES[case] + ("k > 0 and the point (X, Y) in front of the camera at t1 and t2", signs, "F = 1")
     cases = ({s: sp.Integer(1)},) if case == "III0" else ({s: sp.Integer(1)}, {s: sp.Integer(-1)})
-    unbuilt = (lambda: list(unbuilt_points(case))) if case in ("I", "II") else None
-    return FrameScene(f"th2.theorem{case}", params, frame_values(case), _draw(case), hypotheses=hyp, cases=cases,
+    points = early_points if before_29 else unbuilt_points
+    unbuilt = (lambda: list(points(case))) if case in ("I", "II") else None
+    name = f"th2.theorem{case}" + (".before29" if before_29 else "")
+    return FrameScene(name, params, frame_values(case), _draw(case), hypotheses=hyp, cases=cases,
                       positive=POSITIVE[case], unbuilt=unbuilt)
 
 

@@ -14,6 +14,7 @@ import sympy as sp
 from eqaudit import algebra, compare
 from eqaudit.derivations.th2.theorems import lam, s
 from eqaudit.published import published_statement
+from eqaudit.verdict import judge
 
 FRAME_PROOFS = ["th2.eq13", "th2.eq14", "th2.eq15", "th2.eq22", "th2.eq25", "th2.eq34", "th2.eq36.s",
                 "th2.eq37.AV", "th2.eq39", "th2.eq40", "th2.theorem2.abc", "th2.eq43", "th2.eq46", "th2.eq50",
@@ -144,3 +145,15 @@ def test_statement_scenes_check_general_motions_of_either_sign_of_k(results, cas
             assert p[s] == mpmath.sign(mpmath.det(Um) * mpmath.det(Vm)) and p[fr.s_frame] == p[fr.sgn_k] * p[s]
             assert p[k] > 0 or mpmath.det(H) > 0
     assert f"also at {len(pts)} points drawn without" in results[cid].summary
+
+
+def test_steps_before_29_hold_for_either_sign_of_k(claims, results):
+    """The frame steps before (29) (which asserts k > 0) are checked at general motions half of which have k < 0:
+    (27) as printed, k λ1 = ±1, holds there, while k λ1 = 1, true only for k > 0, does not."""
+    from eqaudit.derivations.th2 import frames as fr
+    from eqaudit.derivations.th2.theorems import k
+    pts = fr.early_points("I")
+    assert sum(p[k] < 0 for p in pts) == len(pts) // 2
+    for cid in ("th2.eq26", "th2.eq26.x", "th2.eq27", "th2.eq28"):
+        assert results[cid].verdict == "confirmed_numerically", cid
+    assert judge(claims["th2.eq27"], "k*lambda1 = 1").verdict == "discrepancy"
