@@ -199,12 +199,25 @@ def unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
 
 @lru_cache(maxsize=None)
 def early_points(case: str, n: int = UNBUILT) -> tuple:
-    """:func:`unbuilt_points` for the proof's steps before (29), which asserts k > 0: half the motions with k < 0 (the
-    points in front at t1 and t2, either sign of det A), half with k > 0 (half of those with det A < 0)."""
-    rng = random.Random(f"th2/early/{case}")
+    """:func:`unbuilt_points` for the proof's steps before (29), which asserts k > 0: the motions of
+    :func:`_either_sign_of_k`, half with k < 0 (either sign of det A)."""
     with mp.workdps(nu.DPS):
-        return tuple(_unbuilt_values(case, nu.random_motion(rng, case, k_positive=False) if i % 2 else
-                                     nu.random_motion(rng, case + "-" * (i // 2 % 2))) for i in range(n))
+        return tuple(_unbuilt_values(case, m) for m in _either_sign_of_k(case, f"th2/early/{case}", n))
+
+
+def _either_sign_of_k(case: str, seed: str, n: int, front_side: bool = False) -> list:
+    """``n`` general motions of Theorem ``case``: even ones with k > 0 (every second of them with det A < 0), odd ones
+    with k < 0, the points in front at t1 and t2 (with ``front_side`` also det H > 0: the patch's front seen)."""
+    rng, out = random.Random(seed), []
+    for i in range(n):
+        if i % 2 == 0:
+            out.append(nu.random_motion(rng, case + "-" * (i // 2 % 2)))
+            continue
+        m = nu.random_motion(rng, case, k_positive=False)
+        while front_side and mp.det(m.H) <= 0:
+            m = nu.random_motion(rng, case, k_positive=False)
+        out.append(m)
+    return out
 
 
 def _unbuilt_values(case: str, m: nu.Motion) -> dict:
@@ -440,20 +453,12 @@ def _ordered(case: str, l1: float, l2: float, l3: float) -> bool:
 
 @lru_cache(maxsize=None)
 def statement_unbuilt_points(case: str, n: int = UNBUILT) -> tuple:
-    """:func:`statement_values`' symbols at ``n`` general motions of Theorem ``case``, at 50 digits, as
-    :func:`unbuilt_points` draws them: half with k > 0 (half of those with det A < 0), half with k < 0 and the
-    camera on the patch's front side at t1 and t2 (det H > 0, as :func:`statement_scene` draws k < 0). The SVD is
-    of A = H/k itself, so σ = sgn k and s_f = σ s."""
-    rng = random.Random(f"th2/statement-unbuilt/{case}")
+    """:func:`statement_values`' symbols at ``n`` general motions of Theorem ``case`` (:func:`_either_sign_of_k`), at 50
+    digits, the k < 0 ones with the camera on the patch's front side at t1 and t2 (det H > 0, as
+    :func:`statement_scene` draws k < 0). The SVD is of A = H/k itself, so σ = sgn k and s_f = σ s."""
     out = []
     with mp.workdps(nu.DPS):
-        for i in range(n):
-            if i % 2 == 0:
-                m = nu.random_motion(rng, case + "-" * (i // 2 % 2))
-            else:
-                m = nu.random_motion(rng, case, k_positive=False)
-                while mp.det(m.H) <= 0:
-                    m = nu.random_motion(rng, case, k_positive=False)
+        for m in _either_sign_of_k(case, f"th2/statement-unbuilt/{case}", n, front_side=True):
             pt = _unbuilt_values(case, m)
             sign = mp.sign(m.k)
             pt.update({sgn_k: sign, s_frame: sign * pt[s]})
