@@ -91,10 +91,7 @@ def solutions_from_roots_check(printed_coefficients) -> Evidence:
             m = roots.draw_motion(rng)
             a = roots.pure_parameters(m)
             for x in solve(a, m["F"]):
-                sol = roots.back_substitute(x, a, m["F"])
-                back = roots.pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
-                                              "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": m["F"]})
-                err = float(np.max(np.abs(back - a)))
+                err = float(np.max(np.abs(roots.reproduced(x, a, m["F"]) - a)))
                 if err >= 1e-8 and first is None:
                     first = {"motion": {k: np.round(v, 6).tolist() for k, v in m.items()}, "root": x,
                              "max |a_i(solution) - a_i|": f"{err:.3g}"}

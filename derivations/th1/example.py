@@ -168,10 +168,7 @@ def pure_parameters_check() -> Evidence:
 def real_roots_with(coefficients_h, a=None, focal: float = FOCAL) -> list[float]:
     """Real roots of Σ d_k Δx''^k with the given d_k (expressions in h2, h3, h6, a10, a50, a1, a5) at pure
     parameters ``a`` (default: Solution 1's, computed forward)."""
-    a = forward_pure_parameters(-1) if a is None else a
-    hv = dict(zip(roots.H_SYMBOLS, roots.h_values(a, focal)))
-    coeffs = [float(sp.sympify(c).xreplace(hv)) for c in coefficients_h]
-    return roots.real_roots(np.roots(coeffs[::-1]))
+    return roots.roots_with(coefficients_h)(forward_pure_parameters(-1) if a is None else a, focal)
 
 
 def _spread(k: int) -> str:

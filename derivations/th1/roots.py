@@ -98,6 +98,13 @@ def back_substitute(x: float, a, focal) -> dict:
             "phi": np.array([sol[p.phi[0]], sol[p.phi[1]], sol[p.phi[2]]])}
 
 
+def reproduced(x: float, a, focal) -> np.ndarray:
+    """The pure parameters (12) of the solution the root Δx'' = x gives (:func:`back_substitute`, Δz = 1)."""
+    sol = back_substitute(x, a, focal)
+    return pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
+                            "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": focal})
+
+
 def rejection(sol: dict, focal: float) -> str:
     """Why a solution is not a physical motion ("" when it is one): not finite; the patch would be behind the
     camera at t2 (1 + c̄ <= 0); the plane crosses the line of sight inside the image window |X|, |Y| <= WINDOW·F

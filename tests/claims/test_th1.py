@@ -229,10 +229,7 @@ def test_printed_14_has_other_root_counts_and_its_roots_are_not_solutions(result
     m = first["motion"]
     a = rt.pure_parameters({k: np.array(v) if k != "F" else v for k, v in m.items()})
     x = rt.roots_with(printed_coefficients())(a, m["F"])[0]
-    sol = rt.back_substitute(x, a, m["F"])
-    back = rt.pure_parameters({"phi": sol["phi"], "delta": np.array([sol["dx"], sol["dy"], 1.0]),
-                               "plane": np.array([sol["a"], sol["b"], sol["cbar"]]), "F": m["F"]})
-    assert np.max(np.abs(back - a)) > 1e-4
+    assert np.max(np.abs(rt.reproduced(x, a, m["F"]) - a)) > 1e-4
     for cid in ("th1.sec3.two_real_roots", "th1.sec3.root_solutions"):
         assert (results[cid].verdict, results[cid].inherited_from) == ("discrepancy", "th1.eq15.d4")
 
